@@ -1,0 +1,114 @@
+cmake_minimum_required(VERSION 3.18)
+project(cgakin VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# A wheel build (scikit-build-core sets SKBUILD) needs only the library and the
+# extension; a plain CMake build also makes the C++ tests, benchmarks and demo.
+if(DEFINED SKBUILD)
+  set(_cgakin_dev OFF)
+else()
+  set(_cgakin_dev ON)
+endif()
+option(CGAKIN_BUILD_PYTHON "Build the Python extension cgakin._core" ON)
+option(CGAKIN_BUILD_TESTS "Build the GoogleTest suite" ${_cgakin_dev})
+option(CGAKIN_BUILD_BENCH "Build the Google Benchmark programs" ${_cgakin_dev})
+option(CGAKIN_BUILD_APPS "Build the command-line demo" ${_cgakin_dev})
+# Tune for the building machine (AVX2/FMA where present): the dense 32x32
+# product runs about 2x faster.  Builders of redistributable wheels turn it off:
+#   pip wheel . -Ccmake.define.CGAKIN_NATIVE=OFF
+option(CGAKIN_NATIVE "Compile with -march=native" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# OpenCV 4 from Debian's per-module packages (vision layer).
+find_package(OpenCVModules REQUIRED COMPONENTS core imgproc calib3d features2d imgcodecs videoio video)
+# TinyXML-2 (Debian's libtinyxml2-dev) for the URDF parser.
+find_package(tinyxml2 REQUIRED CONFIG)
+
+# ---------------------------------------------------------------- library
+file(GLOB_RECURSE CGAKIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
+add_library(cgakin STATIC ${CGAKIN_SOURCES})
+add_library(cgakin::cgakin ALIAS cgakin)
+target_include_directories(cgakin PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>)
+target_link_libraries(cgakin PUBLIC Eigen3::Eigen ${OpenCVModules_LIBRARIES} PRIVATE tinyxml2::tinyxml2)
+if(CGAKIN_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native CGAKIN_HAS_MARCH_NATIVE)
+  if(CGAKIN_HAS_MARCH_NATIVE)
+    target_compile_options(cgakin PUBLIC -march=native)
+  endif()
+endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(cgakin PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+# ---------------------------------------------------------------- python
+if(CGAKIN_BUILD_PYTHON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB CGAKIN_BIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp)
+  pybind11_add_module(_core MODULE ${CGAKIN_BIND_SOURCES})
+  target_link_libraries(_core PRIVATE cgakin)
+  target_include_directories(_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/python/src)
+  if(DEFINED SKBUILD)
+    install(TARGETS _core DESTINATION cgakin)
+  else()
+    # A plain build drops the extension next to the package sources so that
+    # PYTHONPATH=python works without installing.
+    # A plain build lays out an importable package in <build>/python/cgakin:
+    # the extension plus links to the pure-Python sources, so that
+    # PYTHONPATH=<build>/python pytest tests/python runs without installing.
+    set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/python/cgakin)
+    set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
+    file(MAKE_DIRECTORY ${_pkg})
+    file(GLOB _pyfiles CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python/cgakin
+         ${CMAKE_CURRENT_SOURCE_DIR}/python/cgakin/*)
+    foreach(f ${_pyfiles})
+      if(NOT f MATCHES "^_core\\..*\\.so$" AND NOT f STREQUAL "__pycache__")
+        file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/python/cgakin/${f} ${_pkg}/${f} SYMBOLIC)
+      endif()
+    endforeach()
+  endif()
+endif()
+
+# ---------------------------------------------------------------- tests
+if(CGAKIN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB CGAKIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
+  add_executable(cgakin_tests ${CGAKIN_TEST_SOURCES})
+  target_link_libraries(cgakin_tests PRIVATE cgakin GTest::gtest GTest::gtest_main)
+  target_compile_definitions(cgakin_tests PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(cgakin_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# ---------------------------------------------------------------- benchmarks
+if(CGAKIN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB CGAKIN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bench/*.cpp)
+  foreach(src ${CGAKIN_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE cgakin benchmark::benchmark benchmark::benchmark_main)
+  endforeach()
+endif()
+
+# ---------------------------------------------------------------- apps
+if(CGAKIN_BUILD_APPS)
+  file(GLOB CGAKIN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/apps/*.cpp)
+  foreach(src ${CGAKIN_APP_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE cgakin)
+    target_compile_definitions(${name} PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
+endif()

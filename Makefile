@@ -1,0 +1,70 @@
+# cgakin: `make test` and `make demo` set up what is missing, build, and run.
+# Both are idempotent and work on a fresh Debian 12 machine with Python 3.
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := test
+
+PYTHON ?= python3
+VENV   := .venv
+VPY    := $(VENV)/bin/python
+BUILD  := build/dev
+JOBS   ?= 2
+SUDO   := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
+
+# Debian packages the C++ build needs (headers and libraries only).
+APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtinyxml2-dev \
+  libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libopencv-features2d-dev \
+  libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-video-dev
+
+.PHONY: test demo deps apt venv build install ctest pytest bench clean
+
+deps: apt venv
+
+apt:
+	@missing=""; for p in $(APT_PKGS); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq; \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+venv: $(VENV)/.deps-stamp
+
+$(VENV)/.deps-stamp: requirements-dev.txt
+	@[ -x $(VPY) ] || $(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install -q --disable-pip-version-check -r requirements-dev.txt
+	@touch $@
+
+build: deps
+	$(VPY) -m cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DPython_EXECUTABLE=$(abspath $(VPY)) -Dpybind11_DIR="$$($(VPY) -m pybind11 --cmakedir)" \
+	  -DCMAKE_MAKE_PROGRAM="$$(readlink -f $(VENV)/bin/ninja)" > /dev/null
+	$(VPY) -m cmake --build $(BUILD) -j $(JOBS)
+
+# The Python package, built by scikit-build-core exactly as `pip install .` does.
+install: build
+	PATH="$(abspath $(VENV))/bin:$$PATH" $(VPY) -m pip install -q --disable-pip-version-check --no-build-isolation .
+
+ctest: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+pytest: install
+	$(VPY) -m pytest -q tests/python
+
+test: build install
+	@status=0; \
+	( cd $(BUILD) && ctest --output-on-failure -j $(JOBS) ) || status=1; \
+	$(VPY) -m pytest -q tests/python || status=1; \
+	exit $$status
+
+demo: build install
+	$(VPY) -m cgakin.tour
+
+bench: build install
+	$(BUILD)/bench_algebra --benchmark_min_time=0.2
+	$(VPY) bench/algebra.py
+
+clean:
+	rm -rf build

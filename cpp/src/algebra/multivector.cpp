@@ -1,0 +1,218 @@
+#include "cgakin/algebra/multivector.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "cgakin/algebra/motor.hpp"
+
+namespace cgakin {
+namespace {
+
+constexpr double sign_reverse(int g) { return ((g * (g - 1) / 2) & 1) ? -1.0 : 1.0; }
+constexpr double sign_involute(int g) { return (g & 1) ? -1.0 : 1.0; }
+
+std::string fmt_double(double v, int precision) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+  return buf;
+}
+
+}  // namespace
+
+Multivector Multivector::from_array(const double* p) {
+  Multivector r;
+  for (int k = 0; k < size; ++k) {
+    if (!std::isfinite(p[k]))
+      throw std::invalid_argument("multivector coefficient " + std::to_string(k) + " (" + blade_name(k) +
+                                  ") is not finite: " + fmt_double(p[k], 17));
+    r.c_[k] = p[k];
+  }
+  return r;
+}
+
+Multivector Multivector::basis_blade(int k) {
+  if (k < 0 || k >= size)
+    throw std::invalid_argument("blade index must be in [0, 32), got " + std::to_string(k));
+  Multivector r;
+  r.c_[k] = 1.0;
+  return r;
+}
+
+Multivector Multivector::grade(int g) const noexcept {
+  Multivector r;
+  for (int k = 0; k < size; ++k)
+    if (blade_grade(k) == g) r.c_[k] = c_[k];
+  return r;
+}
+
+unsigned Multivector::grades(double tol) const noexcept {
+  unsigned m = 0;
+  for (int k = 0; k < size; ++k)
+    if (std::abs(c_[k]) > tol) m |= 1u << blade_grade(k);
+  return m;
+}
+
+bool Multivector::is_finite() const noexcept {
+  return std::all_of(c_.begin(), c_.end(), [](double v) { return std::isfinite(v); });
+}
+
+double Multivector::max_abs() const noexcept {
+  double m = 0;
+  for (double v : c_) m = std::max(m, std::abs(v));
+  return m;
+}
+
+Multivector Multivector::reverse() const noexcept {
+  Multivector r;
+  for (int k = 0; k < size; ++k) r.c_[k] = sign_reverse(blade_grade(k)) * c_[k];
+  return r;
+}
+
+Multivector Multivector::involute() const noexcept {
+  Multivector r;
+  for (int k = 0; k < size; ++k) r.c_[k] = sign_involute(blade_grade(k)) * c_[k];
+  return r;
+}
+
+Multivector Multivector::conjugate() const noexcept {
+  Multivector r;
+  for (int k = 0; k < size; ++k) {
+    const int g = blade_grade(k);
+    r.c_[k] = sign_reverse(g) * sign_involute(g) * c_[k];
+  }
+  return r;
+}
+
+// I^2 = -1, so I^-1 = -I.
+Multivector Multivector::dual() const noexcept { return -(*this * basis::I); }
+Multivector Multivector::undual() const noexcept { return *this * basis::I; }
+
+double Multivector::norm2() const noexcept { return scalar_product(*this, reverse()); }
+double Multivector::norm() const noexcept { return std::sqrt(std::abs(norm2())); }
+
+Multivector Multivector::inverse() const {
+  const double scale = max_abs();
+  if (!(scale > 0.0) || !is_finite())
+    throw std::domain_error("cannot invert " + str() + ": zero or non-finite multivector");
+  // Versor fast path: X ~X is a non-zero scalar.
+  const Multivector rev = reverse();
+  const Multivector n = *this * rev;
+  const double tol = 1e-12 * scale * scale;
+  bool scalar_only = std::abs(n[0]) > 1e3 * tol;
+  for (int k = 1; k < size && scalar_only; ++k) scalar_only = std::abs(n[k]) <= tol;
+  if (scalar_only) return rev * (1.0 / n[0]);
+  // General element: solve L(X) y = 1 with L(X) the left-multiplication matrix.
+  Eigen::Matrix<double, 32, 32> L;
+  for (int j = 0; j < size; ++j) {
+    const Multivector col = *this * basis_blade(j);
+    for (int i = 0; i < size; ++i) L(i, j) = col[i] / scale;
+  }
+  Eigen::FullPivLU<Eigen::Matrix<double, 32, 32>> lu(L);
+  lu.setThreshold(1e-12);
+  if (!lu.isInvertible())
+    throw std::domain_error("multivector is not invertible (its left-multiplication matrix is singular): " + str());
+  Eigen::Matrix<double, 32, 1> rhs = Eigen::Matrix<double, 32, 1>::Zero();
+  rhs(0) = 1.0;
+  const Eigen::Matrix<double, 32, 1> y = lu.solve(rhs) / scale;
+  Multivector r;
+  for (int k = 0; k < size; ++k) r[k] = y(k);
+  // Reject a numerically meaningless answer rather than return it.
+  const Multivector check = *this * r - Multivector(1.0);
+  if (check.max_abs() > 1e-8)
+    throw std::domain_error("multivector is numerically not invertible (residual " + fmt_double(check.max_abs(), 3) +
+                            "): " + str());
+  return r;
+}
+
+std::string blade_name(int k) {
+  if (k < 0 || k >= Multivector::size)
+    throw std::invalid_argument("blade index must be in [0, 32), got " + std::to_string(k));
+  if (k == 0) return "1";
+  static const char* names[5] = {"1", "2", "3", "p", "m"};
+  std::string s = "e";
+  for (int i = 0; i < 5; ++i)
+    if (k >> i & 1) s += names[i];
+  return s;
+}
+
+int blade_index(const std::string& name) {
+  for (int k = 0; k < Multivector::size; ++k)
+    if (blade_name(k) == name) return k;
+  throw std::invalid_argument("unknown blade name '" + name +
+                              "': expected '1' or 'e' followed by ascending factors from 1,2,3,p,m (e.g. 'e12', 'e3pm')");
+}
+
+std::string Multivector::str(int precision) const {
+  std::string s;
+  for (int k = 0; k < size; ++k) {
+    const double v = c_[k];
+    if (v == 0.0) continue;
+    const double mag = std::abs(v);
+    if (s.empty())
+      s = (v < 0 ? "-" : "");
+    else
+      s += (v < 0 ? " - " : " + ");
+    if (k == 0)
+      s += fmt_double(mag, precision);
+    else
+      s += (mag == 1.0 ? "" : fmt_double(mag, precision) + " ") + blade_name(k);
+  }
+  return s.empty() ? "0" : s;
+}
+
+Multivector operator/(const Multivector& a, double s) {
+  if (s == 0.0 || !std::isfinite(s))
+    throw std::domain_error("division of a multivector by " + fmt_double(s, 17));
+  return a * (1.0 / s);
+}
+
+Multivector apply(const Multivector& V, const Multivector& X) {
+  const unsigned g = V.grades();
+  constexpr unsigned even = 1u | 4u | 16u, odd = 2u | 8u | 32u;
+  const bool is_even = (g & odd) == 0, is_odd = (g & even) == 0;
+  if (!is_even && !is_odd)
+    throw std::domain_error("apply: the versor mixes even and odd grades: " + V.str());
+  const Multivector Vinv = V.inverse();
+  return is_even ? V * X * Vinv : V * X.involute() * Vinv;
+}
+
+bool isclose(const Multivector& a, const Multivector& b, double rtol, double atol) noexcept {
+  const double scale = std::max(a.max_abs(), b.max_abs());
+  for (int k = 0; k < Multivector::size; ++k)
+    if (!(std::abs(a[k] - b[k]) <= atol + rtol * scale)) return false;
+  return true;
+}
+
+Multivector up(double x, double y, double z) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+    throw std::invalid_argument("up: point coordinates must be finite, got (" + fmt_double(x, 17) + ", " +
+                                fmt_double(y, 17) + ", " + fmt_double(z, 17) + ")");
+  const double h = 0.5 * (x * x + y * y + z * z);
+  Multivector X;
+  X[blade::e1] = x;
+  X[blade::e2] = y;
+  X[blade::e3] = z;
+  // x + h einf + e0 = x + h (e- + e+) + (e- - e+)/2
+  X[blade::ep] = h - 0.5;
+  X[blade::em] = h + 0.5;
+  return X;
+}
+
+void down(const Multivector& X, double out[3]) {
+  const double scale = X.max_abs();
+  if ((X.grades(1e-12 * scale) & ~2u) != 0)
+    throw std::domain_error("down: expected a conformal point (a vector), got " + X.str());
+  // weight -X . einf = X[e-] - X[e+]
+  const double w = X[blade::em] - X[blade::ep];
+  if (!(std::abs(w) > 1e-12 * scale))
+    throw std::domain_error("down: the vector has zero weight (-X . einf = 0): it is a plane or a point at infinity: " +
+                            X.str());
+  out[0] = X[blade::e1] / w;
+  out[1] = X[blade::e2] / w;
+  out[2] = X[blade::e3] / w;
+}
+
+}  // namespace cgakin

@@ -1,0 +1,1 @@
+"""cgakin.control: the control layer (see DESIGN.md section 1)."""

@@ -1,0 +1,1 @@
+"""cgakin.geometry: the geometry layer (see DESIGN.md section 1)."""

@@ -1,0 +1,1 @@
+"""cgakin.ik: the ik layer (see DESIGN.md section 1)."""

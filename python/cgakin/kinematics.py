@@ -1,0 +1,1 @@
+"""cgakin.kinematics: the kinematics layer (see DESIGN.md section 1)."""

@@ -1,0 +1,1 @@
+"""cgakin.vision: the vision layer (see DESIGN.md section 1)."""

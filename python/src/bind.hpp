@@ -1,0 +1,10 @@
+// One wrap_<layer>(m) per layer, each in its own bind_<layer>.cpp, called in layer order.
+#pragma once
+#include <pybind11/pybind11.h>
+
+void wrap_algebra(pybind11::module_& m);
+void wrap_geometry(pybind11::module_& m);
+void wrap_kinematics(pybind11::module_& m);
+void wrap_ik(pybind11::module_& m);
+void wrap_vision(pybind11::module_& m);
+void wrap_control(pybind11::module_& m);

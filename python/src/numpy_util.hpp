@@ -1,0 +1,50 @@
+// Shared helpers for checked numpy arrays at the Python boundary (DESIGN.md section 2).
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cgakin::py_util {
+
+namespace py = pybind11;
+using darray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+inline std::string shape_str(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) {
+    if (i) s += ",";
+    s += std::to_string(a.shape(i));
+  }
+  if (a.ndim() == 1) s += ",";
+  return s + ")";
+}
+
+/// Convert to a C-contiguous double array; ValueError for non-numeric input.
+inline darray to_darray(const py::handle& obj, const char* what) {
+  darray a = darray::ensure(obj);
+  if (!a) throw std::invalid_argument(std::string(what) + ": expected a numeric array");
+  return a;
+}
+
+/// Raise ValueError naming `what` if any entry is NaN or infinite.
+inline void check_finite(const darray& a, const char* what) {
+  const double* p = a.data();
+  for (py::ssize_t i = 0, n = a.size(); i < n; ++i)
+    if (!std::isfinite(p[i]))
+      throw std::invalid_argument(std::string(what) + " contains NaN or infinity (entry " + std::to_string(i) + ")");
+}
+
+/// Accept shape (k,) as a single item or (N,k) as a batch; returns N (or -1 for a single item).
+inline py::ssize_t item_or_batch(const darray& a, py::ssize_t k, const char* what) {
+  if (a.ndim() == 1 && a.shape(0) == k) return -1;
+  if (a.ndim() == 2 && a.shape(1) == k) return a.shape(0);
+  throw std::invalid_argument(std::string(what) + ": expected shape (" + std::to_string(k) + ",) or (N," +
+                              std::to_string(k) + "), got " + shape_str(a));
+}
+
+}  // namespace cgakin::py_util

@@ -1,0 +1,39 @@
+// Shared helpers of the C++ tests: seeded random multivectors and entities.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cgakin/algebra/motor.hpp"
+#include "cgakin/algebra/multivector.hpp"
+
+namespace cgakin::test {
+
+inline std::mt19937_64& rng() {
+  static std::mt19937_64 g(20070829);  // fixed seed: failures reproduce
+  return g;
+}
+inline double uniform(double lo = -1.0, double hi = 1.0) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng());
+}
+inline Multivector random_mv(unsigned grade_mask = 0x3f) {
+  Multivector X;
+  for (int k = 0; k < 32; ++k)
+    if (grade_mask >> blade_grade(k) & 1) X[k] = uniform();
+  return X;
+}
+/// A rigid-motion bivector: rotation part up to |theta| <= max_angle, translation in [-2,2]^3.
+inline LineBivector random_screw(double max_angle = 3.0) {
+  LineBivector B;
+  for (int i = 0; i < 3; ++i) B.c[i] = uniform(-max_angle / std::sqrt(3.0), max_angle / std::sqrt(3.0));
+  for (int i = 3; i < 6; ++i) B.c[i] = uniform(-2, 2);
+  return B;
+}
+inline Motor random_motor(double max_angle = 3.0) { return exp(random_screw(max_angle)); }
+
+inline void expect_close(const Multivector& a, const Multivector& b, double tol) {
+  for (int k = 0; k < 32; ++k) EXPECT_NEAR(a[k], b[k], tol) << "blade " << blade_name(k) << "\n a = " << a.str(17) << "\n b = " << b.str(17);
+}
+
+}  // namespace cgakin::test
