@@ -16,7 +16,7 @@ APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libt
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libopencv-features2d-dev \
   libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-video-dev
 
-.PHONY: test demo deps apt venv build install ctest pytest bench clean
+.PHONY: test demo deps apt venv build install ctest pytest bench stubs clean
 
 deps: apt venv
 
@@ -65,6 +65,12 @@ demo: build install
 bench: build install
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2
 	$(VPY) bench/algebra.py
+
+# Regenerate the committed type stubs of the extension (tests/python/test_stubs.py checks them).
+stubs: build
+	rm -rf $(BUILD)/stubs
+	PYTHONPATH=$(BUILD)/python $(VENV)/bin/pybind11-stubgen cgakin._core -o $(BUILD)/stubs
+	cp $(BUILD)/stubs/cgakin/_core.pyi python/cgakin/_core.pyi
 
 clean:
 	rm -rf build

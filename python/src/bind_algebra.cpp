@@ -157,6 +157,9 @@ blade names, Multivector(array of 32) from coefficients.
                         return from_any(t[0]);
                       }));
   mv.attr("__hash__") = py::none();
+  // numpy scalars and arrays defer to Multivector's reflected operators
+  // (np.float64(2) * X is a Multivector, not an object array).
+  mv.attr("__array_ufunc__") = py::none();
 
   m.attr("scalar") = Multivector(1.0);
   m.attr("e1") = cgakin::basis::e1;
