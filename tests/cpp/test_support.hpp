@@ -3,15 +3,29 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <random>
+#include <string>
 
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
 
 namespace cgakin::test {
 
+/// The random generator of the running test, seeded from the test's full name
+/// (FNV-1a), so a test draws the same numbers whether ctest runs it alone or
+/// the whole binary runs: failures reproduce.
 inline std::mt19937_64& rng() {
-  static std::mt19937_64 g(20070829);  // fixed seed: failures reproduce
+  static std::mt19937_64 g;
+  static std::string seeded_for;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : std::string("none");
+  if (name != seeded_for) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char ch : name) h = (h ^ ch) * 1099511628211ull;
+    g.seed(h);
+    seeded_for = name;
+  }
   return g;
 }
 inline double uniform(double lo = -1.0, double hi = 1.0) {
