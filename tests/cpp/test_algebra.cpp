@@ -135,7 +135,7 @@ TEST(TypedKernels, SandwichesEqualGeneric) {
   }
 }
 
-TEST(ExpLog, MotorExpMatchesGenericExpAndRoundTrips) {
+TEST(ExpLog, MotorExpIsUnitAndRoundTrips) {
   for (int t = 0; t < 1000; ++t) {
     const LineBivector B = cgakin::test::random_screw(t % 2 ? 6.0 : 0.5);
     const Motor M = exp(B);
