@@ -177,3 +177,31 @@ TEST(ExpLog, GenericBivectorExpIsAHomomorphismOnCommutingParts) {
   expect_close(exp(D) * exp(-1.0 * D), Multivector(1.0), 1e-13);
   EXPECT_THROW((void)exp(basis::e1), std::domain_error);
 }
+
+TEST(TypedKernels, NormalizedRestoresAUnitMotorNearby) {
+  for (int t = 0; t < 200; ++t) {
+    const Motor m = random_motor();
+    Motor drifted = m;
+    for (auto& v : drifted.c) v *= 1.0 + 1e-6 * uniform();
+    drifted.c[7] += 1e-6 * uniform();
+    EXPECT_FALSE(drifted.is_unit(1e-12));
+    const Motor n = normalized(drifted);
+    expect_close(n.to_multivector() * n.reverse().to_multivector(), Multivector(1.0), 1e-14);
+    expect_close(n.to_multivector(), m.to_multivector(), 1e-5);
+  }
+  Motor zero;
+  zero.c.fill(0.0);
+  EXPECT_THROW((void)normalized(zero), std::domain_error);
+}
+
+TEST(TypedKernels, ApplyRoutesMotorsToTypedKernels) {
+  // cgakin::apply on Multivectors equals the explicit generic sandwich, for
+  // motors (typed path) and for a motor scaled off unit (generic path).
+  for (int t = 0; t < 200; ++t) {
+    const Multivector M = random_motor().to_multivector();
+    const Multivector X = random_mv(2), L = random_mv(4);
+    expect_close(apply(M, X), M * X * M.reverse(), 1e-11);
+    expect_close(apply(M, L), M * L * M.reverse(), 1e-11);
+    expect_close(apply(2.0 * M, L), M * L * M.reverse(), 1e-11);
+  }
+}

@@ -87,6 +87,15 @@ Multivector Motor::to_multivector() const noexcept {
   return X;
 }
 
+bool exact_motor(const Multivector& X, Motor& m) noexcept {
+  static constexpr int others[] = {1, 2, 4, 7, 8, 11, 13, 14, 16, 19, 21, 22, 24, 25, 26, 27, 28, 29, 30, 31};
+  for (int k : others)
+    if (X[k] != 0.0) return false;
+  if (X[9] != X[17] || X[10] != X[18] || X[12] != X[20] || X[15] != X[23]) return false;
+  m.c = {X[0], X[3], X[5], X[6], X[9], X[10], X[12], X[15]};
+  return true;
+}
+
 Motor Motor::from_multivector(const Multivector& X) {
   if (!X.is_finite()) throw std::invalid_argument("motor: non-finite coefficients: " + X.str());
   Motor m;
@@ -164,12 +173,10 @@ Motor exp(const LineBivector& B) noexcept {
 
 LineBivector log(const Motor& M) {
   const auto& m = M.c;
-  const double n2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3];
   // M ~M = 1 means |rotor part| = 1 and the e123inf part of M~M vanishes.
-  const double q = m[0] * m[7] - m[1] * m[6] + m[2] * m[5] - m[3] * m[4];
-  if (!(std::abs(n2 - 1.0) <= 1e-9) || !(std::abs(q) <= 1e-9 * std::max(1.0, std::abs(m[7]) + 1.0)))
-    throw std::domain_error("log: not a unit rigid motor (|R|^2 = " + std::to_string(n2) +
-                            ", <M ~M>_4 = " + std::to_string(q) + ")");
+  if (!M.is_unit(1e-9))
+    throw std::domain_error("log: not a unit rigid motor (|R|^2 = " + std::to_string(M.rotor_norm2()) +
+                            ", <M ~M>_4 / 2 = " + std::to_string(M.rigidity_defect()) + ")");
   // Principal log of the motor with non-negative scalar part: rotation half-angle in [0, pi/2].
   const double sg = m[0] < 0 ? -1.0 : 1.0;
   double w = sg * m[0], v12 = sg * m[1], v13 = sg * m[2], v23 = sg * m[3];
@@ -211,16 +218,15 @@ LineBivector log(const Motor& M) {
 }
 
 Motor normalized(const Motor& M) {
-  const auto& m = M.c;
-  const double n2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3];
+  const double n2 = M.rotor_norm2();
   if (!(n2 > 0) || !std::isfinite(n2)) throw std::domain_error("normalized: motor has a zero rotor part");
   const double inv = 1.0 / std::sqrt(n2);
   Motor r;
-  for (int i = 0; i < 8; ++i) r.c[i] = m[i] * inv;
-  // Remove the e123inf part of M ~M: project the translation part so that
-  // w q - b.u = 0 (dual-quaternion orthogonality), here q = <M~M>_4 / 2.
-  const double q = r.c[0] * r.c[7] - r.c[1] * r.c[6] + r.c[2] * r.c[5] - r.c[3] * r.c[4];
-  // gradient of q with respect to (u4,u5,u6,u7) is (-r3, r2, -r1, r0), norm 1.
+  for (int i = 0; i < 8; ++i) r.c[i] = M.c[i] * inv;
+  // Remove the e123inf part of M ~M: project the translation part onto
+  // rigidity_defect() = 0 (dual-quaternion orthogonality); the defect is
+  // linear in c[4..7] with unit gradient (-r3, r2, -r1, r0), so one step is exact.
+  const double q = r.rigidity_defect();
   r.c[4] += q * r.c[3];
   r.c[5] -= q * r.c[2];
   r.c[6] += q * r.c[1];

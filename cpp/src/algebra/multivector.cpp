@@ -178,27 +178,17 @@ Multivector apply(const Multivector& V, const Multivector& X) {
   if (is_even) {
     // Fast path: a unit rigid motor acting on a vector or a bivector uses the
     // typed kernels of motor.hpp (equal to the generic product, tested).
-    static constexpr int motor_blades[] = {0, 3, 5, 6, 9, 10, 12, 15, 17, 18, 20, 23};
-    double outside = 0;
-    for (int k = 0; k < Multivector::size; ++k) outside += std::abs(V[k]);
-    for (int k : motor_blades) outside -= std::abs(V[k]);
-    const double scale = V.max_abs();
-    if (outside <= 1e-15 * scale && V[9] == V[17] && V[10] == V[18] && V[12] == V[20] && V[15] == V[23]) {
-      Motor m;
-      m.c = {V[0], V[3], V[5], V[6], V[9], V[10], V[12], V[15]};
-      const double n2 = m.c[0] * m.c[0] + m.c[1] * m.c[1] + m.c[2] * m.c[2] + m.c[3] * m.c[3];
-      const double q = m.c[0] * m.c[7] - m.c[1] * m.c[6] + m.c[2] * m.c[5] - m.c[3] * m.c[4];
-      const unsigned gx = X.grades();
-      if (std::abs(n2 - 1.0) <= 1e-12 && std::abs(q) <= 1e-12 && (gx == 2u || gx == 4u)) {
-        if (gx == 2u) {
-          Vector v;
-          for (int i = 0; i < 5; ++i) v.c[i] = X[1 << i];
-          return apply(m, v).to_multivector();
-        }
-        Bivector b;
-        for (int i = 0; i < 10; ++i) b.c[i] = X[bivector_blades[i]];
-        return apply(m, b).to_multivector();
+    Motor m;
+    const unsigned gx = X.grades();
+    if ((gx == 2u || gx == 4u) && exact_motor(V, m) && m.is_unit()) {
+      if (gx == 2u) {
+        Vector v;
+        for (int i = 0; i < 5; ++i) v.c[i] = X[1 << i];
+        return apply(m, v).to_multivector();
       }
+      Bivector b;
+      for (int i = 0; i < 10; ++i) b.c[i] = X[bivector_blades[i]];
+      return apply(m, b).to_multivector();
     }
   }
   const Multivector Vinv = V.inverse();

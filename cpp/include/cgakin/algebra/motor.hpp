@@ -32,7 +32,26 @@ struct Motor {
   /// Throws std::invalid_argument if X has components outside the motor
   /// subspace (relative 1e-9) or is not finite.
   static Motor from_multivector(const Multivector& X);
+  /// |R|^2 of the rotor part: <M ~M>_0.
+  [[nodiscard]] constexpr double rotor_norm2() const noexcept {
+    return c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3];
+  }
+  /// Half the e123inf coefficient of M ~M; zero for a rigid motor (the
+  /// dual-quaternion orthogonality of rotor and translation parts).
+  [[nodiscard]] constexpr double rigidity_defect() const noexcept {
+    return c[0] * c[7] - c[1] * c[6] + c[2] * c[5] - c[3] * c[4];
+  }
+  /// M ~M = 1 to within tol.
+  [[nodiscard]] bool is_unit(double tol = 1e-12) const noexcept {
+    const double n = rotor_norm2() - 1.0, q = rigidity_defect();
+    return n <= tol && -n <= tol && q <= tol && -q <= tol;
+  }
 };
+
+/// If X lies exactly in the motor subspace (no other blade, e_i+ == e_i-
+/// parts), store its coefficients in m and return true.  Cheap: used to route
+/// Multivector versor actions to the typed kernels.
+[[nodiscard]] bool exact_motor(const Multivector& X, Motor& m) noexcept;
 
 /// Grade-1 element in storage order e1, e2, e3, e+, e-.
 struct Vector {
