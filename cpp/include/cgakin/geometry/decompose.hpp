@@ -1,0 +1,92 @@
+// Classification and decomposition of entities back to Euclidean parameters.
+//
+// Paper: Table I, eqs (15)-(17), (28), (31)-(33), (162).  Every blade is read
+// through its OPNS (starred) form D = to_opns(X) (or X itself for form opns):
+//   * flat  iff einf ^ D = 0 and einf . D != 0   (plane, line, flat point);
+//   * free  iff einf ^ D = 0 and einf . D  = 0   (a direction, e.g. the meet
+//            of two parallel planes);
+//   * round otherwise (sphere, circle, point pair; tangent if of radius 0).
+// A round is taken apart through its sphere sigma = D (D ^ einf)^-1
+// (eqs 31-32, 162): the sphere centred in the carrier flat D ^ einf that cuts
+// the carrier in D.  Its centre is the round's centre and sigma^2 / (einf .
+// sigma)^2 its squared radius (eq 16), negative for an imaginary round.  A
+// point pair's two points are c -+ r u with u the unit direction of its
+// carrier line, so point_pair_through(a, b) gives back (a, b) in that order.
+//
+// Vectors (grade 1, IPNS) are read directly: s = alpha e0 + s_E + beta einf
+// is a plane if alpha = 0, else a sphere of centre s_E / alpha and squared
+// radius s^2 / alpha^2.  A grade-4 OPNS blade is read through its IPNS vector.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+#include "cgakin/algebra/multivector.hpp"
+
+namespace cgakin {
+
+/// Which null space a blade is given in: IPNS = the paper's plain symbols, OPNS = starred.
+enum class Form { ipns, opns };
+
+/// What a blade represents.
+enum class Kind {
+  zero,                  ///< the zero blade (e.g. the meet of a plane with a line in it)
+  sphere,                ///< real sphere, r^2 > 0
+  imaginary_sphere,      ///< s^2 < 0: no real points
+  point,                 ///< conformal point: sphere of radius 0
+  plane,
+  line,
+  circle,
+  imaginary_circle,
+  point_pair,
+  imaginary_point_pair,
+  tangent,               ///< round of radius 0 of grade 2 or 3 (touching entities)
+  flat_point,            ///< x ^ einf: the meet of a line and a plane
+  free,                  ///< direction element (einf ^ D = einf . D = 0)
+  infinity,              ///< the point at infinity einf (times a scalar)
+  unknown                ///< not one of the above (mixed grade, or a degenerate round)
+};
+
+/// The coarse family of a kind (round, flat, tangent, free).
+enum class Family { none, round, flat, tangent, free };
+
+[[nodiscard]] const char* kind_name(Kind k) noexcept;
+[[nodiscard]] const char* family_name(Family f) noexcept;
+[[nodiscard]] Family family_of(Kind k) noexcept;
+
+/// Euclidean parameters of an entity.  Only the fields that the kind has are
+/// set; the others are zero.
+struct Decomposition {
+  Kind kind = Kind::unknown;
+  Family family = Family::none;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();     ///< rounds (and point: the point)
+  double radius = 0.0;                                  ///< rounds: sqrt(|r^2|)
+  double radius2 = 0.0;                                 ///< rounds: signed squared radius
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();     ///< plane, circle (of its carrier plane): unit
+  double distance = 0.0;                                ///< plane, circle's plane: normal . x on the plane
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< line, point pair's carrier line, free vector: unit
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();     ///< line: Plucker moment p x direction
+  Eigen::Vector3d location = Eigen::Vector3d::Zero();   ///< line: closest point to the origin; flat point, tangent: the point
+  std::array<Eigen::Vector3d, 2> points{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< point pair, tangent pair
+  double weight = 0.0;  ///< scale of the blade relative to its normalized form (sign = orientation)
+};
+
+/// Tolerances of the classification.  flat: einf ^ D (or the e0 weight of a
+/// vector) counts as zero below flat * max|D|.  radius: a round with
+/// |r^2| <= radius * (1 + |c|^2) is a point / tangent.
+struct ClassifyTolerance {
+  double flat = 1e-11;
+  double radius = 1e-9;
+};
+
+/// Decompose X given in the form `form`.  Throws std::invalid_argument if X
+/// is not finite; a blade that is none of the entities gets Kind::unknown.
+[[nodiscard]] Decomposition decompose(const Multivector& X, Form form = Form::ipns, ClassifyTolerance tol = {});
+/// Only the kind.
+[[nodiscard]] inline Kind classify(const Multivector& X, Form form = Form::ipns, ClassifyTolerance tol = {}) {
+  return decompose(X, form, tol).kind;
+}
+
+}  // namespace cgakin

@@ -1,0 +1,192 @@
+// Meet, join, spheres of rounds and distances; see incidence.hpp.
+#include "cgakin/geometry/incidence.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "cgakin/geometry/entities.hpp"
+
+namespace cgakin {
+
+const char* verdict_name(Verdict v) noexcept {
+  switch (v) {
+    case Verdict::real: return "real";
+    case Verdict::tangent: return "tangent";
+    case Verdict::empty: return "empty";
+    case Verdict::parallel: return "parallel";
+    case Verdict::coincident: return "coincident";
+  }
+  return "empty";
+}
+
+namespace {
+
+int single_grade(const Multivector& X, const char* fn, const char* what) {
+  if (!X.is_finite()) throw std::invalid_argument(std::string(fn) + ": " + what + " is not finite");
+  const double scale = X.max_abs();
+  for (int k = 1; k <= 4; ++k)
+    if (scale > 0 && (X - X.grade(k)).max_abs() <= 1e-9 * scale) return k;
+  throw std::invalid_argument(std::string(fn) + ": " + what + " is not a blade of grade 1 to 4: " + X.str());
+}
+
+Decomposition expect_kind(const Multivector& X, Kind k1, Kind k2, const char* fn, const char* what) {
+  const Decomposition d = decompose(X, Form::ipns);
+  if (d.kind != k1 && d.kind != k2)
+    throw std::invalid_argument(std::string(fn) + ": " + what + " must be a " + kind_name(k1) + ", got a " + kind_name(d.kind));
+  return d;
+}
+
+Verdict verdict_of(Kind k) {
+  switch (k) {
+    case Kind::circle: case Kind::point_pair: case Kind::line: case Kind::flat_point: case Kind::point:
+      return Verdict::real;
+    case Kind::tangent: return Verdict::tangent;
+    case Kind::imaginary_circle: case Kind::imaginary_point_pair: case Kind::imaginary_sphere:
+      return Verdict::empty;
+    case Kind::zero: return Verdict::coincident;
+    default: return Verdict::parallel;
+  }
+}
+
+Meet classify_meet(const Multivector& blade, double scale, const ClassifyTolerance& tol) {
+  Meet r;
+  if (blade.max_abs() <= 1e-12 * scale) {
+    r.blade = Multivector();
+    r.kind = Kind::zero;
+  } else {
+    r.blade = blade;
+    r.kind = decompose(blade, Form::ipns, tol).kind;
+  }
+  r.verdict = verdict_of(r.kind);
+  return r;
+}
+
+Meet meet_lines(const Multivector& L1, const Multivector& L2) {
+  const LineClosestPoints c = closest_points(L1, L2);
+  Meet r;
+  r.distance = c.distance;
+  const double scale = 1.0 + std::max(c.p1.norm(), c.p2.norm());
+  if (c.distance <= 1e-9 * scale) {
+    if (c.parallel) {
+      r.kind = Kind::zero;
+      r.verdict = Verdict::coincident;
+      return r;
+    }
+    r.blade = to_ipns(up(0.5 * (c.p1 + c.p2)) ^ basis::einf);  // the flat point x ^ einf
+    r.kind = Kind::flat_point;
+    r.verdict = Verdict::real;
+    return r;
+  }
+  r.kind = c.parallel ? Kind::free : Kind::unknown;
+  r.verdict = c.parallel ? Verdict::parallel : Verdict::empty;
+  return r;
+}
+
+}  // namespace
+
+Meet meet(const Multivector& A, const Multivector& B, ClassifyTolerance tol) {
+  const int ga = single_grade(A, "meet", "A"), gb = single_grade(B, "meet", "B");
+  if (ga == 2 && gb == 2 && decompose(A).kind == Kind::line && decompose(B).kind == Kind::line) return meet_lines(A, B);
+  if (ga + gb > 3)
+    throw std::invalid_argument("meet: grades " + std::to_string(ga) + " and " + std::to_string(gb) +
+                                " (IPNS) add up to more than 3; expected spheres, planes, circles, lines and their meets");
+  return classify_meet(A ^ B, A.max_abs() * B.max_abs(), tol);
+}
+
+Meet meet(const Multivector& A, const Multivector& B, const Multivector& C, ClassifyTolerance tol) {
+  const int ga = single_grade(A, "meet", "A"), gb = single_grade(B, "meet", "B"), gc = single_grade(C, "meet", "C");
+  if (ga + gb + gc > 3) throw std::invalid_argument("meet: the three grades add up to more than 3");
+  return classify_meet(A ^ B ^ C, A.max_abs() * B.max_abs() * C.max_abs(), tol);
+}
+
+Multivector join(const Multivector& A, const Multivector& B) {
+  const Multivector J = A ^ B;
+  if (!(J.max_abs() > 1e-12 * A.max_abs() * B.max_abs()))
+    throw std::domain_error("join: the outer product is zero; the entities share a point or are dependent");
+  return J;
+}
+
+Multivector sphere_of(const Multivector& X, Form form) {
+  const Decomposition d = decompose(X, form);
+  if (d.kind != Kind::circle && d.kind != Kind::imaginary_circle && d.kind != Kind::point_pair &&
+      d.kind != Kind::imaginary_point_pair)
+    throw std::invalid_argument(std::string("sphere_of: expected a circle or point pair, got a ") + kind_name(d.kind));
+  const Multivector D = form == Form::ipns ? to_opns(X) : X;
+  // s = z* (z* ^ einf)^-1 (162), equal to z pi^-1 (32) since I is central
+  const Multivector s = (D * (D ^ basis::einf).inverse()).grade(1);
+  return s * (-1.0 / (basis::einf | s).scalar());
+}
+
+Meet point_pair_of(const Multivector& s, const Multivector& L, ClassifyTolerance tol) {
+  expect_kind(s, Kind::sphere, Kind::imaginary_sphere, "point_pair_of", "s");
+  expect_kind(L, Kind::line, Kind::line, "point_pair_of", "L");
+  return meet(s, L, tol);  // eq (34): PP = s ^ L
+}
+
+double point_distance(const Multivector& A, const Multivector& B) {
+  const double wa = -(basis::einf | A).scalar(), wb = -(basis::einf | B).scalar();
+  if (wa == 0.0 || wb == 0.0) throw std::invalid_argument("point_distance: expected conformal points (einf . X != 0)");
+  const double d2 = -2.0 * scalar_product(A, B) / (wa * wb);
+  return std::sqrt(std::max(0.0, d2));
+}
+
+double point_plane_distance(const Eigen::Vector3d& x, const Multivector& pi) {
+  const Decomposition d = expect_kind(pi, Kind::plane, Kind::plane, "point_plane_distance", "pi");
+  return d.normal.dot(x) - d.distance;
+}
+
+double point_line_distance(const Eigen::Vector3d& x, const Multivector& L) {
+  const Decomposition d = expect_kind(L, Kind::line, Kind::line, "point_line_distance", "L");
+  return (x - d.location).cross(d.direction).norm();
+}
+
+double point_sphere_distance(const Eigen::Vector3d& x, const Multivector& s) {
+  const Decomposition d = expect_kind(s, Kind::sphere, Kind::point, "point_sphere_distance", "s");
+  return (x - d.center).norm() - d.radius;
+}
+
+Eigen::Vector3d support_point(const Multivector& flat) {
+  const Decomposition d = expect_kind(flat, Kind::line, Kind::plane, "support_point", "flat");
+  return d.location;
+}
+
+Eigen::Vector3d directed_distance(const Multivector& flat, const Eigen::Vector3d& x) {
+  const Decomposition d = expect_kind(flat, Kind::line, Kind::plane, "directed_distance", "flat");
+  if (d.kind == Kind::plane) return (d.normal.dot(x) - d.distance) * d.normal;
+  const Eigen::Vector3d r = x - d.location;
+  return r - r.dot(d.direction) * d.direction;
+}
+
+LineClosestPoints closest_points(const Eigen::Vector3d& p1, const Eigen::Vector3d& u1, const Eigen::Vector3d& p2,
+                                 const Eigen::Vector3d& u2) {
+  if (!p1.allFinite() || !u1.allFinite() || !p2.allFinite() || !u2.allFinite())
+    throw std::invalid_argument("closest_points: input is not finite");
+  if (!(u1.norm() > 0) || !(u2.norm() > 0)) throw std::invalid_argument("closest_points: a direction is zero");
+  const Eigen::Vector3d a = u1.normalized(), b = u2.normalized(), w = p1 - p2;
+  const double c = a.dot(b), s2 = 1.0 - c * c;  // sin^2 of the angle between the lines
+  LineClosestPoints r;
+  if (s2 < 1e-12) {
+    r.parallel = true;
+    r.p1 = p1 - p1.dot(a) * a;             // support point of the first line
+    r.p2 = p2 + (r.p1 - p2).dot(b) * b;    // its foot on the second
+  } else {
+    // minimize |p1 + s a - p2 - t b|^2
+    const double d = a.dot(w), e = b.dot(w);
+    const double s = (c * e - d) / s2, t = (e - c * d) / s2;
+    r.p1 = p1 + s * a;
+    r.p2 = p2 + t * b;
+  }
+  r.distance = (r.p1 - r.p2).norm();
+  return r;
+}
+
+LineClosestPoints closest_points(const Multivector& L1, const Multivector& L2) {
+  const Decomposition a = expect_kind(L1, Kind::line, Kind::line, "closest_points", "L1");
+  const Decomposition b = expect_kind(L2, Kind::line, Kind::line, "closest_points", "L2");
+  return closest_points(a.location, a.direction, b.location, b.direction);
+}
+
+}  // namespace cgakin
