@@ -2,10 +2,11 @@
 cgakin._core: the compiled core of cgakin (conformal geometric algebra G(4,1)).
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['E', 'I', 'Multivector', 'allclose', 'apply', 'blade_index', 'blade_name', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'log_motor', 'scalar', 'up']
+__all__: list[str] = ['E', 'I', 'Multivector', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -206,6 +207,16 @@ class Multivector:
         """
         X I, the inverse of dual().
         """
+def _closest_points(arg0: Multivector, arg1: Multivector) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, bool]:
+    ...
+def _decompose(X: Multivector, form: str = 'ipns') -> dict:
+    ...
+def _meet(arg0: Multivector, arg1: Multivector) -> tuple:
+    ...
+def _meet3(arg0: Multivector, arg1: Multivector, arg2: Multivector) -> tuple:
+    ...
+def _motor_log(arg0: Multivector) -> tuple[Multivector, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, float, float]:
+    ...
 def allclose(a: Multivector, b: Multivector, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-09, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
     ...
 def apply(V: Multivector, X: Multivector) -> Multivector:
@@ -216,6 +227,36 @@ def blade_index(name: str) -> int:
     ...
 def blade_name(index: typing.SupportsInt | typing.SupportsIndex) -> str:
     ...
+def chain(motors: collections.abc.Sequence[Multivector]) -> Multivector:
+    """
+    M1 M2 ... Mn (eq 58).
+    """
+def circle(center: typing.Any, normal: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    IPNS circle z = s ^ pi (eqs 24, 75).
+    """
+def circle_r2(center: typing.Any, normal: typing.Any, radius2: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    IPNS circle of signed squared radius.
+    """
+def circle_through(a: typing.Any, b: typing.Any, c: typing.Any) -> Multivector:
+    """
+    z* = a ^ b ^ c (eq 26); ValueError if collinear.
+    """
+@typing.overload
+def dilator(factor: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    D = exp(-1/2 ln(factor) E), scaling about the origin (eqs 119-120).
+    """
+@typing.overload
+def dilator(center: typing.Any, factor: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    Dilator about a centre.
+    """
+def directed_distance(flat: Multivector, x: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Vector from the IPNS flat to x, perpendicular to it (eq 47).
+    """
 def down(X: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     Euclidean point of a conformal point (weight-normalized).  A Multivector or (32,) gives (3,);
@@ -225,9 +266,121 @@ def exp(B: Multivector) -> Multivector:
     """
     exp(B) of a bivector in closed form (rotations, translations, dilations and mixes).
     """
+def join(A: Multivector, B: Multivector) -> Multivector:
+    """
+    Join of OPNS entities: A ^ B (ValueError if zero).
+    """
+def line(p: typing.Any, direction: typing.Any) -> Multivector:
+    """
+    IPNS line through p along direction (Table I); exp(-theta/2 L) turns right-handed.
+    """
+def line_through(a: typing.Any, b: typing.Any) -> Multivector:
+    """
+    L* = a ^ b ^ einf (eq 27); ValueError if a == b.
+    """
 def log_motor(M: Multivector) -> Multivector:
     """
     log of a unit rigid motor: exp(log_motor(M)) == M.
+    """
+def matrix_to_motor(T: typing.Any) -> typing.Any:
+    """
+    Motor of a homogeneous matrix (4,4) -> Multivector; (N,4,4) -> (N,32) coefficients.
+    """
+@typing.overload
+def motor(line: Multivector, angle: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    M = exp(-angle/2 L) about an IPNS line (eqs 56-57).
+    """
+@typing.overload
+def motor(p: typing.Any, direction: typing.Any, angle: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    Motor about the line through p along direction.
+    """
+def motor_to_matrix(M: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    4x4 homogeneous matrix [R t; 0 1] of a unit motor; a (N,32) array of motors gives (N,4,4).
+    """
+def plane(normal: typing.Any, distance: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    IPNS plane n + d einf: the points with n . x = d (n normalized).
+    """
+def plane_at(p: typing.Any, normal: typing.Any) -> Multivector:
+    """
+    IPNS plane through p with the given normal.
+    """
+def plane_through(a: typing.Any, b: typing.Any, c: typing.Any) -> Multivector:
+    """
+    pi* = a ^ b ^ c ^ einf (eq 22); ValueError if collinear.
+    """
+def point(x: typing.Any) -> Multivector:
+    """
+    Conformal point x + 1/2 x^2 einf + e0 (eq 9).
+    """
+def point_distance(a: typing.Any, b: typing.Any) -> float:
+    """
+    |a - b| of two points (conformal points or (3,) arrays).
+    """
+def point_line_distance(x: typing.Any, line: Multivector) -> float:
+    ...
+def point_pair(a: typing.Any, b: typing.Any) -> Multivector:
+    """
+    IPNS point pair (a trivector, Table I).
+    """
+def point_pair_through(a: typing.Any, b: typing.Any) -> Multivector:
+    """
+    PP* = a ^ b (Table I); ValueError if a == b.
+    """
+def point_plane_distance(x: typing.Any, plane: Multivector) -> float:
+    """
+    Signed distance n . x - d of x from the IPNS plane.
+    """
+def point_sphere_distance(x: typing.Any, sphere: Multivector) -> float:
+    """
+    Signed distance |x - c| - r from the surface of a real IPNS sphere.
+    """
+def reflection(plane: Multivector) -> Multivector:
+    """
+    Reflection versor of an IPNS plane (eqs 50-51); use V >> X.
+    """
+def rotor(axis: typing.Any, angle: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    R = exp(-angle/2 u I_E), right-handed about the axis through the origin (eq 55).
+    """
+def screw(line: Multivector, angle: typing.SupportsFloat | typing.SupportsIndex, translation: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    Screw motion: rotation about the line and translation along it.
+    """
+def sphere(center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    IPNS sphere s = c - 1/2 r^2 einf (eq 15).
+    """
+def sphere_of(X: Multivector, form: str = 'ipns') -> Multivector:
+    """
+    Sphere of a circle / point pair: s = z pi^-1 (32), z*/(z* ^ einf) (162).
+    """
+def sphere_r2(center: typing.Any, radius2: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    IPNS sphere of signed squared radius (r2 < 0: imaginary).
+    """
+def sphere_through(a: typing.Any, b: typing.Any, c: typing.Any, d: typing.Any) -> Multivector:
+    """
+    s* = a ^ b ^ c ^ d (eq 21); ValueError if coplanar.
+    """
+def support_point(flat: Multivector) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Point of an IPNS line or plane nearest the origin (eqs 45-46).
+    """
+def to_ipns(Xs: Multivector) -> Multivector:
+    """
+    Plain form X = X* I (undual).
+    """
+def to_opns(X: Multivector) -> Multivector:
+    """
+    Starred form X* = X I^-1 (dual).
+    """
+def translator(t: typing.Any) -> Multivector:
+    """
+    T = exp(-1/2 t einf) = 1 - 1/2 t einf, translating by +t (eq 53, sign corrected).
     """
 def up(x: typing.Any) -> typing.Any:
     """
