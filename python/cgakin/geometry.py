@@ -35,6 +35,8 @@ from ._core import (  # noqa: F401
     matrix_to_motor,
     motor,
     motor_to_matrix,
+    motor_to_rt,
+    rt_to_motor,
     plane,
     plane_at,
     plane_through,
@@ -66,7 +68,7 @@ __all__ = [
     "point_distance", "point_plane_distance", "point_line_distance", "point_sphere_distance",
     "support_point", "directed_distance", "closest_points",
     "reflection", "translator", "rotor", "motor", "screw", "dilator", "chain",
-    "motor_to_matrix", "matrix_to_motor", "motor_log",
+    "motor_to_matrix", "matrix_to_motor", "motor_to_rt", "rt_to_motor", "motor_log",
 ]
 
 # which Euclidean parameters each kind has

@@ -203,6 +203,25 @@ void wrap_geometry(py::module_& m) {
           }
           return std::move(out); }, py::arg("T"),
         "Motor of a homogeneous matrix (4,4) -> Multivector; (N,4,4) -> (N,32) coefficients.");
+  m.def("motor_to_rt", [](const Multivector& M) {
+          Eigen::Matrix3d R;
+          Eigen::Vector3d t;
+          cgakin::motor_to_rt(to_motor(M), R, t);
+          py::array_t<double> Ra({3, 3});
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) Ra.mutable_at(i, j) = R(i, j);
+          return py::make_tuple(Ra, arr(t)); }, py::arg("M"),
+        "(R (3,3), t (3,)) of a unit motor: x' = R x + t.");
+  m.def("rt_to_motor", [](const py::object& Robj, const py::object& tobj) {
+          darray Ra = to_darray(Robj, "rt_to_motor: R");
+          if (Ra.ndim() != 2 || Ra.shape(0) != 3 || Ra.shape(1) != 3)
+            throw std::invalid_argument("rt_to_motor: expected R of shape (3,3), got " + shape_str(Ra));
+          check_finite(Ra, "rt_to_motor: R");
+          Eigen::Matrix3d R;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) R(i, j) = Ra.at(i, j);
+          return cgakin::rt_to_motor(R, vec3(tobj, "rt_to_motor: t")).to_multivector(); },
+        py::arg("R"), py::arg("t"), "The unit motor of a rotation matrix R and a translation t.");
   m.def("_motor_log", [](const Multivector& M) {
           const cgakin::Screw s = cgakin::motor_log(to_motor(M));
           return py::make_tuple(s.axis, arr(s.point), arr(s.direction), s.angle, s.translation, s.pitch); });

@@ -227,3 +227,21 @@ def test_transform_entity_equals_entity_of_transformed_points(rng):
             X, Y = build(pts), build(fpts)
             assert proportional(V >> X, Y) > 0
             assert orient * proportional(V >> g.to_ipns(X), g.to_ipns(Y)) > 0
+
+
+def test_motor_rt_round_trip_against_rodrigues(rng):
+    from scipy.spatial.transform import Rotation
+
+    for _ in range(100):
+        rv = rng.uniform(-3, 3, 3)
+        t = rng.uniform(-2, 2, 3)
+        R = Rotation.from_rotvec(rv).as_matrix()
+        M = g.rt_to_motor(R, t)
+        R2, t2 = g.motor_to_rt(M)
+        assert np.allclose(R2, R, atol=1e-12) and np.allclose(t2, t, atol=1e-12)
+        x = rng.uniform(-1, 1, 3)
+        assert np.allclose(cgakin.down(M >> cgakin.up(x)), R @ x + t, atol=1e-12)
+    with pytest.raises(ValueError, match=r"\(3,3\)"):
+        g.rt_to_motor(np.eye(4), np.zeros(3))
+    with pytest.raises(ValueError):
+        g.rt_to_motor(2 * np.eye(3), np.zeros(3))
