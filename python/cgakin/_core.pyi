@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['E', 'I', 'Multivector', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up']
+__all__: list[str] = ['E', 'I', 'Multivector', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -300,6 +300,10 @@ def motor_to_matrix(M: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """
     4x4 homogeneous matrix [R t; 0 1] of a unit motor; a (N,32) array of motors gives (N,4,4).
     """
+def motor_to_rt(M: Multivector) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    (R (3,3), t (3,)) of a unit motor: x' = R x + t.
+    """
 def plane(normal: typing.Any, distance: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """
     IPNS plane n + d einf: the points with n . x = d (n normalized).
@@ -345,6 +349,10 @@ def reflection(plane: Multivector) -> Multivector:
 def rotor(axis: typing.Any, angle: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """
     R = exp(-angle/2 u I_E), right-handed about the axis through the origin (eq 55).
+    """
+def rt_to_motor(R: typing.Any, t: typing.Any) -> Multivector:
+    """
+    The unit motor of a rotation matrix R and a translation t.
     """
 def screw(line: Multivector, angle: typing.SupportsFloat | typing.SupportsIndex, translation: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """
