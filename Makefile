@@ -67,7 +67,9 @@ demo: build install
 
 bench: build install
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2
+	$(BUILD)/bench_kinematics --benchmark_min_time=0.2
 	$(VPY) bench/algebra.py
+	$(VPY) bench/kinematics.py
 
 # Regenerate the committed type stubs of the extension (tests/python/test_stubs.py checks them).
 stubs: build

@@ -37,3 +37,4 @@ __version__ = "0.1.0"
 # Each layer's Python-level API lives in its own module and is re-exported here.
 from . import control, geometry, ik, kinematics, vision  # noqa: E402,F401
 from .geometry import *  # noqa: E402,F401,F403
+from .kinematics import *  # noqa: E402,F401,F403

@@ -1,0 +1,153 @@
+// A serial kinematic chain as joint axis lines (paper section 4.4, eq 57-58),
+// split Pinocchio-style into an immutable model (Chain) and a workspace
+// (ChainData).
+//
+// Formulation: product of exponentials in the world frame.  Joint j has the
+// axis line L_j at the home configuration q = 0, expressed in the base (world)
+// frame: a line through space for a revolute joint, a line at infinity d^einf
+// for a prismatic one (eq 127).  With M_j(q_j) = exp(-q_j/2 L_j) (eq 57) the
+// tip motor is
+//     M(q) = M_1(q_1) M_2(q_2) ... M_n(q_n) M_home,
+// which is eq (58)'s product of motors with the fixed offsets of the chain
+// gathered into the home tip motor M_home (all offsets are absorbed into the
+// home-configuration lines L_j).  The axis of joint j at q is the line
+// L'_j = (M_1 ... M_{j-1}) L_j (M_1 ... M_{j-1})~ (eq 71).
+//
+// Conventions: motors act as X' = M X ~M; a placement "oMj" maps joint-frame
+// coordinates to world coordinates.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "cgakin/algebra/motor.hpp"
+
+namespace cgakin {
+
+enum class JointType { revolute, prismatic };
+
+[[nodiscard]] const char* to_string(JointType t) noexcept;
+
+/// One moving joint of a chain, at the home configuration, in the world frame.
+struct Joint {
+  std::string name;
+  JointType type = JointType::revolute;
+  /// Axis line L_j (unit: |n| = 1 for revolute, |d| = 1 for prismatic).
+  LineBivector axis;
+  /// World placement of the joint frame at q = 0 (for joint_placements).
+  Motor home_frame;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+
+/// Immutable model of a serial chain.  Construct it from joints whose axes are
+/// already in the world frame at q = 0 (or with from_urdf / from_dh).
+class Chain {
+ public:
+  /// Validates and normalizes the joints: a revolute axis must be a line
+  /// (|n| > 0, n . m = 0 within 1e-9 |n||m|), a prismatic axis a line at
+  /// infinity (n = 0, |d| > 0); lower <= upper; home_tip a unit motor.
+  /// Throws std::invalid_argument naming the joint otherwise.
+  Chain(std::vector<Joint> joints, const Motor& home_tip, std::string base_name = "base",
+        std::string tip_name = "tip");
+
+  [[nodiscard]] std::size_t dof() const noexcept { return joints_.size(); }
+  [[nodiscard]] const std::vector<Joint>& joints() const noexcept { return joints_; }
+  [[nodiscard]] const Joint& joint(std::size_t j) const { return joints_.at(j); }
+  [[nodiscard]] const Motor& home_tip() const noexcept { return home_tip_; }
+  [[nodiscard]] const std::string& base_name() const noexcept { return base_name_; }
+  [[nodiscard]] const std::string& tip_name() const noexcept { return tip_name_; }
+
+  // Hot-path views (structure of arrays).
+  [[nodiscard]] const LineBivector* axes() const noexcept { return axes_.data(); }
+  [[nodiscard]] bool is_prismatic(std::size_t j) const noexcept { return prismatic_[j] != 0; }
+
+  /// Throws std::invalid_argument unless nq == dof() and every q_j is finite.
+  void check_q(const double* q, std::size_t nq) const;
+
+ private:
+  std::vector<Joint> joints_;
+  std::vector<LineBivector> axes_;
+  std::vector<unsigned char> prismatic_;
+  Motor home_tip_;
+  std::string base_name_, tip_name_;
+};
+
+/// Workspace and results of forward(): sized for one chain, reusable.
+struct ChainData {
+  ChainData() = default;
+  explicit ChainData(const Chain& chain) { resize(chain); }
+  /// Allocates only if the chain has more joints than any chain seen before.
+  void resize(const Chain& chain) {
+    joint_motors.resize(chain.dof());
+    lines.resize(chain.dof());
+  }
+  /// joint_motors[j] = M_1 ... M_{j+1} (the motion of the links after joint j).
+  std::vector<Motor> joint_motors;
+  /// lines[j] = L'_{j+1}: axis of joint j+1 at q, in the world frame (eq 71).
+  std::vector<LineBivector> lines;
+  /// Tip motor M(q) (eq 58).
+  Motor tip;
+};
+
+/// One moving joint given in its parent's frame, as URDF and DH describe it:
+/// the fixed placement `origin` of the joint frame relative to the previous
+/// joint's (moving) frame, then a rotation about / translation along the unit
+/// `axis` expressed in the joint frame.
+struct JointSegment {
+  std::string name;
+  JointType type = JointType::revolute;
+  Motor origin;
+  double axis[3] = {0, 0, 1};
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+
+/// Convert a chain of segments (followed by the fixed offset tip_offset of
+/// the tip frame from the last joint frame) to the home-configuration world
+/// axis lines and home tip motor of the product of exponentials: with W_j =
+/// origin_1 ... origin_j the world joint frame at q = 0, L_j is the line
+/// through W_j's origin with direction R(W_j) axis_j (the line at infinity
+/// of that direction for a prismatic joint), and M_home = W_n tip_offset.
+[[nodiscard]] Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor& tip_offset,
+                                        std::string base_name = "base", std::string tip_name = "tip");
+
+/// s[j] = sin(q[j]/2), c[j] = cos(q[j]/2) for j < n: a branch-free polynomial
+/// loop the compiler vectorizes over the joints (Cody-Waite reduction to
+/// [-pi/4, pi/4], Taylor series to degree 17/18, error below 2 ulp; tested
+/// against std::sin / std::cos).  Arguments with |q/2| > 1e5 fall back to the
+/// library functions.
+void half_angle_sincos(const double* q, std::size_t n, double* s, double* c) noexcept;
+
+/// The joint motor from sin/cos of the half angle (see joint_motor).
+[[nodiscard]] inline Motor joint_motor_sc(const LineBivector& L, bool prismatic, double q, double sin_half,
+                                          double cos_half) noexcept {
+  Motor M;
+  if (prismatic) {
+    const double h = -0.5 * q;
+    M.c = {1.0, 0.0, 0.0, 0.0, h * L.c[3], h * L.c[4], h * L.c[5], 0.0};
+  } else {
+    const double s = -sin_half;
+    M.c = {cos_half, s * L.c[0], s * L.c[1], s * L.c[2], s * L.c[3], s * L.c[4], s * L.c[5], 0.0};
+  }
+  return M;
+}
+
+/// The motor exp(-q/2 L) of a joint (eq 57) in closed form: for a unit line
+/// (L^2 = -1) it is cos(q/2) - sin(q/2) L; for a line at infinity
+/// (L^2 = 0) it is 1 - q/2 L.
+[[nodiscard]] inline Motor joint_motor(const LineBivector& L, bool prismatic, double q) noexcept {
+  Motor M;
+  if (prismatic) {
+    const double h = -0.5 * q;
+    M.c = {1.0, 0.0, 0.0, 0.0, h * L.c[3], h * L.c[4], h * L.c[5], 0.0};
+  } else {
+    const double s = -std::sin(0.5 * q), c = std::cos(0.5 * q);
+    M.c = {c, s * L.c[0], s * L.c[1], s * L.c[2], s * L.c[3], s * L.c[4], s * L.c[5], 0.0};
+  }
+  return M;
+}
+
+}  // namespace cgakin

@@ -1,0 +1,48 @@
+// General numerical inverse kinematics on the line Jacobian (eq 72-73):
+// Levenberg-Marquardt damped least squares with joint limits (projection onto
+// the box after each step) and random restarts.
+//
+// Error of a pose M against the target T (world frame, matching the frame
+// Jacobian's LOCAL_WORLD_ALIGNED rows): e = [p_T - p ; log(R_T R^T)] where log
+// is the rotation vector; position-only uses the first three rows.  A step
+// solves (J J^T + lambda 1) y = e, dq = J^T y; it is accepted if |e| drops
+// (lambda shrinks) and rejected otherwise (lambda grows).  An attempt stops on
+// convergence, on max_iterations, or when lambda exceeds 1e8 (stuck); then a
+// restart draws q uniformly within the limits (unbounded joints: [-pi, pi]).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "cgakin/kinematics/chain.hpp"
+
+namespace cgakin {
+
+struct IkOptions {
+  bool position_only = false;
+  int max_iterations = 50;   ///< per attempt
+  int max_attempts = 30;     ///< the first from q0, then random restarts
+  double tol_position = 1e-6;     ///< metres
+  double tol_orientation = 1e-6;  ///< radians
+  double damping = 1e-3;     ///< initial lambda
+  std::uint64_t seed = 0;    ///< for the restarts (deterministic)
+};
+
+struct IkResult {
+  std::vector<double> q;
+  double position_error = 0;     ///< |p_T - p| at q
+  double orientation_error = 0;  ///< rotation angle between R_T and R at q (0 if position_only)
+  bool converged = false;
+  int iterations = 0;  ///< total over all attempts
+  int attempts = 0;
+};
+
+/// Solve M(q) = target.  q0 may be nullptr (start from the middle of the
+/// limits, or 0 for unbounded joints); otherwise nq must equal dof and q0 is
+/// clamped into the limits.  Throws std::invalid_argument on a bad q0, a
+/// non-unit or non-finite target, or bad options.
+[[nodiscard]] IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std::size_t nq,
+                                const IkOptions& options = {});
+
+}  // namespace cgakin

@@ -1,0 +1,101 @@
+// Chain construction and validation (kinematics/chain.hpp).
+#include "cgakin/kinematics/chain.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "cgakin/kinematics/frames.hpp"
+
+namespace cgakin {
+
+const char* to_string(JointType t) noexcept { return t == JointType::revolute ? "revolute" : "prismatic"; }
+
+namespace {
+
+std::string joint_label(std::size_t j, const Joint& jt) {
+  return "joint " + std::to_string(j) + (jt.name.empty() ? "" : " ('" + jt.name + "')");
+}
+
+}  // namespace
+
+Chain::Chain(std::vector<Joint> joints, const Motor& home_tip, std::string base_name, std::string tip_name)
+    : joints_(std::move(joints)), home_tip_(home_tip), base_name_(std::move(base_name)), tip_name_(std::move(tip_name)) {
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    Joint& jt = joints_[j];
+    for (double v : jt.axis.c)
+      if (!std::isfinite(v)) throw std::invalid_argument(joint_label(j, jt) + ": axis line contains NaN or infinity");
+    const double n[3] = {jt.axis.c[2], -jt.axis.c[1], jt.axis.c[0]};
+    const double* m = &jt.axis.c[3];
+    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double mm = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    if (jt.type == JointType::revolute) {
+      if (nn < 1e-12)
+        throw std::invalid_argument(joint_label(j, jt) +
+                                    ": a revolute joint needs a line with a direction (|n| > 0); got a line at infinity");
+      const double nm = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
+      // n . m != 0 is a screw with pitch, not a line: exp(-q/2 L) would not
+      // be cos - sin L (eq 57) and the joint would not be revolute.
+      if (std::fabs(nm) > 1e-9 * nn * std::fmax(mm, 1.0))
+        throw std::invalid_argument(joint_label(j, jt) + ": axis is not a line (n . m = " + std::to_string(nm) +
+                                    ", expected 0)");
+      for (double& v : jt.axis.c) v /= nn;
+    } else {
+      if (nn > 1e-12 * std::fmax(mm, 1.0))
+        throw std::invalid_argument(joint_label(j, jt) +
+                                    ": a prismatic joint needs a line at infinity d^einf (eq 127), got a direction part");
+      if (mm < 1e-12) throw std::invalid_argument(joint_label(j, jt) + ": prismatic direction is zero");
+      jt.axis.c[0] = jt.axis.c[1] = jt.axis.c[2] = 0.0;
+      for (int i = 3; i < 6; ++i) jt.axis.c[i] /= mm;
+    }
+    if (std::isnan(jt.lower) || std::isnan(jt.upper) || jt.lower > jt.upper)
+      throw std::invalid_argument(joint_label(j, jt) + ": expected limits lower <= upper, got [" +
+                                  std::to_string(jt.lower) + ", " + std::to_string(jt.upper) + "]");
+    axes_.push_back(jt.axis);
+    prismatic_.push_back(jt.type == JointType::prismatic ? 1 : 0);
+  }
+  double norm = 0.0;
+  for (double v : home_tip_.c) {
+    if (!std::isfinite(v)) throw std::invalid_argument("home tip motor contains NaN or infinity");
+  }
+  const Motor p = home_tip_ * home_tip_.reverse();
+  norm = std::fabs(p.c[0] - 1.0);
+  for (int i = 1; i < 8; ++i) norm = std::fmax(norm, std::fabs(p.c[i]));
+  if (norm > 1e-9) throw std::invalid_argument("home tip motor is not a unit rigid motor (|M ~M - 1| = " + std::to_string(norm) + ")");
+}
+
+void Chain::check_q(const double* q, std::size_t nq) const {
+  if (nq != joints_.size())
+    throw std::invalid_argument("expected q of length dof = " + std::to_string(joints_.size()) + ", got " +
+                                std::to_string(nq));
+  for (std::size_t j = 0; j < nq; ++j)
+    if (!std::isfinite(q[j]))
+      throw std::invalid_argument("q contains NaN or infinity (entry " + std::to_string(j) + ")");
+}
+
+Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor& tip_offset, std::string base_name,
+                          std::string tip_name) {
+  std::vector<Joint> joints;
+  joints.reserve(segments.size());
+  Motor W;
+  for (const JointSegment& s : segments) {
+    W = W * s.origin;
+    double R[9], p[3];
+    kin::motor_rotation(W, R);
+    motor_translation(W, p);
+    const double n[3] = {R[0] * s.axis[0] + R[1] * s.axis[1] + R[2] * s.axis[2],
+                         R[3] * s.axis[0] + R[4] * s.axis[1] + R[5] * s.axis[2],
+                         R[6] * s.axis[0] + R[7] * s.axis[1] + R[8] * s.axis[2]};
+    Joint jt;
+    jt.name = s.name;
+    jt.type = s.type;
+    jt.axis = s.type == JointType::revolute ? kin::line_through(p, n) : kin::line_at_infinity(n);
+    jt.home_frame = W;
+    jt.lower = s.lower;
+    jt.upper = s.upper;
+    joints.push_back(std::move(jt));
+  }
+  return Chain(std::move(joints), W * tip_offset, std::move(base_name), std::move(tip_name));
+}
+
+}  // namespace cgakin
