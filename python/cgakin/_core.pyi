@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['E', 'I', 'Multivector', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up']
+__all__: list[str] = ['Chain', 'E', 'I', 'IkResult', 'Multivector', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -206,6 +206,165 @@ class Multivector:
     def undual(self) -> Multivector:
         """
         X I, the inverse of dual().
+        """
+class IkResult:
+    """
+    Result of Chain.ik: q, residual, converged, iterations, attempts.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def attempts(self) -> int:
+        """
+        1 + number of random restarts used.
+        """
+    @property
+    def converged(self) -> bool:
+        ...
+    @property
+    def iterations(self) -> int:
+        """
+        Damped least-squares steps over all attempts.
+        """
+    @property
+    def orientation_error(self) -> float:
+        """
+        Rotation angle between target and reached orientation (rad).
+        """
+    @property
+    def position_error(self) -> float:
+        """
+        |p_target - p(q)| in metres.
+        """
+    @property
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Joint vector (dof,) (the best found if not converged).
+        """
+    @property
+    def residual(self) -> float:
+        """
+        sqrt(position_error^2 + orientation_error^2).
+        """
+class Chain:
+    """
+    A serial kinematic chain given by its joint axis lines (paper section 4.4-5).
+    
+    Product of exponentials in the base frame: M(q) = exp(-q1/2 L1) ... exp(-qn/2 Ln) M_home
+    (eq 57-58), L_j the IPNS axis line of joint j at q = 0 (a line at infinity d^einf for a
+    prismatic joint, eq 127).  The Jacobian comes from the moved lines L'_j (eq 71): a point
+    x' carried by the tip moves with x' . L'_j (eq 72-73).
+    
+    Shapes: q (dof,) or (N,dof); poses (4,4) / (N,4,4); Jacobians (6,dof) / (N,6,dof) with
+    rows [linear; angular] in world axes at the tip (Pinocchio's LOCAL_WORLD_ALIGNED).
+    Construct with Chain.from_urdf, Chain.from_dh or Chain.from_lines.
+    """
+    @staticmethod
+    def from_dh(table: typing.Any, convention: str = 'standard', joint_types: typing.Any = None, lower: typing.Any = None, upper: typing.Any = None) -> Chain:
+        """
+        From a Denavit-Hartenberg table of shape (n,4), columns [a, alpha, d, theta].
+        convention="standard": A_i = Rz(theta_i+q_i) Tz(d_i) Tx(a_i) Rx(alpha_i);
+        convention="modified" (Craig): A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i+q_i) Tz(d_i), a row
+        holding (a_{i-1}, alpha_{i-1}, d_i, theta_i).  joint_types: e.g. "RRP" or
+        ["revolute", ..., "prismatic"] (a prismatic joint adds q_i to d_i).
+        """
+    @staticmethod
+    def from_lines(lines: list, joint_types: typing.Any = None, tip: typing.Any = None, names: typing.Any = None, lower: typing.Any = None, upper: typing.Any = None) -> Chain:
+        """
+        From the joint axes at q = 0 in the base frame: each a Multivector line bivector
+        (span of e12, e13, e23, e_i^einf; Table I) or 6 numbers (point, direction) -- for a
+        prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip frame.
+        """
+    @staticmethod
+    def from_urdf(path: str, tip: str = '', base: str = '') -> Chain:
+        """
+        Load the chain from base to tip of a URDF file (revolute, continuous, prismatic, fixed).
+        tip defaults to the last link of the longest chain, base to the root link.
+        ValueError for a missing or malformed file, a loop, no path from base to tip, or an
+        unsupported joint (floating, planar, mimic) on the path.
+        """
+    @staticmethod
+    def from_urdf_string(xml: str, tip: str = '', base: str = '') -> Chain:
+        """
+        As from_urdf, from the XML text.
+        """
+    def __repr__(self) -> str:
+        ...
+    def fk(self, q: typing.Any, out: typing.Any = None) -> typing.Any:
+        """
+        Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.
+        """
+    def fk_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Tip poses (N,4,4) of Q (N,dof); releases the GIL.
+        """
+    def ik(self, target: typing.Any, q0: typing.Any = None, position_only: bool = False, max_iterations: typing.SupportsInt | typing.SupportsIndex = 50, max_attempts: typing.SupportsInt | typing.SupportsIndex = 30, tol_position: typing.SupportsFloat | typing.SupportsIndex = 1e-06, tol_orientation: typing.SupportsFloat | typing.SupportsIndex = 1e-06, damping: typing.SupportsFloat | typing.SupportsIndex = 0.001, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> IkResult:
+        """
+        Numerical IK (damped least squares on the line Jacobian, joint limits, random restarts).
+        target: pose (4,4); with position_only=True also a point (3,).  Returns an IkResult with
+        q, residual, converged, iterations.
+        """
+    def jacobian(self, q: typing.Any, out: typing.Any = None) -> typing.Any:
+        """
+        Frame Jacobian (6,dof) [linear; angular] at the tip, world axes (eq 71-73); (N,6,dof) for a batch.
+        out: optional (6,dof) float64 array filled in place.
+        """
+    def jacobian_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Frame Jacobians (N,6,dof) of Q (N,dof); releases the GIL.
+        """
+    def joint_poses(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        World pose (dof,4,4) of every joint frame at q (joint motion included).
+        """
+    def lines(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> list[Multivector]:
+        """
+        The moved axis lines L'_j (eq 71) at q, as Multivectors.
+        """
+    def point_jacobian(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], x_tip: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Point Jacobian (3,dof) of the point x_tip (tip-frame coordinates): columns x' . L'_j (eq 72-73).
+        """
+    def tip_motor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> Multivector:
+        """
+        Tip motor M(q) as a Multivector (eq 58).
+        """
+    def transform(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], X: Multivector) -> Multivector:
+        """
+        Image M(q) X ~M(q) of any entity (point, line, plane, sphere, circle) under the chain (eq 58).
+        """
+    @property
+    def base(self) -> str:
+        ...
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def home_lines(self) -> list[Multivector]:
+        """
+        Joint axis lines L_j at q = 0 (Multivector bivectors).
+        """
+    @property
+    def home_pose(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def joint_names(self) -> list[str]:
+        ...
+    @property
+    def joint_types(self) -> list[str]:
+        ...
+    @property
+    def lower(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Lower joint limits (dof,) (-inf if unbounded).
+        """
+    @property
+    def tip(self) -> str:
+        ...
+    @property
+    def upper(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Upper joint limits (dof,) (+inf if unbounded).
         """
 def _closest_points(arg0: Multivector, arg1: Multivector) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, bool]:
     ...
