@@ -44,6 +44,8 @@ if(CGAKIN_NATIVE)
   check_cxx_compiler_flag(-march=native CGAKIN_HAS_MARCH_NATIVE)
   if(CGAKIN_HAS_MARCH_NATIVE)
     target_compile_options(cgakin PUBLIC -march=native)
+    # The extension is linked with -flto: the link-time recompile needs the flag too.
+    target_link_options(cgakin PUBLIC -march=native)
   endif()
 endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -16,7 +16,7 @@ APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libt
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libopencv-features2d-dev \
   libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-video-dev
 
-.PHONY: test demo deps apt venv build install ctest pytest bench stubs clean
+.PHONY: test demo deps apt venv build install data ctest pytest bench stubs clean
 
 deps: apt venv
 
@@ -50,13 +50,17 @@ build: deps
 install: build
 	PATH="$(abspath $(VENV))/bin:$$PATH" $(VPY) -m pip install -q --disable-pip-version-check --no-build-isolation .
 
-ctest: build
+# OpenCV's real sample images from Debian's opencv-doc package (DESIGN.md section 5).
+data:
+	@bash data/fetch_opencv_samples.sh || { $(SUDO) apt-get update -qq && bash data/fetch_opencv_samples.sh; }
+
+ctest: build data
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-pytest: install
+pytest: install data
 	$(VPY) -m pytest -q tests/python
 
-test: build install
+test: build install data
 	@status=0; \
 	( cd $(BUILD) && ctest --output-on-failure -j $(JOBS) ) || status=1; \
 	$(VPY) -m pytest -q tests/python || status=1; \
@@ -65,11 +69,13 @@ test: build install
 demo: build install
 	$(VPY) -m cgakin.tour
 
-bench: build install
+bench: build install data
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2
 	$(BUILD)/bench_kinematics --benchmark_min_time=0.2
+	$(BUILD)/bench_vision --benchmark_min_time=0.3
 	$(VPY) bench/algebra.py
 	$(VPY) bench/kinematics.py
+	$(VPY) bench/vision.py --build $(BUILD)
 
 # Regenerate the committed type stubs of the extension (tests/python/test_stubs.py checks them).
 stubs: build

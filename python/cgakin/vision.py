@@ -1,1 +1,61 @@
-"""cgakin.vision: the vision layer (see DESIGN.md section 1)."""
+"""cgakin.vision: stereo vision in CGA (paper sections 7, 8.1, 9.5, 10.1).
+
+* :class:`Camera` -- a calibrated pinhole camera (OpenCV conventions:
+  x_cam = R x + t, pixels with origin at the top-left pixel's centre); its
+  three conformal planes (eq 102), projection of conformal points (103-104),
+  back-projected rays as CGA lines up(c) ^ up(c + d) ^ einf (153).
+* :class:`StereoRig` -- two cameras, x_r = R x_l + T; ``load``/``save`` in
+  OpenCV's stereo_calib names (M1 D1 M2 D2 R T), ``calibrate`` from
+  chessboard pairs, ``triangulate`` by the midpoint of the common
+  perpendicular of the two rays (section 8.1).
+* :class:`CentroidTracker`, :class:`StereoCentroidTracker` -- the
+  background-subtracted centroid of section 9.5.
+* :class:`StereoRenderer`, :class:`Scene` -- rendered stereo images with
+  ground truth, for closed-loop simulation and tests.
+
+Bad input raises ValueError; a board not found is ``None``, parallel rays
+have status 1, no target is a falsy :class:`Centroid`.
+"""
+from ._core.vision import (  # noqa: F401
+    Camera,
+    Centroid,
+    CentroidTracker,
+    Scene,
+    StereoCalibration,
+    StereoCentroidTracker,
+    StereoRenderer,
+    StereoRig,
+    StereoTrack,
+    TriangulationResult,
+    detect_corners,
+    find_chessboard,
+    load_camera,
+    read_image,
+    read_video,
+    save_camera,
+)
+
+#: Triangulation status codes (TriangulationResult.status).
+OK, PARALLEL, BEHIND = 0, 1, 2
+
+__all__ = [
+    "Camera",
+    "Centroid",
+    "CentroidTracker",
+    "Scene",
+    "StereoCalibration",
+    "StereoCentroidTracker",
+    "StereoRenderer",
+    "StereoRig",
+    "StereoTrack",
+    "TriangulationResult",
+    "detect_corners",
+    "find_chessboard",
+    "load_camera",
+    "read_image",
+    "read_video",
+    "save_camera",
+    "OK",
+    "PARALLEL",
+    "BEHIND",
+]

@@ -1,0 +1,36 @@
+// Stereo centroid tracking (paper section 9.5): the centroid of the moving
+// target in both images, back-projected as the lines (153)-(154) and met
+// (midpoint of the common perpendicular when they miss).
+#pragma once
+
+#include "cgakin/vision/centroid_tracker.hpp"
+#include "cgakin/vision/triangulation.hpp"
+
+namespace cgakin {
+
+struct StereoTrack {
+  Centroid left, right;
+  bool found = false;  ///< both centroids found and the rays meet in front of both cameras
+  cv::Vec3d point{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                  std::numeric_limits<double>::quiet_NaN()};
+  double gap = std::numeric_limits<double>::quiet_NaN();  ///< length of the common perpendicular (m)
+  TriangulationStatus status = TriangulationStatus::parallel;
+};
+
+class StereoCentroidTracker {
+ public:
+  explicit StereoCentroidTracker(StereoRig rig, int n = 10, double threshold = 20.0, double min_mass = 2000.0)
+      : rig_(std::move(rig)), left_(n, threshold, min_mass), right_(n, threshold, min_mass) {}
+  StereoTrack update(const cv::Mat& left, const cv::Mat& right);
+  void reset() noexcept {
+    left_.reset();
+    right_.reset();
+  }
+  [[nodiscard]] const StereoRig& rig() const noexcept { return rig_; }
+
+ private:
+  StereoRig rig_;
+  CentroidTracker left_, right_;
+};
+
+}  // namespace cgakin
