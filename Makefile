@@ -81,7 +81,9 @@ bench: build install data
 stubs: build
 	rm -rf $(BUILD)/stubs
 	PYTHONPATH=$(BUILD)/python $(VENV)/bin/pybind11-stubgen cgakin._core -o $(BUILD)/stubs
-	cp $(BUILD)/stubs/cgakin/_core.pyi python/cgakin/_core.pyi
+	rm -rf python/cgakin/_core.pyi python/cgakin/_core
+	if [ -d $(BUILD)/stubs/cgakin/_core ]; then cp -r $(BUILD)/stubs/cgakin/_core python/cgakin/_core; \
+	else cp $(BUILD)/stubs/cgakin/_core.pyi python/cgakin/_core.pyi; fi
 
 clean:
 	rm -rf build
