@@ -108,10 +108,32 @@ def main():
             print("Pinocchio (pin) not installed: skipped")
         if pygafro is None:
             print("pygafro not installed: skipped (pip install -r bench/requirements-kinematics.txt)")
+        else:
+            # pygafro ships its own models of the same robots (same joint count);
+            # it is timed on those, with random configurations of its own.
+            grobot = {"UR5": pygafro.UR5, "Panda": pygafro.FrankaEmikaRobot}[name]()
+            gq = grobot.getRandomConfiguration()
+            gQ = [grobot.getRandomConfiguration() for _ in range(2000)]
+            peer["pygafro getEEMotor"] = per_call(lambda: grobot.getEEMotor(gq), n1 // 4)
+            peer["pygafro getEEGeometricJacobian"] = per_call(lambda: grobot.getEEGeometricJacobian(gq), n1 // 4)
+
+            def gafro_fk_loop():
+                for x in gQ:
+                    grobot.getEEMotor(x)
+
+            def gafro_jac_loop():
+                for x in gQ:
+                    grobot.getEEGeometricJacobian(x)
+
+            peer["pygafro fk loop (per item)"] = per_call(gafro_fk_loop, 1, 3) / 2000
+            peer["pygafro jacobian loop (per item)"] = per_call(gafro_jac_loop, 1, 3) / 2000
         pairs = [("fk single", "pin fk single"), ("fk single (out=)", "pin fk single"),
                  ("jacobian single", "pin jacobian single"), ("jacobian single (out=)", "pin jacobian single"),
                  ("fk batch N=1e5 (per item)", "pin fk batch loop (per item)"),
-                 ("jacobian batch N=1e5 (per item)", "pin jacobian batch loop (per item)")]
+                 ("jacobian batch N=1e5 (per item)", "pin jacobian batch loop (per item)"),
+                 ("fk single", "pygafro getEEMotor"), ("jacobian single", "pygafro getEEGeometricJacobian"),
+                 ("fk batch N=1e5 (per item)", "pygafro fk loop (per item)"),
+                 ("jacobian batch N=1e5 (per item)", "pygafro jacobian loop (per item)")]
         for a, b in pairs:
             rows.append((name, a, cg[a], b, peer.get(b)))
         # IK: 1000 random reachable poses.
