@@ -1,1 +1,251 @@
-"""cgakin.ik: the ik layer (see DESIGN.md section 1)."""
+"""cgakin.ik: closed-form inverse kinematics by spheres (paper section 6.1, 7.1, 8.1).
+
+* :class:`Arm5` - the paper's 5-DOF arm (Figs. 8-11, eqs 74-101): every branch,
+  signed angles that agree with :meth:`Arm5.fk`, reachability verdicts (8.1).
+* :class:`PanTilt` - the pan-tilt head (Fig. 12, eqs 114-118).
+
+Conventions (world frame y up).  Arm joints in the paper's order: theta_1 base
+about +y; theta_2 shoulder (0 = upper arm along +y, positive leans away from the
+base axis); theta_3 elbow (0 = straight); theta_4 forearm roll about l_2 (0 = wrist
+plane pi_3 = arm plane pi_1); theta_5 wrist (0 = tool straight on).  Home pose
+q = 0: the arm stands straight up in the xy-plane at p0 = (r0, h, 0),
+r0 = sqrt(d0^2 - h^2).  Gripper frame returned by ``fk``: origin p_t; z = the tool
+direction l_t (p2 -> p_t); y = the wrist axis (in the gripper plane); x = the
+normal of the gripper plane pi_t.  Branch labels ``"front/up/near/+"``: shoulder
+front|back (the two points of P_p0, eq 82), elbow up|down (P_n1, eq 85), wrist
+point near|far (P_n2 = P_p2, eqs 76/101), wrist sign +|- ((theta_4, theta_5) or
+(theta_4 + pi, -theta_5)).
+
+Reachability verdicts (``result.reach``): ``"unreachable"``, ``"tangent"``
+(a single solution), ``"circle"`` (a circle of solutions), ``"sphere"`` (S_t inside
+S_e: every tool direction works), ``"singular_base_axis"`` (pi_1 undefined; a
+default theta_1 is used).  ``result.reason`` says why.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numpy as np
+
+from ._core import Arm5Core, PanTiltCore
+
+__all__ = ["Arm5", "PanTilt", "IkResult", "REACH_VERDICTS"]
+
+#: Verdict names in the order of the integer codes returned by the batch forms.
+REACH_VERDICTS = ("unreachable", "tangent", "circle", "sphere", "singular_base_axis")
+
+_PI = np.pi
+_BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
+
+
+@dataclass
+class IkResult:
+    """One IK answer: the verdict and every branch.
+
+    Attributes: ``reach`` (verdict), ``reason`` (why), ``solutions`` (k, dof) joint
+    vectors in radians, ``labels`` (k branch names), ``within_limits`` (k,) bools,
+    ``entities`` (dict of Multivectors of the first branch, if requested).
+    """
+
+    reach: str
+    reason: str
+    solutions: np.ndarray
+    labels: list
+    within_limits: np.ndarray
+    entities: Optional[dict] = field(default=None, repr=False)
+
+    def __len__(self) -> int:
+        return len(self.labels)
+
+
+def _vec3(x, what):
+    a = np.asarray(x, dtype=float)
+    if a.shape != (3,):
+        raise ValueError(f"{what}: expected shape (3,), got {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{what} contains NaN or infinity")
+    return a
+
+
+def _label_bits(label: str) -> int:
+    bits = 0
+    for part in label.split("/"):
+        bits |= _BITS.get(part, 0)
+    return bits
+
+
+class Arm5:
+    """The paper's 5-DOF arm (section 6.1).
+
+    Parameters (metres; defaults in the proportions of a small 5-DOF arm):
+    ``d0`` = 0.125 distance origin -> shoulder p0 (eq 78), ``h`` = 0.10 height of the
+    plane pi_0 of p0 (79), ``d1`` = 0.20 upper arm, ``d2`` = 0.15 forearm,
+    ``d3`` = 0.08 wrist -> tool point.  ``limits``: (lower (5,), upper (5,)) in rad;
+    default theta_1, theta_4 in [-pi, pi], theta_2 in [-pi/2, pi/2], theta_3, theta_5 in
+    [-3pi/4, 3pi/4].  Negative or zero lengths, NaN, d0 < |h| raise ValueError.
+    """
+
+    def __init__(self, d0=0.125, h=0.10, d1=0.20, d2=0.15, d3=0.08, limits=None):
+        if limits is None:
+            lower = [-_PI, -_PI / 2, -0.75 * _PI, -_PI, -0.75 * _PI]
+            upper = [_PI, _PI / 2, 0.75 * _PI, _PI, 0.75 * _PI]
+        else:
+            lower, upper = limits
+        self._core = Arm5Core(float(d0), float(h), float(d1), float(d2), float(d3),
+                              np.asarray(lower, float), np.asarray(upper, float))
+
+    d0 = property(lambda self: self._core.d0)
+    h = property(lambda self: self._core.h)
+    r0 = property(lambda self: self._core.r0, doc="horizontal radius of the circle z_0 of p0 (80)")
+    d1 = property(lambda self: self._core.d1)
+    d2 = property(lambda self: self._core.d2)
+    d3 = property(lambda self: self._core.d3)
+
+    @property
+    def limits(self):
+        return np.array(self._core.lower), np.array(self._core.upper)
+
+    def __repr__(self):
+        return f"Arm5(d0={self.d0}, h={self.h}, d1={self.d1}, d2={self.d2}, d3={self.d3})"
+
+    def fk(self, q) -> np.ndarray:
+        """Gripper pose: q (5,) -> (4,4), or (N,5) -> (N,4,4) (product of joint motors, eq 58)."""
+        return self._core.fk(q)
+
+    def joint_points(self, q) -> np.ndarray:
+        """(4,3) rows p0, p1, p2, p_t at q."""
+        return self._core.joint_points(q)
+
+    def reachability(self, position):
+        """(verdict, reason) of section 8.1 for a position alone (joint limits ignored)."""
+        return self._core.reachability(_vec3(position, "target position"))
+
+    def ik(self, target, plane=None, direction=None, *, return_entities=False, match_plane=True,
+           plane_tol=1e-7) -> IkResult:
+        """Every IK branch for a target (steps 1-5 of section 6.1).
+
+        * ``target`` (4,4) pose as :meth:`fk` returns it: p_t, l_t (z column) and the
+          gripper plane (normal = x column).  With ``match_plane`` (default) only the
+          branches whose gripper plane is pi_t (within ``plane_tol`` rad) are kept, so
+          fk of every solution is the pose up to the sign of the x, y axes; with
+          ``match_plane=False`` all branches reaching p_t along l_t.
+        * ``target`` (3,) with ``direction`` (3,): the line l_t through p_t; both
+          points of P_n2 = l_t ^ S_t (76) are used (labels near/far: the tool points
+          along +l_t / -l_t).  Add ``plane`` (normal (3,) of pi_t, or a (4,) plane
+          n + d einf as [n, d]) to keep only branches with that gripper plane.
+        * ``target`` (3,) alone (touching a point, section 8.1): the documented
+          default of the family, the highest reachable wrist point p2 on S_t in the
+          plane of l_y and p_t ("the paper picks the upper point"); pass
+          ``direction`` to choose another member.
+
+        * ``target`` (3,) with ``plane`` only: the paper's 5-DOF case (96-101), the
+          gripper plane parallel to pi_t (only its normal is used) and the tool
+          direction in it free.  The paper's pi_j (99-101) is exact only when the
+          normal of pi_t lies in the arm plane, so the condition "l_2 meets j_z" is
+          solved on z_t instead (root bracketing + bisection, each root verified);
+          labels carry the root number ("front/up/near/+#2").  Measured: the original
+          joint vector of 99.6 % of random fk poses is recovered; the misses are
+          near-straight elbows at the edge of reach.
+        """
+        t = np.asarray(target, dtype=float)
+        if t.shape == (4, 4):
+            if plane is not None or direction is not None:
+                raise ValueError("a (4,4) pose target carries its own plane and direction")
+            reach, reason, q, labels, ok = self._core.ik_pose(t, match_plane, plane_tol)
+        elif t.shape == (3,):
+            position = _vec3(t, "target position")
+            if direction is not None:
+                lt = _vec3(direction, "direction")
+                if not np.linalg.norm(lt) > 1e-12:
+                    raise ValueError("direction must be a non-zero vector")
+                if plane is not None:
+                    p = np.asarray(plane, dtype=float)
+                    n = p[:3] if p.shape in ((3,), (4,)) else None
+                    if n is None:
+                        raise ValueError(f"plane: expected a normal (3,) or [n, d] (4,), got shape {p.shape}")
+                    if not np.all(np.isfinite(p)):
+                        raise ValueError("plane contains NaN or infinity")
+                    if not np.linalg.norm(n) > 1e-12:
+                        raise ValueError("plane: the normal is zero")
+                    u = lt / np.linalg.norm(lt)
+                    x = n - (n @ u) * u
+                    if not np.linalg.norm(x) > 1e-9 * np.linalg.norm(n):
+                        raise ValueError("plane: the direction l_t must lie in the gripper plane (normal parallel to l_t)")
+                    if abs(n @ u) > np.sin(plane_tol) * np.linalg.norm(n):
+                        raise ValueError("plane: the direction l_t does not lie in the gripper plane pi_t")
+                    pose = np.eye(4)
+                    pose[:3, 0] = x / np.linalg.norm(x)
+                    pose[:3, 2] = u
+                    pose[:3, 1] = np.cross(pose[:3, 2], pose[:3, 0])
+                    pose[:3, 3] = position
+                    reach, reason, q, labels, ok = self._core.ik_pose(pose, True, plane_tol)
+                else:
+                    reach, reason, q, labels, ok = self._core.ik_direction(position, lt, True)
+            elif plane is not None:
+                p = np.asarray(plane, dtype=float)
+                if p.shape not in ((3,), (4,)):
+                    raise ValueError(f"plane: expected a normal (3,) or [n, d] (4,), got shape {p.shape}")
+                if not np.all(np.isfinite(p)):
+                    raise ValueError("plane contains NaN or infinity")
+                if not np.linalg.norm(p[:3]) > 1e-12:
+                    raise ValueError("plane: the normal is zero")
+                reach, reason, q, labels, ok = self._core.ik_plane(position, p[:3], plane_tol)
+            else:
+                reach, reason, q, labels, ok = self._core.ik_position(position)
+        else:
+            raise ValueError(f"target: expected a pose (4,4) or a position (3,), got shape {t.shape}")
+        ents = None
+        if return_entities and len(labels):
+            q0 = np.asarray(q[0])  # the entities of the first branch, rebuilt from its own l_t
+            T0 = self.fk(q0)
+            ents = self._core.entities(T0[:3, 3], T0[:3, 2], _label_bits(labels[0].split('#')[0]) & ~4)
+        return IkResult(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
+
+    def ik_batch(self, poses, match_plane=True, plane_tol=1e-7):
+        """IK of N poses (N,4,4), GIL released.
+
+        Returns ``(solutions (N,8,5), valid (N,8), within_limits (N,8), reach (N,))``:
+        padded joint vectors (NaN where ``valid`` is False) and the verdict codes,
+        indices into :data:`REACH_VERDICTS`.
+        """
+        return self._core.ik_batch(poses, match_plane, plane_tol)
+
+
+class PanTilt:
+    """The pan-tilt head (section 7.1, Fig. 12).
+
+    ``h`` = 0.30 height of the tilt centre p1 on the pan axis l_y, ``d2`` = 0.05
+    offset from p1 to the cameras' centre p2 (perpendicular to the optical axis).
+    Pan about +y (0 = looking along +z), tilt about the pan-rotated +x through p1
+    (positive looks down).  ``fk`` gives the camera frame: origin p2, z = optical
+    axis, y down, x right.  ``limits``: (lower (2,), upper (2,)), default pan in
+    [-pi, pi], tilt in [-pi/2, pi/2].
+    """
+
+    def __init__(self, h=0.30, d2=0.05, limits=None):
+        lower, upper = limits if limits is not None else ([-_PI, -_PI / 2], [_PI, _PI / 2])
+        self._core = PanTiltCore(float(h), float(d2), np.asarray(lower, float), np.asarray(upper, float))
+
+    h = property(lambda self: self._core.h)
+    d2 = property(lambda self: self._core.d2)
+
+    def __repr__(self):
+        return f"PanTilt(h={self.h}, d2={self.d2})"
+
+    def fk(self, q) -> np.ndarray:
+        """Camera pose: q (2,) -> (4,4), or (N,2) -> (N,4,4)."""
+        return self._core.fk(q)
+
+    def ik(self, target, *, return_entities=False) -> IkResult:
+        """Both (pan, tilt) branches that make the optical axis pass through target (3,)
+        (eqs 114-118; labels front/back).  Inside S_1 (closer than d2 to p1): unreachable."""
+        reach, reason, q, labels, ok = self._core.ik(_vec3(target, "target"))
+        ents = None
+        if return_entities and len(labels) and reach != "singular_base_axis":
+            ents = self._core.entities(np.asarray(target, float), 1 if labels[0] == "back" else 0)
+        return IkResult(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
+
+    def ik_batch(self, targets):
+        """IK of N targets (N,3), GIL released: ``(solutions (N,2,2), valid (N,2), within_limits (N,2))``."""
+        return self._core.ik_batch(targets)

@@ -1,0 +1,186 @@
+// The paper's 5-DOF arm and its closed-form inverse kinematics by spheres
+// (section 6.1, Figs. 8-11, eqs 74-101; reachability section 8.1).
+//
+// Geometry (world frame y up, DESIGN.md section 2).  The base turns about the
+// y-axis l_y (77).  The shoulder point p0 lies on the plane pi_0: y = h (79) at
+// distance d0 from the origin (78), i.e. at horizontal radius r0 = sqrt(d0^2 - h^2)
+// on the circle z_0 = S_0 ^ pi_0 (80).  Upper arm p0 -> p1 of length d1,
+// forearm p1 -> p2 of length d2, wrist-to-tool p2 -> p_t of length d3.
+//
+// Joints in the paper's order, all revolute, angles signed (right-hand rule
+// about the stated axis directions), consistent with (91)-(95):
+//   theta_1  base, about +y through the origin; the arm plane pi_1 makes the
+//            angle theta_1 with pi_2 = the xy-plane (87, 91);
+//   theta_2  shoulder, about the line through p0 normal to pi_1; 0 = upper arm
+//            along +y (l_1 parallel to l_y, 92), positive leans away from the base axis;
+//   theta_3  elbow, about the parallel line through p1; 0 = forearm straight on (93);
+//   theta_4  forearm roll, about l_2 (p1 -> p2); 0 = the wrist plane pi_3 = plane
+//            (p1, p2, p_t) coincides with pi_1 (94);
+//   theta_5  wrist, about the normal of pi_3 through p2; 0 = tool straight on (l_3 parallel l_2, 95).
+//
+// Home pose (q = 0): the arm stands straight up in the xy-plane,
+//   p0 = (r0, h, 0), p1 = p0 + d1 e2, p2 = p1 + d2 e2, p_t = p2 + d3 e2,
+// joint lines L1: (0,0,0)+t e2, L2: p0 - t e3, L3: p1 - t e3, L4: p1 + t e2, L5: p2 - t e3.
+// Forward kinematics is the product of joint motors M = M1 M2 M3 M4 M5 with
+// M_i = exp(-theta_i/2 L_i) (eq 57-58), acting on the home gripper frame.
+//
+// Gripper frame (what fk returns, a 4x4 homogeneous pose):
+//   origin  p_t (the point of touch);
+//   z axis  the tool direction l_t, from p2 towards p_t (approach);
+//   y axis  the wrist axis (normal of pi_3), which lies in the gripper plane;
+//   x axis  = y x z, the normal of the gripper plane pi_t.
+// At home: x = e1, y = -e3, z = e2.  The gripper plane pi_t contains l_t and the
+// wrist axis; its normal lies in pi_3, which is why a 5-DOF arm needs l_2 to meet
+// the normal line j_z of pi_t at p_t (the paper's remark before eq 96).
+//
+// Branches.  Every solution is labelled by four choices (Arm5Branch bits):
+//   shoulder front/back  the two points of P_p0 = z_0 ^ pi_1 (82): p0 on the side
+//                        of p2 (theta_1 = azimuth of p2) or opposite (theta_1 + pi);
+//   elbow up/down        the two points of P_n1 = S_1 ^ S_2 ^ pi_1 (85): "up" is the
+//                        higher one (ties: the one farther from the base axis);
+//   wrist near/far       the two points of P_n2 = l_t ^ S_t (76) (= P_p2 of 101):
+//                        near p2 = p_t - d3 l_t (tool points along +l_t), far p2 = p_t + d3 l_t;
+//   wrist +/-            pi_3 fixes the wrist axis up to sign: (theta_4, theta_5) or
+//                        (theta_4 + pi, -theta_5); the arccos of (94)-(95) loses this.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "cgakin/algebra/motor.hpp"
+#include "cgakin/algebra/multivector.hpp"
+#include "cgakin/ik/reachability.hpp"
+
+namespace cgakin {
+
+/// Bits of a branch label of the 5-DOF arm (see the header comment).
+namespace arm5_branch {
+inline constexpr unsigned back = 1u;        ///< shoulder back (else front)
+inline constexpr unsigned elbow_down = 2u;  ///< elbow down (else up)
+inline constexpr unsigned wrist_far = 4u;   ///< p2 = p_t + d3 l_t (else near: p_t - d3 l_t)
+inline constexpr unsigned wrist_neg = 8u;   ///< the (theta_4 + pi, -theta_5) twin (else theta_5 >= 0)
+}  // namespace arm5_branch
+
+/// "front/up/near/+" style label of branch bits.
+[[nodiscard]] std::string arm5_label(unsigned bits);
+
+/// Solutions of one 5-DOF IK call; fixed capacity, no allocation.
+struct Arm5Result {
+  static constexpr int max_solutions = 32;
+  Reach reach = Reach::unreachable;
+  ReachReason reason = ReachReason::none;
+  int count = 0;
+  std::array<std::array<double, 5>, max_solutions> q{};  ///< joint vectors (radians)
+  std::array<unsigned, max_solutions> branch{};          ///< Arm5Branch bits (| root << 4 for plane targets)
+  std::array<bool, max_solutions> within_limits{};       ///< all five angles inside the limits
+};
+
+/// The intermediate entities of one branch, as Multivectors, for plotting and
+/// for checking the meets (IPNS = the paper's plain symbols, OPNS = starred).
+struct Arm5Entities {
+  Multivector S_t;    ///< (74) sphere around p_t of radius d3, IPNS
+  Multivector l_t;    ///< tool line through p_t along l_t, IPNS (dual of p_t ^ (p_t + l_t) ^ einf)
+  Multivector P_n2;   ///< (76) = P_p2 (101): l_t ^ S_t, IPNS point pair (grade 3)
+  Multivector S_0;    ///< (78)
+  Multivector pi_0;   ///< (79)
+  Multivector z_0;    ///< (80) S_0 ^ pi_0, IPNS circle
+  Multivector pi_1;   ///< IPNS plane: undual of (81) pi_1* = l_y* ^ p2
+  Multivector P_p0;   ///< (82) z_0 ^ pi_1 (pi_1 dualized first), IPNS point pair
+  Multivector S_1;    ///< (83) printed with centre p1; the centre is p0 (p1 is the unknown)
+  Multivector S_2;    ///< (84)
+  Multivector P_n1;   ///< (85) S_1 ^ S_2 ^ pi_1
+  Multivector pi_3s;  ///< (86) p1 ^ p2 ^ p_t ^ einf, OPNS
+  Multivector l_1s;   ///< (88) OPNS
+  Multivector l_2s;   ///< (89) OPNS
+  Multivector l_3s;   ///< (90) OPNS (p3 = p_t)
+  std::array<double, 3> p0{}, p1{}, p2{};  ///< points extracted from P_p0, P_n1, P_n2
+};
+
+/// The paper's 5-DOF arm: parameters, forward kinematics and closed-form IK.
+class Arm5 {
+ public:
+  static constexpr double default_d0 = 0.125;  ///< m; with h gives r0 = 0.075
+  static constexpr double default_h = 0.10;
+  static constexpr double default_d1 = 0.20;
+  static constexpr double default_d2 = 0.15;
+  static constexpr double default_d3 = 0.08;
+  /// Default joint limits (rad): theta_1, theta_4 in [-pi, pi]; theta_2 in [-pi/2, pi/2];
+  /// theta_3, theta_5 in [-3pi/4, 3pi/4].
+  static std::array<double, 5> default_lower() noexcept;
+  static std::array<double, 5> default_upper() noexcept;
+
+  /// Throws std::invalid_argument for non-finite or negative lengths, d1, d2, d3 <= 0,
+  /// d0 < |h|, or limits with lower > upper.
+  Arm5(double d0 = default_d0, double h = default_h, double d1 = default_d1, double d2 = default_d2,
+       double d3 = default_d3, std::array<double, 5> lower = default_lower(),
+       std::array<double, 5> upper = default_upper());
+
+  double d0() const noexcept { return d0_; }
+  double h() const noexcept { return h_; }
+  double r0() const noexcept { return r0_; }
+  double d1() const noexcept { return d1_; }
+  double d2() const noexcept { return d2_; }
+  double d3() const noexcept { return d3_; }
+  const std::array<double, 5>& lower() const noexcept { return lower_; }
+  const std::array<double, 5>& upper() const noexcept { return upper_; }
+  /// The five joint lines at the home pose (IPNS line bivectors, unit).
+  const std::array<LineBivector, 5>& joint_lines() const noexcept { return lines_; }
+
+  /// Motor of the gripper frame, M1 M2 M3 M4 M5 (eq 58).
+  [[nodiscard]] Motor fk_motor(const double q[5]) const noexcept;
+  /// Gripper pose as a row-major 4x4 homogeneous matrix (see the header comment).
+  void fk(const double q[5], double pose[16]) const noexcept;
+  /// The joint points p0, p1, p2, p_t at q (for tests and plotting).
+  void joint_points(const double q[5], double p0[3], double p1[3], double p2[3], double pt[3]) const noexcept;
+
+  /// Steps 1-5 with the tool line l_t through p_t (74-76, 77-95): every branch.
+  /// `both_points`: use both points of P_n2 (an unoriented line) or only the near
+  /// one (l_t oriented from p2 to p_t).  Throws std::invalid_argument for
+  /// non-finite input or a zero direction.
+  void ik_direction(const double pt[3], const double lt[3], Arm5Result& out, bool both_points = true) const;
+  /// A pose as fk returns it: p_t, the tool direction (z) and the gripper plane
+  /// (normal x).  Branches reaching p_t along l_t are kept if `match_plane` is false,
+  /// else only those whose gripper plane is pi_t within `plane_tol` rad.
+  void ik_pose(const double pose[16], Arm5Result& out, bool match_plane = true, double plane_tol = 1e-7) const;
+  /// The 5-DOF case (96-101): position p_t and gripper plane pi_t (normal n), the tool
+  /// direction l_t in pi_t left free.  p2 runs over z_t = S_t ^ pi_t (97); a branch
+  /// solves the target where its wrist axis lies in pi_t (the paper's condition that
+  /// l_2 meets j_z, 98).  The paper's pi_j (99-101) picks the points of z_t nearest
+  /// and farthest from l_y, which is exact only when n lies in the arm plane; here
+  /// the condition is solved instead: its roots on z_t are bracketed on 96 samples
+  /// (subdivided 24 times where the residual comes near 0 without a sign change)
+  /// and refined by bisection, and each root is passed through steps 2-5 and kept
+  /// only if its gripper plane is pi_t within `plane_tol` rad.  Roots closer than
+  /// one sample to where a branch stops existing, and double roots, can be missed.
+  /// Branch bits carry the root number k >= 1 in bits 4.. (label suffix "#k").
+  void ik_position_plane(const double pt[3], const double normal[3], Arm5Result& out, double plane_tol = 1e-7) const;
+  /// Touching a point (section 8.1): the documented default member of the family:
+  /// the highest reachable p2 on S_t in the meridian plane of p_t ("the upper
+  /// point"), then every branch for that p2.
+  void ik_position(const double pt[3], Arm5Result& out) const;
+  /// The verdict of section 8.1 for the position p_t alone (joint limits ignored).
+  [[nodiscard]] Reach reachability(const double pt[3], ReachReason* reason = nullptr) const;
+  /// The default wrist point p2 of ik_position; false if the position is unreachable.
+  bool default_wrist_point(const double pt[3], double p2[3]) const;
+
+  /// The paper's entities for the branch `bits` of target (p_t, l_t), built with
+  /// the generic algebra (slow; for plotting and tests).  Throws std::domain_error
+  /// if that branch does not exist.
+  [[nodiscard]] Arm5Entities entities(const double pt[3], const double lt[3], unsigned bits) const;
+
+ private:
+  // Steps 2-5 for a known wrist point p2; with plane_normal, keeps only branches whose
+  // wrist axis lies in the gripper plane (|w . n| <= plane_sin_tol), counting the others.
+  void solve_from_wrist(const double p2[3], const double pt[3], unsigned far_bit, const double* plane_normal,
+                        double plane_sin_tol, Arm5Result& out, bool& singular, int& rejected) const noexcept;
+  void finish_limits(Arm5Result& out) const noexcept;
+  // n_hat . normal for the 4 (shoulder, elbow side a/b) combinations at wrist point p2;
+  // bit i of the return value says whether combination i exists.
+  unsigned plane_residuals(const double p2[3], const double pt[3], const double normal[3], double g[4]) const noexcept;
+  double d0_, h_, r0_, d1_, d2_, d3_;
+  std::array<double, 5> lower_, upper_;
+  std::array<LineBivector, 5> lines_;
+  std::array<double, 3> tool_home_;
+};
+
+}  // namespace cgakin

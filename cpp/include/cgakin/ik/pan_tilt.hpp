@@ -1,0 +1,89 @@
+// The pan-tilt (binocular) head and its inverse kinematics by spheres
+// (section 7.1, Fig. 12, eqs 114-118).
+//
+// Geometry (world frame y up).  The pan axis is l_y, the y-axis (125: L1 = -e31
+// up to orientation).  The tilt centre p1 = (0, h, 0) lies on it.  The cameras'
+// centre p2 is offset by d2 from p1, perpendicular to the optical axis, which
+// therefore leaves p2 at right angles to l_2 = p1 -> p2 (so d3^2 = D^2 - d2^2, 115).
+//
+// Joints, signed (right-hand rule):
+//   pan   about +y through the origin; 0 = the plane pi_1 (l_y and the optical
+//         axis) is pi_2 = the yz-plane (117, 118), looking along +z;
+//   tilt  about the line through p1 along the pan-rotated +x; 0 = l_2 parallel
+//         to l_y (118, with l_2 for the printed l_1), positive looks down.
+// Home (0, 0): p2 = p1 + d2 e2, optical axis +e3.
+// Forward kinematics: M = M_pan M_tilt (eq 57-58) on the home camera frame.
+// Camera frame (fk, 4x4 row-major): origin p2, z = optical axis, y = "down"
+// (-l_2 direction), x = y x z ("right"); at home x = -e1, y = -e2, z = e3
+// (the vision convention: x right, y down, z forward).
+//
+// Branches: front (pan = azimuth of p_t, the cameras upright) and back
+// (pan + pi, tilt beyond +-pi/2: looking over the top).  They are the two
+// points of P_p2 = S_1 ^ pi_1 ^ S_2 (116), the tangent points from p_t.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "cgakin/algebra/motor.hpp"
+#include "cgakin/algebra/multivector.hpp"
+#include "cgakin/ik/reachability.hpp"
+
+namespace cgakin {
+
+/// Bit of a pan-tilt branch label: back (pan + pi), else front.
+namespace pan_tilt_branch {
+inline constexpr unsigned back = 1u;
+}
+
+/// Solutions of one pan-tilt IK call (no allocation).
+struct PanTiltResult {
+  static constexpr int max_solutions = 2;
+  Reach reach = Reach::unreachable;
+  ReachReason reason = ReachReason::none;
+  int count = 0;
+  std::array<std::array<double, 2>, max_solutions> q{};  ///< (pan, tilt)
+  std::array<unsigned, max_solutions> branch{};
+  std::array<bool, max_solutions> within_limits{};
+};
+
+/// Intermediate entities of (114)-(117) for one branch.
+struct PanTiltEntities {
+  Multivector S_1;    ///< (114) p1 - d2^2/2 einf
+  Multivector S_2;    ///< (115) p_t - d3^2/2 einf, d3^2 = D^2 - d2^2
+  Multivector pi_1;   ///< IPNS plane of l_y and p_t (116, dualized)
+  Multivector P_p2;   ///< (116) S_1 ^ pi_1 ^ S_2, IPNS point pair
+  Multivector l_2s;   ///< (117) p1 ^ p2 ^ einf, OPNS
+  Multivector pi_2s;  ///< (117) l_y* ^ e3, OPNS
+  std::array<double, 3> p2{};  ///< the point of P_p2 used by the branch
+};
+
+class PanTilt {
+ public:
+  static constexpr double default_h = 0.30;   ///< m, height of the tilt centre
+  static constexpr double default_d2 = 0.05;  ///< m, tilt centre -> cameras
+  /// Throws std::invalid_argument for non-finite values, d2 < 0, lower > upper.
+  PanTilt(double h = default_h, double d2 = default_d2, std::array<double, 2> lower = {-M_PI, -M_PI / 2},
+          std::array<double, 2> upper = {M_PI, M_PI / 2});
+
+  double h() const noexcept { return h_; }
+  double d2() const noexcept { return d2_; }
+  const std::array<double, 2>& lower() const noexcept { return lower_; }
+  const std::array<double, 2>& upper() const noexcept { return upper_; }
+  const std::array<LineBivector, 2>& joint_lines() const noexcept { return lines_; }
+
+  [[nodiscard]] Motor fk_motor(const double q[2]) const noexcept;
+  /// Camera pose, row-major 4x4 (see the header comment).
+  void fk(const double q[2], double pose[16]) const noexcept;
+  /// Both branches that fixate p_t (optical axis through p_t, p_t in front).
+  /// Throws std::invalid_argument for a non-finite target.
+  void ik(const double pt[3], PanTiltResult& out) const;
+  [[nodiscard]] PanTiltEntities entities(const double pt[3], unsigned bits) const;
+
+ private:
+  double h_, d2_;
+  std::array<double, 2> lower_, upper_;
+  std::array<LineBivector, 2> lines_;
+};
+
+}  // namespace cgakin

@@ -1,0 +1,42 @@
+// Reachability verdicts of the closed-form IK (paper section 8.1, Figs. 14-15).
+//
+// A target is classified, instead of raising, as one of
+//   unreachable         no joint vector reaches it (the reason says why);
+//   tangent             S_t touches the workspace of p2: a single solution (Fig. 14b);
+//   circle              S_t cuts the workspace of p2: a circle of solutions (Fig. 14a);
+//                       for the pan-tilt: the circle S_1 ^ S_2 of camera centres, cut by pi_1;
+//   sphere              S_t lies inside the shell of S_e: every tool direction works (Fig. 15a);
+//   singular_base_axis  the point that spans pi_1 = l_y ^ p (81) lies on the base axis, so
+//                       pi_1 and theta_1 are undefined; a documented default theta_1 is used.
+#pragma once
+
+namespace cgakin {
+
+/// The reachability verdict of section 8.1 (plus the base-axis singularity).
+enum class Reach : int { unreachable = 0, tangent = 1, circle = 2, sphere = 3, singular_base_axis = 4 };
+
+/// "unreachable", "tangent", "circle", "sphere", "singular_base_axis".
+[[nodiscard]] const char* reach_name(Reach r) noexcept;
+
+/// Why a verdict was given (a code, so that the hot path does not allocate).
+enum class ReachReason : int {
+  none = 0,
+  beyond_outer_sphere,      ///< S_t does not meet the outer sphere S_e = p0 - 1/2 (d1+d2)^2 einf
+  inside_inner_hole,        ///< S_t lies inside the inner sphere of radius |d1-d2| around p0
+  encloses_workspace,       ///< S_t encloses the whole workspace of p2 (d3 too long)
+  direction_not_reachable,  ///< the position is reachable but not with this tool direction
+  orientation_not_reachable,///< no branch reaching p_t along l_t has the requested gripper plane
+  touches_outer_sphere,     ///< S_t is tangent to S_e (Fig. 14b)
+  touches_inner_sphere,     ///< S_t is tangent to the inner sphere
+  meets_outer_sphere,       ///< S_t cuts a sphere bounding the workspace: a circle z_s of p2 (Fig. 14a)
+  inside_shell,             ///< S_t inside S_e and outside the inner sphere (Fig. 15a)
+  target_on_base_axis,      ///< p_t on the y-axis: pi_1 of p_t undefined, theta_1 = default
+  wrist_on_base_axis,       ///< p2 on the y-axis: pi_1 = l_y ^ p2 undefined, theta_1 = default
+  behind_or_inside_sphere,  ///< pan-tilt: target within d2 of the tilt centre (no tangent line)
+  fixates_target,           ///< pan-tilt: S_1 ^ S_2 is the circle of camera centres; pi_1 cuts it in P_p2 (116)
+};
+
+/// A one-line English explanation of the reason.
+[[nodiscard]] const char* reach_reason_text(ReachReason r) noexcept;
+
+}  // namespace cgakin

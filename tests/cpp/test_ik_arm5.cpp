@@ -1,0 +1,429 @@
+// The 5-DOF arm: FK conventions, IK round trip, branches, reachability, bad input.
+// Truths: an independent Rodrigues implementation of the documented joint
+// conventions; forward kinematics of every IK answer; dense FK sampling plus a
+// local least-squares search for reachability.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include "cgakin/ik/arm5.hpp"
+#include "cgakin/ik/spheres.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace cgakin;
+using V3 = std::array<double, 3>;
+constexpr double kPi = 3.14159265358979323846;
+
+V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 add(const V3& a, const V3& b, double s = 1.0) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
+V3 rodrigues(const V3& v, const V3& k, double th) {  // rotate v about the unit axis k by th
+  const V3 kv = cross(k, v);
+  const double kd = dot(k, v);
+  V3 r;
+  for (int i = 0; i < 3; ++i) r[i] = v[i] * std::cos(th) + kv[i] * std::sin(th) + k[i] * kd * (1 - std::cos(th));
+  return r;
+}
+
+/// The documented conventions of arm5.hpp, written out with plain rotations.
+void reference_fk(const Arm5& arm, const double q[5], double pose[16]) {
+  const V3 e2{0, 1, 0};
+  const V3 u{std::cos(q[0]), 0, -std::sin(q[0])}, w0{-std::sin(q[0]), 0, -std::cos(q[0])};
+  const V3 p0 = add(V3{0, arm.h(), 0}, u, arm.r0());
+  const V3 a1 = add(V3{0, 0, 0}, add(V3{0, std::cos(q[1]), 0}, u, std::sin(q[1])));
+  const V3 p1 = add(p0, a1, arm.d1());
+  const V3 f = add(V3{0, std::cos(q[1] + q[2]), 0}, u, std::sin(q[1] + q[2]));
+  const V3 p2 = add(p1, f, arm.d2());
+  const V3 w = rodrigues(w0, f, q[3]);
+  const V3 t = add(V3{f[0] * std::cos(q[4]), f[1] * std::cos(q[4]), f[2] * std::cos(q[4])}, cross(w, f), std::sin(q[4]));
+  const V3 pt = add(p2, t, arm.d3());
+  const V3 x = cross(w, t);
+  (void)e2;
+  for (int r = 0; r < 3; ++r) {
+    pose[4 * r] = x[r];
+    pose[4 * r + 1] = w[r];
+    pose[4 * r + 2] = t[r];
+    pose[4 * r + 3] = pt[r];
+  }
+  pose[12] = pose[13] = pose[14] = 0;
+  pose[15] = 1;
+}
+
+std::array<double, 5> random_q(const Arm5& arm) {
+  std::array<double, 5> q;
+  for (int j = 0; j < 5; ++j) q[j] = test::uniform(arm.lower()[j], arm.upper()[j]);
+  return q;
+}
+
+bool same_angles(const std::array<double, 5>& a, const std::array<double, 5>& b, double tol) {
+  for (int j = 0; j < 5; ++j)
+    if (std::abs(ik_entities::wrap_angle(a[j] - b[j])) > tol) return false;
+  return true;
+}
+
+TEST(IkArm5, HomePoseIsTheDocumentedOne) {
+  const Arm5 arm;
+  EXPECT_NEAR(arm.r0(), std::sqrt(0.125 * 0.125 - 0.1 * 0.1), 1e-15);
+  const double q[5] = {0, 0, 0, 0, 0};
+  double T[16];
+  arm.fk(q, T);
+  const double H = arm.h() + arm.d1() + arm.d2() + arm.d3();
+  const double expect[16] = {1, 0, 0, arm.r0(), 0, 0, 1, H, 0, -1, 0, 0, 0, 0, 0, 1};
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(T[i], expect[i], 1e-15) << i;
+  // base +90 deg about +y takes +x to -z (right-hand rule)
+  const double q1[5] = {kPi / 2, 0, 0, 0, 0};
+  arm.fk(q1, T);
+  EXPECT_NEAR(T[3], 0, 1e-15);
+  EXPECT_NEAR(T[11], -arm.r0(), 1e-15);
+  // shoulder +90 deg lays the straight arm horizontal, away from the base axis
+  const double q2[5] = {0, kPi / 2, 0, 0, 0};
+  arm.fk(q2, T);
+  EXPECT_NEAR(T[3], arm.r0() + arm.d1() + arm.d2() + arm.d3(), 1e-15);
+  EXPECT_NEAR(T[7], arm.h(), 1e-15);
+}
+
+TEST(IkArm5, MotorFkMatchesReferenceRotations) {
+  const Arm5 arm(0.3, 0.2, 0.5, 0.4, 0.15);
+  for (int i = 0; i < 2000; ++i) {
+    std::array<double, 5> q;
+    for (double& v : q) v = test::uniform(-kPi, kPi);
+    double A[16], B[16];
+    arm.fk(q.data(), A);
+    reference_fk(arm, q.data(), B);
+    for (int k = 0; k < 16; ++k) ASSERT_NEAR(A[k], B[k], 1e-13) << k;
+  }
+}
+
+/// FK of q reaches p_t, its tool axis is +-l_t (sign), and optionally the gripper plane.
+void expect_reaches(const Arm5& arm, const std::array<double, 5>& q, const double pt[3], const double lt[3], double lt_sign,
+                    const double* normal, double tol) {
+  double T[16];
+  arm.fk(q.data(), T);
+  for (int r = 0; r < 3; ++r) {
+    ASSERT_NEAR(T[4 * r + 3], pt[r], tol);
+    if (lt) ASSERT_NEAR(T[4 * r + 2], lt_sign * lt[r], tol);
+  }
+  if (normal) {  // gripper plane: x column = +- normal
+    const double c = T[0] * normal[0] + T[4] * normal[1] + T[8] * normal[2];
+    ASSERT_NEAR(std::abs(c), 1.0, tol);
+  }
+}
+
+TEST(IkArm5, RoundTrip100kPoses) {
+  const Arm5 arm;
+  Arm5Result all, matched;
+  int found = 0, n_all = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const auto q = random_q(arm);
+    double T[16];
+    arm.fk(q.data(), T);
+    const double pt[3] = {T[3], T[7], T[11]}, z[3] = {T[2], T[6], T[10]}, x[3] = {T[0], T[4], T[8]};
+    arm.ik_pose(T, all, /*match_plane=*/false);
+    arm.ik_pose(T, matched, /*match_plane=*/true);
+    ASSERT_GE(matched.count, 1) << i;
+    ASSERT_NE(matched.reach, Reach::unreachable);
+    n_all += all.count;
+    bool contains = false;
+    for (int k = 0; k < all.count; ++k) {
+      expect_reaches(arm, all.q[k], pt, z, 1.0, nullptr, 1e-9);
+      EXPECT_FALSE(all.branch[k] & arm5_branch::wrist_far);
+    }
+    for (int k = 0; k < matched.count; ++k) {
+      expect_reaches(arm, matched.q[k], pt, z, 1.0, x, 1e-9);
+      contains = contains || same_angles(matched.q[k], q, 1e-6);
+      ASSERT_TRUE(matched.within_limits[k] || !same_angles(matched.q[k], q, 1e-6));
+    }
+    if (contains) ++found;
+    else ADD_FAILURE() << "original q not among the branches, sample " << i;
+    if (HasFailure()) break;
+  }
+  EXPECT_EQ(found, 100000);
+  EXPECT_GT(n_all, 4 * 100000);  // most poses have several direction branches
+}
+
+TEST(IkArm5, PositionAndGripperPlaneThe5DofCase) {
+  // (96)-(101): p_t and pi_t only; the tool direction in pi_t is free.
+  const Arm5 arm;
+  Arm5Result r;
+  int found = 0, total = 0;
+  const int N = 2000;
+  for (int i = 0; i < N; ++i) {
+    const auto q = random_q(arm);
+    double T[16];
+    arm.fk(q.data(), T);
+    const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
+    arm.ik_position_plane(pt, n, r);
+    total += r.count;
+    bool contains = false;
+    for (int k = 0; k < r.count; ++k) {
+      expect_reaches(arm, r.q[k], pt, nullptr, 1.0, n, 1e-9);  // position and gripper plane
+      contains = contains || same_angles(r.q[k], q, 1e-6);
+    }
+    found += contains;
+    if (HasFailure()) break;
+  }
+  // bracketing on 96 samples may miss a root next to where a branch ends: allow 0.5 %
+  EXPECT_GE(found, N - N / 200) << "original q recovered in " << found << " of " << N;
+  std::printf("[ 5-DOF plane case: original q recovered in %d of %d poses ]\n", found, N);
+  EXPECT_GT(total, 2 * N);
+}
+
+TEST(IkArm5, AllSixteenBranchesOfALineAreDistinctAndValid) {
+  const Arm5 arm;
+  const double pt[3] = {0.02, 0.35, 0.01}, lt[3] = {0.3, -1.0, 0.2};
+  const double n = std::sqrt(0.09 + 1 + 0.04), t[3] = {lt[0] / n, lt[1] / n, lt[2] / n};
+  Arm5Result r;
+  arm.ik_direction(pt, lt, r, true);
+  ASSERT_EQ(r.count, 16);
+  std::set<unsigned> labels;
+  for (int k = 0; k < r.count; ++k) {
+    labels.insert(r.branch[k]);
+    const double sign = (r.branch[k] & arm5_branch::wrist_far) ? -1.0 : 1.0;
+    expect_reaches(arm, r.q[k], pt, t, sign, nullptr, 1e-9);
+    for (int j = 0; j < k; ++j) EXPECT_FALSE(same_angles(r.q[k], r.q[j], 1e-6)) << k << " " << j;
+  }
+  EXPECT_EQ(labels.size(), 16u);
+  EXPECT_EQ(arm5_label(r.branch[0]), "front/up/near/+");
+}
+
+TEST(IkArm5, EntitiesAgreeWithTheClosedForm) {
+  const Arm5 arm;
+  for (int i = 0; i < 200; ++i) {
+    const auto q = random_q(arm);
+    double p0[3], p1[3], p2[3], pt[3], T[16];
+    arm.joint_points(q.data(), p0, p1, p2, pt);
+    arm.fk(q.data(), T);
+    const double lt[3] = {T[2], T[6], T[10]};
+    Arm5Result r;
+    arm.ik_direction(pt, lt, r, false);
+    for (int k = 0; k < r.count; ++k) {
+      if (r.branch[k] & arm5_branch::wrist_neg) continue;
+      double a0[3], a1[3], a2[3], at[3];
+      arm.joint_points(r.q[k].data(), a0, a1, a2, at);
+      const Arm5Entities E = arm.entities(pt, lt, r.branch[k]);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(E.p0[c], a0[c], 1e-9);
+        EXPECT_NEAR(E.p1[c], a1[c], 1e-7);  // P_n1 splits a nearly tangent pair for a near-straight elbow
+        EXPECT_NEAR(E.p2[c], a2[c], 1e-12);
+      }
+      // the meets contain what they should: p2 on S_t and on l_t; p0 on z_0 and pi_1
+      const Multivector P2 = up(E.p2[0], E.p2[1], E.p2[2]), P0 = up(E.p0[0], E.p0[1], E.p0[2]);
+      EXPECT_NEAR(scalar_product(P2, E.S_t), 0, 1e-12);
+      EXPECT_LT((P2 | E.l_t).max_abs(), 1e-12);
+      EXPECT_LT((P0 | E.z_0).max_abs(), 1e-12);
+      EXPECT_NEAR(scalar_product(P0, E.pi_1), 0, 1e-12);
+      // (86): p_t lies on pi_3*, (88)-(90) lines through their points
+      EXPECT_LT((up(pt[0], pt[1], pt[2]) ^ E.pi_3s).max_abs(), 1e-10);
+      EXPECT_LT((P0 ^ E.l_1s).max_abs(), 1e-12);
+    }
+    if (HasFailure()) break;
+  }
+}
+
+// ---------------------------------------------------------------- reachability
+struct Sampler {
+  const Arm5& arm;
+  std::vector<std::array<double, 2>> meridian;  // (rho, y) of sampled tool points
+  explicit Sampler(const Arm5& a, int n) : arm(a) {
+    std::mt19937_64 g(7);
+    std::uniform_real_distribution<double> U(-kPi, kPi);
+    meridian.reserve(n);
+    for (int i = 0; i < n; ++i) {
+      const double q[5] = {0, U(g), U(g), U(g), U(g)};
+      double p0[3], p1[3], p2[3], pt[3];
+      arm.joint_points(q, p0, p1, p2, pt);
+      meridian.push_back({std::hypot(pt[0], pt[2]), pt[1]});
+    }
+  }
+  /// distance of x from the sampled workspace (base turning freely)
+  double sampled_distance(const double x[3]) const {
+    const double rho = std::hypot(x[0], x[2]);
+    double best = 1e300;
+    for (auto& m : meridian) best = std::min(best, std::hypot(m[0] - rho, m[1] - x[1]));
+    return best;
+  }
+  /// refine: damped least squares on |fk(q) - x| from the best of many starts
+  double refined_distance(const double x[3]) const {
+    std::mt19937_64 g(11);
+    std::uniform_real_distribution<double> U(-kPi, kPi);
+    double best = 1e300;
+    for (int s = 0; s < 40; ++s) {
+      double q[5] = {U(g), U(g), U(g), U(g), U(g)};
+      double lambda = 1e-2;
+      auto err = [&](const double* qq, double e[3]) {
+        double a[3], b[3], c[3], p[3];
+        arm.joint_points(qq, a, b, c, p);
+        for (int i = 0; i < 3; ++i) e[i] = p[i] - x[i];
+        return std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      };
+      double e[3];
+      double cur = err(q, e);
+      for (int it = 0; it < 300; ++it) {
+        double J[3][5];
+        for (int j = 0; j < 5; ++j) {
+          double qp[5];
+          std::copy(q, q + 5, qp);
+          qp[j] += 1e-7;
+          double ep[3];
+          err(qp, ep);
+          for (int i = 0; i < 3; ++i) J[i][j] = (ep[i] - e[i]) / 1e-7;
+        }
+        // dq = -J^T (J J^T + lambda I)^-1 e
+        double A[3][3];
+        for (int i = 0; i < 3; ++i)
+          for (int k = 0; k < 3; ++k) {
+            A[i][k] = (i == k) ? lambda : 0.0;
+            for (int j = 0; j < 5; ++j) A[i][k] += J[i][j] * J[k][j];
+          }
+        const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) - A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                           A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+        double y[3];
+        for (int c = 0; c < 3; ++c) {  // Cramer
+          double M[3][3];
+          for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k) M[i][k] = (k == c) ? e[i] : A[i][k];
+          y[c] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                  M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) / det;
+        }
+        double qn[5];
+        for (int j = 0; j < 5; ++j) qn[j] = q[j] - (J[0][j] * y[0] + J[1][j] * y[1] + J[2][j] * y[2]);
+        double en[3];
+        const double nn = err(qn, en);
+        if (nn < cur) {
+          std::copy(qn, qn + 5, q);
+          std::copy(en, en + 3, e);
+          cur = nn;
+          lambda = std::max(lambda * 0.3, 1e-12);
+        } else {
+          lambda *= 4;
+        }
+      }
+      best = std::min(best, cur);
+    }
+    return best;
+  }
+};
+
+TEST(IkArm5, ReachabilityVerdictsAgreeWithSampledForwardKinematics) {
+  const Arm5 arm;
+  const Sampler S(arm, 400000);
+  const double ro = arm.d1() + arm.d2(), ri = std::abs(arm.d1() - arm.d2()), d3 = arm.d3();
+  const double r0 = arm.r0(), h = arm.h();
+  // Targets along rays from the front shoulder p0 in the xy-plane (theta_1 = 0):
+  // at distance ro + d3 from p0 the target is on the outer tangent.
+  int checked_unreachable = 0, checked_reachable = 0, checked_tangent = 0;
+  for (double ang : {0.3, 0.9, 1.4, 2.0}) {
+    const double dir[2] = {std::sin(ang), std::cos(ang)};
+    for (double dist : {0.5 * ri, ro + d3 - 0.05, ro + d3, ro + d3 + 0.01, ro + d3 + 0.2}) {
+      const double x[3] = {r0 + dist * dir[0], h + dist * dir[1], 0.0};
+      ReachReason why;
+      const Reach v = arm.reachability(x, &why);
+      Arm5Result r;
+      arm.ik_position(x, r);
+      if (v == Reach::unreachable) {
+        EXPECT_EQ(r.count, 0);
+        const double ds = S.sampled_distance(x), dr = S.refined_distance(x);
+        EXPECT_GT(ds, 1e-3) << "dist " << dist;
+        EXPECT_GT(dr, 1e-4) << "dist " << dist;
+        if (std::abs(dist - (ro + d3 + 0.01)) < 1e-12) EXPECT_NEAR(dr, 0.01, 1e-6);  // truly 1 cm out
+        ++checked_unreachable;
+      } else {
+        ASSERT_GT(r.count, 0) << reach_name(v);
+        for (int k = 0; k < r.count; ++k) expect_reaches(arm, r.q[k], x, nullptr, 1, nullptr, 1e-9);
+        EXPECT_LT(S.sampled_distance(x), 0.02);
+        ++checked_reachable;
+        if (v == Reach::tangent) ++checked_tangent;
+      }
+      if (dist == ro + d3) EXPECT_EQ(v, Reach::tangent) << "ang " << ang;
+      if (dist > ro + d3) EXPECT_EQ(v, Reach::unreachable);
+      if (dist == ro + d3 - 0.05) EXPECT_EQ(v, Reach::circle);
+    }
+  }
+  EXPECT_EQ(checked_tangent, 4);
+  EXPECT_GT(checked_unreachable, 7);
+  EXPECT_GT(checked_reachable, 7);
+}
+
+TEST(IkArm5, InnerHoleAndSphereOfSolutions) {
+  // d1 - d2 large: a hole of radius 0.25 around p0 that S_t (d3 = 0.05) fits in.
+  const Arm5 arm(0.125, 0.1, 0.5, 0.25, 0.05);
+  const Sampler S(arm, 200000);
+  const double x_hole[3] = {arm.r0() + 0.02, arm.h() + 0.02, 0};  // 0.028 from p0: S_t within the hole
+  ReachReason why;
+  EXPECT_EQ(arm.reachability(x_hole, &why), Reach::unreachable);
+  EXPECT_EQ(why, ReachReason::inside_inner_hole);
+  // nearest wrist points: the back shoulder's inner sphere, |x' - p0_back| = 0.25 with x' mirrored
+  const double to_back = std::hypot(x_hole[0] + arm.r0(), x_hole[1] - arm.h());
+  EXPECT_NEAR(S.refined_distance(x_hole), 0.25 - to_back - arm.d3(), 1e-6);
+  // a point near it that only the back shoulder reaches is reachable (and the verdict says so)
+  const double x_back[3] = {arm.r0() + 0.05, arm.h() + 0.08, 0};
+  EXPECT_EQ(arm.reachability(x_back, &why), Reach::circle);
+  EXPECT_LT(S.refined_distance(x_back), 1e-9);
+  // inside the shell with room: every tool direction works (Fig. 15a)
+  const double x_shell[3] = {arm.r0() + 0.5, arm.h() + 0.1, 0.2};
+  EXPECT_EQ(arm.reachability(x_shell, &why), Reach::sphere);
+  std::mt19937_64 g(3);
+  std::normal_distribution<double> N;
+  for (int i = 0; i < 500; ++i) {
+    const double lt[3] = {N(g), N(g), N(g)};
+    Arm5Result r;
+    arm.ik_direction(x_shell, lt, r, false);
+    ASSERT_GT(r.count, 0) << i;
+  }
+  // a 'circle' target has tool directions that fail
+  const double x_circle[3] = {arm.r0() + 0.74, arm.h(), 0};
+  EXPECT_EQ(arm.reachability(x_circle, &why), Reach::circle);
+  int failed = 0;
+  for (int i = 0; i < 200; ++i) {
+    const double lt[3] = {N(g), N(g), N(g)};
+    Arm5Result r;
+    arm.ik_direction(x_circle, lt, r, false);
+    failed += r.count == 0;
+  }
+  EXPECT_GT(failed, 0);
+}
+
+TEST(IkArm5, BaseAxisTargetsGiveADefaultFamily) {
+  const Arm5 arm;
+  // p_t on the y-axis: pi_1 of p_t undefined
+  const double x[3] = {0, 0.35, 0};
+  Arm5Result r;
+  arm.ik_position(x, r);
+  EXPECT_EQ(r.reach, Reach::singular_base_axis);
+  ASSERT_GT(r.count, 0);
+  for (int k = 0; k < r.count; ++k) {
+    expect_reaches(arm, r.q[k], x, nullptr, 1, nullptr, 1e-9);
+    for (double v : r.q[k]) EXPECT_TRUE(std::isfinite(v));
+  }
+  // p2 on the y-axis (tool horizontal, wrist above the base)
+  const double pt[3] = {arm.d3(), 0.3, 0}, lt[3] = {1, 0, 0};
+  arm.ik_direction(pt, lt, r, false);
+  EXPECT_EQ(r.reach, Reach::singular_base_axis);
+  EXPECT_EQ(r.reason, ReachReason::wrist_on_base_axis);
+  ASSERT_GT(r.count, 0);
+  for (int k = 0; k < r.count; ++k) expect_reaches(arm, r.q[k], pt, lt, 1.0, nullptr, 1e-9);
+}
+
+TEST(IkArm5, BadInputIsRejected) {
+  EXPECT_THROW(Arm5(0.1, 0.05, -0.2, 0.1, 0.1), std::invalid_argument);
+  EXPECT_THROW(Arm5(0.1, 0.05, 0.2, 0.1, 0.0), std::invalid_argument);
+  EXPECT_THROW(Arm5(0.05, 0.1, 0.2, 0.1, 0.1), std::invalid_argument);  // d0 < h
+  EXPECT_THROW(Arm5(NAN, 0.1, 0.2, 0.1, 0.1), std::invalid_argument);
+  const Arm5 arm;
+  Arm5Result r;
+  const double nan_pt[3] = {NAN, 0, 0}, pt[3] = {0.2, 0.2, 0}, zero[3] = {0, 0, 0}, lt[3] = {0, 1, 0};
+  EXPECT_THROW(arm.ik_direction(nan_pt, lt, r), std::invalid_argument);
+  EXPECT_THROW(arm.ik_direction(pt, zero, r), std::invalid_argument);
+  EXPECT_THROW(arm.ik_position(nan_pt, r), std::invalid_argument);
+  double T[16] = {0, 0, 1, 0.2, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 1};  // zero x column: no gripper plane
+  EXPECT_THROW(arm.ik_pose(T, r, true), std::invalid_argument);
+}
+
+}  // namespace
