@@ -73,9 +73,11 @@ bench: build install data
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2
 	$(BUILD)/bench_kinematics --benchmark_min_time=0.2
 	$(BUILD)/bench_vision --benchmark_min_time=0.3
+	$(BUILD)/bench_ik --benchmark_min_time=0.2
 	$(VPY) bench/algebra.py
 	$(VPY) bench/kinematics.py
 	$(VPY) bench/vision.py --build $(BUILD)
+	$(VPY) bench/ik.py
 
 # Regenerate the committed type stubs of the extension (tests/python/test_stubs.py checks them).
 stubs: build

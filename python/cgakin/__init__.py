@@ -39,3 +39,4 @@ from . import control, geometry, ik, kinematics, vision  # noqa: E402,F401
 from .geometry import *  # noqa: E402,F401,F403
 from .kinematics import *  # noqa: E402,F401,F403
 from .vision import *  # noqa: E402,F401,F403
+from .ik import *  # noqa: E402,F401,F403

@@ -30,7 +30,7 @@ import numpy as np
 
 from ._core import Arm5Core, PanTiltCore
 
-__all__ = ["Arm5", "PanTilt", "IkResult", "REACH_VERDICTS"]
+__all__ = ["Arm5", "PanTilt", "IkBranches", "REACH_VERDICTS"]
 
 #: Verdict names in the order of the integer codes returned by the batch forms.
 REACH_VERDICTS = ("unreachable", "tangent", "circle", "sphere", "singular_base_axis")
@@ -40,7 +40,7 @@ _BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
 
 
 @dataclass
-class IkResult:
+class IkBranches:
     """One IK answer: the verdict and every branch.
 
     Attributes: ``reach`` (verdict), ``reason`` (why), ``solutions`` (k, dof) joint
@@ -73,6 +73,13 @@ def _label_bits(label: str) -> int:
     for part in label.split("/"):
         bits |= _BITS.get(part, 0)
     return bits
+
+
+def _chain_of(lines, home_pose, types, names, lower, upper):
+    from .kinematics import Chain
+
+    return Chain.from_lines(list(lines), joint_types=types, tip=home_pose, names=names,
+                            lower=np.asarray(lower, float), upper=np.asarray(upper, float))
 
 
 class Arm5:
@@ -113,6 +120,13 @@ class Arm5:
         """Gripper pose: q (5,) -> (4,4), or (N,5) -> (N,4,4) (product of joint motors, eq 58)."""
         return self._core.fk(q)
 
+    def chain(self):
+        """The arm's forward kinematics as a :class:`cgakin.Chain`: the joint lines
+        L1..L5 at the home pose and the home gripper frame, so ``chain.fk(q) ==
+        arm.fk(q)`` (eq 58), with the line Jacobian of eq (71)-(73)."""
+        return _chain_of(self._core.joint_lines(), self.fk(np.zeros(5)), "RRRRR",
+                         ["base", "shoulder", "elbow", "roll", "wrist"], self._core.lower, self._core.upper)
+
     def joint_points(self, q) -> np.ndarray:
         """(4,3) rows p0, p1, p2, p_t at q."""
         return self._core.joint_points(q)
@@ -122,7 +136,7 @@ class Arm5:
         return self._core.reachability(_vec3(position, "target position"))
 
     def ik(self, target, plane=None, direction=None, *, return_entities=False, match_plane=True,
-           plane_tol=1e-7) -> IkResult:
+           plane_tol=1e-7) -> IkBranches:
         """Every IK branch for a target (steps 1-5 of section 6.1).
 
         * ``target`` (4,4) pose as :meth:`fk` returns it: p_t, l_t (z column) and the
@@ -200,7 +214,7 @@ class Arm5:
             q0 = np.asarray(q[0])  # the entities of the first branch, rebuilt from its own l_t
             T0 = self.fk(q0)
             ents = self._core.entities(T0[:3, 3], T0[:3, 2], _label_bits(labels[0].split('#')[0]) & ~4)
-        return IkResult(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
+        return IkBranches(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
 
     def ik_batch(self, poses, match_plane=True, plane_tol=1e-7):
         """IK of N poses (N,4,4), GIL released.
@@ -237,14 +251,21 @@ class PanTilt:
         """Camera pose: q (2,) -> (4,4), or (N,2) -> (N,4,4)."""
         return self._core.fk(q)
 
-    def ik(self, target, *, return_entities=False) -> IkResult:
+    def chain(self):
+        """The head's forward kinematics as a :class:`cgakin.Chain` (pan, tilt): the same
+        joint lines and home camera frame, so ``chain.fk(q) == head.fk(q)``, plus the
+        line Jacobian of eq (71)-(73) (used by the pan-tilt tracker, section 9)."""
+        return _chain_of(self._core.joint_lines(), self.fk(np.zeros(2)), "RR", ["pan", "tilt"],
+                         self._core.lower, self._core.upper)
+
+    def ik(self, target, *, return_entities=False) -> IkBranches:
         """Both (pan, tilt) branches that make the optical axis pass through target (3,)
         (eqs 114-118; labels front/back).  Inside S_1 (closer than d2 to p1): unreachable."""
         reach, reason, q, labels, ok = self._core.ik(_vec3(target, "target"))
         ents = None
         if return_entities and len(labels) and reach != "singular_base_axis":
             ents = self._core.entities(np.asarray(target, float), 1 if labels[0] == "back" else 0)
-        return IkResult(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
+        return IkBranches(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
 
     def ik_batch(self, targets):
         """IK of N targets (N,3), GIL released: ``(solutions (N,2,2), valid (N,2), within_limits (N,2))``."""

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include <vector>
+
 #include "bind.hpp"
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
@@ -90,6 +92,10 @@ void wrap_ik(py::module_& m) {
         }
         return out;
       }, py::arg("q"), "Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).")
+      .def("joint_lines", [](const Arm5& arm) {
+        std::vector<Multivector> v;
+        for (const auto& L : arm.joint_lines()) v.push_back(L.to_bivector().to_multivector());
+        return v; }, "The five joint axis lines at the home pose (IPNS line bivectors, eq 57).")
       .def("joint_points", [](const Arm5& arm, const py::object& qo) {
         darray q = checked(qo, "q");
         require_shape(q, {5}, "q", "(5,)");
@@ -207,6 +213,10 @@ void wrap_ik(py::module_& m) {
         }
         return out;
       }, py::arg("q"))
+      .def("joint_lines", [](const PanTilt& head) {
+        std::vector<Multivector> v;
+        for (const auto& L : head.joint_lines()) v.push_back(L.to_bivector().to_multivector());
+        return v; }, "The pan and tilt axis lines at the home pose (IPNS line bivectors).")
       .def("ik", [](const PanTilt& head, const py::object& po) {
         darray p = checked(po, "target");
         require_shape(p, {3}, "target", "(3,)");

@@ -177,3 +177,26 @@ def test_position_and_gripper_plane_the_5dof_case(rng):
         recovered += bool(len(r)) and np.abs(wrapped(r.solutions - q)).max(axis=1).min() < 1e-6
         assert all("#" in lab for lab in r.labels)
     assert recovered >= 195
+
+
+def test_arm_and_head_as_kinematic_chains(rng):
+    """Arm5.chain() / PanTilt.chain() are the same forward model as a cgakin.Chain:
+    equal poses, and the chain's line Jacobian (eq 71-73) equals finite differences
+    of the arm's own fk."""
+    from cgakin.ik import Arm5, PanTilt
+
+    for model, dof in ((Arm5(), 5), (PanTilt(), 2)):
+        chain = model.chain()
+        assert chain.dof == dof
+        lo, hi = np.asarray(model._core.lower), np.asarray(model._core.upper)
+        for _ in range(200):
+            q = rng.uniform(np.maximum(lo, -3), np.minimum(hi, 3))
+            assert np.allclose(chain.fk(q), model.fk(q), atol=1e-12)
+        q = rng.uniform(np.maximum(lo, -3), np.minimum(hi, 3))
+        J = chain.jacobian(q)
+        h = 1e-6
+        for j in range(dof):
+            dq = np.zeros(dof)
+            dq[j] = h
+            dT = (model.fk(q + dq) - model.fk(q - dq)) / (2 * h)
+            assert np.allclose(J[:3, j], dT[:3, 3], atol=1e-8)
