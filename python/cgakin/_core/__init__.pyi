@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import vision
-__all__: list[str] = ['Chain', 'E', 'I', 'IkResult', 'Multivector', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -367,6 +367,92 @@ class Chain:
         """
         Upper joint limits (dof,) (+inf if unbounded).
         """
+class Arm5Core:
+    """
+    Compiled core of cgakin.ik.Arm5 (use that class).
+    """
+    def __init__(self, d0: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, d1: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, d3: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any, upper: typing.Any) -> None:
+        ...
+    def entities(self, position: typing.Any, direction: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
+        ...
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).
+        """
+    def ik_batch(self, poses: typing.Any, match_plane: bool = True, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.bool], numpy.typing.NDArray[numpy.bool], numpy.typing.NDArray[numpy.int32]]:
+        ...
+    def ik_direction(self, position: typing.Any, direction: typing.Any, both_points: bool = True) -> tuple:
+        ...
+    def ik_plane(self, position: typing.Any, normal: typing.Any, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        ...
+    def ik_pose(self, pose: typing.Any, match_plane: bool = True, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        ...
+    def ik_position(self, position: typing.Any) -> tuple:
+        ...
+    def joint_lines(self) -> list[Multivector]:
+        """
+        The five joint axis lines at the home pose (IPNS line bivectors, eq 57).
+        """
+    def joint_points(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Rows p0, p1, p2, p_t at q.
+        """
+    def reachability(self, position: typing.Any) -> tuple[str, str]:
+        ...
+    @property
+    def d0(self) -> float:
+        ...
+    @property
+    def d1(self) -> float:
+        ...
+    @property
+    def d2(self) -> float:
+        ...
+    @property
+    def d3(self) -> float:
+        ...
+    @property
+    def h(self) -> float:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[list[float], "FixedSize(5)"]:
+        ...
+    @property
+    def r0(self) -> float:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[list[float], "FixedSize(5)"]:
+        ...
+class PanTiltCore:
+    """
+    Compiled core of cgakin.ik.PanTilt (use that class).
+    """
+    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any, upper: typing.Any) -> None:
+        ...
+    def entities(self, target: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
+        ...
+    def fk(self, q: typing.Any) -> typing.Any:
+        ...
+    def ik(self, target: typing.Any) -> tuple:
+        ...
+    def ik_batch(self, targets: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.bool], numpy.typing.NDArray[numpy.bool]]:
+        ...
+    def joint_lines(self) -> list[Multivector]:
+        """
+        The pan and tilt axis lines at the home pose (IPNS line bivectors).
+        """
+    @property
+    def d2(self) -> float:
+        ...
+    @property
+    def h(self) -> float:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        ...
+    @property
+    def upper(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        ...
 def _closest_points(arg0: Multivector, arg1: Multivector) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, bool]:
     ...
 def _decompose(X: Multivector, form: str = 'ipns') -> dict:
