@@ -83,6 +83,17 @@ def main():
         arm.ik(T[k])
     rows.append(("cgakin Arm5.ik (one pose, Python)", (time.perf_counter() - t0) / M, 1.0, M))
 
+    # cgakin's own numerical solver (damped least squares on the line Jacobian,
+    # joint limits, random restarts) on the same arm as a kinematics Chain.
+    chain = arm.chain()
+    n_dls = 2000
+    t0 = time.perf_counter()
+    succ = 0
+    for k in range(n_dls):
+        r = chain.ik(T[k], seed=k)
+        succ += bool(r.converged) and ok(arm, r.q, T[k])
+    rows.append(("cgakin Chain.ik (C++ DLS + restarts)", (time.perf_counter() - t0) / n_dls, succ / n_dls, n_dls))
+
     n_num = 200
     q0 = np.zeros(5) + 0.1
     t0 = time.perf_counter()
