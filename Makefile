@@ -66,7 +66,8 @@ test: build install data
 	$(VPY) -m pytest -q tests/python || status=1; \
 	exit $$status
 
-demo: build install
+demo: build install data
+	$(BUILD)/cgakin_demo
 	$(VPY) -m cgakin.tour
 
 bench: build install data

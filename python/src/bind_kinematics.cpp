@@ -133,24 +133,35 @@ double* out_array(const py::object& out, std::initializer_list<Py_intptr_t> shap
 py::object fk_single(const Chain& c, const py::object& q, const py::object& out);
 py::object jac_single(const Chain& c, const py::object& q, const py::object& out);
 
-py::array_t<double> fk_impl(const Chain& c, const darray& q) {
+/// A batch result: the caller's preallocated `out` (checked: writeable,
+/// C-contiguous float64 of exactly `shape`) or a new array.  Reusing `out`
+/// saves the page faults of a fresh result (about 0.05 us per 6x7 Jacobian).
+py::object batch_result(const py::object& out, std::initializer_list<Py_intptr_t> shape, double*& data) {
+  if ((data = out_array(out, shape))) return out;
+  std::vector<py::ssize_t> dims(shape.begin(), shape.end());
+  py::array_t<double> a(dims);
+  data = a.mutable_data();
+  return std::move(a);
+}
+
+py::object fk_impl(const Chain& c, const darray& q, const py::object& out = py::none()) {
   const py::ssize_t N = joint_batch(c, q);
   const std::size_t n = c.dof();
   if (N < 0) {
     py::array_t<double> T({4, 4});
     kin::motor_to_matrix(tip_motor_unchecked(c, q.data()), T.mutable_data());
-    return T;
+    return std::move(T);
   }
-  py::array_t<double> T({N, py::ssize_t(4), py::ssize_t(4)});
+  double* Tp;
+  py::object T = batch_result(out, {N, 4, 4}, Tp);
   const double* qp = q.data();
-  double* Tp = T.mutable_data();
   parallel_rows(c, N, [&](py::ssize_t i, ChainData&) {
     kin::motor_to_matrix(tip_motor_unchecked(c, qp + i * n), Tp + 16 * i);
   });
   return T;
 }
 
-py::array_t<double> jac_impl(const Chain& c, const darray& q) {
+py::object jac_impl(const Chain& c, const darray& q, const py::object& out = py::none()) {
   const py::ssize_t N = joint_batch(c, q);
   const py::ssize_t n = static_cast<py::ssize_t>(c.dof());
   if (N < 0) {
@@ -158,11 +169,11 @@ py::array_t<double> jac_impl(const Chain& c, const darray& q) {
     ChainData& data = local_data(c);
     forward_unchecked(c, data, q.data());
     frame_jacobian(c, data, J.mutable_data());
-    return J;
+    return std::move(J);
   }
-  py::array_t<double> J({N, py::ssize_t(6), n});
+  double* Jp;
+  py::object J = batch_result(out, {N, 6, n}, Jp);
   const double* qp = q.data();
-  double* Jp = J.mutable_data();
   parallel_rows(c, N, [&](py::ssize_t i, ChainData& data) {
     forward_unchecked(c, data, qp + i * n);
     frame_jacobian(c, data, Jp + 6 * n * i);
@@ -404,15 +415,17 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
       .def_property_readonly("home_pose", [](const Chain& ch) { return motor_matrix(ch.home_tip()); })
       .def("fk", &fk_single, py::arg("q"), py::arg("out") = py::none(),
            "Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.")
-      .def("fk_batch", [](const Chain& ch, const darray& q) {
+      .def("fk_batch", [](const Chain& ch, const darray& q, const py::object& out) {
         if (q.ndim() != 2) throw std::invalid_argument("Q: expected shape (N," + std::to_string(ch.dof()) + "), got " + shape_str(q));
-        return fk_impl(ch, q); }, py::arg("Q"), "Tip poses (N,4,4) of Q (N,dof); releases the GIL.")
+        return fk_impl(ch, q, out); }, py::arg("Q"), py::arg("out") = py::none(),
+           "Tip poses (N,4,4) of Q (N,dof); releases the GIL.\nout: optional (N,4,4) float64 array filled in place.")
       .def("jacobian", &jac_single, py::arg("q"), py::arg("out") = py::none(),
            "Frame Jacobian (6,dof) [linear; angular] at the tip, world axes (eq 71-73); (N,6,dof) for a batch.\n"
            "out: optional (6,dof) float64 array filled in place.")
-      .def("jacobian_batch", [](const Chain& ch, const darray& q) {
+      .def("jacobian_batch", [](const Chain& ch, const darray& q, const py::object& out) {
         if (q.ndim() != 2) throw std::invalid_argument("Q: expected shape (N," + std::to_string(ch.dof()) + "), got " + shape_str(q));
-        return jac_impl(ch, q); }, py::arg("Q"), "Frame Jacobians (N,6,dof) of Q (N,dof); releases the GIL.")
+        return jac_impl(ch, q, out); }, py::arg("Q"), py::arg("out") = py::none(),
+           "Frame Jacobians (N,6,dof) of Q (N,dof); releases the GIL.\nout: optional (N,6,dof) float64 array filled in place.")
       .def("point_jacobian", [](const Chain& ch, const darray& q, const py::object& x_tip) {
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         darray x = to_darray(x_tip, "x_tip");

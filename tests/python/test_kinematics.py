@@ -292,3 +292,16 @@ def test_ik_position_only_and_unreachable():
     assert r.converged and np.linalg.norm(chain.fk(r.q)[:3, 3] - target) < 1e-6
     far = chain.ik([5.0, 0, 0], position_only=True, max_attempts=2)
     assert not far.converged and far.position_error > 3
+
+
+def test_batch_out_arrays_are_filled_in_place(rng):
+    chain = Chain.from_urdf(str(DATA / "six_r.urdf"))
+    Q = rng.uniform(-2, 2, (3000, chain.dof))
+    T, J = np.empty((3000, 4, 4)), np.empty((3000, 6, chain.dof))
+    assert chain.fk_batch(Q, out=T) is T and chain.jacobian_batch(Q, out=J) is J
+    np.testing.assert_allclose(T, chain.fk_batch(Q), rtol=0, atol=0)
+    np.testing.assert_allclose(J, chain.jacobian_batch(Q), rtol=0, atol=0)
+    with pytest.raises(ValueError, match=r"\(3000,4,4\)"):
+        chain.fk_batch(Q, out=np.empty((3000, 4, 3)))
+    with pytest.raises(ValueError, match="float64"):
+        chain.jacobian_batch(Q, out=np.empty((3000, 6, chain.dof), np.float32))
