@@ -295,9 +295,10 @@ class Chain:
         """
         Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.
         """
-    def fk_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    def fk_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], out: typing.Any = None) -> typing.Any:
         """
         Tip poses (N,4,4) of Q (N,dof); releases the GIL.
+        out: optional (N,4,4) float64 array filled in place.
         """
     def ik(self, target: typing.Any, q0: typing.Any = None, position_only: bool = False, max_iterations: typing.SupportsInt | typing.SupportsIndex = 50, max_attempts: typing.SupportsInt | typing.SupportsIndex = 30, tol_position: typing.SupportsFloat | typing.SupportsIndex = 1e-06, tol_orientation: typing.SupportsFloat | typing.SupportsIndex = 1e-06, damping: typing.SupportsFloat | typing.SupportsIndex = 0.001, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> IkResult:
         """
@@ -310,9 +311,10 @@ class Chain:
         Frame Jacobian (6,dof) [linear; angular] at the tip, world axes (eq 71-73); (N,6,dof) for a batch.
         out: optional (6,dof) float64 array filled in place.
         """
-    def jacobian_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    def jacobian_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], out: typing.Any = None) -> typing.Any:
         """
         Frame Jacobians (N,6,dof) of Q (N,dof); releases the GIL.
+        out: optional (N,6,dof) float64 array filled in place.
         """
     def joint_poses(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
         """
