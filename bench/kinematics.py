@@ -79,6 +79,10 @@ def main():
             "fk batch N=1e5 (per item)": per_call(lambda: chain.fk_batch(Q), 3, 3) / nb,
             "jacobian batch N=1e5 (per item)": per_call(lambda: chain.jacobian_batch(Q), 3, 3) / nb,
         }
+        # the same into reused result arrays (no page faults of a fresh result)
+        T_all, J_all = np.empty((nb, 4, 4)), np.empty((nb, 6, chain.dof))
+        cg["fk batch (out=) (per item)"] = per_call(lambda: chain.fk_batch(Q, out=T_all), 3, 3) / nb
+        cg["jacobian batch (out=) (per item)"] = per_call(lambda: chain.jacobian_batch(Q, out=J_all), 3, 3) / nb
         peer = {}
         if pin is not None:
             model = pin.buildModelFromUrdf(str(path))
@@ -130,10 +134,14 @@ def main():
         pairs = [("fk single", "pin fk single"), ("fk single (out=)", "pin fk single"),
                  ("jacobian single", "pin jacobian single"), ("jacobian single (out=)", "pin jacobian single"),
                  ("fk batch N=1e5 (per item)", "pin fk batch loop (per item)"),
+                 ("fk batch (out=) (per item)", "pin fk batch loop (per item)"),
                  ("jacobian batch N=1e5 (per item)", "pin jacobian batch loop (per item)"),
+                 ("jacobian batch (out=) (per item)", "pin jacobian batch loop (per item)"),
                  ("fk single", "pygafro getEEMotor"), ("jacobian single", "pygafro getEEGeometricJacobian"),
                  ("fk batch N=1e5 (per item)", "pygafro fk loop (per item)"),
-                 ("jacobian batch N=1e5 (per item)", "pygafro jacobian loop (per item)")]
+                 ("fk batch (out=) (per item)", "pygafro fk loop (per item)"),
+                 ("jacobian batch N=1e5 (per item)", "pygafro jacobian loop (per item)"),
+                 ("jacobian batch (out=) (per item)", "pygafro jacobian loop (per item)")]
         for a, b in pairs:
             rows.append((name, a, cg[a], b, peer.get(b)))
         # IK: 1000 random reachable poses.
