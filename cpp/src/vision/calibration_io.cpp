@@ -12,6 +12,17 @@
 namespace cgakin {
 namespace {
 
+cv::FileStorage open_write(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::WRITE);
+  } catch (const cv::Exception& e) {
+    throw std::invalid_argument("cannot write calibration file '" + path + "': " + e.what());
+  }
+  if (!fs.isOpened()) throw std::invalid_argument("cannot write calibration file '" + path + "'");
+  return fs;
+}
+
 cv::FileStorage open_read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument("cannot open calibration file '" + path + "'");
@@ -131,13 +142,7 @@ StereoRig load_stereo_rig(const std::string& path, const std::string& extrinsics
 }
 
 void save_stereo_rig(const StereoRig& rig, const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::WRITE);
-  } catch (const cv::Exception& e) {
-    throw std::invalid_argument("cannot write calibration file '" + path + "': " + e.what());
-  }
-  if (!fs.isOpened()) throw std::invalid_argument("cannot write calibration file '" + path + "'");
+  cv::FileStorage fs = open_write(path);
   fs << "image_width" << rig.left().image_size().width << "image_height" << rig.left().image_size().height;
   fs << "M1" << cv::Mat(rig.left().K());
   write_vector(fs, "D1", rig.left().distortion());
@@ -156,13 +161,7 @@ Camera load_camera(const std::string& path) {
 }
 
 void save_camera(const Camera& camera, const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::WRITE);
-  } catch (const cv::Exception& e) {
-    throw std::invalid_argument("cannot write calibration file '" + path + "': " + e.what());
-  }
-  if (!fs.isOpened()) throw std::invalid_argument("cannot write calibration file '" + path + "'");
+  cv::FileStorage fs = open_write(path);
   fs << "image_width" << camera.image_size().width << "image_height" << camera.image_size().height;
   fs << "camera_matrix" << cv::Mat(camera.K());
   fs << "distortion_coefficients" << cv::Mat(camera.distortion(), true).reshape(1, 1);
