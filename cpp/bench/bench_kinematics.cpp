@@ -4,12 +4,14 @@
 // figures in DESIGN.md section 6 (FK 0.21 us, frame Jacobian 0.33 us).
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "cgakin/kinematics/batch.hpp"
 #include "cgakin/kinematics/chain.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/frames.hpp"
@@ -98,6 +100,48 @@ static void BM_ForwardPlusFrameJacobian(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ForwardPlusFrameJacobian)->Arg(0)->Arg(1)->ArgName("robot");
+
+// Batch kernels (SIMD across configurations, kinematics/batch.hpp), single
+// thread: 4096 random rows per iteration; the "per_item" counter is the time
+// per configuration, to compare with BM_TipPose4x4 / BM_ForwardPlusFrameJacobian.
+static std::vector<double> random_rows(const Chain& c, std::size_t rows, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::vector<double> Q;
+  Q.reserve(rows * c.dof());
+  for (std::size_t i = 0; i < rows; ++i)
+    for (double v : random_q(c, g)) Q.push_back(v);
+  return Q;
+}
+
+static void BM_TipPosesBatch(benchmark::State& st) {
+  const Chain& c = robot(static_cast<int>(st.range(0)));
+  const std::size_t rows = 4096;
+  const auto Q = random_rows(c, rows, 5);
+  std::vector<double> T(16 * rows);
+  for (auto _ : st) {
+    tip_poses_rows(c, Q.data(), 0, rows, T.data());
+    benchmark::DoNotOptimize(T.data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["per_item"] = benchmark::Counter(static_cast<double>(rows), benchmark::Counter::kIsIterationInvariantRate |
+                                                                           benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TipPosesBatch)->Arg(0)->Arg(1)->ArgName("robot")->Unit(benchmark::kMicrosecond);
+
+static void BM_FrameJacobiansBatch(benchmark::State& st) {
+  const Chain& c = robot(static_cast<int>(st.range(0)));
+  const std::size_t rows = 4096;
+  const auto Q = random_rows(c, rows, 6);
+  std::vector<double> J(6 * c.dof() * rows);
+  for (auto _ : st) {
+    frame_jacobians_rows(c, Q.data(), 0, rows, J.data());
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["per_item"] = benchmark::Counter(static_cast<double>(rows), benchmark::Counter::kIsIterationInvariantRate |
+                                                                           benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FrameJacobiansBatch)->Arg(0)->Arg(1)->ArgName("robot")->Unit(benchmark::kMicrosecond);
 
 static void BM_NumericalIk(benchmark::State& st) {
   const Chain& c = robot(static_cast<int>(st.range(0)));

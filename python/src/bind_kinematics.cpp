@@ -18,6 +18,7 @@
 #include "bind.hpp"
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
+#include "cgakin/kinematics/batch.hpp"
 #include "cgakin/kinematics/chain.hpp"
 #include "cgakin/kinematics/dh.hpp"
 #include "cgakin/kinematics/forward.hpp"
@@ -54,22 +55,18 @@ py::ssize_t joint_batch(const Chain& c, const darray& q, const char* what = "q")
   return q.ndim() == 1 ? -1 : q.shape(0);
 }
 
-/// Run f(i, data) for i in [0, N), without the GIL, on two threads if N is large.
+/// Run f(begin, end) over the rows [0, N) without the GIL: on two threads
+/// (halves) if N is large, else at once.
 template <class F>
-void parallel_rows(const Chain& c, py::ssize_t N, F f) {
+void parallel_ranges(py::ssize_t N, F f) {
   py::gil_scoped_release release;
-  auto run = [&](py::ssize_t a, py::ssize_t b) {
-    ChainData data(c);
-    for (py::ssize_t i = a; i < b; ++i) f(i, data);
-  };
-  const unsigned hw = std::thread::hardware_concurrency();
-  if (N < 2048 || hw < 2) {
-    run(0, N);
+  const std::size_t n = static_cast<std::size_t>(N);
+  if (N < 2048 || std::thread::hardware_concurrency() < 2) {
+    f(std::size_t(0), n);
     return;
   }
-  const py::ssize_t half = N / 2;
-  std::thread t([&] { run(half, N); });
-  run(0, half);
+  std::thread t([&] { f(n / 2, n); });
+  f(std::size_t(0), n / 2);
   t.join();
 }
 
@@ -126,7 +123,7 @@ double* out_array(const py::object& out, std::initializer_list<Py_intptr_t> shap
   for (auto it = shape.begin(); it != shape.end(); ++it) want += (it == shape.begin() ? "" : ",") + std::to_string(*it);
   const std::string got = py::isinstance<py::array>(out) ? shape_str(py::reinterpret_borrow<py::array>(out)) + " " +
                                                                py::str(py::reinterpret_borrow<py::array>(out).dtype()).cast<std::string>()
-                                                         : std::string(py::str(out.get_type()));
+                                                         : std::string(py::str(py::type::handle_of(out)));
   throw std::invalid_argument("out: expected a writeable C-contiguous float64 array of shape " + want + "), got " + got);
 }
 
@@ -146,7 +143,6 @@ py::object batch_result(const py::object& out, std::initializer_list<Py_intptr_t
 
 py::object fk_impl(const Chain& c, const darray& q, const py::object& out = py::none()) {
   const py::ssize_t N = joint_batch(c, q);
-  const std::size_t n = c.dof();
   if (N < 0) {
     py::array_t<double> T({4, 4});
     kin::motor_to_matrix(tip_motor_unchecked(c, q.data()), T.mutable_data());
@@ -155,9 +151,8 @@ py::object fk_impl(const Chain& c, const darray& q, const py::object& out = py::
   double* Tp;
   py::object T = batch_result(out, {N, 4, 4}, Tp);
   const double* qp = q.data();
-  parallel_rows(c, N, [&](py::ssize_t i, ChainData&) {
-    kin::motor_to_matrix(tip_motor_unchecked(c, qp + i * n), Tp + 16 * i);
-  });
+  // The SIMD kernels of kinematics/batch.hpp take whole ranges of rows.
+  parallel_ranges(N, [&](std::size_t a, std::size_t b) { tip_poses_rows(c, qp, a, b, Tp); });
   return T;
 }
 
@@ -174,10 +169,7 @@ py::object jac_impl(const Chain& c, const darray& q, const py::object& out = py:
   double* Jp;
   py::object J = batch_result(out, {N, 6, n}, Jp);
   const double* qp = q.data();
-  parallel_rows(c, N, [&](py::ssize_t i, ChainData& data) {
-    forward_unchecked(c, data, qp + i * n);
-    frame_jacobian(c, data, Jp + 6 * n * i);
-  });
+  parallel_ranges(N, [&](std::size_t a, std::size_t b) { frame_jacobians_rows(c, qp, a, b, Jp); });
   return J;
 }
 

@@ -103,8 +103,9 @@ def test_large_batch_uses_threads_and_matches_single(rng):
     Q = _random_q(chain, rng, 5000)  # above the two-thread threshold
     T, J = chain.fk_batch(Q), chain.jacobian_batch(Q)
     for i in (0, 1, 2499, 2500, 4999):
-        np.testing.assert_array_equal(T[i], chain.fk(Q[i]))
-        np.testing.assert_array_equal(J[i], chain.jacobian(Q[i]))
+        # The batch calls run SIMD across configurations: equal up to rounding.
+        np.testing.assert_allclose(T[i], chain.fk(Q[i]), rtol=0, atol=1e-13)
+        np.testing.assert_allclose(J[i], chain.jacobian(Q[i]), rtol=0, atol=1e-13)
     np.testing.assert_array_equal(chain.fk(Q), T)  # batch in, batch out
 
 
