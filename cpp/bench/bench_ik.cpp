@@ -64,6 +64,21 @@ void BM_Arm5_IkDirection_16Branches(benchmark::State& st) {
 }
 BENCHMARK(BM_Arm5_IkDirection_16Branches);
 
+// The 5-DOF case (96-101): position and gripper plane, the tool direction free.
+void BM_Arm5_IkPositionPlane(benchmark::State& st) {
+  const Arm5 arm;
+  const auto T = arm_targets(arm, 1024);
+  Arm5Result r;
+  size_t i = 0;
+  for (auto _ : st) {
+    const auto& P = T[i++ & 1023];
+    const double pt[3] = {P[3], P[7], P[11]}, n[3] = {P[0], P[4], P[8]};
+    arm.ik_position_plane(pt, n, r);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_Arm5_IkPositionPlane);
+
 void BM_Arm5_Fk(benchmark::State& st) {
   const Arm5 arm;
   double q[5] = {0.1, 0.2, 0.3, 0.4, 0.5}, T[16];

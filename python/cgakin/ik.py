@@ -157,10 +157,13 @@ class Arm5:
           gripper plane parallel to pi_t (only its normal is used) and the tool
           direction in it free.  The paper's pi_j (99-101) is exact only when the
           normal of pi_t lies in the arm plane, so the condition "l_2 meets j_z" is
-          solved on z_t instead (root bracketing + bisection, each root verified);
-          labels carry the root number ("front/up/near/+#2").  Measured: the original
-          joint vector of 99.6 % of random fk poses is recovered; the misses are
-          near-straight elbows at the edge of reach.
+          solved on z_t instead: squared and multiplied over both shoulders it is a
+          trigonometric polynomial of degree 10 in the angle of p2 on z_t, whose real
+          roots are isolated by a certified interval scan (near-coincident roots and
+          p2 near l_y re-examined on the well-scaled per-shoulder factor), each root
+          polished and verified; labels carry the root number ("front/up/near/+#2").
+          Measured: the original joint vector of every one of 4 x 100 000 random fk
+          poses is among the answers.
         """
         t = np.asarray(target, dtype=float)
         if t.shape == (4, 4):

@@ -149,13 +149,17 @@ TEST(IkArm5, RoundTrip100kPoses) {
 }
 
 TEST(IkArm5, PositionAndGripperPlaneThe5DofCase) {
-  // (96)-(101): p_t and pi_t only; the tool direction in pi_t is free.
+  // (96)-(101): p_t and pi_t only; the tool direction in pi_t is free.  100 000 random
+  // joint vectors (fixed seed): every answer reaches p_t with the gripper plane pi_t,
+  // and the original joint vector is among the answers.
   const Arm5 arm;
   Arm5Result r;
+  std::mt19937_64 g(20070101);
   int found = 0, total = 0;
-  const int N = 2000;
+  const int N = 100000;
   for (int i = 0; i < N; ++i) {
-    const auto q = random_q(arm);
+    std::array<double, 5> q;
+    for (int j = 0; j < 5; ++j) q[j] = std::uniform_real_distribution<double>(arm.lower()[j], arm.upper()[j])(g);
     double T[16];
     arm.fk(q.data(), T);
     const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
@@ -166,13 +170,48 @@ TEST(IkArm5, PositionAndGripperPlaneThe5DofCase) {
       expect_reaches(arm, r.q[k], pt, nullptr, 1.0, n, 1e-9);  // position and gripper plane
       contains = contains || same_angles(r.q[k], q, 1e-6);
     }
+    if (!contains) std::printf("[ plane case miss: q = %.17g %.17g %.17g %.17g %.17g ]\n", q[0], q[1], q[2], q[3], q[4]);
     found += contains;
     if (HasFailure()) break;
   }
-  // bracketing on 96 samples may miss a root next to where a branch ends: allow 0.5 %
-  EXPECT_GE(found, N - N / 200) << "original q recovered in " << found << " of " << N;
+  // Measured: 0 misses here and for three other seeds of 100 000 each.
+  EXPECT_EQ(found, N) << "original q recovered in " << found << " of " << N;
   std::printf("[ 5-DOF plane case: original q recovered in %d of %d poses ]\n", found, N);
   EXPECT_GT(total, 2 * N);
+}
+
+TEST(IkArm5, PositionAndGripperPlaneNearStraightElbowAndBaseAxis) {
+  // Poses that earlier versions missed: near-straight elbows at the edge of reach, p2
+  // within millimetres (down to 35 um) of l_y, and theta_4 ~ 0 / pi (clusters of up
+  // to four roots within 3e-4 rad, below the rounding floor of the product F).
+  const Arm5 arm;
+  const std::array<double, 5> Q[] = {
+      {0.29065047440105696, 0.94061982387329657, -0.0034614242478427926, 2.9364209042327385, -0.05989140511891744},
+      {-3.0587048481909114, 0.17659883825079548, -0.0035444092836489638, -0.068902214563157926, 0.21206844136453507},
+      {1.6587278148318783, -0.55889315537630613, 0.7824965951534617, -0.11391710155273715, 0.11707471435509254},
+      {-0.96279309497939725, -0.22006115182994712, 0.00063766704337853142, 2.481215141080523, 0.70491423159461597},
+      {0.52527140582472676, -1.4462248022163802, 0.32646258810020568, -3.1414748230278251, -0.3679618916070555},
+      {-0.99681642456677899, 0.3800456314381051, -1.8832039265534934, 0.0093937964260031315, -2.2568532805927086},
+      {1.6242293600069306, -0.3081943914027383, 0.22341972586991865, 0.91475772696087798, -0.11978325687617941},
+      {-2.841626451335014, -0.77895599553994177, 1.2103942215188024, 3.1381670801466273, -2.335075433650518},
+      {-0.7874882710152703, 0.19444368078125426, -2.1121748725546077, 0.00059857459988878106, -0.37681508071356412},
+      {1.8306792014029236, 0.29982667465004753, -2.3351303002327954, -0.34749112964320306, 2.1206704255349984},
+      {-2.1092207830321574, -1.3698807240249102, 2.312118845910887, -0.04574426020987106, -0.69524162916359422},
+      {-0.49782183937919144, 0.19043693509981488, -1.887114846082115, 3.1413399525197239, 1.2452636826390415},
+      {-1.2282303323119166, -0.70678125099423872, 1.3404818960625047, 0.00040169665984940482, 1.0198605072550941}};
+  Arm5Result r;
+  for (const auto& q : Q) {
+    double T[16];
+    arm.fk(q.data(), T);
+    const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
+    arm.ik_position_plane(pt, n, r);
+    bool contains = false;
+    for (int k = 0; k < r.count; ++k) {
+      expect_reaches(arm, r.q[k], pt, nullptr, 1.0, n, 1e-9);
+      contains = contains || same_angles(r.q[k], q, 1e-6);
+    }
+    EXPECT_TRUE(contains) << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4];
+  }
 }
 
 TEST(IkArm5, AllSixteenBranchesOfALineAreDistinctAndValid) {

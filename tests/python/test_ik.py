@@ -166,7 +166,7 @@ def test_position_and_gripper_plane_the_5dof_case(rng):
     """(96)-(101): p_t and the gripper plane only; every answer has that plane."""
     arm = Arm5()
     recovered = 0
-    Q = random_q(arm, rng, 200)
+    Q = random_q(arm, rng, 2000)
     for q in Q:
         T = arm.fk(q)
         r = arm.ik(T[:3, 3], plane=T[:3, 0])
@@ -176,7 +176,8 @@ def test_position_and_gripper_plane_the_5dof_case(rng):
             assert abs(abs(F[:3, 0] @ T[:3, 0]) - 1) < 1e-9
         recovered += bool(len(r)) and np.abs(wrapped(r.solutions - q)).max(axis=1).min() < 1e-6
         assert all("#" in lab for lab in r.labels)
-    assert recovered >= 195
+    # the C++ test measures 0 misses in 100 000 poses
+    assert recovered == len(Q)
 
 
 def test_arm_and_head_as_kinematic_chains(rng):

@@ -556,12 +556,7 @@ unsigned Arm5::plane_residuals(const double p2[3], const double pt[3], const dou
   return valid;
 }
 
-void Arm5::ik_position_plane(const double pt[3], const double normal[3], Arm5Result& out, double plane_tol) const {
-  require_finite(pt, 3, "target position");
-  require_finite(normal, 3, "plane normal");
-  const double nn = std::sqrt(dot3(normal, normal));
-  if (!(nn > 1e-12)) throw std::invalid_argument("plane normal must be a non-zero vector, got norm " + std::to_string(nn));
-  const double n[3] = {normal[0] / nn, normal[1] / nn, normal[2] / nn};
+void Arm5::ik_position_plane_scan(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const {
   // z_t = S_t ^ pi_t (97): centre p_t, radius d3, in the plane spanned by e_a, e_b.
   double ea[3], eb[3];
   {
@@ -660,6 +655,459 @@ void Arm5::ik_position_plane(const double pt[3], const double normal[3], Arm5Res
         if (ge[c] == 0.0 || (ge[c] < 0.0) != (g_in < 0.0)) refine_and_solve(c, v0 ? phi0 : phi1, g_in, in);
       }
     }
+  finish_limits(out);
+  const Verdict v = position_verdict(r0_, h_, d0_, d1_, d2_, d3_, pt);
+  if (out.count == 0) {
+    out.reach = Reach::unreachable;
+    out.reason = v.reach == Reach::unreachable ? v.reason : ReachReason::orientation_not_reachable;
+  } else {
+    out.reach = v.reach == Reach::unreachable ? Reach::tangent : v.reach;
+    out.reason = v.reach == Reach::unreachable ? ReachReason::touches_outer_sphere : v.reason;
+  }
+}
+
+namespace {
+// The 5-DOF condition as a trigonometric polynomial (see ik_position_plane).
+constexpr int kPlaneDeg = 10;       // its degree in phi (derived below, checked by the tests)
+constexpr int kPlaneSamples = 32;   // > 2 kPlaneDeg: the DFT of the samples is exact
+constexpr int kPlaneGrid = 128;     // the certified scan starts on this grid
+struct PlaneTrig {
+  double c[kPlaneGrid], s[kPlaneGrid];
+  PlaneTrig() noexcept {
+    for (int j = 0; j < kPlaneGrid; ++j) {
+      c[j] = std::cos(2.0 * kPi * j / kPlaneGrid);
+      s[j] = std::sin(2.0 * kPi * j / kPlaneGrid);
+    }
+  }
+};
+const PlaneTrig& plane_trig() noexcept {
+  static const PlaneTrig t;
+  return t;
+}
+}  // namespace
+
+void Arm5::ik_position_plane(const double pt[3], const double normal[3], Arm5Result& out, double plane_tol) const {
+  require_finite(pt, 3, "target position");
+  require_finite(normal, 3, "plane normal");
+  const double nn = std::sqrt(dot3(normal, normal));
+  if (!(nn > 1e-12)) throw std::invalid_argument("plane normal must be a non-zero vector, got norm " + std::to_string(nn));
+  const double n[3] = {normal[0] / nn, normal[1] / nn, normal[2] / nn};
+  // z_t = S_t ^ pi_t (97): p2(phi) = p_t + d3 (cos phi e_a + sin phi e_b), e_a, e_b an
+  // orthonormal basis of pi_t; the tool direction is t = -(cos phi e_a + sin phi e_b).
+  double ea[3], eb[3];
+  {
+    const double helper[3] = {std::abs(n[0]) < 0.9 ? 1.0 : 0.0, std::abs(n[0]) < 0.9 ? 0.0 : 1.0, 0.0};
+    cross3(n, helper, ea);
+    const double na = 1.0 / std::sqrt(dot3(ea, ea));
+    for (double& v : ea) v *= na;
+    cross3(n, ea, eb);
+  }
+  auto wrist_point = [&](double phi, double p2[3]) {
+    const double c = std::cos(phi), s = std::sin(phi);
+    for (int i = 0; i < 3; ++i) p2[i] = pt[i] + d3_ * (c * ea[i] + s * eb[i]);
+  };
+  // The condition without square roots.  In the arm plane of shoulder sigma (meridian
+  // coordinates, u_b = sigma u): D = p2 - p0 = (sigma rho - r0, y2 - h), |D|^2 (p2 - p1)
+  // = P D - eps sqrt(Q) D_perp with P = (|D|^2 - d1^2 + d2^2)/2, Q = d2^2 |D|^2 - P^2 (85).
+  // The wrist axis l_2 x l_t lies in pi_t iff l_2 . k = 0, k = s e_a - c e_b = n x t;
+  // times rho: l_2 . g = 0 with g = (sigma A, k_y rho), A = p2_x k_x + p2_z k_z.
+  // Squaring away eps: e_sigma = P^2 (D.g)^2 - Q (D_perp.g)^2 = 0.  e_{-sigma}(rho) =
+  // e_sigma(-rho), so F = e_+ e_- is even in rho, a polynomial in (cos phi, sin phi):
+  // by degree counting at most 20, in fact 10 (checked numerically when this was written:
+  // a 128-point DFT of F over random poses has coefficients beyond 10 at rounding level).
+  // Lengths are scaled by 1/L (dimensionless F).
+  const double L = d0_ + d1_ + d2_ + d3_ + std::sqrt(dot3(pt, pt)), iL = 1.0 / L;
+  const double r0 = r0_ * iL, hh0 = h_ * iL, d1 = d1_ * iL, d2 = d2_ * iL, d3 = d3_ * iL;
+  const double P0[3] = {pt[0] * iL, pt[1] * iL, pt[2] * iL};
+  auto condition = [&](double c, double s, double& mag) {
+    double p2[3], k[3];
+    for (int i = 0; i < 3; ++i) {
+      p2[i] = P0[i] + d3 * (c * ea[i] + s * eb[i]);
+      k[i] = s * ea[i] - c * eb[i];
+    }
+    const double rho = norm2d(p2[0], p2[2]);
+    const double A = p2[0] * k[0] + p2[2] * k[2], Bg = k[1] * rho;
+    double F = 1.0;
+    mag = 1.0;
+    for (int sh = 0; sh < 2; ++sh) {
+      const double sg = sh ? -1.0 : 1.0;
+      const double ds = sg * rho - r0, dy = p2[1] - hh0, D2 = ds * ds + dy * dy;
+      const double P = 0.5 * (D2 - d1 * d1 + d2 * d2), Q = d2 * d2 * D2 - P * P;
+      const double g0 = sg * A;
+      const double Dg = ds * g0 + dy * Bg, Dpg = -dy * g0 + ds * Bg;
+      const double t1 = P * P * Dg * Dg, t2 = Q * Dpg * Dpg;
+      F *= t1 - t2;
+      mag *= t1 + std::abs(t2) + 1e-300;
+    }
+    return F;
+  };
+  const PlaneTrig& T = plane_trig();
+  // Fourier coefficients of F from 32 samples (exact for degree 10 up to rounding).
+  double Fs[kPlaneSamples], mag_max = 0.0;
+  constexpr int stride = kPlaneGrid / kPlaneSamples;
+  for (int j = 0; j < kPlaneSamples; ++j) {
+    double mag;
+    Fs[j] = condition(T.c[stride * j], T.s[stride * j], mag);
+    mag_max = std::max(mag_max, mag);
+  }
+  double ca[kPlaneDeg + 1], cb[kPlaneDeg + 1], S = 0.0;
+  for (int k = 0; k <= kPlaneDeg; ++k) {
+    double sa = 0.0, sb = 0.0;
+    for (int j = 0; j < kPlaneSamples; ++j) {
+      const int idx = (k * stride * j) & (kPlaneGrid - 1);
+      sa += Fs[j] * T.c[idx];
+      sb += Fs[j] * T.s[idx];
+    }
+    const double w = (k ? 2.0 : 1.0) / kPlaneSamples;
+    ca[k] = sa * w;
+    cb[k] = k ? sb * w : 0.0;
+    const double ck = norm2d(ca[k], cb[k]);
+    S += ck;
+  }
+  const double sin_tol = std::sin(plane_tol);
+  if (!(S > 1e-11 * mag_max)) {
+    // F vanishes identically (to rounding): the condition holds on whole arcs of z_t
+    // (e.g. p_t on l_y with a symmetric plane).  No finite root set exists; fall back to
+    // the sampled search of the individual branch residuals.
+    ik_position_plane_scan(pt, n, out, plane_tol);
+    return;
+  }
+  const double epsF = 4e-15 * (mag_max + S);  // rounding of F and of its coefficients
+  auto eval = [&](double phi, double& f, double& df) {
+    const double c1 = std::cos(phi), s1 = std::sin(phi);
+    double ck = 1.0, sk = 0.0;
+    f = ca[0];
+    df = 0.0;
+    for (int k = 1; k <= kPlaneDeg; ++k) {
+      const double c2 = ck * c1 - sk * s1;
+      sk = sk * c1 + ck * s1;
+      ck = c2;
+      f += ca[k] * ck + cb[k] * sk;
+      df += k * (cb[k] * ck - ca[k] * sk);
+    }
+  };
+  // Certified scan.  On [m - r, m + r], Taylor's theorem with the remainder bound
+  // |F^(4)| <= M4 = sum k^4 |c_k| gives |F - F(m)| <= |F'(m)| r + |F''(m)| r^2/2 +
+  // |F^(3)(m)| r^3/6 + M4 r^4/24, and the like for F'.  An interval where the first
+  // bound is below |F(m)| - epsF has no root; where the bound for F' is below |F'(m)|, F
+  // is monotone and has a root iff its end values differ in sign (then refined by
+  // safeguarded Newton).  Other intervals are halved.  Below w_min the point of least
+  // |F| is a candidate (a double root, or two roots closer than w_min).  Where F is at
+  // its rounding floor (epsF, including the rounding of the derivatives) or the budget
+  // is spent, the interval becomes a "leaf" window decided on the well-scaled factors
+  // below.  So every real root of F is bracketed, a candidate, or inside a leaf window.
+  constexpr double two_pi = 2.0 * kPi, h = two_pi / kPlaneGrid, w_min = 1e-9;
+  double M4 = 0.0;
+  for (int k = 1; k <= kPlaneDeg; ++k) M4 += k * k * k * k * norm2d(ca[k], cb[k]);
+  double cand[256], cand_half[256];
+  bool cand_leaf[256];
+  int ncand = 0;
+  bool overflow = false;
+  auto emit = [&](double phi, bool leaf = false, double half = 0.03, double r = 0.0) {
+    if (leaf)  // a leaf already inside the window of an earlier leaf adds nothing
+      for (int i = 0; i < ncand; ++i)
+        if (cand_leaf[i] && std::abs(wrap_angle(cand[i] - phi)) + r <= 0.9 * cand_half[i]) return;
+    for (int i = 0; i < ncand; ++i)
+      if (cand_leaf[i] == leaf && std::abs(wrap_angle(cand[i] - phi)) < 1e-8) return;
+
+    if (ncand < 256) {
+      cand_leaf[ncand] = leaf;
+      cand_half[ncand] = half;
+      cand[ncand++] = phi;
+    } else {
+      overflow = true;
+    }
+  };
+  auto eval2 = [&](double phi, double& f, double& d1f, double& d2f, double& d3f) {
+    const double c1 = std::cos(phi), s1 = std::sin(phi);
+    double ck = 1.0, sk = 0.0;
+    f = ca[0];
+    d1f = d2f = d3f = 0.0;
+    for (int k = 1; k <= kPlaneDeg; ++k) {
+      const double c2 = ck * c1 - sk * s1;
+      sk = sk * c1 + ck * s1;
+      ck = c2;
+      const double v = ca[k] * ck + cb[k] * sk, w = cb[k] * ck - ca[k] * sk;
+      f += v;
+      d1f += k * w;
+      d2f -= k * k * v;
+      d3f -= k * k * k * w;
+    }
+  };
+  auto refine = [&](double a, double fa, double b, double fb) {  // one simple root, F monotone
+    double x = (std::abs(fa) < std::abs(fb)) ? a : b;
+    for (int it = 0; it < 60 && b - a > 4e-16 * two_pi; ++it) {
+      double fx, dx;
+      eval(x, fx, dx);
+      if (fx == 0.0) break;
+      if ((fx < 0.0) == (fa < 0.0)) { a = x; fa = fx; } else { b = x; fb = fx; }
+      double xn = x - fx / dx;
+      if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
+      if (std::abs(xn - x) < 1e-15) { x = xn; break; }
+      x = xn;
+    }
+    double fx, dx;
+    eval(x, fx, dx);
+    // F changing by less than ~its rounding over 1e-3 rad: other roots may hide next to
+    // this one below the rounding floor; examine G_sigma around it as well.
+    emit(x, std::abs(dx) * 1e-3 < 16.0 * epsF, 0.03, 0.0);
+  };
+  struct Iv { double a, fa, b, fb; };
+  Iv stack[256];
+  int top = 0, nodes = 0;
+  double gf[kPlaneGrid + 1];
+  for (int j = 0; j < kPlaneGrid; j += 2) {
+    double f = ca[0];
+    for (int k = 1; k <= kPlaneDeg; ++k) {
+      const int idx = (k * j) & (kPlaneGrid - 1);
+      f += ca[k] * T.c[idx] + cb[k] * T.s[idx];
+    }
+    gf[j] = f;
+  }
+  gf[kPlaneGrid] = gf[0];
+  for (int j = 0; j < kPlaneGrid && !overflow; j += 2) {
+    if (gf[j] == 0.0) emit(h * j);
+    stack[top++] = {h * j, gf[j], h * (j + 2), gf[j + 2]};
+    while (top > 0) {
+      const Iv I = stack[--top];
+      const double w = I.b - I.a, r = 0.5 * w, m = I.a + r;
+      double fm, f1, f2, f3;
+      eval2(m, fm, f1, f2, f3);
+      ++nodes;
+      // (the rounding of F', F'' from the coefficients is ~k epsF, k^2 epsF, k <= 10)
+      const double spread = std::abs(f1) * r + (std::abs(f2) * 0.5 + (std::abs(f3) / 6.0 + M4 * r / 24.0) * r) * r * r +
+                            epsF * (10.0 * r + 50.0 * r * r + 170.0 * r * r * r);
+      if (std::abs(fm) - epsF > spread) continue;
+      if (std::abs(fm) + spread <= 2.0 * epsF) {  // F is at its rounding floor on all of [a, b]
+        emit(m, true, std::max(0.03, r), r);
+        continue;
+      }
+      if (std::abs(f1) - 10.0 * epsF > (std::abs(f2) + 100.0 * epsF + (0.5 * (std::abs(f3) + 1000.0 * epsF) + M4 * r / 6.0) * r) * r) {
+        if (std::abs(I.fa) <= epsF || std::abs(I.fb) <= epsF) {
+        emit(m, true, std::max(0.03, r), r);  // the end signs are rounding: decide on G_sigma
+        } else if ((I.fa < 0.0) != (I.fb < 0.0)) {
+          refine(I.a, I.fa, I.b, I.fb);
+        }
+        continue;
+      }
+      if (w < w_min) {  // a double root of F, or two roots closer than w_min
+        const double fmin = std::min({std::abs(I.fa), std::abs(I.fb), std::abs(fm)});
+        emit(fmin == std::abs(fm) ? m : (fmin == std::abs(I.fa) ? I.a : I.b));
+        continue;
+      }
+      if (top + 2 > 256 || nodes > 4000) {  // budget spent (F squashed near l_y): decide on G_sigma
+        emit(m, true, std::max(0.03, r), r);
+        continue;
+      }
+      stack[top++] = {m, fm, I.b, I.fb};
+      stack[top++] = {I.a, I.fa, m, fm};
+    }
+  }
+  if (overflow) {  // not expected (more than 64 candidates or 4000 halvings); stay complete by sampling
+    ik_position_plane_scan(pt, n, out, plane_tol);
+    return;
+  }
+  // Each candidate: polish the branch residuals that vanish there with Newton steps on
+  // the unsquared condition (plane_residuals), then steps 2-5 keep the branches whose
+  // gripper plane is pi_t within plane_tol.
+  out.count = 0;
+  int roots = 0, rejected = 0;
+  bool singular = false;
+  auto solve_at = [&](double phi) {
+    double p2[3];
+    wrist_point(phi, p2);
+    Arm5Result one;
+    one.count = 0;
+    solve_from_wrist(p2, pt, 0u, n, sin_tol, one, singular, rejected);
+    if (one.count == 0) return;
+    ++roots;
+    for (int i = 0; i < one.count && out.count < Arm5Result::max_solutions; ++i) {
+      bool dup = false;
+      for (int j = 0; j < out.count && !dup; ++j) {
+        double d = 0;
+        for (int q = 0; q < 5; ++q) d = std::max(d, std::abs(wrap_angle(out.q[j][q] - one.q[i][q])));
+        dup = d < 1e-9;
+      }
+      if (dup) continue;
+      out.q[out.count] = one.q[i];
+      out.branch[out.count++] = one.branch[i] | (static_cast<unsigned>(roots) << 4);
+    }
+  };
+  // Leaf candidates lie where |F| is at its rounding floor.  F carries a factor ~rho^4
+  // (g = rho (sigma u.k, k_y)), so near the base axis that floor hides roots, and so do
+  // clusters of near-coincident roots (theta_4 ~ 0 / pi).  There each shoulder's factor
+  // with rho^2 divided out, G_sigma = e_sigma / rho^2 (F / rho^4 = G_+ G_-, same signs),
+  // is evaluated directly -- well scaled, and with half the roots of the product -- on a
+  // window around the candidate; its sign changes and local minima of |G_sigma| join
+  // the candidates.
+  auto Gs = [&](double phi, int sh) {
+    const double c = std::cos(phi), s = std::sin(phi);
+    double p2[3], k[3];
+    for (int i = 0; i < 3; ++i) {
+      p2[i] = P0[i] + d3 * (c * ea[i] + s * eb[i]);
+      k[i] = s * ea[i] - c * eb[i];
+    }
+    const double rho = norm2d(p2[0], p2[2]);
+    const double al = rho > 0.0 ? (p2[0] * k[0] + p2[2] * k[2]) / rho : 0.0;
+    const double sg = sh ? -1.0 : 1.0;
+    const double ds = sg * rho - r0, dy = p2[1] - hh0, D2 = ds * ds + dy * dy;
+    const double P = 0.5 * (D2 - d1 * d1 + d2 * d2), Q = d2 * d2 * D2 - P * P;
+    const double g0 = sg * al, g1 = k[1];
+    const double Dg = ds * g0 + dy * g1, Dpg = -dy * g0 + ds * g1;
+    return P * P * Dg * Dg - Q * Dpg * Dpg;
+  };
+  // Multi-scale sampling of G_sigma on [a, b]: sign changes are bisected; a local minimum of |G|
+  // without a sign change (roots closer than the samples, or a double root) is sampled
+  // again 16 times finer, down to 4 levels, then its extremum is found by golden section.
+  auto explore = [&](auto&& self, double lo0, double hi0, int depth, int sh) -> void {
+    auto G = [&](double phi) { return Gs(phi, sh); };
+    constexpr int W0 = 480, W1 = 16;
+    const int W = depth ? W1 : W0;
+    double xs[W0 + 1], gs[W0 + 1];
+    for (int j = 0; j <= W; ++j) {
+      xs[j] = lo0 + (hi0 - lo0) * j / W;
+      gs[j] = G(xs[j]);
+    }
+    for (int j = 0; j < W; ++j) {
+      if (gs[j] == 0.0) emit(xs[j]);
+      if ((gs[j] < 0.0) != (gs[j + 1] < 0.0) && gs[j] != 0.0 && gs[j + 1] != 0.0) {
+        if (depth < 4) {  // an odd number of roots: look finer before bisecting
+          self(self, xs[j], xs[j + 1], depth + 1, sh);
+          continue;
+        }
+        double a = xs[j], b = xs[j + 1], ga = gs[j];
+        for (int it = 0; it < 60 && b - a > 1e-15; ++it) {
+          const double mid = 0.5 * (a + b), gm = G(mid);
+          if ((gm < 0.0) == (ga < 0.0)) { a = mid; ga = gm; } else { b = mid; }
+        }
+        emit(0.5 * (a + b));
+      } else if (j > 0 && std::abs(gs[j]) <= std::abs(gs[j - 1]) && std::abs(gs[j]) <= std::abs(gs[j + 1])) {
+        if (depth < 4) {
+          self(self, xs[j - 1], xs[j + 1], depth + 1, sh);
+          continue;
+        }
+        if ((gs[j - 1] < 0.0) != (gs[j] < 0.0)) continue;
+        const double sg = gs[j] < 0.0 ? -1.0 : 1.0;
+        double lo = xs[j - 1], hi = xs[j + 1];
+        constexpr double gr = 0.6180339887498949;
+        double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1 = sg * G(x1), g2 = sg * G(x2);
+        for (int it = 0; it < 60 && hi - lo > 1e-14; ++it) {
+          if (g1 < g2) { hi = x2; x2 = x1; g2 = g1; x1 = hi - gr * (hi - lo); g1 = sg * G(x1); }
+          else { lo = x1; x1 = x2; g1 = g2; x2 = lo + gr * (hi - lo); g2 = sg * G(x2); }
+          if (g1 < 0.0 || g2 < 0.0) break;
+        }
+        const double xm = g1 < g2 ? x1 : x2, gm = std::min(g1, g2);
+        if (gm < 0.0) {
+          for (int side = 0; side < 2; ++side) {
+            double a = side ? xm : xs[j - 1], b = side ? xs[j + 1] : xm;
+            double ga = sg * G(a);
+            for (int it = 0; it < 60 && b - a > 1e-15; ++it) {
+              const double mid = 0.5 * (a + b), gmid = sg * G(mid);
+              if ((gmid < 0.0) == (ga < 0.0)) { a = mid; ga = gmid; } else { b = mid; }
+            }
+            emit(0.5 * (a + b));
+          }
+        } else {
+          emit(xm);
+        }
+      }
+    }
+  };
+  {
+    const int n0 = ncand;
+    double done_c[16], done_h[16];
+    int ndone = 0;
+    for (int i = 0; i < n0 && !overflow; ++i) {
+      if (!cand_leaf[i]) continue;
+      bool covered = false;  // leaves come in runs: one window serves a whole run
+      for (int d = 0; d < ndone && !covered; ++d)
+        covered = std::abs(wrap_angle(cand[i] - done_c[d])) < 0.5 * done_h[d];
+      if (covered) continue;
+      if (ndone < 16) {
+        done_c[ndone] = cand[i];
+        done_h[ndone++] = cand_half[i];
+      }
+      for (int sh = 0; sh < 2; ++sh) explore(explore, cand[i] - cand_half[i], cand[i] + cand_half[i], 0, sh);
+    }
+  }
+  // Every candidate is then re-located on the factor G_sigma that vanishes there, whose
+  // rounding is not scaled by rho^4: a sign-change bracket is grown around it and
+  // refined by the Illinois method.
+  for (int i = 0; i < ncand; ++i) {
+    const double x0 = cand[i];
+    const int sh = std::abs(Gs(x0, 0)) * std::abs(Gs(x0 + 1e-3, 1)) < std::abs(Gs(x0, 1)) * std::abs(Gs(x0 + 1e-3, 0)) ? 0 : 1;
+    auto G = [&](double phi) { return Gs(phi, sh); };
+    double a = x0, b = x0, ga = G(x0), gb = ga;
+    if (ga == 0.0) continue;
+    bool bracket = false;
+    for (double dl = 1e-11; dl < 2e-2 && !bracket; dl *= 4.0) {
+      a = x0 - dl;
+      b = x0 + dl;
+      ga = G(a);
+      gb = G(b);
+      const double g0 = G(x0);
+      if ((ga < 0.0) != (g0 < 0.0)) { b = x0; gb = g0; bracket = true; }
+      else if ((gb < 0.0) != (g0 < 0.0)) { a = x0; ga = g0; bracket = true; }
+    }
+    if (!bracket) continue;  // a double root of G (or none): keep the candidate as it is
+    int side = 0;
+    for (int it = 0; it < 80 && b - a > 1e-15; ++it) {
+      double x = (a * gb - b * ga) / (gb - ga);
+      if (!(x > a && x < b)) x = 0.5 * (a + b);
+      const double gx = G(x);
+      if (gx == 0.0) { a = b = x; break; }
+      if ((gx < 0.0) == (ga < 0.0)) {
+        a = x; ga = gx;
+        if (side == -1) gb *= 0.5;
+        side = -1;
+      } else {
+        b = x; gb = gx;
+        if (side == 1) ga *= 0.5;
+        side = 1;
+      }
+    }
+    cand[i] = 0.5 * (a + b);
+  }
+  if (overflow) {
+    ik_position_plane_scan(pt, n, out, plane_tol);
+    return;
+  }
+  std::sort(cand, cand + ncand);
+  ncand = static_cast<int>(std::unique(cand, cand + ncand, [](double x, double y) { return std::abs(x - y) < 1e-13; }) - cand);
+  for (int i = 0; i < ncand; ++i) {
+    const double phi0 = cand[i];
+    double p2[3], g[4];
+    wrist_point(phi0, p2);
+    const unsigned valid = plane_residuals(p2, pt, n, g);
+    bool solved_plain = false;
+    for (int c = 0; c < 4; ++c) {
+      if (!((valid >> c) & 1u) || !(std::abs(g[c]) < 1e-4)) continue;
+      double phi = phi0, gc = g[c];
+      for (int it = 0; it < 3 && std::abs(gc) > 1e-15; ++it) {
+        constexpr double dl = 1e-7;
+        double q2[3], gp[4], gm[4];
+        wrist_point(phi + dl, q2);
+        if (!((plane_residuals(q2, pt, n, gp) >> c) & 1u)) break;
+        wrist_point(phi - dl, q2);
+        if (!((plane_residuals(q2, pt, n, gm) >> c) & 1u)) break;
+        const double d = (gp[c] - gm[c]) / (2.0 * dl);
+        if (!(std::abs(d) > 0.0)) break;
+        const double pn = phi - gc / d;
+        double gn[4];
+        wrist_point(pn, q2);
+        if (!((plane_residuals(q2, pt, n, gn) >> c) & 1u) || !(std::abs(gn[c]) < std::abs(gc))) break;
+        phi = pn;
+        gc = gn[c];
+      }
+      if (phi == phi0) {
+        if (!solved_plain) solve_at(phi0);
+        solved_plain = true;
+      } else {
+        solve_at(phi);
+      }
+    }
+    if (!solved_plain && valid != 0u) solve_at(phi0);  // tangent elbows: let steps 2-5 decide
+  }
   finish_limits(out);
   const Verdict v = position_verdict(r0_, h_, d0_, d1_, d2_, d3_, pt);
   if (out.count == 0) {

@@ -145,13 +145,29 @@ class Arm5 {
   /// The 5-DOF case (96-101): position p_t and gripper plane pi_t (normal n), the tool
   /// direction l_t in pi_t left free.  p2 runs over z_t = S_t ^ pi_t (97); a branch
   /// solves the target where its wrist axis lies in pi_t (the paper's condition that
-  /// l_2 meets j_z, 98).  The paper's pi_j (99-101) picks the points of z_t nearest
-  /// and farthest from l_y, which is exact only when n lies in the arm plane; here
-  /// the condition is solved instead: its roots on z_t are bracketed on 96 samples
-  /// (subdivided 24 times where the residual comes near 0 without a sign change)
-  /// and refined by bisection, and each root is passed through steps 2-5 and kept
-  /// only if its gripper plane is pi_t within `plane_tol` rad.  Roots closer than
-  /// one sample to where a branch stops existing, and double roots, can be missed.
+  /// l_2 meets j_z, 98).  Departure from the printed construction: the paper's pi_j
+  /// (99-101) picks the points of z_t nearest and farthest from l_y, which is exact only
+  /// when n lies in the arm plane; here the condition itself is solved, completely:
+  ///   * With p2(phi) on z_t and the elbow of (85) written as |D|^2 (p2 - p1) =
+  ///     P D - eps sqrt(Q) D_perp, the condition squared over eps and multiplied over
+  ///     the two shoulders is F(phi) = e_+ e_-, a trigonometric polynomial of degree 10
+  ///     in phi (derived in arm5.cpp; checked numerically: its Fourier coefficients
+  ///     beyond 10 are at rounding level) -- equivalently a polynomial of degree 20 in tan(phi/2).
+  ///   * Its coefficients come exactly from a 32-point DFT; its real roots are isolated
+  ///     by a certified interval scan (Taylor bound with |F^(4)| <= sum k^4 |c_k|: an
+  ///     interval is dropped only if it provably has no root, a root is kept where F is
+  ///     provably monotone), not by companion-matrix eigenvalues (a 20x20 eigensolve
+  ///     per call would cost more than the whole scan).
+  ///   * F carries a factor ~rho^4 (rho = distance of p2 from l_y), and near-coincident
+  ///     roots (theta_4 ~ 0 / pi, straight elbows) sit on its rounding floor; there each
+  ///     shoulder's factor with rho^2 divided out is evaluated directly and sampled at
+  ///     up to five scales (sign changes bisected, minima of |e| examined finer).
+  ///   * Every root is re-bracketed on that well-scaled factor, polished by Newton steps
+  ///     on the unsquared residual, and passed through steps 2-5; a branch is kept only
+  ///     if its gripper plane is pi_t within `plane_tol` rad.
+  /// Measured (tests): for 4 x 100 000 random joint vectors the original one is always
+  /// among the branches.  If F vanishes identically (whole arcs of solutions) the
+  /// earlier sampled search of the branch residuals is used instead.
   /// Branch bits carry the root number k >= 1 in bits 4.. (label suffix "#k").
   void ik_position_plane(const double pt[3], const double normal[3], Arm5Result& out, double plane_tol = 1e-7) const;
   /// Touching a point (section 8.1): the documented default member of the family:
@@ -174,6 +190,9 @@ class Arm5 {
   void solve_from_wrist(const double p2[3], const double pt[3], unsigned far_bit, const double* plane_normal,
                         double plane_sin_tol, Arm5Result& out, bool& singular, int& rejected) const noexcept;
   void finish_limits(Arm5Result& out) const noexcept;
+  // The sampled root search of the branch residuals (the fallback of ik_position_plane
+  // when its condition vanishes identically); n must be unit.
+  void ik_position_plane_scan(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const;
   // n_hat . normal for the 4 (shoulder, elbow side a/b) combinations at wrist point p2;
   // bit i of the return value says whether combination i exists.
   unsigned plane_residuals(const double p2[3], const double pt[3], const double normal[3], double g[4]) const noexcept;
