@@ -19,7 +19,11 @@ point near|far (P_n2 = P_p2, eqs 76/101), wrist sign +|- ((theta_4, theta_5) or
 Reachability verdicts (``result.reach``): ``"unreachable"``, ``"tangent"``
 (a single solution), ``"circle"`` (a circle of solutions), ``"sphere"`` (S_t inside
 S_e: every tool direction works), ``"singular_base_axis"`` (pi_1 undefined; a
-default theta_1 is used).  ``result.reason`` says why.
+default theta_1 is used).  ``result.reason`` says why.  When p_t lies on l_y and the
+request is symmetric about l_y (position only, or the tool direction / plane normal
+along l_y; tolerance 1e-9 relative, see arm5.hpp) theta_1 is free: the reason says
+"theta_1 is free", every rotation of a solution about l_y is a solution, and the
+answer holds every branch of the one representative theta_1 = 0.
 """
 from __future__ import annotations
 

@@ -201,3 +201,28 @@ def test_arm_and_head_as_kinematic_chains(rng):
             dq[j] = h
             dT = (model.fk(q + dq) - model.fk(q - dq)) / (2 * h)
             assert np.allclose(J[:3, j], dT[:3, 3], atol=1e-8)
+
+
+def test_base_axis_family_returns_one_representative():
+    """p_t on l_y with a vertical plane normal / tool direction: theta_1 is free."""
+    arm = Arm5()
+    rng = np.random.default_rng(3)
+    for y in (0.3, 0.4):
+        p = np.array([0.0, y, 0.0])
+        for kind in ("plane", "direction"):
+            r = arm.ik(p, **{kind: np.array([0.0, 1.0, 0.0])})
+            assert r.reach == "singular_base_axis" and "theta_1 is free" in r.reason
+            assert 0 < len(r) < 32 and np.all(r.solutions[:, 0] == 0.0)
+            assert len(set(r.labels)) == len(r)
+            for q, lab in zip(r.solutions, r.labels):
+                for dth in (0.0, *rng.uniform(-np.pi, np.pi, 3)):
+                    T = arm.fk(q + [dth, 0, 0, 0, 0])
+                    np.testing.assert_allclose(T[:3, 3], p, atol=1e-9)
+                    if kind == "plane":
+                        assert np.hypot(T[0, 0], T[2, 0]) < 1e-9
+                    else:
+                        sign = -1.0 if "/far" in lab else 1.0
+                        np.testing.assert_allclose(T[:3, 2], [0, sign, 0], atol=1e-9)
+        for d in (1e-6, 1e-4, 1e-3):  # near the axis: the normal, finite answer
+            r = arm.ik(np.array([d, y, 0.0]), plane=np.array([0.0, 1.0, 0.0]))
+            assert r.reach != "singular_base_axis" and 0 < len(r) < 32

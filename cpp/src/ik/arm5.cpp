@@ -123,6 +123,10 @@ const char* reach_reason_text(ReachReason r) noexcept {
       return "the target lies within d2 of the tilt centre p1: no line through p_t is tangent to S_1, the cameras cannot fixate it";
     case ReachReason::fixates_target:
       return "S_1 ^ S_2 is the circle of camera centres that see p_t at right angles to l_2; pi_1 cuts it in the two points P_p2 (116)";
+    case ReachReason::theta1_free:
+      return "theta_1 is free: p_t lies on the base axis l_y and the request is symmetric about l_y (position only, or the tool "
+             "direction / gripper-plane normal parallel to l_y), so every rotation of a solution about l_y is a solution; "
+             "returned: every branch of the representative theta_1 = 0 (pi_1 = xy-plane)";
   }
   return "?";
 }
@@ -218,7 +222,7 @@ static Verdict position_verdict(double r0, double h, double d0, double d1, doubl
   const double M = std::max(delta, delta_b) + ro;
   const double scale = ro + d3 + d0;
   const double tol = 1e-13 * scale;
-  const bool on_axis = rho <= 1e-12 * scale;
+  const bool on_axis = rho <= Arm5::base_axis_tol * scale;  // scale = d0 + d1 + d2 + d3
   if (d3 < m - tol) {
     // which bound is violated: the nearer shoulder's outer sphere, or its hole
     const bool outer = m_outer >= m - tol;
@@ -237,7 +241,7 @@ static Verdict position_verdict(double r0, double h, double d0, double d1, doubl
 Reach Arm5::reachability(const double pt[3], ReachReason* reason) const {
   require_finite(pt, 3, "target position");
   Verdict v = position_verdict(r0_, h_, d0_, d1_, d2_, d3_, pt);
-  if (v.reach != Reach::unreachable && v.on_axis) v = {Reach::singular_base_axis, ReachReason::target_on_base_axis, true};
+  if (v.reach != Reach::unreachable && v.on_axis) v = {Reach::singular_base_axis, ReachReason::theta1_free, true};
   if (reason) *reason = v.reason;
   return v.reach;
 }
@@ -424,6 +428,41 @@ void Arm5::finish_limits(Arm5Result& out) const noexcept {
   }
 }
 
+bool Arm5::theta1_free(const double pt[3], const double dir[3]) const noexcept {
+  if (!(norm2d(pt[0], pt[2]) <= base_axis_tol * (d0_ + d1_ + d2_ + d3_))) return false;
+  if (!dir) return true;
+  const double n = std::sqrt(dot3(dir, dir));
+  return n > 0.0 && norm2d(dir[0], dir[2]) <= base_axis_tol * n;
+}
+
+void Arm5::finish_theta1_family(const double pt[3], ReachReason none_reason, Arm5Result& out) const noexcept {
+  // Rotating about l_y maps solutions to solutions: move every branch to theta_1 = 0.
+  int k = 0;
+  for (int i = 0; i < out.count; ++i) {
+    auto q = out.q[i];
+    q[0] = 0.0;
+    bool dup = false;
+    for (int j = 0; j < k && !dup; ++j) {
+      double d = 0.0;
+      for (int c = 1; c < 5; ++c) d = std::max(d, std::abs(wrap_angle(out.q[j][c] - q[c])));
+      dup = d < 1e-9;
+    }
+    if (dup) continue;
+    out.q[k] = q;
+    out.branch[k++] = out.branch[i];
+  }
+  out.count = k;
+  finish_limits(out);
+  if (out.count == 0) {
+    const Verdict v = position_verdict(r0_, h_, d0_, d1_, d2_, d3_, pt);
+    out.reach = Reach::unreachable;
+    out.reason = v.reach == Reach::unreachable ? v.reason : none_reason;
+  } else {
+    out.reach = Reach::singular_base_axis;
+    out.reason = ReachReason::theta1_free;
+  }
+}
+
 // ---------------------------------------------------------------- IK entry points
 void Arm5::ik_direction(const double pt[3], const double lt[3], Arm5Result& out, bool both_points) const {
   require_finite(pt, 3, "target position");
@@ -435,6 +474,14 @@ void Arm5::ik_direction(const double pt[3], const double lt[3], Arm5Result& out,
   out.count = 0;
   int rejected = 0;
   bool singular = false;
+  if (theta1_free(pt, t)) {  // a family in theta_1: every branch of theta_1 = 0 (header comment)
+    const double ps[3] = {0.0, pt[1], 0.0}, ts = t[1] > 0.0 ? 1.0 : -1.0;
+    const double near[3] = {0.0, pt[1] - d3_ * ts, 0.0}, far[3] = {0.0, pt[1] + d3_ * ts, 0.0};
+    solve_from_wrist(near, ps, 0u, nullptr, 0.0, out, singular, rejected);
+    if (both_points) solve_from_wrist(far, ps, arm5_branch::wrist_far, nullptr, 0.0, out, singular, rejected);
+    finish_theta1_family(ps, ReachReason::direction_not_reachable, out);
+    return;
+  }
   // Step 1: P_n2 = l_t ^ S_t (76): the two points p_t -+ d3 l_t.
   const double near[3] = {pt[0] - d3_ * t[0], pt[1] - d3_ * t[1], pt[2] - d3_ * t[2]};
   solve_from_wrist(near, pt, 0u, nullptr, 0.0, out, singular, rejected);
@@ -474,6 +521,12 @@ void Arm5::ik_pose(const double pose[16], Arm5Result& out, bool match_plane, dou
   out.count = 0;
   int rejected = 0;
   bool singular = false;
+  if (!match_plane && theta1_free(pt, z)) {  // a family in theta_1: every branch of theta_1 = 0
+    const double ps[3] = {0.0, pt[1], 0.0}, near[3] = {0.0, pt[1] - d3_ * (z[1] > 0.0 ? 1.0 : -1.0), 0.0};
+    solve_from_wrist(near, ps, 0u, nullptr, 0.0, out, singular, rejected);
+    finish_theta1_family(ps, ReachReason::direction_not_reachable, out);
+    return;
+  }
   const double p2[3] = {pt[0] - d3_ * z[0], pt[1] - d3_ * z[1], pt[2] - d3_ * z[2]};
   solve_from_wrist(p2, pt, 0u, match_plane ? x : nullptr, std::sin(plane_tol), out, singular, rejected);
   finish_limits(out);
@@ -500,6 +553,14 @@ void Arm5::ik_position(const double pt[3], Arm5Result& out) const {
   out.reason = v.reason;
   if (v.reach == Reach::unreachable) return;
   double p2[3];
+  if (theta1_free(pt)) {  // a family in theta_1: the default wrist point and every branch of theta_1 = 0
+    const double ps[3] = {0.0, pt[1], 0.0};
+    bool singular = false;
+    if (default_wrist_point(ps, p2)) solve_from_wrist(p2, ps, 0u, nullptr, 0.0, out, singular, rejected);
+    finish_theta1_family(ps, ReachReason::beyond_outer_sphere, out);
+    if (out.count == 0) out.reason = ReachReason::beyond_outer_sphere;
+    return;
+  }
   if (!default_wrist_point(pt, p2)) {  // only if r0 > d1 + d2 (no in-plane wrist point)
     out.reach = Reach::unreachable;
     out.reason = ReachReason::beyond_outer_sphere;
@@ -692,6 +753,21 @@ void Arm5::ik_position_plane(const double pt[3], const double normal[3], Arm5Res
   const double nn = std::sqrt(dot3(normal, normal));
   if (!(nn > 1e-12)) throw std::invalid_argument("plane normal must be a non-zero vector, got norm " + std::to_string(nn));
   const double n[3] = {normal[0] / nn, normal[1] / nn, normal[2] / nn};
+  if (theta1_free(pt, n)) {
+    // pi_t horizontal through p_t on l_y: the condition holds on all of z_t (F == 0), a family
+    // in theta_1.  At theta_1 = 0 the wrist point lies on z_t and in pi_1 = xy-plane: p2 =
+    // (+-d3, y, 0); l_2 and l_t lie in pi_1, so the wrist axis (normal of pi_1) is horizontal,
+    // in pi_t.  p2 = (d3, y, 0) gives the front branches (theta_1 = 0) and the back ones at
+    // theta_1 = pi, which rotated to theta_1 = 0 are the branches of p2 = (-d3, y, 0).
+    const double ps[3] = {0.0, pt[1], 0.0}, p2[3] = {d3_, pt[1], 0.0}, nv[3] = {0.0, n[1] > 0.0 ? 1.0 : -1.0, 0.0};
+    out.count = 0;
+    int rejected = 0;
+    bool singular = false;
+    solve_from_wrist(p2, ps, 0u, nv, std::sin(plane_tol), out, singular, rejected);
+    for (int i = 0; i < out.count; ++i) out.branch[i] |= 1u << 4;
+    finish_theta1_family(ps, ReachReason::orientation_not_reachable, out);
+    return;
+  }
   // z_t = S_t ^ pi_t (97): p2(phi) = p_t + d3 (cos phi e_a + sin phi e_b), e_a, e_b an
   // orthonormal basis of pi_t; the tool direction is t = -(cos phi e_a + sin phi e_b).
   double ea[3], eb[3];

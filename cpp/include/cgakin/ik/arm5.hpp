@@ -42,6 +42,19 @@
 //                        near p2 = p_t - d3 l_t (tool points along +l_t), far p2 = p_t + d3 l_t;
 //   wrist +/-            pi_3 fixes the wrist axis up to sign: (theta_4, theta_5) or
 //                        (theta_4 + pi, -theta_5); the arccos of (94)-(95) loses this.
+//
+// Base-axis families (verdict singular_base_axis, reason theta1_free).  If p_t lies on
+// l_y and the request is invariant under rotations about l_y -- ik_position (position
+// only), ik_direction / ik_pose(match_plane = false) with l_t parallel to l_y,
+// ik_position_plane with the plane normal parallel to l_y -- then theta_1 is free:
+// rotating any solution about l_y (adding any angle to theta_1) is again a solution.
+// Detection (theta1_free): distance of p_t from l_y <= base_axis_tol * (d0 + d1 + d2 + d3)
+// and, where a direction is given, its angle to l_y <= base_axis_tol rad (sine of it).
+// The target is then snapped onto l_y (and the direction onto +-e2) and the answer is
+// every branch of the ONE representative theta_1 = 0 (pi_1 = the xy-plane, shoulder
+// p0 = (r0, h, 0)), labelled as usual: a branch computed at theta_1 = pi is rotated to
+// theta_1 = 0 (its shoulder label still says on which side of l_y p2 lies relative to
+// p0), duplicates removed.  Targets outside the band take the normal path.
 #pragma once
 
 #include <array>
@@ -179,6 +192,13 @@ class Arm5 {
   /// The default wrist point p2 of ik_position; false if the position is unreachable.
   bool default_wrist_point(const double pt[3], double p2[3]) const;
 
+  /// Relative tolerance of the base-axis family test (see the header comment).
+  static constexpr double base_axis_tol = 1e-9;
+  /// True if theta_1 is free for the target p_t with the axial direction `dir` (the tool
+  /// direction or the gripper-plane normal; nullptr = position only): p_t within
+  /// base_axis_tol (d0 + d1 + d2 + d3) of l_y and dir within base_axis_tol rad of +-e2.
+  [[nodiscard]] bool theta1_free(const double pt[3], const double dir[3] = nullptr) const noexcept;
+
   /// The paper's entities for the branch `bits` of target (p_t, l_t), built with
   /// the generic algebra (slow; for plotting and tests).  Throws std::domain_error
   /// if that branch does not exist.
@@ -190,6 +210,10 @@ class Arm5 {
   void solve_from_wrist(const double p2[3], const double pt[3], unsigned far_bit, const double* plane_normal,
                         double plane_sin_tol, Arm5Result& out, bool& singular, int& rejected) const noexcept;
   void finish_limits(Arm5Result& out) const noexcept;
+  // A theta_1-free answer: set every theta_1 to the representative 0, drop duplicates,
+  // apply the limits and give the verdict (singular_base_axis / theta1_free, or
+  // unreachable with `none_reason` if no branch exists).
+  void finish_theta1_family(const double pt[3], ReachReason none_reason, Arm5Result& out) const noexcept;
   // The sampled root search of the branch residuals (the fallback of ik_position_plane
   // when its condition vanishes identically); n must be unit.
   void ik_position_plane_scan(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const;

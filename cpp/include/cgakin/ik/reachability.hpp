@@ -8,6 +8,10 @@
 //   sphere              S_t lies inside the shell of S_e: every tool direction works (Fig. 15a);
 //   singular_base_axis  the point that spans pi_1 = l_y ^ p (81) lies on the base axis, so
 //                       pi_1 and theta_1 are undefined; a documented default theta_1 is used.
+//                       With the reason theta1_free (arm: p_t on l_y and the request invariant
+//                       under rotations about l_y) theta_1 is free: every rotation of a solution
+//                       about l_y is a solution, and the answer holds every branch of the one
+//                       representative theta_1 = 0 (never a sample of the family).
 #pragma once
 
 namespace cgakin {
@@ -34,6 +38,8 @@ enum class ReachReason : int {
   wrist_on_base_axis,       ///< p2 on the y-axis: pi_1 = l_y ^ p2 undefined, theta_1 = default
   behind_or_inside_sphere,  ///< pan-tilt: target within d2 of the tilt centre (no tangent line)
   fixates_target,           ///< pan-tilt: S_1 ^ S_2 is the circle of camera centres; pi_1 cuts it in P_p2 (116)
+  theta1_free,              ///< arm: p_t on l_y and the request symmetric about l_y: a 1-parameter family in
+                            ///< theta_1; all branches of the representative theta_1 = 0 are returned
 };
 
 /// A one-line English explanation of the reason.
