@@ -6,7 +6,8 @@
   back-projected rays as CGA lines up(c) ^ up(c + d) ^ einf (153).
 * :class:`StereoRig` -- two cameras, x_r = R x_l + T; ``load``/``save`` in
   OpenCV's stereo_calib names (M1 D1 M2 D2 R T), ``calibrate`` from
-  chessboard pairs, ``triangulate`` by the midpoint of the common
+  chessboard pairs, ``load_ros``/``save_ros`` as the two ROS camera_info
+  files of a rectified pair (stereo_image_proc's input), ``triangulate`` by the midpoint of the common
   perpendicular of the two rays (section 8.1).
 * :class:`CentroidTracker`, :class:`StereoCentroidTracker` -- the
   background-subtracted centroid of section 9.5.

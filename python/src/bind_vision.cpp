@@ -274,6 +274,15 @@ void wrap_vision(py::module_& parent) {
       .def_static("load", &load_stereo_rig, py::arg("path"), py::arg("extrinsics_path") = "",
                   "From OpenCV FileStorage YAML/XML with M1 D1 M2 D2 (and R T, or in extrinsics_path).")
       .def("save", [](const StereoRig& r, const std::string& p) { save_stereo_rig(r, p); }, py::arg("path"))
+      .def_static("load_ros", &load_ros_stereo, py::arg("left"), py::arg("right"),
+                  "From the two ROS camera_info YAML files of a rectified pair (K, D, R_rect, P): "
+                  "R = R_rect_right^T R_rect_left, T = R_rect_right^T (Tx/fx', 0, 0).")
+      .def("save_ros", [](const StereoRig& r, const std::string& left, const std::string& right, double alpha,
+                          const std::string& left_name, const std::string& right_name) {
+            save_ros_stereo(r, left, right, alpha, left_name, right_name);
+          }, py::arg("left"), py::arg("right"), py::arg("alpha") = 0.0, py::arg("left_name") = "left",
+          py::arg("right_name") = "right",
+          "As two ROS camera_info YAML files; R_rect and P from cv::stereoRectify (CALIB_ZERO_DISPARITY, alpha).")
       .def_property_readonly("left", &StereoRig::left)
       .def_property_readonly("right", &StereoRig::right)
       .def_property_readonly("R", [](const StereoRig& r) { return from_matx(r.relative_rotation()); })

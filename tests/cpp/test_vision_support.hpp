@@ -11,13 +11,13 @@
 #include <opencv2/calib3d.hpp>
 
 #include "cgakin/vision/stereo_rig.hpp"
+#include "test_support.hpp"
 
 namespace cgakin::vtest {
 
-inline std::mt19937_64& rng() {
-  static std::mt19937_64 g(20070829);
-  return g;
-}
+/// The running test's own generator (seeded from its name, as in
+/// test_support.hpp): a test draws the same numbers whatever runs before it.
+inline std::mt19937_64& rng() { return cgakin::test::rng(); }
 inline double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng()); }
 inline double gauss(double sigma) { return std::normal_distribution<double>(0.0, sigma)(rng()); }
 

@@ -167,6 +167,31 @@ def test_calibration_files_and_missing_keys(tmp_path):
     np.testing.assert_array_equal(cv.load_camera(str(tmp_path / "ci.yaml")).dist, cam.dist)
 
 
+def test_ros_stereo_pair_round_trip(tmp_path):
+    rig = sample_rig()
+    left, right = str(tmp_path / "left.yaml"), str(tmp_path / "right.yaml")
+    rig.save_ros(left, right)
+    text = (tmp_path / "right.yaml").read_text()
+    assert text.startswith("image_width: 640") and "rectification_matrix:" in text and "camera_name: right" in text
+    back = cv.StereoRig.load_ros(left, right)
+    np.testing.assert_array_equal(back.left.K, rig.left.K)
+    np.testing.assert_array_equal(back.right.K, rig.right.K)
+    np.testing.assert_array_equal(back.left.dist, rig.left.dist)
+    np.testing.assert_array_equal(back.right.dist, rig.right.dist)
+    np.testing.assert_allclose(back.R, rig.R, atol=1e-9)
+    np.testing.assert_allclose(back.T, rig.T, atol=1e-9)
+    rig.save_ros(left, right, alpha=-1.0)
+    np.testing.assert_allclose(cv.StereoRig.load_ros(left, right).T, rig.T, atol=1e-9)
+    (tmp_path / "bad.yaml").write_text(text.replace("projection_matrix:", "P:"))
+    with pytest.raises(ValueError, match="'projection_matrix'"):
+        cv.StereoRig.load_ros(left, str(tmp_path / "bad.yaml"))
+    with pytest.raises(ValueError, match="no baseline"):
+        cv.StereoRig.load_ros(left, left)
+    (tmp_path / "bad.yaml").write_text(text.replace("image_height: 480", "image_height: 481"))
+    with pytest.raises(ValueError, match="image sizes differ"):
+        cv.StereoRig.load_ros(left, str(tmp_path / "bad.yaml"))
+
+
 @pytest.fixture(scope="module")
 def sample_calibration():
     require_samples()

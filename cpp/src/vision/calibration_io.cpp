@@ -121,6 +121,99 @@ void write_vector(cv::FileStorage& fs, const std::string& key, const std::vector
   fs << key << cv::Mat(v, true).reshape(1, 1);
 }
 
+// ROS camera_info (camera_calibration_parsers' YAML), written as plain YAML.
+void write_ros_camera_info(const Camera& camera, const std::string& path, const std::string& camera_name,
+                           const cv::Matx33d& R_rect, const cv::Matx34d& P) {
+  std::ofstream out(path);
+  if (!out) throw std::invalid_argument("cannot write calibration file '" + path + "'");
+  out << std::setprecision(17);
+  auto seq = [&](const double* v, std::size_t n) {
+    out << "[";
+    for (std::size_t i = 0; i < n; ++i) out << (i ? ", " : "") << v[i];
+    out << "]\n";
+  };
+  std::vector<double> D = camera.distortion();
+  if (D.empty()) D.assign(5, 0.0);
+  if (D.size() == 4) D.push_back(0.0);
+  const cv::Matx33d K = camera.K();
+  out << "image_width: " << camera.image_size().width << "\n";
+  out << "image_height: " << camera.image_size().height << "\n";
+  out << "camera_name: " << camera_name << "\n";
+  out << "camera_matrix:\n  rows: 3\n  cols: 3\n  data: ";
+  seq(K.val, 9);
+  out << "distortion_model: " << (D.size() == 8 ? "rational_polynomial" : "plumb_bob") << "\n";
+  out << "distortion_coefficients:\n  rows: 1\n  cols: " << D.size() << "\n  data: ";
+  seq(D.data(), D.size());
+  out << "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: ";
+  seq(R_rect.val, 9);
+  out << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: ";
+  seq(P.val, 12);
+  if (!out) throw std::invalid_argument("error writing calibration file '" + path + "'");
+}
+
+struct RosCameraInfo {
+  cv::Size size;
+  cv::Matx33d K, R_rect;
+  std::vector<double> D;
+  cv::Matx34d P;
+};
+
+int read_int(const cv::FileStorage& fs, const std::string& key, const std::string& path) {
+  const cv::FileNode node = fs[key];
+  if (node.empty()) throw std::invalid_argument("calibration file '" + path + "': missing key '" + key + "'");
+  if (!node.isInt()) throw std::invalid_argument("calibration file '" + path + "': key '" + key + "' is not an integer");
+  return static_cast<int>(node);
+}
+
+void require_finite(const double* v, std::size_t n, const std::string& key, const std::string& path) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i]))
+      throw std::invalid_argument("calibration file '" + path + "': key '" + key + "' has a non-finite value");
+}
+
+// One camera of a ROS stereo pair: all of camera_info's calibration keys are
+// required (camera_name is not read).
+RosCameraInfo read_ros_camera_info(const std::string& path) {
+  const cv::FileStorage fs = open_read(path);
+  RosCameraInfo c;
+  c.size = {read_int(fs, "image_width", path), read_int(fs, "image_height", path)};
+  if (c.size.width <= 0 || c.size.height <= 0)
+    throw std::invalid_argument("calibration file '" + path + "': image_width and image_height must be positive");
+  c.K = read_3x3(fs, "camera_matrix", path);
+  require_finite(c.K.val, 9, "camera_matrix", path);
+  const cv::FileNode model = fs["distortion_model"];
+  if (model.empty()) throw std::invalid_argument("calibration file '" + path + "': missing key 'distortion_model'");
+  const std::string m = model.isString() ? static_cast<std::string>(model) : std::string();
+  c.D = read_vector(fs, "distortion_coefficients", path);
+  require_finite(c.D.data(), c.D.size(), "distortion_coefficients", path);
+  const bool ok = (m == "plumb_bob" && (c.D.size() == 5 || c.D.size() == 4 || c.D.empty())) ||
+                  (m == "rational_polynomial" && c.D.size() == 8);
+  if (!ok)
+    throw std::invalid_argument("calibration file '" + path + "': distortion_model '" + m + "' with " +
+                                std::to_string(c.D.size()) +
+                                " distortion_coefficients (expected plumb_bob with 5 or rational_polynomial with 8)");
+  c.R_rect = read_3x3(fs, "rectification_matrix", path);
+  require_finite(c.R_rect.val, 9, "rectification_matrix", path);
+  const cv::Matx33d E = c.R_rect.t() * c.R_rect - cv::Matx33d::eye();
+  if (cv::norm(E, cv::NORM_INF) > 1e-6 || cv::determinant(c.R_rect) < 0)
+    throw std::invalid_argument("calibration file '" + path + "': key 'rectification_matrix' is not a rotation");
+  const cv::Mat P = read_matrix(fs, "projection_matrix", path);
+  if (P.total() != 12)
+    throw std::invalid_argument("calibration file '" + path + "': key 'projection_matrix' must be 3x4, got " +
+                                std::to_string(P.rows) + "x" + std::to_string(P.cols));
+  c.P = cv::Matx34d(P.reshape(1, 3));
+  require_finite(c.P.val, 12, "projection_matrix", path);
+  return c;
+}
+
+// K'^-1 P(:,3): minus the camera's optical centre in the left rectified frame.
+cv::Vec3d projection_offset(const RosCameraInfo& c, const std::string& path) {
+  const cv::Matx33d Kp = c.P.get_minor<3, 3>(0, 0);
+  if (!(std::abs(cv::determinant(Kp)) > 0.0))
+    throw std::invalid_argument("calibration file '" + path + "': key 'projection_matrix' has a singular left 3x3");
+  return Kp.inv() * cv::Vec3d(c.P(0, 3), c.P(1, 3), c.P(2, 3));
+}
+
 }  // namespace
 
 StereoRig load_stereo_rig(const std::string& path, const std::string& extrinsics_path) {
@@ -168,35 +261,60 @@ void save_camera(const Camera& camera, const std::string& path) {
 }
 
 void save_camera_ros(const Camera& camera, const std::string& path, const std::string& camera_name) {
-  std::ofstream out(path);
-  if (!out) throw std::invalid_argument("cannot write calibration file '" + path + "'");
-  out << std::setprecision(17);
-  auto seq = [&](const double* v, std::size_t n) {
-    out << "[";
-    for (std::size_t i = 0; i < n; ++i) out << (i ? ", " : "") << v[i];
-    out << "]\n";
-  };
-  std::vector<double> D = camera.distortion();
-  if (D.empty()) D.assign(5, 0.0);
-  if (D.size() == 4) D.push_back(0.0);
-  const cv::Matx33d K = camera.K();
-  const cv::Matx33d I = cv::Matx33d::eye();
   cv::Matx34d P;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 4; ++j) P(i, j) = j < 3 ? K(i, j) : 0.0;
-  out << "image_width: " << camera.image_size().width << "\n";
-  out << "image_height: " << camera.image_size().height << "\n";
-  out << "camera_name: " << camera_name << "\n";
-  out << "camera_matrix:\n  rows: 3\n  cols: 3\n  data: ";
-  seq(K.val, 9);
-  out << "distortion_model: " << (D.size() == 8 ? "rational_polynomial" : "plumb_bob") << "\n";
-  out << "distortion_coefficients:\n  rows: 1\n  cols: " << D.size() << "\n  data: ";
-  seq(D.data(), D.size());
-  out << "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: ";
-  seq(I.val, 9);
-  out << "projection_matrix:\n  rows: 3\n  cols: 4\n  data: ";
-  seq(P.val, 12);
-  if (!out) throw std::invalid_argument("error writing calibration file '" + path + "'");
+    for (int j = 0; j < 4; ++j) P(i, j) = j < 3 ? camera.K()(i, j) : 0.0;
+  write_ros_camera_info(camera, path, camera_name, cv::Matx33d::eye(), P);
+}
+
+// ROS stereo: x_rect = R_rect x_cam in each camera; the two rectified frames
+// share their orientation; P = K'[I | t'] maps a point in the LEFT rectified
+// frame to a pixel of that camera's rectified image, so the camera's optical
+// centre in the left rectified frame is -t' = -K'^-1 P(:,3) (for the ROS right
+// camera, P(:,3) = (Tx, 0, 0), Tx = -fx' B: centre (-Tx/fx', 0, 0) = (B, 0, 0)).
+// With d = K2'^-1 P2(:,3) - K1'^-1 P1(:,3) (= (Tx/fx', 0, 0) for ROS files):
+//   x_rect_r = x_rect_l + d,  R2 x_r = R1 x_l + d,
+//   x_r = R2^T R1 x_l + R2^T d  =>  R = R2^T R1,  T = R2^T d.
+StereoRig load_ros_stereo(const std::string& left_yaml, const std::string& right_yaml) {
+  const RosCameraInfo l = read_ros_camera_info(left_yaml), r = read_ros_camera_info(right_yaml);
+  if (l.size != r.size)
+    throw std::invalid_argument("ROS stereo: image sizes differ: '" + left_yaml + "' is " +
+                                std::to_string(l.size.width) + "x" + std::to_string(l.size.height) + ", '" +
+                                right_yaml + "' is " + std::to_string(r.size.width) + "x" +
+                                std::to_string(r.size.height));
+  const cv::Vec3d d = projection_offset(r, right_yaml) - projection_offset(l, left_yaml);
+  if (r.P(0, 3) == 0.0 || !(cv::norm(d) > 0.0))
+    throw std::invalid_argument("calibration file '" + right_yaml +
+                                "': key 'projection_matrix' has Tx = P[0][3] = 0 (no baseline); "
+                                "is this the right camera of a rectified stereo pair?");
+  const cv::Matx33d R = r.R_rect.t() * l.R_rect;
+  const cv::Vec3d T = r.R_rect.t() * d;
+  return wrap(left_yaml, [&] { return StereoRig::from_opencv(l.K, l.D, r.K, r.D, R, T, l.size); });
+}
+
+void save_ros_stereo(const StereoRig& rig, const std::string& left_yaml, const std::string& right_yaml, double alpha,
+                     const std::string& left_name, const std::string& right_name) {
+  const Camera &cl = rig.left(), &cr = rig.right();
+  if (cl.image_size() != cr.image_size())
+    throw std::invalid_argument("save_ros_stereo: the two cameras have different image sizes");
+  if (!(rig.baseline() > 0.0) || !std::isfinite(rig.baseline()))
+    throw std::invalid_argument("save_ros_stereo: the rig has no baseline (the optical centres coincide)");
+  const cv::Matx33d R = rig.relative_rotation();
+  const cv::Vec3d T = rig.relative_translation();
+  cv::Mat R1, R2, P1, P2, Q;
+  try {
+    cv::stereoRectify(cv::Mat(cl.K()), cv::Mat(cl.distortion(), true), cv::Mat(cr.K()), cv::Mat(cr.distortion(), true),
+                      cl.image_size(), cv::Mat(R), cv::Mat(T), R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, alpha);
+  } catch (const cv::Exception& e) {
+    throw std::invalid_argument(std::string("save_ros_stereo: cv::stereoRectify failed: ") + e.what());
+  }
+  if (!cv::checkRange(R1) || !cv::checkRange(R2) || !cv::checkRange(P1) || !cv::checkRange(P2))
+    throw std::invalid_argument("save_ros_stereo: cv::stereoRectify gave non-finite values");
+  if (P2.at<double>(0, 3) == 0.0)
+    throw std::invalid_argument("save_ros_stereo: the baseline is vertical (cv::stereoRectify put it in P2's Ty); "
+                                "ROS's stereo convention needs a horizontal baseline (Tx != 0)");
+  write_ros_camera_info(cl, left_yaml, left_name, cv::Matx33d(R1), cv::Matx34d(P1));
+  write_ros_camera_info(cr, right_yaml, right_name, cv::Matx33d(R2), cv::Matx34d(P2));
 }
 
 }  // namespace cgakin
