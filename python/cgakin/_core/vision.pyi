@@ -142,10 +142,19 @@ class StereoRig:
         """
         From OpenCV FileStorage YAML/XML with M1 D1 M2 D2 (and R T, or in extrinsics_path).
         """
+    @staticmethod
+    def load_ros(left: str, right: str) -> StereoRig:
+        """
+        From the two ROS camera_info YAML files of a rectified pair (K, D, R_rect, P): R = R_rect_right^T R_rect_left, T = R_rect_right^T (Tx/fx', 0, 0).
+        """
     def __init__(self, left: Camera, right: Camera) -> None:
         ...
     def save(self, path: str) -> None:
         ...
+    def save_ros(self, left: str, right: str, alpha: typing.SupportsFloat | typing.SupportsIndex = 0.0, left_name: str = 'left', right_name: str = 'right') -> None:
+        """
+        As two ROS camera_info YAML files; R_rect and P from cv::stereoRectify (CALIB_ZERO_DISPARITY, alpha).
+        """
     def triangulate(self, uv_left: typing.Any, uv_right: typing.Any) -> TriangulationResult:
         """
         Meet the back-projected rays (eq 153-154): the meeting point or the midpoint of the common perpendicular (section 8.1), with the gap length and a status per point.
