@@ -585,13 +585,99 @@ TEST(IkArm5, NearBaseAxisTargetsKeepTheirFullAnswer) {
         best = std::min(best, dmax);
         expect_reaches(arm, r.q[k], pt, nullptr, 1, n, 1e-9);
       }
-      // KNOWN GAP (pre-existing, normal path, not the family code): at y = 0.4, eps = 3e-5
-      // (p_t ~1.2e-5 m off l_y) the near-axis root scan misses this joint vector.
-      if (y == 0.4 && eps == 3e-5) {
-        if (best >= 1e-6) std::printf("known near-axis gap: y = %g eps = %g missed (best %g)\n", y, eps, best);
-        continue;
-      }
       EXPECT_LT(best, 1e-6) << "y = " << y << " eps = " << eps;
+    }
+  }
+}
+
+// Targets 1e-12 .. 1e-3 m off l_y built by FK from known joint vectors: every branch of the
+// on-axis family (n = e2) at theta_1 = 0.7 / -2.1, moved off the axis by q2 += e, q3 -= e
+// (normal stays vertical), by q2 += e alone (normal tilted by e) or with q5 += 1e-6 as well.
+// The truth is matched to 1e-5 rad, not 1e-6: theta_1 is ill-conditioned there (the FK target's
+// rounding, ~1e-17 m, against the offset, times 1 / sin(theta_5) for a tool folded onto the
+// forearm; measured up to 6e-6 rad for theta_5 ~ pi - 4e-4), while every branch reaches the
+// rounded target itself to <= 3e-13.
+TEST(IkArm5, NearAxisPlaneSweepFindsTheTruth) {
+  const Arm5 arm;
+  const double up[3] = {0, 1, 0};
+  int fails = 0, cases = 0;
+  for (double y : {0.25, 0.3, 0.35, 0.4}) {
+    const double pa[3] = {0, y, 0};
+    Arm5Result fam;
+    arm.ik_position_plane(pa, up, fam);
+    ASSERT_GT(fam.count, 0) << y;
+    for (int b = 0; b < fam.count; ++b)
+      for (double q1 : {0.7, -2.1})
+        for (int mode = 0; mode < 3; ++mode)
+          for (int ex = -12; ex <= -3; ++ex) {
+            const double off = std::pow(10.0, ex), e = off / arm.d1();
+            std::array<double, 5> q = fam.q[b];
+            q[0] = q1;
+            q[1] += e;
+            if (mode != 1) q[2] -= e;
+            if (mode == 2) q[4] += 1e-6;
+            double T[16];
+            arm.fk(q.data(), T);
+            const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
+            Arm5Result r;
+            arm.ik_position_plane(pt, n, r);
+            ++cases;
+            double best = 1e9, worst = 0.0;
+            for (int k = 0; k < r.count; ++k) {
+              double dmax = 0, F[16];
+              // theta_1-free band (|p_t| off l_y <= base_axis_tol L): the representative theta_1 = 0
+              for (int c = r.reach == Reach::singular_base_axis ? 1 : 0; c < 5; ++c)
+                dmax = std::max(dmax, std::abs(std::remainder(r.q[k][c] - q[c], 2 * kPi)));
+              best = std::min(best, dmax);
+              arm.fk(r.q[k].data(), F);
+              for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(F[4 * c + 3] - pt[c]));
+              const double cx[3] = {F[4] * n[2] - F[8] * n[1], F[8] * n[0] - F[0] * n[2], F[0] * n[1] - F[4] * n[0]};
+              worst = std::max(worst, std::sqrt(cx[0] * cx[0] + cx[1] * cx[1] + cx[2] * cx[2]));
+            }
+            const bool ok = r.reach != Reach::unreachable && r.count < Arm5Result::max_solutions && best < 1e-5 && worst <= 1e-9;
+            if (!ok) {
+              ++fails;
+              if (fails < 20)
+                std::printf("near-axis sweep FAIL y=%g branch=%d q1=%g mode=%d off=%g: reach=%d count=%d best=%g worst=%g\n", y, b,
+                            q1, mode, off, static_cast<int>(r.reach), r.count, best, worst);
+            }
+          }
+  }
+  std::printf("near-axis sweep: %d of %d cases failed\n", fails, cases);
+  EXPECT_EQ(fails, 0);
+}
+
+// p_t on l_y with a vertical tool: p2 lies on l_y and theta_1 must put the gripper-plane
+// normal (x column) into pi_1.
+TEST(IkArm5, PoseOnAxisVerticalToolFollowsTheXColumn) {
+  const Arm5 arm;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ang(-kPi, kPi);
+  for (double y : {0.3, 0.45}) {
+    for (int i = 0; i < 50; ++i) {
+      const double a = i == 0 ? -kPi / 2 : ang(rng);  // i = 0: x = e3
+      const double x[3] = {std::cos(a), 0.0, -std::sin(a)};
+      for (double zs : {1.0, -1.0}) {
+        // columns x, y = z cross x, z
+        const double z[3] = {0.0, zs, 0.0};
+        const double yv[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+        const double T[16] = {x[0], yv[0], z[0], 0.0, x[1], yv[1], z[1], y, x[2], yv[2], z[2], 0.0, 0, 0, 0, 1};
+        Arm5Result r;
+        arm.ik_pose(T, r, true);
+        if (zs < 0 && r.count == 0) continue;  // tool pointing down may be out of reach
+        ASSERT_GT(r.count, 0) << y << " " << a << " " << zs;
+        EXPECT_NE(r.reach, Reach::unreachable);
+        int exact = 0;  // the gripper plane is unsigned: x = +-n; some branch has the very pose
+        for (int k = 0; k < r.count; ++k) {
+          double F[16], dpose = 0.0;
+          arm.fk(r.q[k].data(), F);
+          for (int c : {3, 7, 11, 2, 6, 10}) EXPECT_NEAR(F[c], T[c], 1e-9) << y << " " << a << " " << c;
+          EXPECT_NEAR(std::abs(F[0] * x[0] + F[4] * x[1] + F[8] * x[2]), 1.0, 1e-12);
+          for (int c = 0; c < 12; ++c) dpose = std::max(dpose, std::abs(F[c] - T[c]));
+          exact += dpose <= 1e-9;
+        }
+        EXPECT_GT(exact, 0) << y << " " << a << " " << zs;
+      }
     }
   }
 }

@@ -305,13 +305,20 @@ void Arm5::solve_from_wrist(const double p2[3], const double pt[3], unsigned far
   if (rho > 1e-12 * scale) {
     ux = p2[0] / rho;
     uz = p2[2] / rho;
-  } else {  // p2 on l_y: pi_1 undefined; take the plane that contains l_t
+  } else {  // p2 on l_y: pi_1 undefined; take the plane that contains l_t (or, with l_t on l_y too, the plane normal)
     singular = true;
     rho = 0.0;
     const double th = norm2d(t[0], t[2]);
+    const double nh = plane_normal ? norm2d(plane_normal[0], plane_normal[2]) : 0.0;
     if (th > 1e-12) {
       ux = t[0] / th;
       uz = t[2] / th;
+    } else if (nh > 1e-12) {
+      // l_t along l_y too: l_2 lies in pi_1, so the wrist axis l_2 x l_t is the horizontal
+      // normal of pi_1 (or undefined); it lies in pi_t iff pi_1 contains the (then
+      // horizontal) gripper-plane normal: u = n_h / |n_h| (the shoulder loop adds -u).
+      ux = plane_normal[0] / nh;
+      uz = plane_normal[2] / nh;
     } else {
       ux = 1.0;
       uz = 0.0;
@@ -727,6 +734,148 @@ void Arm5::ik_position_plane_scan(const double pt[3], const double n[3], Arm5Res
   }
 }
 
+// Near l_y with a near-vertical pi_t normal (see ik_position_plane): parametrize by theta_1.
+// Every solution has p2 in its arm plane pi_1 = l_y ^ p2 (81) and on z_t = S_t ^ pi_t (97),
+// so p2 is a point of the circle z_t met with the meridian plane pi_1(theta): with v the
+// horizontal normal of pi_1, the line pi_t ^ pi_1 has direction d = n x v and foot
+// m = p_t - a v + a (v.n) n, a = (p_t . v) / (1 - (v.n)^2), nearest p_t; p2 = m + sqrt(d3^2 -
+// |p_t - m|^2) d.  p2(theta + pi) is the other point m - ... d, so theta in [0, 2 pi) covers
+// both.  p_t is reached exactly by construction; what is left is the wrist-axis condition
+// (l_2 meets j_z, 98) for each shoulder / elbow combination, the unsquared residual
+// n_hat(l_2 x l_t) . n of plane_residuals, a smooth function of theta whose size is set by the
+// offset and tilt themselves (no rho^4 factor: rho(p2) ~ d3 here).  Its roots are bracketed on
+// a 128-point grid (local minima of |residual| are resampled 64 times finer for close pairs),
+// bisected to rounding, and passed through steps 2-5 with the plane filter (minima of
+// |residual| above 1e-13 are not solutions: the residual of a near-axis target is itself small,
+// so plane_tol alone would accept whole arcs there).
+void Arm5::ik_position_plane_near_axis(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const {
+  auto wrist_point = [&](double th, double p2[3]) {
+    const double v[3] = {std::sin(th), 0.0, std::cos(th)};  // normal of pi_1, whose u = (cos, 0, -sin)
+    double d[3];
+    cross3(n, v, d);
+    const double dn = 1.0 / std::sqrt(dot3(d, d));  // |n x v| ~ 1: n is near vertical
+    const double c = dot3(v, n), a = dot3(pt, v) / (1.0 - c * c);
+    double m[3], dl2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      m[i] = pt[i] - a * v[i] + a * c * n[i];
+      dl2 += (pt[i] - m[i]) * (pt[i] - m[i]);
+    }
+    const double hc = std::sqrt(std::max(0.0, d3_ * d3_ - dl2));
+    for (int i = 0; i < 3; ++i) p2[i] = m[i] + hc * d[i] * dn;
+  };
+  constexpr int N = 128;
+  constexpr double two_pi = 2.0 * kPi;
+  double g[N + 1][4];
+  unsigned valid[N + 1];
+  for (int j = 0; j <= N; ++j) {
+    double p2[3];
+    wrist_point(two_pi * j / N, p2);
+    valid[j] = plane_residuals(p2, pt, n, g[j]);
+  }
+  out.count = 0;
+  int roots = 0, rejected = 0;
+  bool singular = false;
+  // Every combination's residual is small here (of the order of the offset and tilt), so the
+  // plane filter of steps 2-5 gets a tolerance at the rounding level of a bisected root:
+  // plane_tol alone would also pass the other, non-vanishing combinations at that p2.
+  const double sin_tol = std::min(std::sin(plane_tol), 1e-13);  // raised to the bracket's |residual| below
+  auto res = [&](double th, int c, double& gc) {
+    double p2[3], gg[4];
+    wrist_point(th, p2);
+    const bool ok = (plane_residuals(p2, pt, n, gg) >> c) & 1u;
+    gc = gg[c];
+    return ok;
+  };
+  // Solutions at a root of combination c only: all four combinations share their roots to
+  // leading order when the normal is vertical (the condition is then p_t in pi_1), so the
+  // others' residuals at this p2 are at rounding level too, their own roots differing by
+  // rounding (~1e-16 / offset in theta_1); each is taken at its own root.  Combination
+  // c = 2 shoulder + side; side a of plane_residuals is theta_3 >= 0 in steps 2-5.
+  auto solve_at = [&](double th, int c, double tol_at = 0.0) {
+    double p2[3];
+    wrist_point(th, p2);
+    Arm5Result one;
+    one.count = 0;
+    solve_from_wrist(p2, pt, 0u, n, std::min(std::sin(plane_tol), std::max(sin_tol, tol_at)), one, singular, rejected);
+    if (one.count == 0) return;
+    ++roots;
+    for (int i = 0; i < one.count && out.count < Arm5Result::max_solutions; ++i) {
+      if (((one.branch[i] & arm5_branch::back) != 0u) != ((c >> 1) != 0)) continue;
+      if ((c & 1) ? one.q[i][2] > 0.0 : one.q[i][2] < 0.0) continue;
+      bool dup = false;
+      for (int j = 0; j < out.count && !dup; ++j) {
+        double dd = 0;
+        for (int q = 0; q < 5; ++q) dd = std::max(dd, std::abs(wrap_angle(out.q[j][q] - one.q[i][q])));
+        dup = dd < 1e-9;
+      }
+      if (dup) continue;
+      out.q[out.count] = one.q[i];
+      out.branch[out.count++] = one.branch[i] | (static_cast<unsigned>(roots) << 4);
+    }
+  };
+  auto bisect = [&](int c, double a, double ga, double b) {
+    double gb = 0.0;
+    res(b, c, gb);
+    for (int it = 0; it < 64 && b - a > 1e-16; ++it) {
+      const double mid = 0.5 * (a + b);
+      double gm;
+      if (!res(mid, c, gm)) { b = mid; continue; }
+      if (gm == 0.0) { a = b = mid; ga = gb = 0.0; break; }
+      if ((gm < 0.0) == (ga < 0.0)) { a = mid; ga = gm; } else { b = mid; gb = gm; }
+    }
+    // the residual's rounding grows like 1 / sin(theta_5) (tool nearly along the forearm):
+    // accept what the bracket ends, a rounding step apart, attain
+    solve_at(0.5 * (a + b), c, 2.0 * std::max(std::abs(ga), std::abs(gb)));
+  };
+  for (int c = 0; c < 4; ++c)
+    for (int j = 0; j < N; ++j) {
+      const bool v0 = (valid[j] >> c) & 1u, v1 = (valid[j + 1] >> c) & 1u;
+      if (!v0 || !v1) {
+        if (v0 != v1) {  // the elbow pair ends in [j, j + 1]: a root at that end (sides a, b meet there)?
+          double in = two_pi * (v0 ? j : j + 1) / N, outside = two_pi * (v0 ? j + 1 : j) / N, gi;
+          for (int it = 0; it < 64 && std::abs(outside - in) > 1e-16; ++it) {
+            const double mid = 0.5 * (in + outside);
+            if (res(mid, c, gi)) in = mid; else outside = mid;
+          }
+          if (res(in, c, gi) && std::abs(gi) <= 1e-13) solve_at(in, c);
+        }
+        continue;
+      }
+      const double a = two_pi * j / N, b = two_pi * (j + 1) / N;
+      if (g[j][c] == 0.0) { solve_at(a, c); continue; }
+      if ((g[j][c] < 0.0) != (g[j + 1][c] < 0.0)) { bisect(c, a, g[j][c], b); continue; }
+      // a local minimum of |g| without a sign change: two close roots (or a double one)?
+      const int jm = j == 0 ? N - 1 : j - 1;
+      if (!((valid[jm] >> c) & 1u) || std::abs(g[j][c]) > std::abs(g[jm][c]) || std::abs(g[j][c]) > std::abs(g[j + 1][c])) continue;
+      constexpr int S = 64;
+      const double lo = a - two_pi / N, hi = b;
+      double gp, xp = lo;
+      if (!res(lo, c, gp)) continue;
+      double best = std::abs(gp), xbest = lo;
+      for (int k = 1; k <= S; ++k) {
+        const double x = lo + (hi - lo) * k / S;
+        double gx;
+        if (!res(x, c, gx)) break;
+        if ((gx < 0.0) != (gp < 0.0)) bisect(c, xp, gp, x);
+        if (std::abs(gx) < best) { best = std::abs(gx); xbest = x; }
+        gp = gx;
+        xp = x;
+      }
+      // a tangency (double root) only if the minimum is at the rounding level of the residual;
+      // otherwise the plane filter's tolerance would accept whole arcs when the residual is small
+      if (best <= 1e-13) solve_at(xbest, c);
+    }
+  finish_limits(out);
+  const Verdict v = position_verdict(r0_, h_, d0_, d1_, d2_, d3_, pt);
+  if (out.count == 0) {
+    out.reach = Reach::unreachable;
+    out.reason = v.reach == Reach::unreachable ? v.reason : ReachReason::orientation_not_reachable;
+  } else {
+    out.reach = v.reach == Reach::unreachable ? Reach::tangent : v.reach;
+    out.reason = v.reach == Reach::unreachable ? ReachReason::touches_outer_sphere : v.reason;
+  }
+}
+
 namespace {
 // The 5-DOF condition as a trigonometric polynomial (see ik_position_plane).
 constexpr int kPlaneDeg = 10;       // its degree in phi (derived below, checked by the tests)
@@ -766,6 +915,10 @@ void Arm5::ik_position_plane(const double pt[3], const double normal[3], Arm5Res
     solve_from_wrist(p2, ps, 0u, nv, std::sin(plane_tol), out, singular, rejected);
     for (int i = 0; i < out.count; ++i) out.branch[i] |= 1u << 4;
     finish_theta1_family(ps, ReachReason::orientation_not_reachable, out);
+    return;
+  }
+  if (norm2d(pt[0], pt[2]) <= near_axis_rel * (d0_ + d1_ + d2_ + d3_) && norm2d(n[0], n[2]) <= near_axis_tilt) {
+    ik_position_plane_near_axis(pt, n, out, plane_tol);  // F ~ rho^4 is ill-conditioned there
     return;
   }
   // z_t = S_t ^ pi_t (97): p2(phi) = p_t + d3 (cos phi e_a + sin phi e_b), e_a, e_b an

@@ -153,7 +153,11 @@ class Arm5 {
   void ik_direction(const double pt[3], const double lt[3], Arm5Result& out, bool both_points = true) const;
   /// A pose as fk returns it: p_t, the tool direction (z) and the gripper plane
   /// (normal x).  Branches reaching p_t along l_t are kept if `match_plane` is false,
-  /// else only those whose gripper plane is pi_t within `plane_tol` rad.
+  /// else only those whose gripper plane is pi_t within `plane_tol` rad (unsigned: x = +-n).
+  /// With p2 = p_t - d3 z on l_y and z along l_y, pi_1 is fixed by the plane: the wrist
+  /// axis l_2 x l_t is then the normal of pi_1, so pi_1 must contain the (horizontal)
+  /// gripper-plane normal x (theta_1 = its azimuth, or + pi).  (p2 on l_y with a tilted
+  /// tool still takes pi_1 through l_t, as for ik_direction.)
   void ik_pose(const double pose[16], Arm5Result& out, bool match_plane = true, double plane_tol = 1e-7) const;
   /// The 5-DOF case (96-101): position p_t and gripper plane pi_t (normal n), the tool
   /// direction l_t in pi_t left free.  p2 runs over z_t = S_t ^ pi_t (97); a branch
@@ -181,6 +185,18 @@ class Arm5 {
   /// Measured (tests): for 4 x 100 000 random joint vectors the original one is always
   /// among the branches.  If F vanishes identically (whole arcs of solutions) the
   /// earlier sampled search of the branch residuals is used instead.
+  ///   * Near l_y -- p_t within near_axis_rel (d0 + d1 + d2 + d3) of l_y and the normal
+  ///     within near_axis_tilt (sine) of +-e2, outside the theta1_free band -- F's ~rho^4
+  ///     factor and the ill-conditioned theta_1 = atan2 of a tiny offset made the scan above
+  ///     miss or over-sample roots.  There the unknown is theta_1 itself: p2 is the point of
+  ///     z_t (97) in the arm plane pi_1(theta_1) (81) (so p_t is reached exactly), and the
+  ///     wrist-axis condition (98) of each shoulder / elbow combination, unsquared, is
+  ///     bracketed on a grid in theta_1 and bisected to rounding (arm5.cpp,
+  ///     ik_position_plane_near_axis).  Measured (tests): offsets 1e-12 .. 1e-3 m, vertical
+  ///     and tilted normals, every branch reaches p_t and pi_t to <= 3e-13, the FK truth is
+  ///     found to 1e-5 rad (theta_1 is only that well conditioned for the rounded target).
+  ///     In this band a branch's gripper plane must match to ~1e-13 (the bracket's residual),
+  ///     not plane_tol: every combination's residual is small there.
   /// Branch bits carry the root number k >= 1 in bits 4.. (label suffix "#k").
   void ik_position_plane(const double pt[3], const double normal[3], Arm5Result& out, double plane_tol = 1e-7) const;
   /// Touching a point (section 8.1): the documented default member of the family:
@@ -194,6 +210,10 @@ class Arm5 {
 
   /// Relative tolerance of the base-axis family test (see the header comment).
   static constexpr double base_axis_tol = 1e-9;
+  /// Band of the near-axis path of ik_position_plane (relative offset of p_t from l_y,
+  /// and sine of the normal's tilt from +-e2).
+  static constexpr double near_axis_rel = 1e-2;
+  static constexpr double near_axis_tilt = 1e-3;
   /// True if theta_1 is free for the target p_t with the axial direction `dir` (the tool
   /// direction or the gripper-plane normal; nullptr = position only): p_t within
   /// base_axis_tol (d0 + d1 + d2 + d3) of l_y and dir within base_axis_tol rad of +-e2.
@@ -217,6 +237,10 @@ class Arm5 {
   // The sampled root search of the branch residuals (the fallback of ik_position_plane
   // when its condition vanishes identically); n must be unit.
   void ik_position_plane_scan(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const;
+  // ik_position_plane near l_y (p_t within near_axis_rel (d0 + d1 + d2 + d3) of l_y, the
+  // normal within near_axis_tilt of +-e2): a root search in theta_1 instead of the angle
+  // on z_t (arm5.cpp); n must be unit.
+  void ik_position_plane_near_axis(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const;
   // n_hat . normal for the 4 (shoulder, elbow side a/b) combinations at wrist point p2;
   // bit i of the return value says whether combination i exists.
   unsigned plane_residuals(const double p2[3], const double pt[3], const double normal[3], double g[4]) const noexcept;
