@@ -682,6 +682,118 @@ TEST(IkArm5, PoseOnAxisVerticalToolFollowsTheXColumn) {
   }
 }
 
+// p2 on l_y with a TILTED tool and a gripper plane: theta_1 is not fixed by p2 (81); it must
+// put the wrist axis into the gripper plane.  Poses by FK of joint vectors whose wrist point
+// lies on l_y (the truth must be among the branches), and constructed poses (p2 on l_y, random
+// tilted z, random x perpendicular to z) checked against an independent scan over theta_1.
+TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
+  const Arm5 arm;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ang(-kPi, kPi), uni(0.0, 1.0);
+  const double r0 = arm.r0(), h = arm.h(), d1 = arm.d1(), d2 = arm.d2(), d3 = arm.d3();
+  // meridian elbow points for p2 = (0, y2): circles |x - (r0, h)| = d1, |x - (0, y2)| = d2
+  auto elbows = [&](double y2, double P[2][2]) -> int {
+    const double ds = -r0, dy = y2 - h, D = std::hypot(ds, dy);
+    const double a = 0.5 * (d1 * d1 - d2 * d2 + D * D) / D, hsq = d1 * d1 - a * a;
+    if (hsq < 0.0) return 0;
+    const double hh = std::sqrt(hsq), ex = ds / D, ey = dy / D;
+    for (int sd = 0; sd < 2; ++sd) {
+      const double sg = sd ? -1.0 : 1.0;
+      P[sd][0] = r0 + a * ex - sg * hh * ey;
+      P[sd][1] = h + a * ey + sg * hh * ex;
+    }
+    return 2;
+  };
+  auto check_branches = [&](const double T[16], const Arm5Result& r, const char* what) -> int {
+    int exact = 0;
+    for (int k = 0; k < r.count; ++k) {
+      double F[16], dpose = 0.0;
+      arm.fk(r.q[k].data(), F);
+      for (int c : {3, 7, 11, 2, 6, 10}) EXPECT_NEAR(F[c], T[c], 1e-9) << what << " " << c;
+      EXPECT_NEAR(std::abs(F[0] * T[0] + F[4] * T[4] + F[8] * T[8]), 1.0, 1e-9) << what;
+      for (int c = 0; c < 12; ++c) dpose = std::max(dpose, std::abs(F[c] - T[c]));
+      exact += dpose <= 1e-9;
+    }
+    return exact;
+  };
+  int fk_cases = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double y2 = h + (d1 + d2) * (2.0 * uni(rng) - 1.0);
+    double P[2][2];
+    if (!elbows(y2, P)) continue;
+    const int sd = i & 1;
+    std::array<double, 5> q;
+    q[0] = ang(rng);
+    q[1] = std::atan2(P[sd][0] - r0, P[sd][1] - h);
+    q[2] = ik_entities::wrap_angle(std::atan2(-P[sd][0], y2 - P[sd][1]) - q[1]);
+    q[3] = ang(rng);
+    q[4] = (0.2 + 2.0 * uni(rng)) * (uni(rng) < 0.5 ? -1.0 : 1.0);  // tool off the forearm
+    double p0[3], p1[3], p2[3], pt[3], T[16];
+    arm.joint_points(q.data(), p0, p1, p2, pt);
+    ASSERT_LT(std::hypot(p2[0], p2[2]), 1e-14) << i;
+    arm.fk(q.data(), T);
+    if (std::hypot(T[2], T[10]) < 1e-3) continue;  // this test: tilted tools
+    ++fk_cases;
+    Arm5Result r;
+    arm.ik_pose(T, r, true);
+    ASSERT_GT(r.count, 0) << "FK pose " << i << " reason " << static_cast<int>(r.reason);
+    EXPECT_NE(r.reach, Reach::unreachable);
+    EXPECT_GT(check_branches(T, r, "fk"), 0) << i;
+    bool found = false;
+    for (int k = 0; k < r.count && !found; ++k) found = same_angles(r.q[k], q, 1e-6);
+    EXPECT_TRUE(found) << "FK truth missing, pose " << i;
+  }
+  EXPECT_GT(fk_cases, 300);
+  // Constructed targets; truth: sign changes / zeros of l_2(theta_1) . (z x x) on a grid.
+  int reached = 0, refused = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double y2 = h + (d1 + d2) * (2.0 * uni(rng) - 1.0);
+    double P[2][2];
+    if (!elbows(y2, P)) continue;
+    const double tilt = 0.05 + (kPi - 0.1) * uni(rng), az = ang(rng), ra = ang(rng);
+    const V3 z{std::sin(tilt) * std::cos(az), std::cos(tilt), std::sin(tilt) * std::sin(az)};
+    V3 e = std::abs(z[1]) < 0.9 ? V3{0, 1, 0} : V3{1, 0, 0};
+    V3 a = cross(z, e);
+    const double na = std::sqrt(dot(a, a));
+    for (double& v : a) v /= na;
+    const V3 b = cross(z, a);
+    const V3 x = add(V3{a[0] * std::cos(ra), a[1] * std::cos(ra), a[2] * std::cos(ra)}, b, std::sin(ra));
+    const V3 yv = cross(z, x);
+    const V3 pt = add(V3{0, y2, 0}, z, d3);
+    const double T[16] = {x[0], yv[0], z[0], pt[0], x[1], yv[1], z[1], pt[1], x[2], yv[2], z[2], pt[2], 0, 0, 0, 1};
+    bool truth = false;
+    for (int sd = 0; sd < 2 && !truth; ++sd) {
+      const double fs = -P[sd][0], fy = y2 - P[sd][1];
+      constexpr int N = 20000;
+      double gprev = 0.0;
+      for (int j = 0; j <= N && !truth; ++j) {
+        const double th = 2.0 * kPi * j / N;
+        const V3 f{fs * std::cos(th), fy, -fs * std::sin(th)};
+        const double g = dot(f, yv);
+        truth = g == 0.0 || (j > 0 && (g < 0.0) != (gprev < 0.0));
+        gprev = g;
+      }
+    }
+    Arm5Result r;
+    arm.ik_pose(T, r, true);
+    if (truth) {
+      ++reached;
+      ASSERT_GT(r.count, 0) << "constructed " << i << " reason " << static_cast<int>(r.reason);
+      EXPECT_NE(r.reach, Reach::unreachable);
+      EXPECT_GT(check_branches(T, r, "constructed"), 0) << i;
+    } else if (r.count == 0) {
+      ++refused;
+      EXPECT_EQ(r.reach, Reach::unreachable);
+      EXPECT_EQ(r.reason, ReachReason::orientation_not_reachable) << i;
+    } else {
+      check_branches(T, r, "constructed (grid missed a tangency)");
+    }
+  }
+  EXPECT_GT(reached, 50);
+  std::printf("wrist on axis, tilted tool: %d FK poses, %d constructed reached, %d refused (orientation)\n", fk_cases, reached,
+              refused);
+}
+
 TEST(IkArm5, BadInputIsRejected) {
   EXPECT_THROW(Arm5(0.1, 0.05, -0.2, 0.1, 0.1), std::invalid_argument);
   EXPECT_THROW(Arm5(0.1, 0.05, 0.2, 0.1, 0.0), std::invalid_argument);

@@ -118,7 +118,8 @@ const char* reach_reason_text(ReachReason r) noexcept {
     case ReachReason::target_on_base_axis:
       return "p_t lies on the base axis l_y, so pi_1 = l_y ^ p_t is undefined; the default uses theta_1 = 0 (pi_1 = xy-plane)";
     case ReachReason::wrist_on_base_axis:
-      return "p2 lies on the base axis l_y, so pi_1 = l_y ^ p2 (81) is undefined; theta_1 is taken so that pi_1 contains l_t (theta_1 = 0 if l_t is vertical)";
+      return "p2 lies on the base axis l_y, so pi_1 = l_y ^ p2 (81) is undefined; theta_1 is taken so that pi_1 contains l_t (theta_1 = 0 if l_t is vertical); with a gripper plane, "
+             "theta_1 is solved per elbow so that the wrist axis lies in that plane (a tilted tool), or pi_1 contains its normal (a vertical tool)";
     case ReachReason::behind_or_inside_sphere:
       return "the target lies within d2 of the tilt centre p1: no line through p_t is tangent to S_1, the cameras cannot fixate it";
     case ReachReason::fixates_target:
@@ -301,7 +302,10 @@ void Arm5::solve_from_wrist(const double p2[3], const double pt[3], unsigned far
   const double inv_d3 = 1.0 / d3_;
   const double t[3] = {(pt[0] - p2[0]) * inv_d3, (pt[1] - p2[1]) * inv_d3, (pt[2] - p2[2]) * inv_d3};
   // Step 2: pi_1 = l_y ^ p2 (81); u is its horizontal unit direction towards p2.
-  double rho = norm2d(p2[0], p2[2]), ux, uz;
+  double rho = norm2d(p2[0], p2[2]), ux = 1.0, uz = 0.0;
+  // Candidate arm-plane directions u (more than one only for p2 on l_y with a gripper plane).
+  double cand_u[4][2];
+  int ncand_u = 0;
   if (rho > 1e-12 * scale) {
     ux = p2[0] / rho;
     uz = p2[2] / rho;
@@ -323,7 +327,56 @@ void Arm5::solve_from_wrist(const double p2[3], const double pt[3], unsigned far
       ux = 1.0;
       uz = 0.0;
     }
+    if (plane_normal && th > 1e-12) {
+      // p2 on l_y, tool tilted, gripper plane given.  In the arm plane pi_1 (horizontal
+      // direction u_b of the branch's shoulder) p2 = (0, y2) in meridian coordinates, so the
+      // triangle p0 p1 p2 -- and with it l_2 = fs u_b + fy e2 -- does not depend on theta_1.
+      // The wrist axis (normal of pi_3 = plane(l_2, l_t)) lies in the gripper plane pi_t iff
+      // it is +-(l_t x n) =: +-w, i.e. iff l_2 . w = 0 (the normal n lies in pi_3):
+      //   fs (u_b . w_h) + fy w_y = 0,  w_h = (w_x, w_z) = R (cos psi, sin psi),
+      // so u_b . w_h / R = c0 = -fy w_y / (fs R) and u_b = c0 w_h/R +- sqrt(1 - c0^2) w_h_perp/R:
+      // two arm planes per elbow (none if |c0| > 1).  If fs = 0 or R = 0 the condition does
+      // not involve theta_1 (it holds for all or none): the plane through l_t is kept.
+      double w[3];
+      cross3(t, plane_normal, w);
+      const double R = norm2d(w[0], w[2]);
+      const double ds = -r0_, dy = p2[1] - h_, D2 = ds * ds + dy * dy;
+      if (R > 1e-12 && D2 > 0.0) {
+        const double D = std::sqrt(D2), invD = 1.0 / D;
+        const double a = 0.5 * (d1_ * d1_ - d2_ * d2_ + D2) * invD, hsq = d1_ * d1_ - a * a;
+        if (hsq >= -1e-13 * d1_ * d1_) {
+          const double hh = hsq > 1e-13 * d1_ * d1_ ? std::sqrt(hsq) : 0.0;
+          const double ex = ds * invD, ey = dy * invD, ms = r0_ + a * ex, my = h_ + a * ey;
+          const double hx = w[0] / R, hz = w[2] / R;
+          for (int side = 0; side < (hh > 0.0 ? 2 : 1); ++side) {
+            const double sg = side ? -1.0 : 1.0;
+            const double fs = -(ms - sg * hh * ey), fy = p2[1] - (my + sg * hh * ex);  // |.| = d2
+            if (!(std::abs(fs) > 1e-12 * d2_)) continue;
+            double c0 = -fy * w[1] / (fs * R);
+            if (std::abs(c0) > 1.0 + 1e-12) continue;
+            c0 = std::max(-1.0, std::min(1.0, c0));
+            const double s0 = std::sqrt(std::max(0.0, 1.0 - c0 * c0));
+            for (int pm = 0; pm < (s0 > 0.0 ? 2 : 1) && ncand_u < 4; ++pm) {
+              const double sp = pm ? -s0 : s0;
+              cand_u[ncand_u][0] = c0 * hx - sp * hz;
+              cand_u[ncand_u][1] = c0 * hz + sp * hx;
+              ++ncand_u;
+            }
+          }
+        }
+      }
+    }
   }
+  if (ncand_u == 0) {
+    cand_u[0][0] = ux;
+    cand_u[0][1] = uz;
+    ncand_u = 1;
+  }
+  const int count0 = out.count;
+  for (int ic = 0; ic < ncand_u; ++ic) {
+  ux = cand_u[ic][0];
+  uz = cand_u[ic][1];
+  [&] {
   // The angles of step 5 are collected as (y, x) pairs and evaluated together by
   // atan2_batch: Y/X[0] theta_1; per shoulder alpha, beta, gamma; per branch theta_4, theta_5.
   double Y[16], X[16], A[16];
@@ -413,6 +466,23 @@ void Arm5::solve_from_wrist(const double p2[3], const double pt[3], unsigned far
     out.branch[out.count++] = bits;
     out.q[out.count] = {theta1, theta2, theta3, wrap_angle(theta4 + kPi), wrap_angle(-theta5)};
     out.branch[out.count++] = bits | arm5_branch::wrist_neg;
+  }
+  }();
+  }
+  if (ncand_u > 1) {  // arm planes of different elbows may give the same joint vector twice
+    int k = count0;
+    for (int i = count0; i < out.count; ++i) {
+      bool dup = false;
+      for (int j = count0; j < k && !dup; ++j) {
+        double d = 0.0;
+        for (int c = 0; c < 5; ++c) d = std::max(d, std::abs(wrap_angle(out.q[j][c] - out.q[i][c])));
+        dup = d < 1e-9;
+      }
+      if (dup) continue;
+      out.q[k] = out.q[i];
+      out.branch[k++] = out.branch[i];
+    }
+    out.count = k;
   }
 }
 

@@ -156,8 +156,12 @@ class Arm5 {
   /// else only those whose gripper plane is pi_t within `plane_tol` rad (unsigned: x = +-n).
   /// With p2 = p_t - d3 z on l_y and z along l_y, pi_1 is fixed by the plane: the wrist
   /// axis l_2 x l_t is then the normal of pi_1, so pi_1 must contain the (horizontal)
-  /// gripper-plane normal x (theta_1 = its azimuth, or + pi).  (p2 on l_y with a tilted
-  /// tool still takes pi_1 through l_t, as for ik_direction.)
+  /// gripper-plane normal x (theta_1 = its azimuth, or + pi).  With p2 on l_y and a tilted
+  /// tool, the meridian triangle p0 p1 p2 (hence l_2 = fs u + fy e2 in pi_1) does not depend
+  /// on theta_1, and the wrist axis lies in pi_t iff l_2 . w = 0, w = l_t x x (x lies in pi_3):
+  /// fs (u . w_h) + fy w_y = 0 gives up to two arm-plane directions u per elbow, each solved
+  /// as usual (duplicates removed).  If no elbow admits one, the verdict is unreachable /
+  /// orientation_not_reachable.  (Without a plane, p2 on l_y takes pi_1 through l_t.)
   void ik_pose(const double pose[16], Arm5Result& out, bool match_plane = true, double plane_tol = 1e-7) const;
   /// The 5-DOF case (96-101): position p_t and gripper plane pi_t (normal n), the tool
   /// direction l_t in pi_t left free.  p2 runs over z_t = S_t ^ pi_t (97); a branch
