@@ -794,6 +794,81 @@ TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
               refused);
 }
 
+TEST(IkArm5, PoseWristJustOffAxisTiltedToolFindsTheFkTruth) {
+  // The band just off l_y: FK poses of the on-axis construction above (p2 on l_y, tilted
+  // tool), then theta_2 perturbed by e / d1 so that p2 lies ~e off the axis.  There theta_1 =
+  // atan2 of p2's tiny horizontal offset is badly conditioned in the normal path.  Required
+  // for every offset: a verdict other than unreachable, a branch reproducing the whole pose
+  // to 1e-9 (and every branch reaching position, tool axis and plane to 1e-9), and the original
+  // joint vector among the branches.  The brief's tolerance was 1e-5 rad, allowing for theta_1
+  // limited by rounding as in the atan2 path; the band path of ik_pose (near_axis_pose_rel)
+  // takes theta_1 from the plane condition and polishes, measured worst 1.7e-10 rad, so the
+  // tolerance here is 1e-8 rad.
+  const Arm5 arm;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ang(-kPi, kPi), uni(0.0, 1.0);
+  const double r0 = arm.r0(), h = arm.h(), d1 = arm.d1(), d2 = arm.d2();
+  const double offsets[] = {1e-12, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4};
+  constexpr int n_off = sizeof(offsets) / sizeof(offsets[0]);
+  int cases[n_off] = {}, verdict_ok[n_off] = {}, exact_ok[n_off] = {}, truth_ok[n_off] = {};
+  double worst_truth[n_off] = {};
+  for (int i = 0; i < 160; ++i) {
+    const double y2 = h + (d1 + d2) * (2.0 * uni(rng) - 1.0);
+    const double ds = -r0, dy = y2 - h, D = std::hypot(ds, dy);
+    const double a = 0.5 * (d1 * d1 - d2 * d2 + D * D) / D, hsq = d1 * d1 - a * a;
+    if (hsq < 0.0) continue;
+    const double hh = std::sqrt(hsq), ex = ds / D, ey = dy / D, sg = (i & 1) ? -1.0 : 1.0;
+    const double P[2] = {r0 + a * ex - sg * hh * ey, h + a * ey + sg * hh * ex};
+    std::array<double, 5> q0;
+    q0[0] = ang(rng);
+    q0[1] = std::atan2(P[0] - r0, P[1] - h);
+    q0[2] = ik_entities::wrap_angle(std::atan2(-P[0], y2 - P[1]) - q0[1]);
+    q0[3] = ang(rng);
+    q0[4] = (0.2 + 2.0 * uni(rng)) * (uni(rng) < 0.5 ? -1.0 : 1.0);
+    const double sgn = uni(rng) < 0.5 ? -1.0 : 1.0;
+    for (int io = 0; io < n_off; ++io) {
+      auto q = q0;
+      q[1] += sgn * offsets[io] / d1;
+      double p0[3], p1[3], p2[3], pt[3], T[16];
+      arm.joint_points(q.data(), p0, p1, p2, pt);
+      arm.fk(q.data(), T);
+      if (std::hypot(T[2], T[10]) < 1e-3) continue;  // tilted tools only
+      ++cases[io];
+      Arm5Result r;
+      arm.ik_pose(T, r, true);
+      verdict_ok[io] += r.reach != Reach::unreachable && r.count > 0;
+      bool exact = false;
+      for (int k = 0; k < r.count; ++k) {
+        double F[16], dpose = 0.0;
+        arm.fk(r.q[k].data(), F);
+        for (int c = 0; c < 12; ++c) dpose = std::max(dpose, std::abs(F[c] - T[c]));
+        exact = exact || dpose <= 1e-9;
+        // every branch: position, tool axis and gripper plane (x = +-x_T) to 1e-9
+        for (int c : {3, 7, 11, 2, 6, 10}) EXPECT_NEAR(F[c], T[c], 1e-9) << i << " offset " << offsets[io];
+        EXPECT_NEAR(std::abs(F[0] * T[0] + F[4] * T[4] + F[8] * T[8]), 1.0, 1e-9) << i << " offset " << offsets[io];
+      }
+      exact_ok[io] += exact;
+      double best = INFINITY;
+      for (int k = 0; k < r.count; ++k) {
+        double d = 0.0;
+        for (int j = 0; j < 5; ++j) d = std::max(d, std::abs(ik_entities::wrap_angle(r.q[k][j] - q[j])));
+        best = std::min(best, d);
+      }
+      truth_ok[io] += best <= 1e-8;
+      worst_truth[io] = std::max(worst_truth[io], best);
+      EXPECT_NE(r.reach, Reach::unreachable) << "pose " << i << " offset " << offsets[io];
+      EXPECT_TRUE(exact) << "pose " << i << " offset " << offsets[io];
+      EXPECT_LE(best, 1e-8) << "pose " << i << " offset " << offsets[io];
+    }
+  }
+  std::printf("wrist just off axis (offset: cases, verdict ok, exact branch, truth found, worst truth error)\n");
+  for (int io = 0; io < n_off; ++io) {
+    std::printf("  %7.0e: %4d %4d %4d %4d  %.1e\n", offsets[io], cases[io], verdict_ok[io], exact_ok[io], truth_ok[io],
+                worst_truth[io]);
+    EXPECT_GT(cases[io], 140);
+  }
+}
+
 TEST(IkArm5, BadInputIsRejected) {
   EXPECT_THROW(Arm5(0.1, 0.05, -0.2, 0.1, 0.1), std::invalid_argument);
   EXPECT_THROW(Arm5(0.1, 0.05, 0.2, 0.1, 0.0), std::invalid_argument);

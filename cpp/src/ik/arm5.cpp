@@ -580,6 +580,91 @@ void Arm5::ik_direction(const double pt[3], const double lt[3], Arm5Result& out,
   }
 }
 
+
+// ---------------------------------------------------------------- near-axis pose polishing
+namespace {
+// Residual of a full pose target at q: position (3), tool axis z (3) and the wrist axis
+// (y column) against the gripper-plane normal x_T (1: y . x_T = 0 <=> x = +-x_T).
+void pose_residual(const Arm5& arm, const double q[5], const double pt[3], const double z[3], const double x[3],
+                   double r[7]) noexcept {
+  double F[16];
+  arm.fk(q, F);
+  r[0] = F[3] - pt[0], r[1] = F[7] - pt[1], r[2] = F[11] - pt[2];
+  r[3] = F[2] - z[0], r[4] = F[6] - z[1], r[5] = F[10] - z[2];
+  r[6] = F[1] * x[0] + F[5] * x[1] + F[9] * x[2];
+}
+double max_abs7(const double r[7]) noexcept {
+  double m = 0.0;
+  for (int i = 0; i < 7; ++i) m = std::max(m, std::abs(r[i]));
+  return m;
+}
+// Gauss-Newton on pose_residual (central differences of the FK, step 1e-7 rad: truncation
+// ~1e-14); at most `steps` steps.  Returns the final max |residual|.
+double polish_pose(const Arm5& arm, std::array<double, 5>& q, const double pt[3], const double z[3], const double x[3],
+                   int steps) noexcept {
+  double r[7];
+  pose_residual(arm, q.data(), pt, z, x, r);
+  double err = max_abs7(r);
+  constexpr double hstep = 1e-7;
+  for (int it = 0; it < steps && err > 1e-14; ++it) {
+    double J[7][5];
+    for (int j = 0; j < 5; ++j) {
+      double qp[5], qm[5], rp[7], rm[7];
+      for (int c = 0; c < 5; ++c) qp[c] = qm[c] = q[c];
+      qp[j] += hstep, qm[j] -= hstep;
+      pose_residual(arm, qp, pt, z, x, rp);
+      pose_residual(arm, qm, pt, z, x, rm);
+      for (int i = 0; i < 7; ++i) J[i][j] = (rp[i] - rm[i]) / (2.0 * hstep);
+    }
+    // normal equations (J^T J) dq = -J^T r, Gaussian elimination with partial pivoting
+    double A[5][6];
+    for (int a = 0; a < 5; ++a) {
+      for (int b = 0; b < 5; ++b) {
+        double sum = 0.0;
+        for (int i = 0; i < 7; ++i) sum += J[i][a] * J[i][b];
+        A[a][b] = sum;
+      }
+      double sum = 0.0;
+      for (int i = 0; i < 7; ++i) sum += J[i][a] * r[i];
+      A[a][5] = -sum;
+    }
+    bool ok = true;
+    for (int c = 0; c < 5 && ok; ++c) {
+      int piv = c;
+      for (int a = c + 1; a < 5; ++a)
+        if (std::abs(A[a][c]) > std::abs(A[piv][c])) piv = a;
+      if (!(std::abs(A[piv][c]) > 1e-30)) {
+        ok = false;
+        break;
+      }
+      if (piv != c)
+        for (int b = 0; b < 6; ++b) std::swap(A[c][b], A[piv][b]);
+      for (int a = c + 1; a < 5; ++a) {
+        const double f = A[a][c] / A[c][c];
+        for (int b = c; b < 6; ++b) A[a][b] -= f * A[c][b];
+      }
+    }
+    if (!ok) break;
+    double dq[5];
+    for (int c = 4; c >= 0; --c) {
+      double sum = A[c][5];
+      for (int b = c + 1; b < 5; ++b) sum -= A[c][b] * dq[b];
+      dq[c] = sum / A[c][c];
+    }
+    std::array<double, 5> qn;
+    for (int c = 0; c < 5; ++c) qn[c] = ik_entities::wrap_angle(q[c] + dq[c]);
+    double rn[7];
+    pose_residual(arm, qn.data(), pt, z, x, rn);
+    const double en = max_abs7(rn);
+    if (!(en < err)) break;
+    q = qn;
+    err = en;
+    for (int i = 0; i < 7; ++i) r[i] = rn[i];
+  }
+  return err;
+}
+}  // namespace
+
 void Arm5::ik_pose(const double pose[16], Arm5Result& out, bool match_plane, double plane_tol) const {
   require_finite(pose, 16, "target pose");
   const double pt[3] = {pose[3], pose[7], pose[11]};
@@ -605,7 +690,37 @@ void Arm5::ik_pose(const double pose[16], Arm5Result& out, bool match_plane, dou
     return;
   }
   const double p2[3] = {pt[0] - d3_ * z[0], pt[1] - d3_ * z[1], pt[2] - d3_ * z[2]};
-  solve_from_wrist(p2, pt, 0u, match_plane ? x : nullptr, std::sin(plane_tol), out, singular, rejected);
+  const double scale = d0_ + d1_ + d2_ + d3_, rho2 = norm2d(p2[0], p2[2]);
+  if (match_plane && rho2 > 1e-12 * scale && rho2 <= near_axis_pose_rel * scale &&
+      norm2d(z[0], z[2]) > 1e-12) {
+    // Just off l_y with a tilted tool: theta_1 = atan2 of p2's tiny offset is badly
+    // conditioned.  Seeds: the on-axis construction (p2 moved onto l_y, theta_1 from the
+    // plane condition per elbow) and the normal path's branches; each polished by
+    // Gauss-Newton on the exact pose residual, kept if it reaches the target to 1e-10.
+    Arm5Result seeds;
+    seeds.count = 0;
+    bool sing_dummy = false;
+    int rej_dummy = 0;
+    const double p2s[3] = {0.0, p2[1], 0.0}, pts[3] = {d3_ * z[0], pt[1], d3_ * z[2]};
+    solve_from_wrist(p2s, pts, 0u, x, 1e-6, seeds, sing_dummy, rej_dummy);
+    solve_from_wrist(p2, pt, 0u, x, 1e-2, seeds, sing_dummy, rej_dummy);
+    for (int i = 0; i < seeds.count && out.count < Arm5Result::max_solutions; ++i) {
+      auto q = seeds.q[i];
+      if (!(polish_pose(*this, q, pt, z, x, 4) <= 1e-10)) continue;
+      bool dup = false;
+      for (int j = 0; j < out.count && !dup; ++j) {
+        double d = 0.0;
+        for (int c = 0; c < 5; ++c) d = std::max(d, std::abs(wrap_angle(out.q[j][c] - q[c])));
+        dup = d < 1e-7;
+      }
+      if (dup) continue;
+      out.q[out.count] = q;
+      out.branch[out.count++] = seeds.branch[i];
+    }
+    rejected += out.count == 0;
+  } else {
+    solve_from_wrist(p2, pt, 0u, match_plane ? x : nullptr, std::sin(plane_tol), out, singular, rejected);
+  }
   finish_limits(out);
   const Verdict v = position_verdict(r0_, h_, d0_, d1_, d2_, d3_, pt);
   if (out.count == 0) {

@@ -162,6 +162,15 @@ class Arm5 {
   /// fs (u . w_h) + fy w_y = 0 gives up to two arm-plane directions u per elbow, each solved
   /// as usual (duplicates removed).  If no elbow admits one, the verdict is unreachable /
   /// orientation_not_reachable.  (Without a plane, p2 on l_y takes pi_1 through l_t.)
+  /// Just off l_y (match_plane, tilted tool, 1e-12 (d0+d1+d2+d3) < rho(p2) <=
+  /// near_axis_pose_rel (d0+d1+d2+d3)) theta_1 = atan2 of p2's tiny offset is badly
+  /// conditioned (measured: most FK poses 1e-12 .. 1e-7 m off lost their truth).  There the
+  /// seeds are the on-axis construction above (p2 moved onto l_y) plus the normal path's
+  /// branches (plane filter loosened), each polished by <= 4 Gauss-Newton steps on the exact
+  /// residual (position, tool axis, wrist axis . x; central differences of fk), and kept only
+  /// if that residual is <= 1e-10 (duplicates within 1e-7 rad removed); plane_tol is not used
+  /// there.  Measured (tests): offsets 1e-12 .. 1e-4 m, every branch reaches the pose to 1e-9
+  /// and the FK truth is found to <= 2e-10 rad.
   void ik_pose(const double pose[16], Arm5Result& out, bool match_plane = true, double plane_tol = 1e-7) const;
   /// The 5-DOF case (96-101): position p_t and gripper plane pi_t (normal n), the tool
   /// direction l_t in pi_t left free.  p2 runs over z_t = S_t ^ pi_t (97); a branch
@@ -218,6 +227,10 @@ class Arm5 {
   /// and sine of the normal's tilt from +-e2).
   static constexpr double near_axis_rel = 1e-2;
   static constexpr double near_axis_tilt = 1e-3;
+  /// Band of the near-axis path of ik_pose(match_plane = true): the wrist point p2 within
+  /// near_axis_pose_rel (d0 + d1 + d2 + d3) of l_y (but farther than 1e-12 of it) and a
+  /// tilted tool (see ik_pose).
+  static constexpr double near_axis_pose_rel = 1e-4;
   /// True if theta_1 is free for the target p_t with the axial direction `dir` (the tool
   /// direction or the gripper-plane normal; nullptr = position only): p_t within
   /// base_axis_tol (d0 + d1 + d2 + d3) of l_y and dir within base_axis_tol rad of +-e2.
