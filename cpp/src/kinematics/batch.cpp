@@ -150,22 +150,13 @@ CGAKIN_INLINE vd load_q(const double* Q, std::size_t n, std::size_t i, std::size
 void scalar_jacobian(const Chain& chain, const double* q, double* J) noexcept {
   const std::size_t n = chain.dof();
   const LineBivector* L = chain.axes();
-  Motor A;
-  constexpr std::size_t block = 16;
-  double s[block], c[block];
-  for (std::size_t j0 = 0; j0 < n; j0 += block) {
-    const std::size_t m = n - j0 < block ? n - j0 : block;
-    half_angle_sincos(q + j0, m, s, c);
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t j = j0 + i;
-      const LineBivector Lj = j == 0 ? L[0] : kin::transform_line(A, L[j]);
-      J[j] = Lj.c[3], J[n + j] = Lj.c[4], J[2 * n + j] = Lj.c[5];
-      J[3 * n + j] = Lj.c[2], J[4 * n + j] = -Lj.c[1], J[5 * n + j] = Lj.c[0];
-      A = A * joint_motor_sc(L[j], chain.is_prismatic(j), q[j], s[i], c[i]);
-    }
-  }
+  const Motor tip = walk_joints(chain, q, [&](std::size_t j, const Motor& before, const Motor&) {
+    const LineBivector Lj = j == 0 ? L[0] : kin::transform_line(before, L[j]);  // eq (71)
+    J[j] = Lj.c[3], J[n + j] = Lj.c[4], J[2 * n + j] = Lj.c[5];
+    J[3 * n + j] = Lj.c[2], J[4 * n + j] = -Lj.c[1], J[5 * n + j] = Lj.c[0];
+  });
   double p[3];
-  motor_translation(A * chain.home_tip(), p);
+  motor_translation(tip, p);
   for (std::size_t j = 0; j < n; ++j) {
     const LineBivector Lj{{J[5 * n + j], -J[4 * n + j], J[3 * n + j], J[j], J[n + j], J[2 * n + j]}};
     double v[3];

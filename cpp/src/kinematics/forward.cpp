@@ -36,20 +36,7 @@ void half_angle_sincos(const double* q, std::size_t n, double* s, double* c) noe
 }
 
 Motor tip_motor_unchecked(const Chain& chain, const double* q) noexcept {
-  const std::size_t n = chain.dof();
-  const LineBivector* L = chain.axes();
-  Motor A;
-  constexpr std::size_t block = 16;
-  double s[block], c[block];
-  for (std::size_t j0 = 0; j0 < n; j0 += block) {
-    const std::size_t m = n - j0 < block ? n - j0 : block;
-    half_angle_sincos(q + j0, m, s, c);
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t j = j0 + i;
-      A = A * joint_motor_sc(L[j], chain.is_prismatic(j), q[j], s[i], c[i]);
-    }
-  }
-  return A * chain.home_tip();
+  return walk_joints(chain, q, [](std::size_t, const Motor&, const Motor&) {});
 }
 
 Motor tip_motor(const Chain& chain, const double* q, std::size_t nq) {
@@ -58,23 +45,12 @@ Motor tip_motor(const Chain& chain, const double* q, std::size_t nq) {
 }
 
 void forward_unchecked(const Chain& chain, ChainData& data, const double* q) noexcept {
-  const std::size_t n = chain.dof();
   const LineBivector* L = chain.axes();
-  Motor A;
-  constexpr std::size_t block = 16;
-  double s[block], c[block];
   // L'_1 = L_1; L'_j = A_{j-1} L_j ~A_{j-1} with A_{j-1} = M_1 ... M_{j-1} (eq 71).
-  for (std::size_t j0 = 0; j0 < n; j0 += block) {
-    const std::size_t m = n - j0 < block ? n - j0 : block;
-    half_angle_sincos(q + j0, m, s, c);
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t j = j0 + i;
-      data.lines[j] = j == 0 ? L[0] : kin::transform_line(A, L[j]);
-      A = A * joint_motor_sc(L[j], chain.is_prismatic(j), q[j], s[i], c[i]);
-      data.joint_motors[j] = A;
-    }
-  }
-  data.tip = A * chain.home_tip();
+  data.tip = walk_joints(chain, q, [&](std::size_t j, const Motor& before, const Motor& after) {
+    data.lines[j] = j == 0 ? L[0] : kin::transform_line(before, L[j]);
+    data.joint_motors[j] = after;
+  });
 }
 
 void forward(const Chain& chain, ChainData& data, const double* q, std::size_t nq) {

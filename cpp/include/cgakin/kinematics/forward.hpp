@@ -10,6 +10,31 @@
 
 namespace cgakin {
 
+/// The one pass over the joints that forward kinematics and the Jacobians
+/// share: A runs through M_1 ... M_j (eq 58), with the joint motors of
+/// joint_motor_sc from blocked half-angle sines and cosines.
+/// visit(j, A_{j-1}, A_j) sees the product before and after joint j; the
+/// return value is the tip motor A_n M_home.  q must be checked by the caller.
+template <class Visit>
+[[nodiscard]] Motor walk_joints(const Chain& chain, const double* q, Visit&& visit) noexcept {
+  const std::size_t n = chain.dof();
+  const LineBivector* L = chain.axes();
+  Motor A;
+  constexpr std::size_t block = 16;
+  double s[block], c[block];
+  for (std::size_t j0 = 0; j0 < n; j0 += block) {
+    const std::size_t m = n - j0 < block ? n - j0 : block;
+    half_angle_sincos(q + j0, m, s, c);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t j = j0 + i;
+      const Motor before = A;
+      A = A * joint_motor_sc(L[j], chain.is_prismatic(j), q[j], s[i], c[i]);
+      visit(j, before, A);
+    }
+  }
+  return A * chain.home_tip();
+}
+
 /// Tip motor M(q) = M_1(q_1) ... M_n(q_n) M_home (eq 58), needing no workspace.
 /// \param[in] q  nq joint values (must equal chain.dof(), all finite; else
 ///               std::invalid_argument).
