@@ -25,7 +25,6 @@
 #include <opencv2/videoio.hpp>
 
 #include "cgakin/ik/arm5.hpp"
-#include "cgakin/ik/spheres.hpp"
 #include "cgakin/kinematics/frames.hpp"
 #include "cgakin/vision/calibration.hpp"
 #include "cgakin/vision/centroid_tracker.hpp"
@@ -249,7 +248,7 @@ static int run(const std::string& dir) {
   // (a) Position only: S_t = p_t - 1/2 d3^2 einf (74) against S_e = p0 - 1/2 (d1 + d2)^2 einf;
   //     with a sphere of solutions the paper takes the upper point of S_t as the wrist p2.
   Arm5Result r;
-  arm.ik_position(pt, r);
+  arm.ik_position(Eigen::Vector3d(pt[0], pt[1], pt[2]), r);
   std::printf("   (a) position only: %s, %d branches (angles in degrees)\n       %s\n", reach_name(r.reach), r.count,
               reach_reason_text(r.reason));
   const double worst_a = print_branches(arm, r, pt, nullptr);
@@ -263,8 +262,10 @@ static int run(const std::string& dir) {
   fit_plane(boards[0], centre, n_cam);
   if (n_cam.dot(centre) < 0) n_cam = -n_cam;
   double lt[3];
-  ik_entities::rotate(M_ra, n_cam.val, lt);
-  arm.ik_direction(pt, lt, r, /*both_points=*/false);
+  double R_ra[9];
+  kin::motor_rotation(M_ra, R_ra);  // the rotor part of M acting on the board normal
+  for (int i = 0; i < 3; ++i) lt[i] = R_ra[3 * i] * n_cam[0] + R_ra[3 * i + 1] * n_cam[1] + R_ra[3 * i + 2] * n_cam[2];
+  arm.ik_direction(Eigen::Vector3d(pt[0], pt[1], pt[2]), Eigen::Vector3d(lt[0], lt[1], lt[2]), r, /*both_points=*/false);
   std::printf("   (b) head-on, l_t = (%.3f, %.3f, %.3f): %s, %d branches\n       %s\n", lt[0], lt[1], lt[2],
               reach_name(r.reach), r.count, reach_reason_text(r.reason));
   double angle_b = 0;

@@ -57,7 +57,7 @@ void BM_Arm5_IkDirection_16Branches(benchmark::State& st) {
   size_t i = 0;
   for (auto _ : st) {
     const auto& P = T[i++ & 1023];
-    const double pt[3] = {P[3], P[7], P[11]}, lt[3] = {P[2], P[6], P[10]};
+    const Eigen::Vector3d pt(P[3], P[7], P[11]), lt(P[2], P[6], P[10]);
     arm.ik_direction(pt, lt, r, true);
     benchmark::DoNotOptimize(r);
   }
@@ -72,7 +72,7 @@ void BM_Arm5_IkPositionPlane(benchmark::State& st) {
   size_t i = 0;
   for (auto _ : st) {
     const auto& P = T[i++ & 1023];
-    const double pt[3] = {P[3], P[7], P[11]}, n[3] = {P[0], P[4], P[8]};
+    const Eigen::Vector3d pt(P[3], P[7], P[11]), n(P[0], P[4], P[8]);
     arm.ik_position_plane(pt, n, r);
     benchmark::DoNotOptimize(r);
   }
@@ -94,12 +94,12 @@ void BM_PanTilt_Ik(benchmark::State& st) {
   const PanTilt head;
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> U(-3, 3);
-  std::vector<std::array<double, 3>> X(1024);
+  std::vector<Eigen::Vector3d> X(1024);
   for (auto& x : X) x = {U(g), U(g), U(g)};
   PanTiltResult r;
   size_t i = 0;
   for (auto _ : st) {
-    head.ik(X[i++ & 1023].data(), r);
+    head.ik(X[i++ & 1023], r);
     benchmark::DoNotOptimize(r);
   }
 }

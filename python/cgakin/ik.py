@@ -32,14 +32,14 @@ from typing import Optional
 
 import numpy as np
 
-from ._core import Arm5Core, PanTiltCore
+from ._core import Arm5Core, PanTiltCore, reach_reasons, reach_verdicts
 
-__all__ = ["Arm5", "PanTilt", "IkBranches", "REACH_VERDICTS"]
+__all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS"]
 
-#: Verdict names in the order of the integer codes returned by the batch forms.
-REACH_VERDICTS = ("unreachable", "tangent", "circle", "sphere", "singular_base_axis")
-
-_PI = np.pi
+#: Verdict names in the order of the integer codes (``IkBatch.reach_code``).
+REACH_VERDICTS = tuple(reach_verdicts())
+_VERDICTS = np.array(REACH_VERDICTS)
+_REASONS = np.array(reach_reasons())
 _BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
 
 
@@ -63,27 +63,48 @@ class IkBranches:
         return len(self.labels)
 
 
-def _vec3(x, what):
-    a = np.asarray(x, dtype=float)
-    if a.shape != (3,):
-        raise ValueError(f"{what}: expected shape (3,), got {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{what} contains NaN or infinity")
-    return a
+@dataclass
+class IkBatch:
+    """The IK answers of N targets in fixed branch slots (the batch form of :class:`IkBranches`).
+
+    Slot k holds the branch ``labels[k]`` for every target.  Attributes:
+    ``solutions`` (N, K, dof) joint vectors, NaN where ``valid`` is False; ``valid``
+    (N, K); ``within_limits`` (N, K) (False where not valid); ``reach`` (N,) and
+    ``reason`` (N,) the verdict strings of the single call, ``reach_code`` (N,) indices
+    into :data:`REACH_VERDICTS`; ``labels`` (K,); ``extra`` (N,) the number of further
+    branches that had no slot of their own (only where several arm planes solve one
+    pose: the wrist point on the base axis with a gripper plane; :meth:`Arm5.ik` returns
+    them all).
+    """
+
+    solutions: np.ndarray
+    valid: np.ndarray
+    within_limits: np.ndarray
+    reach: np.ndarray
+    reason: np.ndarray
+    reach_code: np.ndarray
+    labels: list
+    extra: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.reach)
+
+
+def _batch(d) -> IkBatch:
+    return IkBatch(d["solutions"], d["valid"], d["within_limits"], _VERDICTS[d["reach_code"]],
+                   _REASONS[d["reason_code"]], d["reach_code"], list(d["labels"]), d["extra"])
+
+
+def _branches(answer, entities=None) -> IkBranches:
+    reach, reason, q, labels, ok = answer
+    return IkBranches(reach, reason, q, list(labels), ok, entities)
 
 
 def _label_bits(label: str) -> int:
     bits = 0
-    for part in label.split("/"):
+    for part in label.split("#")[0].split("/"):
         bits |= _BITS.get(part, 0)
     return bits
-
-
-def _chain_of(lines, home_pose, types, names, lower, upper):
-    from .kinematics import Chain
-
-    return Chain.from_lines(list(lines), joint_types=types, tip=home_pose, names=names,
-                            lower=np.asarray(lower, float), upper=np.asarray(upper, float))
 
 
 class Arm5:
@@ -98,13 +119,8 @@ class Arm5:
     """
 
     def __init__(self, d0=0.125, h=0.10, d1=0.20, d2=0.15, d3=0.08, limits=None):
-        if limits is None:
-            lower = [-_PI, -_PI / 2, -0.75 * _PI, -_PI, -0.75 * _PI]
-            upper = [_PI, _PI / 2, 0.75 * _PI, _PI, 0.75 * _PI]
-        else:
-            lower, upper = limits
-        self._core = Arm5Core(float(d0), float(h), float(d1), float(d2), float(d3),
-                              np.asarray(lower, float), np.asarray(upper, float))
+        lower, upper = limits if limits is not None else (None, None)
+        self._core = Arm5Core(d0, h, d1, d2, d3, lower, upper)
 
     d0 = property(lambda self: self._core.d0)
     h = property(lambda self: self._core.h)
@@ -125,11 +141,10 @@ class Arm5:
         return self._core.fk(q)
 
     def chain(self):
-        """The arm's forward kinematics as a :class:`cgakin.Chain`: the joint lines
-        L1..L5 at the home pose and the home gripper frame, so ``chain.fk(q) ==
-        arm.fk(q)`` (eq 58), with the line Jacobian of eq (71)-(73)."""
-        return _chain_of(self._core.joint_lines(), self.fk(np.zeros(5)), "RRRRR",
-                         ["base", "shoulder", "elbow", "roll", "wrist"], self._core.lower, self._core.upper)
+        """The arm's forward kinematics as a :class:`cgakin.Chain` (built in C++ by
+        ``Arm5::chain``): the joint lines L1..L5 at the home pose and the home gripper
+        frame, so ``chain.fk(q) == arm.fk(q)`` (eq 58), with the line Jacobian of eq (71)-(73)."""
+        return self._core.chain()
 
     def joint_points(self, q) -> np.ndarray:
         """(4,3) rows p0, p1, p2, p_t at q."""
@@ -137,7 +152,7 @@ class Arm5:
 
     def reachability(self, position):
         """(verdict, reason) of section 8.1 for a position alone (joint limits ignored)."""
-        return self._core.reachability(_vec3(position, "target position"))
+        return self._core.reachability(position)
 
     def ik(self, target, plane=None, direction=None, *, return_entities=False, match_plane=True,
            plane_tol=1e-7) -> IkBranches:
@@ -151,86 +166,44 @@ class Arm5:
         * ``target`` (3,) with ``direction`` (3,): the line l_t through p_t; both
           points of P_n2 = l_t ^ S_t (76) are used (labels near/far: the tool points
           along +l_t / -l_t).  Add ``plane`` (normal (3,) of pi_t, or a (4,) plane
-          n + d einf as [n, d]) to keep only branches with that gripper plane.
+          n + d einf as [n, d]) to keep only branches with that gripper plane (l_t must
+          lie in it).
         * ``target`` (3,) alone (touching a point, section 8.1): the documented
           default of the family, the highest reachable wrist point p2 on S_t in the
           plane of l_y and p_t ("the paper picks the upper point"); pass
           ``direction`` to choose another member.
-
         * ``target`` (3,) with ``plane`` only: the paper's 5-DOF case (96-101), the
           gripper plane parallel to pi_t (only its normal is used) and the tool
           direction in it free.  The paper's pi_j (99-101) is exact only when the
           normal of pi_t lies in the arm plane, so the condition "l_2 meets j_z" is
-          solved on z_t instead: squared and multiplied over both shoulders it is a
-          trigonometric polynomial of degree 10 in the angle of p2 on z_t, whose real
-          roots are isolated by a certified interval scan (near-coincident roots and
-          p2 near l_y re-examined on the well-scaled per-shoulder factor), each root
-          polished and verified; labels carry the root number ("front/up/near/+#2").
-          Measured: the original joint vector of every one of 4 x 100 000 random fk
-          poses is among the answers.
+          solved on z_t instead (a trigonometric polynomial of degree 10 in the angle of
+          p2 on z_t, its real roots isolated by a certified scan, each root polished and
+          verified); labels carry the root number ("front/up/near/+#2").
         """
-        t = np.asarray(target, dtype=float)
-        if t.shape == (4, 4):
+        if np.shape(target) == (4, 4):
             if plane is not None or direction is not None:
                 raise ValueError("a (4,4) pose target carries its own plane and direction")
-            reach, reason, q, labels, ok = self._core.ik_pose(t, match_plane, plane_tol)
-        elif t.shape == (3,):
-            position = _vec3(t, "target position")
-            if direction is not None:
-                lt = _vec3(direction, "direction")
-                if not np.linalg.norm(lt) > 1e-12:
-                    raise ValueError("direction must be a non-zero vector")
-                if plane is not None:
-                    p = np.asarray(plane, dtype=float)
-                    n = p[:3] if p.shape in ((3,), (4,)) else None
-                    if n is None:
-                        raise ValueError(f"plane: expected a normal (3,) or [n, d] (4,), got shape {p.shape}")
-                    if not np.all(np.isfinite(p)):
-                        raise ValueError("plane contains NaN or infinity")
-                    if not np.linalg.norm(n) > 1e-12:
-                        raise ValueError("plane: the normal is zero")
-                    u = lt / np.linalg.norm(lt)
-                    x = n - (n @ u) * u
-                    if not np.linalg.norm(x) > 1e-9 * np.linalg.norm(n):
-                        raise ValueError("plane: the direction l_t must lie in the gripper plane (normal parallel to l_t)")
-                    if abs(n @ u) > np.sin(plane_tol) * np.linalg.norm(n):
-                        raise ValueError("plane: the direction l_t does not lie in the gripper plane pi_t")
-                    pose = np.eye(4)
-                    pose[:3, 0] = x / np.linalg.norm(x)
-                    pose[:3, 2] = u
-                    pose[:3, 1] = np.cross(pose[:3, 2], pose[:3, 0])
-                    pose[:3, 3] = position
-                    reach, reason, q, labels, ok = self._core.ik_pose(pose, True, plane_tol)
-                else:
-                    reach, reason, q, labels, ok = self._core.ik_direction(position, lt, True)
-            elif plane is not None:
-                p = np.asarray(plane, dtype=float)
-                if p.shape not in ((3,), (4,)):
-                    raise ValueError(f"plane: expected a normal (3,) or [n, d] (4,), got shape {p.shape}")
-                if not np.all(np.isfinite(p)):
-                    raise ValueError("plane contains NaN or infinity")
-                if not np.linalg.norm(p[:3]) > 1e-12:
-                    raise ValueError("plane: the normal is zero")
-                reach, reason, q, labels, ok = self._core.ik_plane(position, p[:3], plane_tol)
-            else:
-                reach, reason, q, labels, ok = self._core.ik_position(position)
+            answer = self._core.ik_pose(target, match_plane, plane_tol)
+        elif np.shape(target) != (3,):
+            raise ValueError(f"target: expected a pose (4,4) or a position (3,), got shape {np.shape(target)}")
+        elif direction is not None and plane is not None:
+            answer = self._core.ik_direction_plane(target, direction, plane, plane_tol)
+        elif direction is not None:
+            answer = self._core.ik_direction(target, direction, True)
+        elif plane is not None:
+            answer = self._core.ik_plane(target, plane, plane_tol)
         else:
-            raise ValueError(f"target: expected a pose (4,4) or a position (3,), got shape {t.shape}")
-        ents = None
-        if return_entities and len(labels):
-            q0 = np.asarray(q[0])  # the entities of the first branch, rebuilt from its own l_t
-            T0 = self.fk(q0)
-            ents = self._core.entities(T0[:3, 3], T0[:3, 2], _label_bits(labels[0].split('#')[0]) & ~4)
-        return IkBranches(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
+            answer = self._core.ik_position(target)
+        r = _branches(answer)
+        if return_entities and len(r):
+            T0 = self.fk(r.solutions[0])  # the entities of the first branch, rebuilt from its own l_t
+            r.entities = self._core.entities(T0[:3, 3], T0[:3, 2], _label_bits(r.labels[0]) & ~4)
+        return r
 
-    def ik_batch(self, poses, match_plane=True, plane_tol=1e-7):
-        """IK of N poses (N,4,4), GIL released.
-
-        Returns ``(solutions (N,8,5), valid (N,8), within_limits (N,8), reach (N,))``:
-        padded joint vectors (NaN where ``valid`` is False) and the verdict codes,
-        indices into :data:`REACH_VERDICTS`.
-        """
-        return self._core.ik_batch(poses, match_plane, plane_tol)
+    def ik_batch(self, poses, match_plane=True, plane_tol=1e-7) -> IkBatch:
+        """IK of N poses (N,4,4), GIL released: an :class:`IkBatch` with the 8 fixed slots
+        of a pose target (shoulder x elbow x wrist sign, labels ``front/up/near/+`` ...)."""
+        return _batch(self._core.ik_batch(poses, match_plane, plane_tol))
 
 
 class PanTilt:
@@ -245,8 +218,8 @@ class PanTilt:
     """
 
     def __init__(self, h=0.30, d2=0.05, limits=None):
-        lower, upper = limits if limits is not None else ([-_PI, -_PI / 2], [_PI, _PI / 2])
-        self._core = PanTiltCore(float(h), float(d2), np.asarray(lower, float), np.asarray(upper, float))
+        lower, upper = limits if limits is not None else (None, None)
+        self._core = PanTiltCore(h, d2, lower, upper)
 
     h = property(lambda self: self._core.h)
     d2 = property(lambda self: self._core.d2)
@@ -259,21 +232,19 @@ class PanTilt:
         return self._core.fk(q)
 
     def chain(self):
-        """The head's forward kinematics as a :class:`cgakin.Chain` (pan, tilt): the same
-        joint lines and home camera frame, so ``chain.fk(q) == head.fk(q)``, plus the
-        line Jacobian of eq (71)-(73) (used by the pan-tilt tracker, section 9)."""
-        return _chain_of(self._core.joint_lines(), self.fk(np.zeros(2)), "RR", ["pan", "tilt"],
-                         self._core.lower, self._core.upper)
+        """The head's forward kinematics as a :class:`cgakin.Chain` (pan, tilt; built in C++
+        by ``PanTilt::chain``), so ``chain.fk(q) == head.fk(q)``, plus the line Jacobian of
+        eq (71)-(73) (used by the pan-tilt tracker, section 9)."""
+        return self._core.chain()
 
     def ik(self, target, *, return_entities=False) -> IkBranches:
         """Both (pan, tilt) branches that make the optical axis pass through target (3,)
         (eqs 114-118; labels front/back).  Inside S_1 (closer than d2 to p1): unreachable."""
-        reach, reason, q, labels, ok = self._core.ik(_vec3(target, "target"))
-        ents = None
-        if return_entities and len(labels) and reach != "singular_base_axis":
-            ents = self._core.entities(np.asarray(target, float), 1 if labels[0] == "back" else 0)
-        return IkBranches(reach, reason, np.asarray(q), list(labels), np.asarray(ok, bool), ents)
+        r = _branches(self._core.ik(target))
+        if return_entities and len(r) and r.reach != "singular_base_axis":
+            r.entities = self._core.entities(target, 1 if r.labels[0] == "back" else 0)
+        return r
 
-    def ik_batch(self, targets):
-        """IK of N targets (N,3), GIL released: ``(solutions (N,2,2), valid (N,2), within_limits (N,2))``."""
-        return self._core.ik_batch(targets)
+    def ik_batch(self, targets) -> IkBatch:
+        """IK of N targets (N,3), GIL released: an :class:`IkBatch` with the slots front, back."""
+        return _batch(self._core.ik_batch(targets))

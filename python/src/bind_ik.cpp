@@ -1,12 +1,13 @@
 // Python bindings of the ik layer: the 5-DOF arm and the pan-tilt head (section 6.1, 7.1, 8.1).
 // The user-facing classes with result objects live in python/cgakin/ik.py; these are
-// the compiled cores (_core.Arm5Core, _core.PanTiltCore).
+// the compiled cores (_core.Arm5Core, _core.PanTiltCore).  Every check of the input is
+// made here or in the C++ layer, not again in Python.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <string>
-
 #include <vector>
 
 #include "bind.hpp"
@@ -20,6 +21,8 @@ using namespace cgakin::py_util;
 
 namespace {
 
+constexpr int kReasonCount = static_cast<int>(ReachReason::theta1_free) + 1;
+
 darray checked(const py::handle& obj, const char* what) {
   darray a = to_darray(obj, what);
   check_finite(a, what);
@@ -31,6 +34,23 @@ void require_shape(const darray& a, std::initializer_list<py::ssize_t> shape, co
   int i = 0;
   for (auto s : shape) ok = ok && a.shape(i++) == s;
   if (!ok) throw std::invalid_argument(std::string(what) + ": expected shape " + expected + ", got " + shape_str(a));
+}
+
+Eigen::Vector3d vec3(const py::handle& obj, const char* what) {
+  darray a = checked(obj, what);
+  require_shape(a, {3}, what, "(3,)");
+  return Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
+}
+
+template <std::size_t N>
+std::array<double, N> limits(const py::object& obj, const char* what, const std::array<double, N>& fallback) {
+  if (obj.is_none()) return fallback;
+  darray a = checked(obj, what);
+  const std::string shape = "(" + std::to_string(N) + ",)";
+  require_shape(a, {static_cast<py::ssize_t>(N)}, what, shape.c_str());
+  std::array<double, N> v;
+  for (std::size_t i = 0; i < N; ++i) v[i] = a.at(i);
+  return v;
 }
 
 template <class Result, int Dof>
@@ -54,19 +74,141 @@ py::array_t<double> pose_array(const double T[16]) {
   return a;
 }
 
+/// Batch answers in fixed branch slots: slot k holds the branch with slot label k of every
+/// item (NaN and valid = False where that branch does not exist).
+struct BatchArrays {
+  py::array_t<double> sol;
+  py::array_t<bool> valid, inside;
+  py::array_t<int> reach, reason, extra;
+  BatchArrays(py::ssize_t n, int slots, int dof)
+      : sol({n, py::ssize_t(slots), py::ssize_t(dof)}), valid({n, py::ssize_t(slots)}), inside({n, py::ssize_t(slots)}),
+        reach(n), reason(n), extra(n) {}
+  py::dict dict(const std::vector<std::string>& labels) const {
+    py::dict d;
+    d["solutions"] = sol, d["valid"] = valid, d["within_limits"] = inside;
+    d["reach_code"] = reach, d["reason_code"] = reason, d["extra"] = extra, d["labels"] = labels;
+    return d;
+  }
+};
+
+// Fills item i of the batch from one answer; slot_of maps branch bits to a slot.  A second
+// answer for an occupied slot (only where several arm planes solve one pose) is counted in
+// extra[i], not stored.
+template <class Result, class SlotOf>
+void store_item(const Result& r, py::ssize_t i, int slots, int dof, SlotOf slot_of, double* sp, bool* vp, bool* ip,
+                int* rp, int* wp, int* ep) noexcept {
+  for (int k = 0; k < slots; ++k) {
+    vp[slots * i + k] = ip[slots * i + k] = false;
+    for (int j = 0; j < dof; ++j) sp[(slots * i + k) * dof + j] = NAN;
+  }
+  int extra = 0;
+  for (int m = 0; m < r.count; ++m) {
+    const int k = slot_of(r.branch[m]);
+    if (k < 0 || k >= slots || vp[slots * i + k]) {
+      ++extra;
+      continue;
+    }
+    vp[slots * i + k] = true;
+    ip[slots * i + k] = r.within_limits[m];
+    for (int j = 0; j < dof; ++j) sp[(slots * i + k) * dof + j] = r.q[m][j];
+  }
+  rp[i] = static_cast<int>(r.reach);
+  wp[i] = static_cast<int>(r.reason);
+  ep[i] = extra;
+}
+
+py::dict arm_batch(const Arm5& arm, const py::object& To, bool match_plane, double tol) {
+  darray T = checked(To, "target poses");
+  if (T.ndim() != 3 || T.shape(1) != 4 || T.shape(2) != 4)
+    throw std::invalid_argument("target poses: expected shape (N,4,4), got " + shape_str(T));
+  const py::ssize_t n = T.shape(0);
+  constexpr int K = arm5_branch::pose_slots;
+  BatchArrays B(n, K, 5);
+  const double* tp = T.data();
+  double* sp = B.sol.mutable_data();
+  bool *vp = B.valid.mutable_data(), *ip = B.inside.mutable_data();
+  int *rp = B.reach.mutable_data(), *wp = B.reason.mutable_data(), *ep = B.extra.mutable_data();
+  {
+    py::gil_scoped_release release;
+    Arm5Result r;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      arm.ik_pose(tp + 16 * i, r, match_plane, tol);
+      store_item(r, i, K, 5, arm5_branch::pose_slot, sp, vp, ip, rp, wp, ep);
+    }
+  }
+  std::vector<std::string> labels;
+  for (int k = 0; k < K; ++k) labels.push_back(arm5_label(arm5_branch::pose_slot_bits(k)));
+  return B.dict(labels);
+}
+
+py::dict head_batch(const PanTilt& head, const py::object& po) {
+  darray P = checked(po, "targets");
+  if (P.ndim() != 2 || P.shape(1) != 3) throw std::invalid_argument("targets: expected shape (N,3), got " + shape_str(P));
+  const py::ssize_t n = P.shape(0);
+  constexpr int K = pan_tilt_branch::slots;
+  BatchArrays B(n, K, 2);
+  const double* pp = P.data();
+  double* sp = B.sol.mutable_data();
+  bool *vp = B.valid.mutable_data(), *ip = B.inside.mutable_data();
+  int *rp = B.reach.mutable_data(), *wp = B.reason.mutable_data(), *ep = B.extra.mutable_data();
+  {
+    py::gil_scoped_release release;
+    PanTiltResult r;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      head.ik(Eigen::Vector3d(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]), r);
+      store_item(r, i, K, 2, [](unsigned bits) { return (bits & pan_tilt_branch::back) ? 1 : 0; }, sp, vp, ip, rp, wp, ep);
+    }
+  }
+  return B.dict({"front", "back"});
+}
+
+template <class Model, int Dof>
+py::object fk_any(const Model& model, const py::object& qo) {
+  darray q = checked(qo, "q");
+  const py::ssize_t n = item_or_batch(q, Dof, "q");
+  if (n < 0) {
+    double T[16];
+    model.fk(q.data(), T);
+    return pose_array(T);
+  }
+  py::array_t<double> out({n, py::ssize_t(4), py::ssize_t(4)});
+  const double* qp = q.data();
+  double* op = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < n; ++i) model.fk(qp + Dof * i, op + 16 * i);
+  }
+  return out;
+}
+
+template <std::size_t N>
+std::vector<Multivector> line_mvs(const std::array<LineBivector, N>& lines) {
+  std::vector<Multivector> v;
+  for (const auto& L : lines) v.push_back(L.to_bivector().to_multivector());
+  return v;
+}
+
 }  // namespace
 
 void wrap_ik(py::module_& m) {
+  m.def("reach_verdicts", [] {
+    std::vector<std::string> v;
+    for (int k = 0; k <= static_cast<int>(Reach::singular_base_axis); ++k) v.emplace_back(reach_name(static_cast<Reach>(k)));
+    return v;
+  }, "The verdict names, indexed by the reach codes of the batch forms.");
+  m.def("reach_reasons", [] {
+    std::vector<std::string> v;
+    for (int k = 0; k < kReasonCount; ++k) v.emplace_back(reach_reason_text(static_cast<ReachReason>(k)));
+    return v;
+  }, "The reason texts, indexed by the reason codes of the batch forms.");
+
   py::class_<Arm5>(m, "Arm5Core", "Compiled core of cgakin.ik.Arm5 (use that class).")
       .def(py::init([](double d0, double h, double d1, double d2, double d3, const py::object& lower, const py::object& upper) {
-             darray lo = checked(lower, "limits lower"), hi = checked(upper, "limits upper");
-             require_shape(lo, {5}, "limits lower", "(5,)");
-             require_shape(hi, {5}, "limits upper", "(5,)");
-             std::array<double, 5> l, u;
-             for (int i = 0; i < 5; ++i) l[i] = lo.at(i), u[i] = hi.at(i);
-             return Arm5(d0, h, d1, d2, d3, l, u);
+             return Arm5(d0, h, d1, d2, d3, limits<5>(lower, "limits lower", Arm5::default_lower()),
+                         limits<5>(upper, "limits upper", Arm5::default_upper()));
            }),
-           py::arg("d0"), py::arg("h"), py::arg("d1"), py::arg("d2"), py::arg("d3"), py::arg("lower"), py::arg("upper"))
+           py::arg("d0"), py::arg("h"), py::arg("d1"), py::arg("d2"), py::arg("d3"), py::arg("lower") = py::none(),
+           py::arg("upper") = py::none())
       .def_property_readonly("d0", &Arm5::d0)
       .def_property_readonly("h", &Arm5::h)
       .def_property_readonly("r0", &Arm5::r0)
@@ -75,33 +217,18 @@ void wrap_ik(py::module_& m) {
       .def_property_readonly("d3", &Arm5::d3)
       .def_property_readonly("lower", [](const Arm5& a) { return a.lower(); })
       .def_property_readonly("upper", [](const Arm5& a) { return a.upper(); })
-      .def("fk", [](const Arm5& arm, const py::object& qo) -> py::object {
-        darray q = checked(qo, "q");
-        const py::ssize_t n = item_or_batch(q, 5, "q");
-        if (n < 0) {
-          double T[16];
-          arm.fk(q.data(), T);
-          return pose_array(T);
-        }
-        py::array_t<double> out({n, py::ssize_t(4), py::ssize_t(4)});
-        const double* qp = q.data();
-        double* op = out.mutable_data();
-        {
-          py::gil_scoped_release release;
-          for (py::ssize_t i = 0; i < n; ++i) arm.fk(qp + 5 * i, op + 16 * i);
-        }
-        return out;
-      }, py::arg("q"), "Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).")
-      .def("joint_lines", [](const Arm5& arm) {
-        std::vector<Multivector> v;
-        for (const auto& L : arm.joint_lines()) v.push_back(L.to_bivector().to_multivector());
-        return v; }, "The five joint axis lines at the home pose (IPNS line bivectors, eq 57).")
+      .def("fk", &fk_any<Arm5, 5>, py::arg("q"), "Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).")
+      .def("chain", [](const Arm5& arm) { return std::make_shared<Chain>(arm.chain()); },
+           "The arm as a kinematics Chain (same fk, line Jacobian of eqs 71-73).")
+      .def("joint_lines", [](const Arm5& arm) { return line_mvs(arm.joint_lines()); },
+           "The five joint axis lines at the home pose (IPNS line bivectors, eq 57).")
       .def("joint_points", [](const Arm5& arm, const py::object& qo) {
         darray q = checked(qo, "q");
         require_shape(q, {5}, "q", "(5,)");
+        const Arm5Points P = arm.joint_points(q.data());
         py::array_t<double> out({4, 3});
         double* o = out.mutable_data();
-        arm.joint_points(q.data(), o, o + 3, o + 6, o + 9);
+        for (int i = 0; i < 3; ++i) o[i] = P.p0[i], o[3 + i] = P.p1[i], o[6 + i] = P.p2[i], o[9 + i] = P.pt[i];
         return out;
       }, py::arg("q"), "Rows p0, p1, p2, p_t at q.")
       .def("ik_pose", [](const Arm5& arm, const py::object& To, bool match_plane, double tol) {
@@ -112,151 +239,77 @@ void wrap_ik(py::module_& m) {
         return result_tuple<Arm5Result, 5>(r, arm5_label);
       }, py::arg("pose"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7)
       .def("ik_direction", [](const Arm5& arm, const py::object& po, const py::object& lo, bool both) {
-        darray p = checked(po, "target position"), l = checked(lo, "direction");
-        require_shape(p, {3}, "target position", "(3,)");
-        require_shape(l, {3}, "direction", "(3,)");
         Arm5Result r;
-        arm.ik_direction(p.data(), l.data(), r, both);
+        arm.ik_direction(vec3(po, "target position"), vec3(lo, "direction"), r, both);
         return result_tuple<Arm5Result, 5>(r, arm5_label);
       }, py::arg("position"), py::arg("direction"), py::arg("both_points") = true)
-      .def("ik_plane", [](const Arm5& arm, const py::object& po, const py::object& no, double tol) {
-        darray p = checked(po, "target position"), n = checked(no, "plane normal");
-        require_shape(p, {3}, "target position", "(3,)");
-        require_shape(n, {3}, "plane normal", "(3,)");
+      .def("ik_direction_plane", [](const Arm5& arm, const py::object& po, const py::object& lo, const py::object& no,
+                                    double tol) {
+        darray n = checked(no, "plane");
+        if (n.ndim() != 1 || (n.shape(0) != 3 && n.shape(0) != 4))
+          throw std::invalid_argument("plane: expected a normal (3,) or [n, d] (4,), got shape " + shape_str(n));
         Arm5Result r;
-        arm.ik_position_plane(p.data(), n.data(), r, tol);
+        arm.ik_direction_plane(vec3(po, "target position"), vec3(lo, "direction"), Eigen::Vector3d(n.at(0), n.at(1), n.at(2)),
+                               r, tol);
         return result_tuple<Arm5Result, 5>(r, arm5_label);
-      }, py::arg("position"), py::arg("normal"), py::arg("plane_tol") = 1e-7)
-      .def("ik_position", [](const Arm5& arm, const py::object& po) {
-        darray p = checked(po, "target position");
-        require_shape(p, {3}, "target position", "(3,)");
+      }, py::arg("position"), py::arg("direction"), py::arg("plane"), py::arg("plane_tol") = 1e-7,
+         "A tool line with a gripper plane (normal (3,), or [n, d] (4,) of which only n is used).")
+      .def("ik_plane", [](const Arm5& arm, const py::object& po, const py::object& no, double tol) {
+        darray n = checked(no, "plane");
+        if (n.ndim() != 1 || (n.shape(0) != 3 && n.shape(0) != 4))
+          throw std::invalid_argument("plane: expected a normal (3,) or [n, d] (4,), got shape " + shape_str(n));
         Arm5Result r;
-        arm.ik_position(p.data(), r);
+        arm.ik_position_plane(vec3(po, "target position"), Eigen::Vector3d(n.at(0), n.at(1), n.at(2)), r, tol);
+        return result_tuple<Arm5Result, 5>(r, arm5_label);
+      }, py::arg("position"), py::arg("plane"), py::arg("plane_tol") = 1e-7,
+         "Position and gripper plane (normal (3,), or [n, d] (4,) of which only n is used), eqs 96-101.")
+      .def("ik_position", [](const Arm5& arm, const py::object& po) {
+        Arm5Result r;
+        arm.ik_position(vec3(po, "target position"), r);
         return result_tuple<Arm5Result, 5>(r, arm5_label);
       }, py::arg("position"))
       .def("reachability", [](const Arm5& arm, const py::object& po) {
-        darray p = checked(po, "target position");
-        require_shape(p, {3}, "target position", "(3,)");
         ReachReason why;
-        const Reach v = arm.reachability(p.data(), &why);
+        const Reach v = arm.reachability(vec3(po, "target position"), &why);
         return py::make_tuple(reach_name(v), reach_reason_text(why));
       }, py::arg("position"))
       .def("entities", [](const Arm5& arm, const py::object& po, const py::object& lo, unsigned bits) {
-        darray p = checked(po, "target position"), l = checked(lo, "direction");
-        require_shape(p, {3}, "target position", "(3,)");
-        require_shape(l, {3}, "direction", "(3,)");
-        const Arm5Entities E = arm.entities(p.data(), l.data(), bits);
+        const Arm5Entities E = arm.entities(vec3(po, "target position"), vec3(lo, "direction"), bits);
         py::dict d;
         d["S_t"] = E.S_t; d["l_t"] = E.l_t; d["P_n2"] = E.P_n2; d["S_0"] = E.S_0; d["pi_0"] = E.pi_0;
         d["z_0"] = E.z_0; d["pi_1"] = E.pi_1; d["P_p0"] = E.P_p0; d["S_1"] = E.S_1; d["S_2"] = E.S_2;
         d["P_n1"] = E.P_n1; d["pi_3*"] = E.pi_3s; d["l_1*"] = E.l_1s; d["l_2*"] = E.l_2s; d["l_3*"] = E.l_3s;
         return d;
       }, py::arg("position"), py::arg("direction"), py::arg("branch"))
-      .def("ik_batch", [](const Arm5& arm, const py::object& To, bool match_plane, double tol) {
-        darray T = checked(To, "target poses");
-        if (T.ndim() != 3 || T.shape(1) != 4 || T.shape(2) != 4)
-          throw std::invalid_argument("target poses: expected shape (N,4,4), got " + shape_str(T));
-        const py::ssize_t n = T.shape(0);
-        constexpr int K = 8;  // near wrist point only: shoulder x elbow x wrist sign
-        py::array_t<double> sol({n, py::ssize_t(K), py::ssize_t(5)});
-        py::array_t<bool> valid({n, py::ssize_t(K)});
-        py::array_t<bool> inside({n, py::ssize_t(K)});
-        py::array_t<int> reach(n);
-        const double* tp = T.data();
-        double* sp = sol.mutable_data();
-        bool* vp = valid.mutable_data();
-        bool* ip = inside.mutable_data();
-        int* rp = reach.mutable_data();
-        {
-          py::gil_scoped_release release;
-          Arm5Result r;
-          for (py::ssize_t i = 0; i < n; ++i) {
-            arm.ik_pose(tp + 16 * i, r, match_plane, tol);
-            rp[i] = static_cast<int>(r.reach);
-            for (int k = 0; k < K; ++k) {
-              const bool v = k < r.count;
-              vp[K * i + k] = v;
-              ip[K * i + k] = v && r.within_limits[k];
-              for (int j = 0; j < 5; ++j) sp[(K * i + k) * 5 + j] = v ? r.q[k][j] : NAN;
-            }
-          }
-        }
-        return py::make_tuple(sol, valid, inside, reach);
-      }, py::arg("poses"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7);
+      .def("ik_batch", &arm_batch, py::arg("poses"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7,
+           "IK of N poses (N,4,4) in the 8 fixed slots of a pose target, GIL released: a dict of arrays.");
 
   py::class_<PanTilt>(m, "PanTiltCore", "Compiled core of cgakin.ik.PanTilt (use that class).")
       .def(py::init([](double h, double d2, const py::object& lower, const py::object& upper) {
-             darray lo = checked(lower, "limits lower"), hi = checked(upper, "limits upper");
-             require_shape(lo, {2}, "limits lower", "(2,)");
-             require_shape(hi, {2}, "limits upper", "(2,)");
-             return PanTilt(h, d2, {lo.at(0), lo.at(1)}, {hi.at(0), hi.at(1)});
+             return PanTilt(h, d2, limits<2>(lower, "limits lower", PanTilt::default_lower()),
+                            limits<2>(upper, "limits upper", PanTilt::default_upper()));
            }),
-           py::arg("h"), py::arg("d2"), py::arg("lower"), py::arg("upper"))
+           py::arg("h"), py::arg("d2"), py::arg("lower") = py::none(), py::arg("upper") = py::none())
       .def_property_readonly("h", &PanTilt::h)
       .def_property_readonly("d2", &PanTilt::d2)
       .def_property_readonly("lower", [](const PanTilt& a) { return a.lower(); })
       .def_property_readonly("upper", [](const PanTilt& a) { return a.upper(); })
-      .def("fk", [](const PanTilt& head, const py::object& qo) -> py::object {
-        darray q = checked(qo, "q");
-        const py::ssize_t n = item_or_batch(q, 2, "q");
-        if (n < 0) {
-          double T[16];
-          head.fk(q.data(), T);
-          return pose_array(T);
-        }
-        py::array_t<double> out({n, py::ssize_t(4), py::ssize_t(4)});
-        const double* qp = q.data();
-        double* op = out.mutable_data();
-        {
-          py::gil_scoped_release release;
-          for (py::ssize_t i = 0; i < n; ++i) head.fk(qp + 2 * i, op + 16 * i);
-        }
-        return out;
-      }, py::arg("q"))
-      .def("joint_lines", [](const PanTilt& head) {
-        std::vector<Multivector> v;
-        for (const auto& L : head.joint_lines()) v.push_back(L.to_bivector().to_multivector());
-        return v; }, "The pan and tilt axis lines at the home pose (IPNS line bivectors).")
+      .def("fk", &fk_any<PanTilt, 2>, py::arg("q"), "Camera pose(s): q (2,) -> (4,4), or (N,2) -> (N,4,4).")
+      .def("chain", [](const PanTilt& head) { return std::make_shared<Chain>(head.chain()); },
+           "The head as a kinematics Chain (same fk, line Jacobian of eqs 71-73).")
+      .def("joint_lines", [](const PanTilt& head) { return line_mvs(head.joint_lines()); },
+           "The pan and tilt axis lines at the home pose (IPNS line bivectors).")
       .def("ik", [](const PanTilt& head, const py::object& po) {
-        darray p = checked(po, "target");
-        require_shape(p, {3}, "target", "(3,)");
         PanTiltResult r;
-        head.ik(p.data(), r);
+        head.ik(vec3(po, "target"), r);
         return result_tuple<PanTiltResult, 2>(r, pan_tilt_label);
       }, py::arg("target"))
       .def("entities", [](const PanTilt& head, const py::object& po, unsigned bits) {
-        darray p = checked(po, "target");
-        require_shape(p, {3}, "target", "(3,)");
-        const PanTiltEntities E = head.entities(p.data(), bits);
+        const PanTiltEntities E = head.entities(vec3(po, "target"), bits);
         py::dict d;
         d["S_1"] = E.S_1; d["S_2"] = E.S_2; d["pi_1"] = E.pi_1; d["P_p2"] = E.P_p2; d["l_2*"] = E.l_2s; d["pi_2*"] = E.pi_2s;
         return d;
       }, py::arg("target"), py::arg("branch"))
-      .def("ik_batch", [](const PanTilt& head, const py::object& po) {
-        darray P = checked(po, "targets");
-        if (P.ndim() != 2 || P.shape(1) != 3)
-          throw std::invalid_argument("targets: expected shape (N,3), got " + shape_str(P));
-        const py::ssize_t n = P.shape(0);
-        py::array_t<double> sol({n, py::ssize_t(2), py::ssize_t(2)});
-        py::array_t<bool> valid({n, py::ssize_t(2)});
-        py::array_t<bool> inside({n, py::ssize_t(2)});
-        const double* pp = P.data();
-        double* sp = sol.mutable_data();
-        bool* vp = valid.mutable_data();
-        bool* ip = inside.mutable_data();
-        {
-          py::gil_scoped_release release;
-          PanTiltResult r;
-          for (py::ssize_t i = 0; i < n; ++i) {
-            head.ik(pp + 3 * i, r);
-            for (int k = 0; k < 2; ++k) {
-              const bool v = k < r.count;
-              vp[2 * i + k] = v;
-              ip[2 * i + k] = v && r.within_limits[k];
-              for (int j = 0; j < 2; ++j) sp[(2 * i + k) * 2 + j] = v ? r.q[k][j] : NAN;
-            }
-          }
-        }
-        return py::make_tuple(sol, valid, inside);
-      }, py::arg("targets"));
+      .def("ik_batch", &head_batch, py::arg("targets"),
+           "IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.");
 }

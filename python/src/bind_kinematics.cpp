@@ -268,41 +268,28 @@ Multivector line_mv(const LineBivector& L) { return L.to_bivector().to_multivect
 
 ChainPtr from_lines(const py::list& lines, const py::object& joint_types, const py::object& tip,
                     const py::object& names, const py::object& lower, const py::object& upper) {
+  // Converts the Python arguments; the chain itself is kinematics' chain_from_lines.
   const std::size_t n = lines.size();
   const auto types = types_arg(joint_types, n);
-  const auto lo = limits_arg(lower, n, -INFINITY, "lower"), hi = limits_arg(upper, n, INFINITY, "upper");
-  std::vector<Joint> joints(n);
+  std::vector<LineBivector> axes(n);
   for (std::size_t j = 0; j < n; ++j) {
     const py::handle item = lines[j];
-    Joint& jt = joints[j];
-    jt.type = types[j];
-    jt.name = names.is_none() ? "joint" + std::to_string(j + 1) : py::cast<std::string>(py::list(names)[j]);
-    jt.lower = lo[j], jt.upper = hi[j];
     if (py::isinstance<Multivector>(item)) {
-      jt.axis = LineBivector::from_bivector(Bivector::from_multivector(py::cast<Multivector>(item)));
+      axes[j] = LineBivector::from_bivector(Bivector::from_multivector(py::cast<Multivector>(item)));
     } else {
       darray a = to_darray(item, "line");
       if (a.ndim() != 1 || a.shape(0) != 6)
         throw std::invalid_argument("lines[" + std::to_string(j) +
                                     "]: expected a Multivector line or (point, direction) of shape (6,), got " + shape_str(a));
       check_finite(a, "line");
-      jt.axis = jt.type == JointType::revolute ? kin::line_through(a.data(), a.data() + 3) : kin::line_at_infinity(a.data() + 3);
-    }
-    if (jt.type == JointType::revolute) {
-      // home frame: at the foot of the perpendicular from the origin, n x m / |n|^2
-      double nv[3];
-      kin::line_direction(jt.axis, nv);
-      const double* m = &jt.axis.c[3];
-      const double nn = nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2];
-      if (nn > 0) {
-        const double f[3] = {(nv[1] * m[2] - nv[2] * m[1]) / nn, (nv[2] * m[0] - nv[0] * m[2]) / nn,
-                             (nv[0] * m[1] - nv[1] * m[0]) / nn};
-        jt.home_frame = kin::translator(f);
-      }
+      axes[j] = types[j] == JointType::revolute ? kin::line_through(a.data(), a.data() + 3) : kin::line_at_infinity(a.data() + 3);
     }
   }
+  std::vector<std::string> nm;
+  if (!names.is_none()) nm = py::cast<std::vector<std::string>>(names);
   const Motor home_tip = tip.is_none() ? Motor{} : motor_from_pose(tip, "tip");
-  return std::make_shared<Chain>(std::move(joints), home_tip);
+  return std::make_shared<Chain>(chain_from_lines(axes, home_tip, types, nm, limits_arg(lower, n, -INFINITY, "lower"),
+                                                  limits_arg(upper, n, INFINITY, "upper")));
 }
 
 ChainPtr from_dh(const py::object& table, const std::string& convention, const py::object& joint_types,

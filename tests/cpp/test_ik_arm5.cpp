@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "cgakin/ik/arm5.hpp"
-#include "cgakin/ik/spheres.hpp"
+#include "cgakin/numeric/angles.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -20,6 +20,15 @@ namespace {
 using namespace cgakin;
 using V3 = std::array<double, 3>;
 constexpr double kPi = 3.14159265358979323846;
+
+template <class T>
+Eigen::Vector3d v3(const T& p) { return Eigen::Vector3d(p[0], p[1], p[2]); }
+
+/// Arm5::joint_points into plain arrays.
+void joint_points_of(const Arm5& arm, const double* q, double p0[3], double p1[3], double p2[3], double pt[3]) {
+  const Arm5Points P = arm.joint_points(q);
+  for (int i = 0; i < 3; ++i) p0[i] = P.p0[i], p1[i] = P.p1[i], p2[i] = P.p2[i], pt[i] = P.pt[i];
+}
 
 V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -64,7 +73,7 @@ std::array<double, 5> random_q(const Arm5& arm) {
 
 bool same_angles(const std::array<double, 5>& a, const std::array<double, 5>& b, double tol) {
   for (int j = 0; j < 5; ++j)
-    if (std::abs(ik_entities::wrap_angle(a[j] - b[j])) > tol) return false;
+    if (std::abs(numeric::wrap_angle(a[j] - b[j])) > tol) return false;
   return true;
 }
 
@@ -163,7 +172,7 @@ TEST(IkArm5, PositionAndGripperPlaneThe5DofCase) {
     double T[16];
     arm.fk(q.data(), T);
     const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
-    arm.ik_position_plane(pt, n, r);
+    arm.ik_position_plane(v3(pt), v3(n), r);
     total += r.count;
     bool contains = false;
     for (int k = 0; k < r.count; ++k) {
@@ -204,7 +213,7 @@ TEST(IkArm5, PositionAndGripperPlaneNearStraightElbowAndBaseAxis) {
     double T[16];
     arm.fk(q.data(), T);
     const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
-    arm.ik_position_plane(pt, n, r);
+    arm.ik_position_plane(v3(pt), v3(n), r);
     bool contains = false;
     for (int k = 0; k < r.count; ++k) {
       expect_reaches(arm, r.q[k], pt, nullptr, 1.0, n, 1e-9);
@@ -219,7 +228,7 @@ TEST(IkArm5, AllSixteenBranchesOfALineAreDistinctAndValid) {
   const double pt[3] = {0.02, 0.35, 0.01}, lt[3] = {0.3, -1.0, 0.2};
   const double n = std::sqrt(0.09 + 1 + 0.04), t[3] = {lt[0] / n, lt[1] / n, lt[2] / n};
   Arm5Result r;
-  arm.ik_direction(pt, lt, r, true);
+  arm.ik_direction(v3(pt), v3(lt), r, true);
   ASSERT_EQ(r.count, 16);
   std::set<unsigned> labels;
   for (int k = 0; k < r.count; ++k) {
@@ -237,16 +246,16 @@ TEST(IkArm5, EntitiesAgreeWithTheClosedForm) {
   for (int i = 0; i < 200; ++i) {
     const auto q = random_q(arm);
     double p0[3], p1[3], p2[3], pt[3], T[16];
-    arm.joint_points(q.data(), p0, p1, p2, pt);
+    joint_points_of(arm, q.data(), p0, p1, p2, pt);
     arm.fk(q.data(), T);
     const double lt[3] = {T[2], T[6], T[10]};
     Arm5Result r;
-    arm.ik_direction(pt, lt, r, false);
+    arm.ik_direction(v3(pt), v3(lt), r, false);
     for (int k = 0; k < r.count; ++k) {
       if (r.branch[k] & arm5_branch::wrist_neg) continue;
       double a0[3], a1[3], a2[3], at[3];
-      arm.joint_points(r.q[k].data(), a0, a1, a2, at);
-      const Arm5Entities E = arm.entities(pt, lt, r.branch[k]);
+      joint_points_of(arm, r.q[k].data(), a0, a1, a2, at);
+      const Arm5Entities E = arm.entities(v3(pt), v3(lt), r.branch[k]);
       for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(E.p0[c], a0[c], 1e-9);
         EXPECT_NEAR(E.p1[c], a1[c], 1e-7);  // P_n1 splits a nearly tangent pair for a near-straight elbow
@@ -277,7 +286,7 @@ struct Sampler {
     for (int i = 0; i < n; ++i) {
       const double q[5] = {0, U(g), U(g), U(g), U(g)};
       double p0[3], p1[3], p2[3], pt[3];
-      arm.joint_points(q, p0, p1, p2, pt);
+      joint_points_of(arm, q, p0, p1, p2, pt);
       meridian.push_back({std::hypot(pt[0], pt[2]), pt[1]});
     }
   }
@@ -298,7 +307,7 @@ struct Sampler {
       double lambda = 1e-2;
       auto err = [&](const double* qq, double e[3]) {
         double a[3], b[3], c[3], p[3];
-        arm.joint_points(qq, a, b, c, p);
+        joint_points_of(arm, qq, a, b, c, p);
         for (int i = 0; i < 3; ++i) e[i] = p[i] - x[i];
         return std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
       };
@@ -363,9 +372,9 @@ TEST(IkArm5, ReachabilityVerdictsAgreeWithSampledForwardKinematics) {
     for (double dist : {0.5 * ri, ro + d3 - 0.05, ro + d3, ro + d3 + 0.01, ro + d3 + 0.2}) {
       const double x[3] = {r0 + dist * dir[0], h + dist * dir[1], 0.0};
       ReachReason why;
-      const Reach v = arm.reachability(x, &why);
+      const Reach v = arm.reachability(v3(x), &why);
       Arm5Result r;
-      arm.ik_position(x, r);
+      arm.ik_position(v3(x), r);
       if (v == Reach::unreachable) {
         EXPECT_EQ(r.count, 0);
         const double ds = S.sampled_distance(x), dr = S.refined_distance(x);
@@ -396,34 +405,34 @@ TEST(IkArm5, InnerHoleAndSphereOfSolutions) {
   const Sampler S(arm, 200000);
   const double x_hole[3] = {arm.r0() + 0.02, arm.h() + 0.02, 0};  // 0.028 from p0: S_t within the hole
   ReachReason why;
-  EXPECT_EQ(arm.reachability(x_hole, &why), Reach::unreachable);
+  EXPECT_EQ(arm.reachability(v3(x_hole), &why), Reach::unreachable);
   EXPECT_EQ(why, ReachReason::inside_inner_hole);
   // nearest wrist points: the back shoulder's inner sphere, |x' - p0_back| = 0.25 with x' mirrored
   const double to_back = std::hypot(x_hole[0] + arm.r0(), x_hole[1] - arm.h());
   EXPECT_NEAR(S.refined_distance(x_hole), 0.25 - to_back - arm.d3(), 1e-6);
   // a point near it that only the back shoulder reaches is reachable (and the verdict says so)
   const double x_back[3] = {arm.r0() + 0.05, arm.h() + 0.08, 0};
-  EXPECT_EQ(arm.reachability(x_back, &why), Reach::circle);
+  EXPECT_EQ(arm.reachability(v3(x_back), &why), Reach::circle);
   EXPECT_LT(S.refined_distance(x_back), 1e-9);
   // inside the shell with room: every tool direction works (Fig. 15a)
   const double x_shell[3] = {arm.r0() + 0.5, arm.h() + 0.1, 0.2};
-  EXPECT_EQ(arm.reachability(x_shell, &why), Reach::sphere);
+  EXPECT_EQ(arm.reachability(v3(x_shell), &why), Reach::sphere);
   std::mt19937_64 g(3);
   std::normal_distribution<double> N;
   for (int i = 0; i < 500; ++i) {
     const double lt[3] = {N(g), N(g), N(g)};
     Arm5Result r;
-    arm.ik_direction(x_shell, lt, r, false);
+    arm.ik_direction(v3(x_shell), v3(lt), r, false);
     ASSERT_GT(r.count, 0) << i;
   }
   // a 'circle' target has tool directions that fail
   const double x_circle[3] = {arm.r0() + 0.74, arm.h(), 0};
-  EXPECT_EQ(arm.reachability(x_circle, &why), Reach::circle);
+  EXPECT_EQ(arm.reachability(v3(x_circle), &why), Reach::circle);
   int failed = 0;
   for (int i = 0; i < 200; ++i) {
     const double lt[3] = {N(g), N(g), N(g)};
     Arm5Result r;
-    arm.ik_direction(x_circle, lt, r, false);
+    arm.ik_direction(v3(x_circle), v3(lt), r, false);
     failed += r.count == 0;
   }
   EXPECT_GT(failed, 0);
@@ -434,7 +443,7 @@ TEST(IkArm5, BaseAxisTargetsGiveADefaultFamily) {
   // p_t on the y-axis: pi_1 of p_t undefined
   const double x[3] = {0, 0.35, 0};
   Arm5Result r;
-  arm.ik_position(x, r);
+  arm.ik_position(v3(x), r);
   EXPECT_EQ(r.reach, Reach::singular_base_axis);
   ASSERT_GT(r.count, 0);
   for (int k = 0; k < r.count; ++k) {
@@ -443,7 +452,7 @@ TEST(IkArm5, BaseAxisTargetsGiveADefaultFamily) {
   }
   // p2 on the y-axis (tool horizontal, wrist above the base)
   const double pt[3] = {arm.d3(), 0.3, 0}, lt[3] = {1, 0, 0};
-  arm.ik_direction(pt, lt, r, false);
+  arm.ik_direction(v3(pt), v3(lt), r, false);
   EXPECT_EQ(r.reach, Reach::singular_base_axis);
   EXPECT_EQ(r.reason, ReachReason::wrist_on_base_axis);
   ASSERT_GT(r.count, 0);
@@ -478,7 +487,7 @@ TEST(IkArm5, BaseAxisFamilyReturnsOneRepresentative) {
     const double pt[3] = {0, y, 0};
     Arm5Result r;
     for (const double* n : {up, down}) {  // position + horizontal gripper plane
-      arm.ik_position_plane(pt, n, r);
+      arm.ik_position_plane(v3(pt), v3(n), r);
       if (r.count == 0) continue;
       ++n_plane;
       EXPECT_EQ(r.reach, Reach::singular_base_axis);
@@ -503,7 +512,7 @@ TEST(IkArm5, BaseAxisFamilyReturnsOneRepresentative) {
       EXPECT_EQ(r.count, expect) << "y = " << y;
     }
     for (const double* lt : {up, down}) {  // tool direction along l_y
-      arm.ik_direction(pt, lt, r, true);
+      arm.ik_direction(v3(pt), v3(lt), r, true);
       if (r.count == 0) continue;
       ++n_dir;
       EXPECT_EQ(r.reach, Reach::singular_base_axis);
@@ -515,13 +524,13 @@ TEST(IkArm5, BaseAxisFamilyReturnsOneRepresentative) {
       double T[16] = {0, 0, lt[0], pt[0], 1, 0, lt[1], pt[1], 0, 1, lt[2], pt[2], 0, 0, 0, 1};
       Arm5Result rp, rn;
       arm.ik_pose(T, rp, false);
-      arm.ik_direction(pt, lt, rn, false);
+      arm.ik_direction(v3(pt), v3(lt), rn, false);
       EXPECT_EQ(rp.reach, rn.reach);
       EXPECT_EQ(rp.count, rn.count);
       if (rn.count) EXPECT_EQ(rp.reach, Reach::singular_base_axis);
       for (int k = 0; k < rp.count; ++k) expect_family_member(arm, rp.q[k], pt, lt, 1.0, false, rng);
     }
-    arm.ik_position(pt, r);
+    arm.ik_position(v3(pt), r);
     if (r.count) {
       EXPECT_EQ(r.reach, Reach::singular_base_axis);
       EXPECT_EQ(r.reason, ReachReason::theta1_free);
@@ -532,9 +541,9 @@ TEST(IkArm5, BaseAxisFamilyReturnsOneRepresentative) {
   EXPECT_GE(n_dir, 5);
   // inside the documented band (1e-9 relative) the target is snapped onto l_y
   const double tiny[3] = {1e-12, 0.4, -1e-12}, tilt[3] = {1e-12, 1, 0};
-  EXPECT_TRUE(arm.theta1_free(tiny, tilt));
+  EXPECT_TRUE(arm.theta1_free(v3(tiny), v3(tilt)));
   Arm5Result r;
-  arm.ik_position_plane(tiny, tilt, r);
+  arm.ik_position_plane(v3(tiny), v3(tilt), r);
   EXPECT_EQ(r.reason, ReachReason::theta1_free);
 }
 
@@ -544,19 +553,19 @@ TEST(IkArm5, NearBaseAxisTargetsKeepTheirFullAnswer) {
   for (double y : {0.3, 0.4}) {
     for (double d : {1e-6, 1e-5, 1e-4, 1e-3}) {
       const double pt[3] = {0.6 * d, y, 0.8 * d};
-      EXPECT_FALSE(arm.theta1_free(pt, up));
+      EXPECT_FALSE(arm.theta1_free(v3(pt), v3(up)));
       Arm5Result r;
       ReachReason why;
-      const Reach want = arm.reachability(pt, &why);
-      arm.ik_position_plane(pt, up, r);
+      const Reach want = arm.reachability(v3(pt), &why);
+      arm.ik_position_plane(v3(pt), v3(up), r);
       EXPECT_EQ(r.reach, want) << d;
       EXPECT_GT(r.count, 0);
       EXPECT_LT(r.count, Arm5Result::max_solutions);  // not a truncated sample
       for (int k = 0; k < r.count; ++k) expect_reaches(arm, r.q[k], pt, nullptr, 1, up, 1e-9);
       Arm5Result on_axis;
       const double pa[3] = {0, y, 0};
-      arm.ik_direction(pa, up, on_axis, true);
-      arm.ik_direction(pt, up, r, true);
+      arm.ik_direction(v3(pa), v3(up), on_axis, true);
+      arm.ik_direction(v3(pt), v3(up), r, true);
       EXPECT_EQ(r.reach, want);
       // off the axis front and back are distinct orbits again: twice the representative's branches
       EXPECT_EQ(r.count, 2 * on_axis.count) << d;
@@ -565,7 +574,7 @@ TEST(IkArm5, NearBaseAxisTargetsKeepTheirFullAnswer) {
     // a genuine near-axis pose from FK: its own joint vector must be among the answers
     const double pt0[3] = {0, y, 0};
     Arm5Result r0;
-    arm.ik_position_plane(pt0, up, r0);
+    arm.ik_position_plane(v3(pt0), v3(up), r0);
     ASSERT_GT(r0.count, 0);
     for (double eps : {3e-6, 3e-5, 3e-4, 3e-3}) {
       std::array<double, 5> q = r0.q[0];
@@ -575,7 +584,7 @@ TEST(IkArm5, NearBaseAxisTargetsKeepTheirFullAnswer) {
       arm.fk(q.data(), T);
       const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
       Arm5Result r;
-      arm.ik_position_plane(pt, n, r);
+      arm.ik_position_plane(v3(pt), v3(n), r);
       EXPECT_NE(r.reach, Reach::singular_base_axis);
       EXPECT_LT(r.count, Arm5Result::max_solutions);
       double best = 1e9;
@@ -604,7 +613,7 @@ TEST(IkArm5, NearAxisPlaneSweepFindsTheTruth) {
   for (double y : {0.25, 0.3, 0.35, 0.4}) {
     const double pa[3] = {0, y, 0};
     Arm5Result fam;
-    arm.ik_position_plane(pa, up, fam);
+    arm.ik_position_plane(v3(pa), v3(up), fam);
     ASSERT_GT(fam.count, 0) << y;
     for (int b = 0; b < fam.count; ++b)
       for (double q1 : {0.7, -2.1})
@@ -620,7 +629,7 @@ TEST(IkArm5, NearAxisPlaneSweepFindsTheTruth) {
             arm.fk(q.data(), T);
             const double pt[3] = {T[3], T[7], T[11]}, n[3] = {T[0], T[4], T[8]};
             Arm5Result r;
-            arm.ik_position_plane(pt, n, r);
+            arm.ik_position_plane(v3(pt), v3(n), r);
             ++cases;
             double best = 1e9, worst = 0.0;
             for (int k = 0; k < r.count; ++k) {
@@ -725,11 +734,11 @@ TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
     std::array<double, 5> q;
     q[0] = ang(rng);
     q[1] = std::atan2(P[sd][0] - r0, P[sd][1] - h);
-    q[2] = ik_entities::wrap_angle(std::atan2(-P[sd][0], y2 - P[sd][1]) - q[1]);
+    q[2] = numeric::wrap_angle(std::atan2(-P[sd][0], y2 - P[sd][1]) - q[1]);
     q[3] = ang(rng);
     q[4] = (0.2 + 2.0 * uni(rng)) * (uni(rng) < 0.5 ? -1.0 : 1.0);  // tool off the forearm
     double p0[3], p1[3], p2[3], pt[3], T[16];
-    arm.joint_points(q.data(), p0, p1, p2, pt);
+    joint_points_of(arm, q.data(), p0, p1, p2, pt);
     ASSERT_LT(std::hypot(p2[0], p2[2]), 1e-14) << i;
     arm.fk(q.data(), T);
     if (std::hypot(T[2], T[10]) < 1e-3) continue;  // this test: tilted tools
@@ -822,7 +831,7 @@ TEST(IkArm5, PoseWristJustOffAxisTiltedToolFindsTheFkTruth) {
     std::array<double, 5> q0;
     q0[0] = ang(rng);
     q0[1] = std::atan2(P[0] - r0, P[1] - h);
-    q0[2] = ik_entities::wrap_angle(std::atan2(-P[0], y2 - P[1]) - q0[1]);
+    q0[2] = numeric::wrap_angle(std::atan2(-P[0], y2 - P[1]) - q0[1]);
     q0[3] = ang(rng);
     q0[4] = (0.2 + 2.0 * uni(rng)) * (uni(rng) < 0.5 ? -1.0 : 1.0);
     const double sgn = uni(rng) < 0.5 ? -1.0 : 1.0;
@@ -830,7 +839,7 @@ TEST(IkArm5, PoseWristJustOffAxisTiltedToolFindsTheFkTruth) {
       auto q = q0;
       q[1] += sgn * offsets[io] / d1;
       double p0[3], p1[3], p2[3], pt[3], T[16];
-      arm.joint_points(q.data(), p0, p1, p2, pt);
+      joint_points_of(arm, q.data(), p0, p1, p2, pt);
       arm.fk(q.data(), T);
       if (std::hypot(T[2], T[10]) < 1e-3) continue;  // tilted tools only
       ++cases[io];
@@ -851,7 +860,7 @@ TEST(IkArm5, PoseWristJustOffAxisTiltedToolFindsTheFkTruth) {
       double best = INFINITY;
       for (int k = 0; k < r.count; ++k) {
         double d = 0.0;
-        for (int j = 0; j < 5; ++j) d = std::max(d, std::abs(ik_entities::wrap_angle(r.q[k][j] - q[j])));
+        for (int j = 0; j < 5; ++j) d = std::max(d, std::abs(numeric::wrap_angle(r.q[k][j] - q[j])));
         best = std::min(best, d);
       }
       truth_ok[io] += best <= 1e-8;
@@ -877,9 +886,9 @@ TEST(IkArm5, BadInputIsRejected) {
   const Arm5 arm;
   Arm5Result r;
   const double nan_pt[3] = {NAN, 0, 0}, pt[3] = {0.2, 0.2, 0}, zero[3] = {0, 0, 0}, lt[3] = {0, 1, 0};
-  EXPECT_THROW(arm.ik_direction(nan_pt, lt, r), std::invalid_argument);
-  EXPECT_THROW(arm.ik_direction(pt, zero, r), std::invalid_argument);
-  EXPECT_THROW(arm.ik_position(nan_pt, r), std::invalid_argument);
+  EXPECT_THROW(arm.ik_direction(v3(nan_pt), v3(lt), r), std::invalid_argument);
+  EXPECT_THROW(arm.ik_direction(v3(pt), v3(zero), r), std::invalid_argument);
+  EXPECT_THROW(arm.ik_position(v3(nan_pt), r), std::invalid_argument);
   double T[16] = {0, 0, 1, 0.2, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 1};  // zero x column: no gripper plane
   EXPECT_THROW(arm.ik_pose(T, r, true), std::invalid_argument);
 }

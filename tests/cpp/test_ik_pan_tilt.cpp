@@ -1,19 +1,23 @@
-// The pan-tilt head and the IK layer's entity helpers.
-// Truths: the optical axis of fk(ik(x)) passes through x; analytic constructions
-// of a line through a sphere and of a circle of a sphere and a plane.
+// The pan-tilt head.
+// Truths: the optical axis of fk(ik(x)) passes through x; the kinematics Chain and
+// finite differences of fk; Rodrigues' rotation for the joint lines.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
 #include "cgakin/ik/pan_tilt.hpp"
-#include "cgakin/ik/spheres.hpp"
+#include "cgakin/kinematics/frames.hpp"
+#include "cgakin/numeric/angles.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using namespace cgakin;
 constexpr double kPi = 3.14159265358979323846;
+
+template <class T>
+Eigen::Vector3d v3(const T& p) { return Eigen::Vector3d(p[0], p[1], p[2]); }
 
 /// distance of x from the optical axis of pose T, and its depth along the axis
 void axis_distance(const double T[16], const double x[3], double& dist, double& depth) {
@@ -43,7 +47,7 @@ TEST(IkPanTilt, OpticalAxisPassesThroughRandomTargets) {
   PanTiltResult r;
   for (int i = 0; i < 20000; ++i) {
     const double x[3] = {test::uniform(-3, 3), test::uniform(-2, 3), test::uniform(-3, 3)};
-    head.ik(x, r);
+    head.ik(v3(x), r);
     if (std::hypot(x[0], x[1] - 0.3, x[2]) <= 0.05) {
       EXPECT_EQ(r.reach, Reach::unreachable);
       continue;
@@ -57,7 +61,7 @@ TEST(IkPanTilt, OpticalAxisPassesThroughRandomTargets) {
       ASSERT_LT(dist, 1e-9) << i;
       ASSERT_GT(depth, 0.0);
     }
-    EXPECT_GT(std::abs(ik_entities::wrap_angle(r.q[0][0] - r.q[1][0])), 3.0);  // the back branch turns round
+    EXPECT_GT(std::abs(numeric::wrap_angle(r.q[0][0] - r.q[1][0])), 3.0);  // the back branch turns round
   }
 }
 
@@ -70,11 +74,11 @@ TEST(IkPanTilt, RoundTripContainsTheOriginalAngles) {
     head.fk(q, T);
     const double depth = test::uniform(0.1, 3.0);
     const double x[3] = {T[3] + depth * T[2], T[7] + depth * T[6], T[11] + depth * T[10]};
-    head.ik(x, r);
+    head.ik(v3(x), r);
     bool found = false;
     for (int k = 0; k < r.count; ++k)
-      found = found || (std::abs(ik_entities::wrap_angle(r.q[k][0] - q[0])) < 1e-9 &&
-                        std::abs(ik_entities::wrap_angle(r.q[k][1] - q[1])) < 1e-9);
+      found = found || (std::abs(numeric::wrap_angle(r.q[k][0] - q[0])) < 1e-9 &&
+                        std::abs(numeric::wrap_angle(r.q[k][1] - q[1])) < 1e-9);
     ASSERT_TRUE(found) << i;
   }
 }
@@ -84,9 +88,9 @@ TEST(IkPanTilt, EntitiesAgreeAndTiltIsTheAngleOfL2) {
   PanTiltResult r;
   for (int i = 0; i < 300; ++i) {
     const double x[3] = {test::uniform(-2, 2), test::uniform(-1, 2), test::uniform(-2, 2)};
-    head.ik(x, r);
+    head.ik(v3(x), r);
     for (int k = 0; k < r.count; ++k) {
-      const PanTiltEntities E = head.entities(x, r.branch[k]);
+      const PanTiltEntities E = head.entities(v3(x), r.branch[k]);
       double T[16];
       head.fk(r.q[k].data(), T);
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(E.p2[c], T[4 * c + 3], 1e-9);
@@ -102,11 +106,11 @@ TEST(IkPanTilt, DegenerateAndBadTargets) {
   const PanTilt head(0.3, 0.05);
   PanTiltResult r;
   const double inside[3] = {0.01, 0.31, 0.0};
-  head.ik(inside, r);
+  head.ik(v3(inside), r);
   EXPECT_EQ(r.reach, Reach::unreachable);
   EXPECT_EQ(r.count, 0);
   const double above[3] = {0, 1.0, 0};
-  head.ik(above, r);
+  head.ik(v3(above), r);
   EXPECT_EQ(r.reach, Reach::singular_base_axis);
   ASSERT_EQ(r.count, 2);
   for (int k = 0; k < 2; ++k) {
@@ -117,72 +121,15 @@ TEST(IkPanTilt, DegenerateAndBadTargets) {
     EXPECT_GT(depth, 0);
   }
   const double bad[3] = {NAN, 0, 0};
-  EXPECT_THROW(head.ik(bad, r), std::invalid_argument);
+  EXPECT_THROW(head.ik(v3(bad), r), std::invalid_argument);
   EXPECT_THROW(PanTilt(0.3, -0.1), std::invalid_argument);
 }
 
-// ---------------------------------------------------------------- entity helpers
-TEST(IkSpheres, PointPairOfALineAndASphere) {
-  using namespace ik_entities;
-  for (int i = 0; i < 200; ++i) {
-    const double c[3] = {test::uniform(), test::uniform(), test::uniform()}, r = test::uniform(0.1, 2);
-    const double p[3] = {test::uniform(), test::uniform(), test::uniform()};
-    double d[3] = {test::uniform(), test::uniform(), test::uniform()};
-    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    for (double& v : d) v /= n;
-    // analytic: |p + s d - c| = r
-    const double pc[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-    const double b = pc[0] * d[0] + pc[1] * d[1] + pc[2] * d[2];
-    const double disc = b * b - (pc[0] * pc[0] + pc[1] * pc[1] + pc[2] * pc[2] - r * r);
-    double a[3], bb[3];
-    const PairKind kind = point_pair_points(line(p, d) ^ sphere(c, r), a, bb);
-    if (disc < -1e-9) {
-      EXPECT_EQ(kind, PairKind::imaginary);
-      continue;
-    }
-    if (disc < 1e-9) continue;
-    ASSERT_EQ(kind, PairKind::real);
-    const double s1 = -b + std::sqrt(disc), s2 = -b - std::sqrt(disc);
-    double x1[3], x2[3];
-    for (int k = 0; k < 3; ++k) {
-      x1[k] = p[k] + s1 * d[k];
-      x2[k] = p[k] + s2 * d[k];
-    }
-    const bool order = std::abs(a[0] - x1[0]) + std::abs(a[1] - x1[1]) + std::abs(a[2] - x1[2]) < 1e-8;
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(a[k], order ? x1[k] : x2[k], 1e-9);
-      EXPECT_NEAR(bb[k], order ? x2[k] : x1[k], 1e-9);
-    }
-  }
-  // a tangent line touches at the foot of the perpendicular
-  const double c[3] = {0, 0, 0}, p[3] = {1, 0, 0.5}, d[3] = {0, 0, 1};
-  double a[3], b[3];
-  EXPECT_EQ(point_pair_points(line(p, d) ^ sphere(c, 1.0), a, b), PairKind::tangent);
-  EXPECT_NEAR(a[0], 1, 1e-12);
-  EXPECT_NEAR(a[1], 0, 1e-12);
-  EXPECT_NEAR(a[2], 0, 1e-12);
-}
-
-TEST(IkSpheres, CircleOfASphereAndAPlane) {
-  using namespace ik_entities;
-  for (int i = 0; i < 200; ++i) {
-    const double c[3] = {test::uniform(), test::uniform(), test::uniform()}, r = test::uniform(0.5, 2);
-    double n[3] = {test::uniform(), test::uniform(), test::uniform()};
-    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (double& v : n) v /= nn;
-    const double d = test::uniform(-0.4, 0.4) + (n[0] * c[0] + n[1] * c[1] + n[2] * c[2]);
-    const double off = d - (n[0] * c[0] + n[1] * c[1] + n[2] * c[2]);  // centre offset along n
-    double centre[3];
-    const double r2 = circle_centre_radius2(sphere(c, r) ^ plane(n, d), centre);
-    EXPECT_NEAR(r2, r * r - off * off, 1e-10);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre[k], c[k] + off * n[k], 1e-10);
-  }
-}
-
-TEST(IkSpheres, JointLineRotatesRightHanded) {
-  using namespace ik_entities;
-  const double p[3] = {1, 2, 3}, d[3] = {0, 0, 2};
-  const Motor M = motor_exp(joint_line(p, d), kPi / 2);
+// ---------------------------------------------------------------- joint lines
+TEST(IkJointLines, JointLineRotatesRightHanded) {
+  // the ik layer's joint lines are kinematics' Table I lines (kin::line_through, unit direction)
+  const double p[3] = {1, 2, 3}, d[3] = {0, 0, 1};
+  const Motor M = motor_exp(kin::line_through(p, d), kPi / 2);
   const double x[3] = {2, 2, 3};  // p + e1 goes to p + e2
   double y[3];
   apply_point(M, x, y);
@@ -191,31 +138,4 @@ TEST(IkSpheres, JointLineRotatesRightHanded) {
   EXPECT_NEAR(y[2], 3, 1e-14);
 }
 
-}  // namespace
-
-namespace {
-TEST(IkSpheres, FastAtan2MatchesLibm) {
-  double worst = 0;
-  for (int i = 0; i < 200000; ++i) {
-    double y = cgakin::test::uniform(-1, 1), x = cgakin::test::uniform(-1, 1);
-    if (i % 7 == 0) x *= 1e-9;
-    if (i % 11 == 0) y *= 1e9;
-    worst = std::max(worst, std::abs(cgakin::ik_entities::fast_atan2(y, x) - std::atan2(y, x)));
-  }
-  EXPECT_LT(worst, 1e-15);
-  const double edges[][2] = {{0, 1}, {0, -1}, {1, 0}, {-1, 0}, {1, 1}, {-1, -1}, {0.66, 1}, {1, 0.66}, {1e-300, 1}};
-  for (auto& e : edges) EXPECT_NEAR(cgakin::ik_entities::fast_atan2(e[0], e[1]), std::atan2(e[0], e[1]), 1e-15);
-  EXPECT_EQ(cgakin::ik_entities::fast_atan2(0.0, 0.0), 0.0);
-  // the branch-free batch form agrees with libm too
-  double y[16], x[16], a[16];
-  for (int rep = 0; rep < 2000; ++rep) {
-    for (int i = 0; i < 16; ++i) {
-      y[i] = cgakin::test::uniform(-1, 1) * (i % 5 == 0 ? 1e-12 : 1.0);
-      x[i] = (i == 3) ? 0.0 : cgakin::test::uniform(-1, 1);
-    }
-    if (rep == 0) y[7] = x[7] = 0.0;
-    cgakin::ik_entities::atan2_batch(y, x, a, 16);
-    for (int i = 0; i < 16; ++i) ASSERT_NEAR(a[i], (y[i] == 0 && x[i] == 0) ? 0.0 : std::atan2(y[i], x[i]), 1e-15);
-  }
-}
 }  // namespace

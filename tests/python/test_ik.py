@@ -66,7 +66,8 @@ def test_batch_round_trip_10k(rng):
     arm = Arm5()
     q = random_q(arm, rng, 10000)
     T = arm.fk(q)
-    sol, valid, inside, reach = arm.ik_batch(T)
+    b = arm.ik_batch(T)
+    sol, valid, inside, reach = b.solutions, b.valid, b.within_limits, b.reach_code
     assert sol.shape == (10000, 8, 5) and valid.shape == (10000, 8) and reach.shape == (10000,)
     assert valid.any(axis=1).all()
     d = np.where(valid, np.abs(wrapped(sol - q[:, None, :])).max(axis=2), np.inf)
@@ -77,6 +78,16 @@ def test_batch_round_trip_10k(rng):
     np.testing.assert_allclose(F[:, :3, 2], T[idx, :3, 2], atol=1e-9)
     assert np.all(np.isnan(sol[~valid]))
     assert not (inside & ~valid).any()
+    # one shape of result: the verdict strings of the single call, and fixed slots (slot k is
+    # the branch labels[k] for every pose)
+    assert len(b) == 10000 and b.labels[0] == "front/up/near/+" and len(set(b.labels)) == 8
+    for i in range(0, 10000, 97):
+        one = arm.ik(T[i])
+        assert (b.reach[i], b.reason[i]) == (one.reach, one.reason)
+        assert b.valid[i].sum() + b.extra[i] == len(one)
+        for lab, s in zip(one.labels, one.solutions):
+            k = b.labels.index(lab)
+            np.testing.assert_allclose(b.solutions[i, k], s, atol=0)
 
 
 def test_direction_targets_return_both_wrist_points(rng):
@@ -148,7 +159,9 @@ def test_bad_input():
 def test_pan_tilt_fixates_random_targets(rng):
     head = PanTilt()
     X = rng.uniform(-3, 3, size=(5000, 3))
-    sol, valid, inside = head.ik_batch(X)
+    b = head.ik_batch(X)
+    sol, valid, inside = b.solutions, b.valid, b.within_limits
+    assert b.labels == ["front", "back"] and b.reach.shape == (5000,)
     far = np.linalg.norm(X - [0, head.h, 0], axis=1) > head.d2
     assert (valid.all(axis=1) == far).all()
     T = head.fk(sol[valid])
@@ -157,6 +170,10 @@ def test_pan_tilt_fixates_random_targets(rng):
     depth = np.einsum("ij,ij->i", d, T[:, :3, 2])
     off = d - depth[:, None] * T[:, :3, 2]
     assert np.linalg.norm(off, axis=1).max() < 1e-9 and (depth > 0).all()
+    for i in range(0, 5000, 251):
+        one = head.ik(X[i])
+        assert b.reach[i] == one.reach and b.reason[i] == one.reason
+        np.testing.assert_allclose(b.solutions[i][b.valid[i]], one.solutions, atol=0)
     r = head.ik(X[0], return_entities=True)
     assert r.solutions.shape == (2, 2) and r.labels == ["front", "back"]
     assert r.entities["P_p2"].grades(1e-12) == [3]

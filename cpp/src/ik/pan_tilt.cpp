@@ -17,16 +17,23 @@
 #include <stdexcept>
 #include <string>
 
-#include "cgakin/ik/spheres.hpp"
+#include "cgakin/geometry/entities.hpp"
+#include "cgakin/ik/tolerances.hpp"
+#include "cgakin/kinematics/frames.hpp"
+#include "cgakin/numeric/angles.hpp"
+#include "pair_points.hpp"
 
 namespace cgakin {
 
-using ik_entities::wrap_angle;
+using numeric::wrap_angle;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = numeric::pi;
 inline double norm2d(double a, double b) noexcept { return std::sqrt(a * a + b * b); }
-}
+}  // namespace
+
+std::array<double, 2> PanTilt::default_lower() noexcept { return {-kPi, -kPi / 2}; }
+std::array<double, 2> PanTilt::default_upper() noexcept { return {kPi, kPi / 2}; }
 
 PanTilt::PanTilt(double h, double d2, std::array<double, 2> lower, std::array<double, 2> upper)
     : h_(h), d2_(d2), lower_(lower), upper_(upper) {
@@ -37,21 +44,26 @@ PanTilt::PanTilt(double h, double d2, std::array<double, 2> lower, std::array<do
     if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i])
       throw std::invalid_argument("PanTilt: joint " + std::to_string(i + 1) + " limits must be finite with lower <= upper");
   const double o[3] = {0, 0, 0}, p1[3] = {0, h, 0}, ey[3] = {0, 1, 0}, ex[3] = {1, 0, 0};
-  lines_ = {ik_entities::joint_line(o, ey), ik_entities::joint_line(p1, ex)};
+  lines_ = {kin::line_through(o, ey), kin::line_through(p1, ex)};
+  // Home camera frame at p2 = p1 + d2 e2: x = -e1 (right), y = -e2 (down), z = e3 (optical
+  // axis); the rotation's columns are x, y, z (row-major below).
+  const double R[9] = {-1, 0, 0, 0, -1, 0, 0, 0, 1}, o2[3] = {0, h + d2, 0};
+  home_ = kin::motor_from_rotation_translation(R, o2);
 }
 
 Motor PanTilt::fk_motor(const double q[2]) const noexcept {
   return motor_exp(lines_[0], q[0]) * motor_exp(lines_[1], q[1]);
 }
 
-void PanTilt::fk(const double q[2], double pose[16]) const noexcept {
-  // Home camera frame at p2 = p1 + d2 e2: x = -e1 (right), y = -e2 (down), z = e3 (optical axis).
-  const double o[3] = {0, h_ + d2_, 0};
-  static constexpr double ex[3] = {-1, 0, 0}, ey[3] = {0, -1, 0}, ez[3] = {0, 0, 1};
-  ik_entities::pose_of(fk_motor(q), o, ex, ey, ez, pose);
+void PanTilt::fk(const double q[2], double pose[16]) const noexcept { kin::motor_to_matrix(fk_motor(q) * home_, pose); }
+
+Chain PanTilt::chain() const {
+  return chain_from_lines({lines_[0], lines_[1]}, home_, {JointType::revolute, JointType::revolute}, {"pan", "tilt"},
+                          {lower_[0], lower_[1]}, {upper_[0], upper_[1]}, "base", "camera");
 }
 
-void PanTilt::ik(const double pt[3], PanTiltResult& out) const {
+void PanTilt::ik(const Eigen::Vector3d& ptv, PanTiltResult& out) const {
+  const double* pt = ptv.data();
   for (int i = 0; i < 3; ++i)
     if (!std::isfinite(pt[i]))
       throw std::invalid_argument("PanTilt.ik: target contains NaN or infinity (entry " + std::to_string(i) + ")");
@@ -60,7 +72,7 @@ void PanTilt::ik(const double pt[3], PanTiltResult& out) const {
   double rho = norm2d(pt[0], pt[2]);
   const double Ty = pt[1] - h_;
   const double D2 = rho * rho + Ty * Ty;
-  const double tol = 1e-12 * scale;
+  const double tol = ik_tol::on_axis_rel * scale;
   // (115): d3^2 = D^2 - d2^2; D < d2 means p_t is inside S_1: no tangent from p_t.
   double d3sq = D2 - d2_ * d2_;
   if (d3sq < -2.0 * tol * scale || D2 <= 0.0) {
@@ -71,16 +83,16 @@ void PanTilt::ik(const double pt[3], PanTiltResult& out) const {
   const bool tangent = d3sq <= 2.0 * tol * scale;
   const double d3 = tangent ? 0.0 : std::sqrt(d3sq);
   double pan_front;
-  const bool on_axis = rho <= 1e-12 * scale;
+  const bool on_axis = rho <= ik_tol::on_axis_rel * scale;
   if (on_axis) {
     rho = 0.0;
     pan_front = 0.0;  // pi_1 = l_y ^ p_t undefined: default pi_1 = pi_2 (pan 0)
   } else {
-    pan_front = ik_entities::fast_atan2(pt[0], pt[2]);  // u = R_y(pan) e3 = (sin, 0, cos)
+    pan_front = numeric::fast_atan2(pt[0], pt[2]);  // u = R_y(pan) e3 = (sin, 0, cos)
   }
   for (int b = 0; b < 2; ++b) {
     const double Ts = b ? -rho : rho;
-    const double tilt = ik_entities::fast_atan2(d2_ * Ts - d3 * Ty, d3 * Ts + d2_ * Ty);
+    const double tilt = numeric::fast_atan2(d2_ * Ts - d3 * Ty, d3 * Ts + d2_ * Ty);
     const double pan = b ? wrap_angle(pan_front + kPi) : pan_front;
     out.q[out.count] = {pan, tilt};
     out.branch[out.count] = b ? pan_tilt_branch::back : 0u;
@@ -110,38 +122,36 @@ void PanTilt::ik(const double pt[3], PanTiltResult& out) const {
   }
 }
 
-PanTiltEntities PanTilt::entities(const double pt[3], unsigned bits) const {
-  using namespace ik_entities;
+PanTiltEntities PanTilt::entities(const Eigen::Vector3d& pt, unsigned bits) const {
   using basis::einf;
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(pt[i])) throw std::invalid_argument("PanTilt.entities: target contains NaN or infinity");
+  if (!pt.allFinite()) throw std::invalid_argument("PanTilt.entities: target contains NaN or infinity");
   PanTiltEntities E;
-  const double p1[3] = {0, h_, 0};
-  const double D2 = pt[0] * pt[0] + (pt[1] - h_) * (pt[1] - h_) + pt[2] * pt[2];
+  const Eigen::Vector3d p1(0, h_, 0);
+  const double D2 = (pt - p1).squaredNorm();
   const double d3sq = D2 - d2_ * d2_;
   if (d3sq <= 0) throw std::domain_error("PanTilt.entities: the target is not outside S_1");
   E.S_1 = sphere(p1, d2_);                                  // (114)
   E.S_2 = sphere(pt, std::sqrt(d3sq));                      // (115)
   const Multivector ly_star = up(0, 0, 0) ^ up(0, 1, 0) ^ einf;  // l_y* = p0 ^ p1 ^ einf (a point pair on l_y)
-  const Multivector pi1_star = ly_star ^ up(pt[0], pt[1], pt[2]);  // (116)
-  if (pi1_star.max_abs() <= 1e-12) throw std::domain_error("PanTilt.entities: target on the pan axis, pi_1 undefined");
-  E.pi_1 = pi1_star.undual();                     // IPNS plane, so that the meet is an outer product
+  const Multivector pi1_star = ly_star ^ up(pt);            // (116)
+  if (pi1_star.max_abs() <= ik_tol::entity_flat_rel) throw std::domain_error("PanTilt.entities: target on the pan axis, pi_1 undefined");
+  E.pi_1 = to_ipns(pi1_star);                     // IPNS plane, so that the meet is an outer product
   E.P_p2 = E.S_1 ^ E.pi_1 ^ E.S_2;                 // (116)
-  double a[3], b[3];
-  if (point_pair_points(E.P_p2, a, b, 1e-10) == PairKind::imaginary) throw std::domain_error("PanTilt.entities: P_p2 imaginary");
+  Eigen::Vector3d a, b;
+  if (!ik_detail::pair_points(E.P_p2, a, b, ClassifyTolerance{1e-11, 1e-10}))
+    throw std::domain_error("PanTilt.entities: P_p2 imaginary");
   // front branch: in pi_1 with s towards p_t, the optical axis p_t - p2 is l_2 turned clockwise
   const double rho = norm2d(pt[0], pt[2]), ux = pt[0] / rho, uz = pt[2] / rho;
-  auto cross2 = [&](const double* p) {
+  auto cross2 = [&](const Eigen::Vector3d& p) {
     const double ls = p[0] * ux + p[2] * uz, ly = p[1] - h_;
     const double as = rho - ls, ay = pt[1] - p[1];
     return ls * ay - ly * as;
   };
   const bool a_front = cross2(a) < cross2(b);
   const bool want_front = !(bits & pan_tilt_branch::back);
-  const double* p2 = (a_front == want_front) ? a : b;
-  for (int i = 0; i < 3; ++i) E.p2[i] = p2[i];
-  E.l_2s = up(p1[0], p1[1], p1[2]) ^ up(p2[0], p2[1], p2[2]) ^ einf;  // (117)
-  E.pi_2s = ly_star ^ basis::e3;                                       // (117)
+  E.p2 = (a_front == want_front) ? a : b;
+  E.l_2s = up(p1) ^ up(E.p2) ^ einf;  // (117)
+  E.pi_2s = ly_star ^ basis::e3;      // (117)
   return E;
 }
 

@@ -73,6 +73,43 @@ void Chain::check_q(const double* q, std::size_t nq) const {
       throw std::invalid_argument("q contains NaN or infinity (entry " + std::to_string(j) + ")");
 }
 
+Chain chain_from_lines(const std::vector<LineBivector>& lines, const Motor& home_tip, const std::vector<JointType>& types,
+                       const std::vector<std::string>& names, const std::vector<double>& lower,
+                       const std::vector<double>& upper, std::string base_name, std::string tip_name) {
+  const std::size_t n = lines.size();
+  auto check_size = [n](std::size_t got, const char* what) {
+    if (got != 0 && got != n)
+      throw std::invalid_argument(std::string("chain_from_lines: expected ") + std::to_string(n) + " " + what + ", got " +
+                                  std::to_string(got));
+  };
+  check_size(types.size(), "joint types");
+  check_size(names.size(), "names");
+  check_size(lower.size(), "lower limits");
+  check_size(upper.size(), "upper limits");
+  std::vector<Joint> joints(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    Joint& jt = joints[j];
+    jt.axis = lines[j];
+    jt.type = types.empty() ? JointType::revolute : types[j];
+    jt.name = names.empty() ? "joint" + std::to_string(j + 1) : names[j];
+    if (!lower.empty()) jt.lower = lower[j];
+    if (!upper.empty()) jt.upper = upper[j];
+    if (jt.type == JointType::revolute) {
+      // home frame: at the foot of the perpendicular from the origin, n x m / |n|^2
+      double nv[3];
+      kin::line_direction(jt.axis, nv);
+      const double* m = &jt.axis.c[3];
+      const double nn = nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2];
+      if (nn > 0) {
+        const double f[3] = {(nv[1] * m[2] - nv[2] * m[1]) / nn, (nv[2] * m[0] - nv[0] * m[2]) / nn,
+                             (nv[0] * m[1] - nv[1] * m[0]) / nn};
+        jt.home_frame = kin::translator(f);
+      }
+    }
+  }
+  return Chain(std::move(joints), home_tip, std::move(base_name), std::move(tip_name));
+}
+
 Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor& tip_offset, std::string base_name,
                           std::string tip_name) {
   std::vector<Joint> joints;

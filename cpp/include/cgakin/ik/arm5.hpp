@@ -1,7 +1,7 @@
 // The paper's 5-DOF arm and its closed-form inverse kinematics by spheres
 // (section 6.1, Figs. 8-11, eqs 74-101; reachability section 8.1).
 //
-// Geometry (world frame y up, DESIGN.md section 2).  The base turns about the
+// Geometry (world frame y up, docs/design.md section 2).  The base turns about the
 // y-axis l_y (77).  The shoulder point p0 lies on the plane pi_0: y = h (79) at
 // distance d0 from the origin (78), i.e. at horizontal radius r0 = sqrt(d0^2 - h^2)
 // on the circle z_0 = S_0 ^ pi_0 (80).  Upper arm p0 -> p1 of length d1,
@@ -22,7 +22,8 @@
 //   p0 = (r0, h, 0), p1 = p0 + d1 e2, p2 = p1 + d2 e2, p_t = p2 + d3 e2,
 // joint lines L1: (0,0,0)+t e2, L2: p0 - t e3, L3: p1 - t e3, L4: p1 + t e2, L5: p2 - t e3.
 // Forward kinematics is the product of joint motors M = M1 M2 M3 M4 M5 with
-// M_i = exp(-theta_i/2 L_i) (eq 57-58), acting on the home gripper frame.
+// M_i = exp(-theta_i/2 L_i) (eq 57-58), acting on the home gripper frame; chain()
+// gives the same model as a kinematics-layer Chain.
 //
 // Gripper frame (what fk returns, a 4x4 homogeneous pose):
 //   origin  p_t (the point of touch);
@@ -55,14 +56,21 @@
 // p0 = (r0, h, 0)), labelled as usual: a branch computed at theta_1 = pi is rotated to
 // theta_1 = 0 (its shoulder label still says on which side of l_y p2 lies relative to
 // p0), duplicates removed.  Targets outside the band take the normal path.
+// Files: arm5_model.cpp (model, FK, chain), arm5_reachability.cpp (section 8.1,
+// verdicts), arm5_wrist.cpp (steps 2-5 from a wrist point), arm5_targets.cpp (pose,
+// tool-line and position entry points), arm5_plane*.cpp (position + gripper plane,
+// 96-101), arm5_entities.cpp (the entities with the generic algebra); tolerances in
+// cgakin/ik/tolerances.hpp; departures from printed equations in docs/errata/ik.md.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
 
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
 #include "cgakin/ik/reachability.hpp"
+#include "cgakin/kinematics/chain.hpp"
 
 namespace cgakin {
 
@@ -72,6 +80,17 @@ inline constexpr unsigned back = 1u;        ///< shoulder back (else front)
 inline constexpr unsigned elbow_down = 2u;  ///< elbow down (else up)
 inline constexpr unsigned wrist_far = 4u;   ///< p2 = p_t + d3 l_t (else near: p_t - d3 l_t)
 inline constexpr unsigned wrist_neg = 8u;   ///< the (theta_4 + pi, -theta_5) twin (else theta_5 >= 0)
+/// Number of fixed branch slots of a pose target (near wrist point: shoulder x elbow x wrist sign).
+inline constexpr int pose_slots = 8;
+/// Slot of a pose branch: 4 back + 2 elbow_down + wrist_neg (the far bit and the root
+/// number, which pose targets never carry, are ignored).
+[[nodiscard]] constexpr int pose_slot(unsigned bits) noexcept {
+  return ((bits & back) ? 4 : 0) + ((bits & elbow_down) ? 2 : 0) + ((bits & wrist_neg) ? 1 : 0);
+}
+/// The label bits of pose slot k (inverse of pose_slot).
+[[nodiscard]] constexpr unsigned pose_slot_bits(int k) noexcept {
+  return ((k & 4) ? back : 0u) | ((k & 2) ? elbow_down : 0u) | ((k & 1) ? wrist_neg : 0u);
+}
 }  // namespace arm5_branch
 
 /// "front/up/near/+" style label of branch bits.
@@ -106,10 +125,21 @@ struct Arm5Entities {
   Multivector l_1s;   ///< (88) OPNS
   Multivector l_2s;   ///< (89) OPNS
   Multivector l_3s;   ///< (90) OPNS (p3 = p_t)
-  std::array<double, 3> p0{}, p1{}, p2{};  ///< points extracted from P_p0, P_n1, P_n2
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  ///< extracted from P_p0
+  Eigen::Vector3d p1 = Eigen::Vector3d::Zero();  ///< extracted from P_n1
+  Eigen::Vector3d p2 = Eigen::Vector3d::Zero();  ///< extracted from P_n2
+};
+
+/// The joint points p0, p1, p2, p_t of one configuration.
+struct Arm5Points {
+  Eigen::Vector3d p0, p1, p2, pt;
 };
 
 /// The paper's 5-DOF arm: parameters, forward kinematics and closed-form IK.
+///
+/// 3-vectors are Eigen::Vector3d.  Joint vectors and 4x4 poses are raw row-major
+/// arrays (q[5], pose[16]) in fk / fk_motor / ik_pose / joint_points: those are the
+/// batch kernels, called per row on numpy (N,5) / (N,4,4) buffers without copies.
 class Arm5 {
  public:
   static constexpr double default_d0 = 0.125;  ///< m; with h gives r0 = 0.075
@@ -134,23 +164,32 @@ class Arm5 {
   double d1() const noexcept { return d1_; }
   double d2() const noexcept { return d2_; }
   double d3() const noexcept { return d3_; }
+  /// The arm's size d0 + d1 + d2 + d3 (the scale of the relative tolerances).
+  double size() const noexcept { return d0_ + d1_ + d2_ + d3_; }
   const std::array<double, 5>& lower() const noexcept { return lower_; }
   const std::array<double, 5>& upper() const noexcept { return upper_; }
   /// The five joint lines at the home pose (IPNS line bivectors, unit).
   const std::array<LineBivector, 5>& joint_lines() const noexcept { return lines_; }
+  /// The home gripper frame as a motor (the pose fk returns at q = 0).
+  const Motor& home_frame() const noexcept { return home_; }
 
-  /// Motor of the gripper frame, M1 M2 M3 M4 M5 (eq 58).
+  /// Motor of the gripper frame, M1 M2 M3 M4 M5 M_home (eq 58).
   [[nodiscard]] Motor fk_motor(const double q[5]) const noexcept;
   /// Gripper pose as a row-major 4x4 homogeneous matrix (see the header comment).
   void fk(const double q[5], double pose[16]) const noexcept;
   /// The joint points p0, p1, p2, p_t at q (for tests and plotting).
-  void joint_points(const double q[5], double p0[3], double p1[3], double p2[3], double pt[3]) const noexcept;
+  [[nodiscard]] Arm5Points joint_points(const double q[5]) const noexcept;
+  /// The same forward model as a kinematics-layer Chain (joints "base", "shoulder",
+  /// "elbow", "roll", "wrist" with this arm's lines and limits, home tip = home_frame()):
+  /// its fk equals fk, and it carries the line Jacobian of eqs (71)-(73).
+  [[nodiscard]] Chain chain() const;
 
   /// Steps 1-5 with the tool line l_t through p_t (74-76, 77-95): every branch.
   /// `both_points`: use both points of P_n2 (an unoriented line) or only the near
   /// one (l_t oriented from p2 to p_t).  Throws std::invalid_argument for
   /// non-finite input or a zero direction.
-  void ik_direction(const double pt[3], const double lt[3], Arm5Result& out, bool both_points = true) const;
+  void ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, Arm5Result& out,
+                    bool both_points = true) const;
   /// A pose as fk returns it: p_t, the tool direction (z) and the gripper plane
   /// (normal x).  Branches reaching p_t along l_t are kept if `match_plane` is false,
   /// else only those whose gripper plane is pi_t within `plane_tol` rad (unsigned: x = +-n).
@@ -162,32 +201,35 @@ class Arm5 {
   /// fs (u . w_h) + fy w_y = 0 gives up to two arm-plane directions u per elbow, each solved
   /// as usual (duplicates removed).  If no elbow admits one, the verdict is unreachable /
   /// orientation_not_reachable.  (Without a plane, p2 on l_y takes pi_1 through l_t.)
-  /// Just off l_y (match_plane, tilted tool, 1e-12 (d0+d1+d2+d3) < rho(p2) <=
-  /// near_axis_pose_rel (d0+d1+d2+d3)) theta_1 = atan2 of p2's tiny offset is badly
-  /// conditioned (measured: most FK poses 1e-12 .. 1e-7 m off lost their truth).  There the
+  /// Just off l_y (match_plane, tilted tool, on_axis_rel L < rho(p2) <= near_axis_pose_rel L,
+  /// L = size()) theta_1 = atan2 of p2's tiny offset is badly conditioned.  There the
   /// seeds are the on-axis construction above (p2 moved onto l_y) plus the normal path's
-  /// branches (plane filter loosened), each polished by <= 4 Gauss-Newton steps on the exact
-  /// residual (position, tool axis, wrist axis . x; central differences of fk), and kept only
-  /// if that residual is <= 1e-10 (duplicates within 1e-7 rad removed); plane_tol is not used
-  /// there.  Measured (tests): offsets 1e-12 .. 1e-4 m, every branch reaches the pose to 1e-9
-  /// and the FK truth is found to <= 2e-10 rad.
+  /// branches (plane filter loosened), each polished by a few Gauss-Newton steps on the
+  /// exact residual (position, tool axis, wrist axis . x; central differences of fk), and
+  /// kept only if that residual is <= ik_tol::polish_accept (duplicates within
+  /// ik_tol::polished_duplicate_rad removed); plane_tol is not used there.
   void ik_pose(const double pose[16], Arm5Result& out, bool match_plane = true, double plane_tol = 1e-7) const;
+  /// A tool line with a gripper plane: p_t, the tool direction lt and the normal of a
+  /// gripper plane pi_t containing lt; solved as the pose (x = the normal made orthogonal
+  /// to lt, z = lt) with match_plane.  Throws std::invalid_argument for non-finite input,
+  /// a zero direction or normal, a normal parallel to lt, or an lt that is not in pi_t
+  /// (|n . lt| > sin(plane_tol) |n|).
+  void ik_direction_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, const Eigen::Vector3d& normal,
+                          Arm5Result& out, double plane_tol = 1e-7) const;
   /// The 5-DOF case (96-101): position p_t and gripper plane pi_t (normal n), the tool
   /// direction l_t in pi_t left free.  p2 runs over z_t = S_t ^ pi_t (97); a branch
   /// solves the target where its wrist axis lies in pi_t (the paper's condition that
-  /// l_2 meets j_z, 98).  Departure from the printed construction: the paper's pi_j
-  /// (99-101) picks the points of z_t nearest and farthest from l_y, which is exact only
-  /// when n lies in the arm plane; here the condition itself is solved, completely:
+  /// l_2 meets j_z, 98).  Departure from the printed construction (docs/errata/ik.md):
+  /// the paper's pi_j (99-101) picks the points of z_t nearest and farthest from l_y,
+  /// which is exact only when n lies in the arm plane; here the condition itself is
+  /// solved, completely:
   ///   * With p2(phi) on z_t and the elbow of (85) written as |D|^2 (p2 - p1) =
   ///     P D - eps sqrt(Q) D_perp, the condition squared over eps and multiplied over
   ///     the two shoulders is F(phi) = e_+ e_-, a trigonometric polynomial of degree 10
-  ///     in phi (derived in arm5.cpp; checked numerically: its Fourier coefficients
-  ///     beyond 10 are at rounding level) -- equivalently a polynomial of degree 20 in tan(phi/2).
+  ///     in phi (derived in arm5_plane.cpp) -- equivalently a polynomial of degree 20 in
+  ///     tan(phi/2).
   ///   * Its coefficients come exactly from a 32-point DFT; its real roots are isolated
-  ///     by a certified interval scan (Taylor bound with |F^(4)| <= sum k^4 |c_k|: an
-  ///     interval is dropped only if it provably has no root, a root is kept where F is
-  ///     provably monotone), not by companion-matrix eigenvalues (a 20x20 eigensolve
-  ///     per call would cost more than the whole scan).
+  ///     by the certified interval scan of cgakin/numeric/trig_roots.hpp.
   ///   * F carries a factor ~rho^4 (rho = distance of p2 from l_y), and near-coincident
   ///     roots (theta_4 ~ 0 / pi, straight elbows) sit on its rounding floor; there each
   ///     shoulder's factor with rho^2 divided out is evaluated directly and sampled at
@@ -195,31 +237,28 @@ class Arm5 {
   ///   * Every root is re-bracketed on that well-scaled factor, polished by Newton steps
   ///     on the unsquared residual, and passed through steps 2-5; a branch is kept only
   ///     if its gripper plane is pi_t within `plane_tol` rad.
-  /// Measured (tests): for 4 x 100 000 random joint vectors the original one is always
-  /// among the branches.  If F vanishes identically (whole arcs of solutions) the
-  /// earlier sampled search of the branch residuals is used instead.
-  ///   * Near l_y -- p_t within near_axis_rel (d0 + d1 + d2 + d3) of l_y and the normal
-  ///     within near_axis_tilt (sine) of +-e2, outside the theta1_free band -- F's ~rho^4
-  ///     factor and the ill-conditioned theta_1 = atan2 of a tiny offset made the scan above
-  ///     miss or over-sample roots.  There the unknown is theta_1 itself: p2 is the point of
-  ///     z_t (97) in the arm plane pi_1(theta_1) (81) (so p_t is reached exactly), and the
-  ///     wrist-axis condition (98) of each shoulder / elbow combination, unsquared, is
-  ///     bracketed on a grid in theta_1 and bisected to rounding (arm5.cpp,
-  ///     ik_position_plane_near_axis).  Measured (tests): offsets 1e-12 .. 1e-3 m, vertical
-  ///     and tilted normals, every branch reaches p_t and pi_t to <= 3e-13, the FK truth is
-  ///     found to 1e-5 rad (theta_1 is only that well conditioned for the rounded target).
-  ///     In this band a branch's gripper plane must match to ~1e-13 (the bracket's residual),
-  ///     not plane_tol: every combination's residual is small there.
+  /// If F vanishes identically (whole arcs of solutions) a sampled search of the branch
+  /// residuals is used instead.
+  ///   * Near l_y -- p_t within near_axis_rel L of l_y and the normal within
+  ///     near_axis_tilt (sine) of +-e2, outside the theta1_free band -- F's ~rho^4
+  ///     factor and the ill-conditioned theta_1 = atan2 of a tiny offset would make the
+  ///     scan above miss or over-sample roots.  There the unknown is theta_1 itself: p2 is
+  ///     the point of z_t (97) in the arm plane pi_1(theta_1) (81) (so p_t is reached
+  ///     exactly), and the wrist-axis condition (98) of each shoulder / elbow combination,
+  ///     unsquared, is bracketed on a grid in theta_1 and bisected to rounding.  In this
+  ///     band a branch's gripper plane must match to ik_tol::near_axis_residual (the
+  ///     bracket's residual), not plane_tol: every combination's residual is small there.
   /// Branch bits carry the root number k >= 1 in bits 4.. (label suffix "#k").
-  void ik_position_plane(const double pt[3], const double normal[3], Arm5Result& out, double plane_tol = 1e-7) const;
+  void ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& normal, Arm5Result& out,
+                         double plane_tol = 1e-7) const;
   /// Touching a point (section 8.1): the documented default member of the family:
   /// the highest reachable p2 on S_t in the meridian plane of p_t ("the upper
   /// point"), then every branch for that p2.
-  void ik_position(const double pt[3], Arm5Result& out) const;
+  void ik_position(const Eigen::Vector3d& pt, Arm5Result& out) const;
   /// The verdict of section 8.1 for the position p_t alone (joint limits ignored).
-  [[nodiscard]] Reach reachability(const double pt[3], ReachReason* reason = nullptr) const;
+  [[nodiscard]] Reach reachability(const Eigen::Vector3d& pt, ReachReason* reason = nullptr) const;
   /// The default wrist point p2 of ik_position; false if the position is unreachable.
-  bool default_wrist_point(const double pt[3], double p2[3]) const;
+  bool default_wrist_point(const Eigen::Vector3d& pt, Eigen::Vector3d& p2) const;
 
   /// Relative tolerance of the base-axis family test (see the header comment).
   static constexpr double base_axis_tol = 1e-9;
@@ -228,25 +267,33 @@ class Arm5 {
   static constexpr double near_axis_rel = 1e-2;
   static constexpr double near_axis_tilt = 1e-3;
   /// Band of the near-axis path of ik_pose(match_plane = true): the wrist point p2 within
-  /// near_axis_pose_rel (d0 + d1 + d2 + d3) of l_y (but farther than 1e-12 of it) and a
-  /// tilted tool (see ik_pose).
+  /// near_axis_pose_rel L of l_y (but farther than ik_tol::on_axis_rel L) and a tilted tool
+  /// (see ik_pose).
   static constexpr double near_axis_pose_rel = 1e-4;
-  /// True if theta_1 is free for the target p_t with the axial direction `dir` (the tool
-  /// direction or the gripper-plane normal; nullptr = position only): p_t within
-  /// base_axis_tol (d0 + d1 + d2 + d3) of l_y and dir within base_axis_tol rad of +-e2.
-  [[nodiscard]] bool theta1_free(const double pt[3], const double dir[3] = nullptr) const noexcept;
+  /// True if theta_1 is free for the target p_t (position only): p_t within
+  /// base_axis_tol L of l_y.
+  [[nodiscard]] bool theta1_free(const Eigen::Vector3d& pt) const noexcept;
+  /// The same with the axial direction `dir` (the tool direction or the gripper-plane
+  /// normal): also dir within base_axis_tol rad of +-e2.
+  [[nodiscard]] bool theta1_free(const Eigen::Vector3d& pt, const Eigen::Vector3d& dir) const noexcept;
 
   /// The paper's entities for the branch `bits` of target (p_t, l_t), built with
-  /// the generic algebra (slow; for plotting and tests).  Throws std::domain_error
-  /// if that branch does not exist.
-  [[nodiscard]] Arm5Entities entities(const double pt[3], const double lt[3], unsigned bits) const;
+  /// the generic algebra of the geometry layer (slow; for plotting and tests).  Throws
+  /// std::domain_error if that branch does not exist.
+  [[nodiscard]] Arm5Entities entities(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, unsigned bits) const;
 
- private:
-  // Steps 2-5 for a known wrist point p2; with plane_normal, keeps only branches whose
-  // wrist axis lies in the gripper plane (|w . n| <= plane_sin_tol), counting the others.
+  // ---- internals shared by the arm5_*.cpp files (not part of the API)
+  /// Steps 2-5 for a known wrist point p2; with plane_normal, keeps only branches whose
+  /// wrist axis lies in the gripper plane (|w . n| <= plane_sin_tol), counting the others.
   void solve_from_wrist(const double p2[3], const double pt[3], unsigned far_bit, const double* plane_normal,
                         double plane_sin_tol, Arm5Result& out, bool& singular, int& rejected) const noexcept;
+  /// Within-limits flags (angles shifted by 2 pi into the limits where that helps).
   void finish_limits(Arm5Result& out) const noexcept;
+  /// n_hat . normal for the 4 (shoulder, elbow side a/b) combinations at wrist point p2;
+  /// bit i of the return value says whether combination i exists.
+  unsigned plane_residuals(const double p2[3], const double pt[3], const double normal[3], double g[4]) const noexcept;
+
+ private:
   // A theta_1-free answer: set every theta_1 to the representative 0, drop duplicates,
   // apply the limits and give the verdict (singular_base_axis / theta1_free, or
   // unreachable with `none_reason` if no branch exists).
@@ -254,17 +301,18 @@ class Arm5 {
   // The sampled root search of the branch residuals (the fallback of ik_position_plane
   // when its condition vanishes identically); n must be unit.
   void ik_position_plane_scan(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const;
-  // ik_position_plane near l_y (p_t within near_axis_rel (d0 + d1 + d2 + d3) of l_y, the
-  // normal within near_axis_tilt of +-e2): a root search in theta_1 instead of the angle
-  // on z_t (arm5.cpp); n must be unit.
+  // ik_position_plane near l_y: a root search in theta_1 instead of the angle on z_t; n unit.
   void ik_position_plane_near_axis(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const;
-  // n_hat . normal for the 4 (shoulder, elbow side a/b) combinations at wrist point p2;
-  // bit i of the return value says whether combination i exists.
-  unsigned plane_residuals(const double p2[3], const double pt[3], const double normal[3], double g[4]) const noexcept;
+  // ik_position_plane off the axis bands: the trigonometric polynomial of (96-101); n unit.
+  void ik_position_plane_roots(const double pt[3], const double n[3], Arm5Result& out, double plane_tol) const;
+  // ik_pose just off l_y with a tilted tool: seeds polished by Gauss-Newton.
+  void ik_pose_near_axis(const double pt[3], const double z[3], const double x[3], Arm5Result& out,
+                         int& rejected) const;
   double d0_, h_, r0_, d1_, d2_, d3_;
   std::array<double, 5> lower_, upper_;
   std::array<LineBivector, 5> lines_;
   std::array<double, 3> tool_home_;
+  Motor home_;
 };
 
 }  // namespace cgakin

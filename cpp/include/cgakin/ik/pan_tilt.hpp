@@ -22,18 +22,22 @@
 // points of P_p2 = S_1 ^ pi_1 ^ S_2 (116), the tangent points from p_t.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
 #include "cgakin/ik/reachability.hpp"
+#include "cgakin/kinematics/chain.hpp"
 
 namespace cgakin {
 
 /// Bit of a pan-tilt branch label: back (pan + pi), else front.
 namespace pan_tilt_branch {
 inline constexpr unsigned back = 1u;
+/// Number of fixed branch slots (slot = the back bit: 0 front, 1 back).
+inline constexpr int slots = 2;
 }
 
 /// Solutions of one pan-tilt IK call (no allocation).
@@ -55,35 +59,51 @@ struct PanTiltEntities {
   Multivector P_p2;   ///< (116) S_1 ^ pi_1 ^ S_2, IPNS point pair
   Multivector l_2s;   ///< (117) p1 ^ p2 ^ einf, OPNS
   Multivector pi_2s;  ///< (117) l_y* ^ e3, OPNS
-  std::array<double, 3> p2{};  ///< the point of P_p2 used by the branch
+  Eigen::Vector3d p2 = Eigen::Vector3d::Zero();  ///< the point of P_p2 used by the branch
 };
 
+/// The pan-tilt head: parameters, forward kinematics and closed-form IK.  q[2] and
+/// pose[16] (row-major) are raw arrays in fk / fk_motor: the batch kernels, called per
+/// row on numpy (N,2) / (N,4,4) buffers.
 class PanTilt {
  public:
   static constexpr double default_h = 0.30;   ///< m, height of the tilt centre
   static constexpr double default_d2 = 0.05;  ///< m, tilt centre -> cameras
   /// Throws std::invalid_argument for non-finite values, d2 < 0, lower > upper.
-  PanTilt(double h = default_h, double d2 = default_d2, std::array<double, 2> lower = {-M_PI, -M_PI / 2},
-          std::array<double, 2> upper = {M_PI, M_PI / 2});
+  PanTilt(double h = default_h, double d2 = default_d2, std::array<double, 2> lower = default_lower(),
+          std::array<double, 2> upper = default_upper());
+  /// Default limits: pan in [-pi, pi], tilt in [-pi/2, pi/2].
+  static std::array<double, 2> default_lower() noexcept;
+  static std::array<double, 2> default_upper() noexcept;
 
   double h() const noexcept { return h_; }
   double d2() const noexcept { return d2_; }
   const std::array<double, 2>& lower() const noexcept { return lower_; }
   const std::array<double, 2>& upper() const noexcept { return upper_; }
   const std::array<LineBivector, 2>& joint_lines() const noexcept { return lines_; }
+  /// The home camera frame as a motor (the pose fk returns at q = 0).
+  const Motor& home_frame() const noexcept { return home_; }
 
+  /// M_pan M_tilt (eq 58), without the home frame.
   [[nodiscard]] Motor fk_motor(const double q[2]) const noexcept;
   /// Camera pose, row-major 4x4 (see the header comment).
   void fk(const double q[2], double pose[16]) const noexcept;
-  /// Both branches that fixate p_t (optical axis through p_t, p_t in front).
-  /// Throws std::invalid_argument for a non-finite target.
-  void ik(const double pt[3], PanTiltResult& out) const;
-  [[nodiscard]] PanTiltEntities entities(const double pt[3], unsigned bits) const;
+  /// The same forward model as a kinematics-layer Chain (joints "pan", "tilt", this
+  /// head's lines and limits, home tip = home_frame()): its fk equals fk, and it carries
+  /// the line Jacobian of eqs (71)-(73) (used by the pan-tilt tracker, section 9).
+  [[nodiscard]] Chain chain() const;
+  /// Both branches that fixate p_t (optical axis through p_t, p_t in front), front in
+  /// slot 0 and back in slot 1.  Throws std::invalid_argument for a non-finite target.
+  void ik(const Eigen::Vector3d& pt, PanTiltResult& out) const;
+  /// The entities of (114)-(117) for the branch `bits`, built with the generic algebra of
+  /// the geometry layer.  Throws std::domain_error where they are undefined.
+  [[nodiscard]] PanTiltEntities entities(const Eigen::Vector3d& pt, unsigned bits) const;
 
  private:
   double h_, d2_;
   std::array<double, 2> lower_, upper_;
   std::array<LineBivector, 2> lines_;
+  Motor home_;
 };
 
 }  // namespace cgakin

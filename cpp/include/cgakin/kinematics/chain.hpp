@@ -114,6 +114,18 @@ struct JointSegment {
 [[nodiscard]] Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor& tip_offset,
                                         std::string base_name = "base", std::string tip_name = "tip");
 
+/// A chain straight from its joint axis lines L_j at q = 0 in the world frame (the
+/// product-of-exponentials form itself) and the home tip motor.  `types`, `names`,
+/// `lower`, `upper` are empty (defaults: revolute, "joint<j+1>", -inf, +inf) or hold one
+/// entry per line.  Each joint's home frame is the translation to the foot of the
+/// perpendicular from the origin to its line (n x m / |n|^2; identity for a prismatic
+/// joint).  Throws std::invalid_argument for a size mismatch, or as Chain's constructor.
+[[nodiscard]] Chain chain_from_lines(const std::vector<LineBivector>& lines, const Motor& home_tip,
+                                     const std::vector<JointType>& types = {},
+                                     const std::vector<std::string>& names = {},
+                                     const std::vector<double>& lower = {}, const std::vector<double>& upper = {},
+                                     std::string base_name = "base", std::string tip_name = "tip");
+
 /// s[j] = sin(q[j]/2), c[j] = cos(q[j]/2) for j < n: a branch-free polynomial
 /// loop the compiler vectorizes over the joints (Cody-Waite reduction to
 /// [-pi/4, pi/4], Taylor series to degree 17/18, error below 2 ulp; tested

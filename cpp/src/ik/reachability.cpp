@@ -1,0 +1,53 @@
+// Names and explanations of the reachability verdicts (cgakin/ik/reachability.hpp).
+#include "cgakin/ik/reachability.hpp"
+
+namespace cgakin {
+
+const char* reach_name(Reach r) noexcept {
+  switch (r) {
+    case Reach::unreachable: return "unreachable";
+    case Reach::tangent: return "tangent";
+    case Reach::circle: return "circle";
+    case Reach::sphere: return "sphere";
+    case Reach::singular_base_axis: return "singular_base_axis";
+  }
+  return "?";
+}
+
+const char* reach_reason_text(ReachReason r) noexcept {
+  switch (r) {
+    case ReachReason::none: return "";
+    case ReachReason::beyond_outer_sphere:
+      return "S_t = p_t - 1/2 d3^2 einf does not meet the workspace of p2: p_t is beyond the outer sphere S_e = p0 - 1/2 (d1+d2)^2 einf";
+    case ReachReason::inside_inner_hole:
+      return "S_t lies inside the inner sphere of radius |d1-d2| around p0: p_t is in the workspace's inner hole";
+    case ReachReason::encloses_workspace:
+      return "S_t encloses the whole workspace of p2 (p_t is closer to every wrist point than d3)";
+    case ReachReason::direction_not_reachable:
+      return "the position is reachable, but not with this tool direction: |p2 - p0| is outside [|d1-d2|, d1+d2] for both shoulders";
+    case ReachReason::orientation_not_reachable:
+      return "p_t is reachable along l_t, but no branch has the requested gripper plane (a 5-DOF arm needs l_2 to meet the normal j_z of pi_t)";
+    case ReachReason::touches_outer_sphere: return "S_t is tangent to the outer sphere S_e: a single wrist point (Fig. 14b)";
+    case ReachReason::touches_inner_sphere: return "S_t is tangent to the inner sphere |x - p0| = |d1-d2|: a single wrist point";
+    case ReachReason::meets_outer_sphere:
+      return "S_t cuts the boundary of the workspace of p2: the wrist points form a circle-bounded cap z_s = S_e ^ S_t (Fig. 14a)";
+    case ReachReason::inside_shell:
+      return "S_t lies inside S_e and outside the inner sphere: every point of S_t is a wrist point (Fig. 15a)";
+    case ReachReason::target_on_base_axis:
+      return "p_t lies on the base axis l_y, so pi_1 = l_y ^ p_t is undefined; the default uses theta_1 = 0 (pi_1 = xy-plane)";
+    case ReachReason::wrist_on_base_axis:
+      return "p2 lies on the base axis l_y, so pi_1 = l_y ^ p2 (81) is undefined; theta_1 is taken so that pi_1 contains l_t (theta_1 = 0 if l_t is vertical); with a gripper plane, "
+             "theta_1 is solved per elbow so that the wrist axis lies in that plane (a tilted tool), or pi_1 contains its normal (a vertical tool)";
+    case ReachReason::behind_or_inside_sphere:
+      return "the target lies within d2 of the tilt centre p1: no line through p_t is tangent to S_1, the cameras cannot fixate it";
+    case ReachReason::fixates_target:
+      return "S_1 ^ S_2 is the circle of camera centres that see p_t at right angles to l_2; pi_1 cuts it in the two points P_p2 (116)";
+    case ReachReason::theta1_free:
+      return "theta_1 is free: p_t lies on the base axis l_y and the request is symmetric about l_y (position only, or the tool "
+             "direction / gripper-plane normal parallel to l_y), so every rotation of a solution about l_y is a solution; "
+             "returned: every branch of the representative theta_1 = 0 (pi_1 = xy-plane)";
+  }
+  return "?";
+}
+
+}  // namespace cgakin
