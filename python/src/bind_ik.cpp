@@ -190,6 +190,9 @@ std::vector<Multivector> line_mvs(const std::array<LineBivector, N>& lines) {
 
 }  // namespace
 
+static void wrap_arm5(py::module_& m);
+static void wrap_pan_tilt(py::module_& m);
+
 void wrap_ik(py::module_& m) {
   m.def("reach_verdicts", [] {
     std::vector<std::string> v;
@@ -201,7 +204,11 @@ void wrap_ik(py::module_& m) {
     for (int k = 0; k < kReasonCount; ++k) v.emplace_back(reach_reason_text(static_cast<ReachReason>(k)));
     return v;
   }, "The reason texts, indexed by the reason codes of the batch forms.");
+  wrap_arm5(m);
+  wrap_pan_tilt(m);
+}
 
+void wrap_arm5(py::module_& m) {
   py::class_<Arm5>(m, "Arm5Core", "Compiled core of cgakin.ik.Arm5 (use that class).")
       .def(py::init([](double d0, double h, double d1, double d2, double d3, const py::object& lower, const py::object& upper) {
              return Arm5(d0, h, d1, d2, d3, limits<5>(lower, "limits lower", Arm5::default_lower()),
@@ -283,7 +290,9 @@ void wrap_ik(py::module_& m) {
       }, py::arg("position"), py::arg("direction"), py::arg("branch"))
       .def("ik_batch", &arm_batch, py::arg("poses"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7,
            "IK of N poses (N,4,4) in the 8 fixed slots of a pose target, GIL released: a dict of arrays.");
+}
 
+void wrap_pan_tilt(py::module_& m) {
   py::class_<PanTilt>(m, "PanTiltCore", "Compiled core of cgakin.ik.PanTilt (use that class).")
       .def(py::init([](double h, double d2, const py::object& lower, const py::object& upper) {
              return PanTilt(h, d2, limits<2>(lower, "limits lower", PanTilt::default_lower()),

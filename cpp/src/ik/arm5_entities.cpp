@@ -50,7 +50,7 @@ Arm5Entities Arm5::entities(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt
   E.S_1 = sphere(E.p0, d1_);
   E.S_2 = sphere(E.p2, d2_);
   E.P_n1 = E.S_1 ^ E.S_2 ^ E.pi_1;
-  if (!pair_points(E.P_n1, a, b, ClassifyTolerance{1e-11, 1e-8}))
+  if (!pair_points(E.P_n1, a, b, ClassifyTolerance{ClassifyTolerance{}.flat, ik_tol::entity_elbow_radius}))
     throw std::domain_error("Arm5::entities: P_n1 imaginary (this branch does not exist)");
   const double ra = norm2d(a[0], a[2]), rb = norm2d(b[0], b[2]);
   const bool a_up = a[1] > b[1] || (a[1] == b[1] && ra >= rb);

@@ -184,7 +184,7 @@ void golden_minimum(const PlaneCondition& C, int sh, double lo0, double hi0, dou
   double lo = lo0, hi = hi0;
   constexpr double gr = 0.6180339887498949;
   double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1 = G(x1), g2 = G(x2);
-  for (int it = 0; it < 60 && hi - lo > 1e-14; ++it) {
+  for (int it = 0; it < 60 && hi - lo > ik_tol::golden_rad; ++it) {
     if (g1 < g2) { hi = x2; x2 = x1; g2 = g1; x1 = hi - gr * (hi - lo); g1 = G(x1); }
     else { lo = x1; x1 = x2; g1 = g2; x2 = lo + gr * (hi - lo); g2 = G(x2); }
     if (g1 < 0.0 || g2 < 0.0) break;

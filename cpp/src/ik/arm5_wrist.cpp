@@ -62,6 +62,30 @@ void on_axis_plane_directions(const Arm5& arm, double y2, const double t[3], con
   }
 }
 
+// One branch of steps 3-5: its shoulder, elbow, the index of its triangle angles alpha,
+// beta, gamma and of its theta_4, theta_5 in the atan2 batch, and the side of its elbow.
+struct WristBranch {
+  int shoulder, elbow, i_angles, sign, i45;
+};
+
+// Step 5 (91-95, signed) of branch B from the batch of angles A: appends the joint vector
+// and its wrist twin (theta_4 + pi, -theta_5).  False if out is full.
+bool emit_branch(const WristBranch& B, const double* A, unsigned far_bit, Arm5Result& out) noexcept {
+  if (out.count + 2 > Arm5Result::max_solutions) return false;
+  const double theta1_front = A[0];
+  const double alpha = A[B.i_angles], beta = A[B.i_angles + 1], gamma = A[B.i_angles + 2];
+  const double theta1 = B.shoulder ? wrap_angle(theta1_front + pi) : theta1_front;
+  const double theta2 = wrap_angle(alpha - B.sign * beta);
+  const double theta3 = wrap_angle(B.sign * (beta + gamma));
+  const double theta4 = A[B.i45], theta5 = A[B.i45 + 1];
+  const unsigned bits = far_bit | (B.shoulder ? arm5_branch::back : 0u) | (B.elbow ? arm5_branch::elbow_down : 0u);
+  out.q[out.count] = {theta1, theta2, theta3, theta4, theta5};
+  out.branch[out.count++] = bits;
+  out.q[out.count] = {theta1, theta2, theta3, wrap_angle(theta4 + pi), wrap_angle(-theta5)};
+  out.branch[out.count++] = bits | arm5_branch::wrist_neg;
+  return true;
+}
+
 // Steps 3-5 for the arm plane with horizontal direction (ux, uz) and p2 at horizontal
 // distance rho along it: appends every branch (and its wrist twin) to out.
 void branches_in_plane(const Arm5& arm, const double p2[3], const double t[3], double ux, double uz, double rho,
@@ -74,9 +98,7 @@ void branches_in_plane(const Arm5& arm, const double p2[3], const double t[3], d
   int np = 0;
   Y[np] = -uz;  // u = R_y(theta1) e1 = (cos, 0, -sin)
   X[np++] = ux;
-  struct Branch {
-    int shoulder, elbow, i_angles, sign, i45;
-  } br[4];
+  WristBranch br[4];
   int nb = 0;
   const double inv_d2 = 1.0 / d2;
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
@@ -132,21 +154,8 @@ void branches_in_plane(const Arm5& arm, const double p2[3], const double t[3], d
     }
   }
   numeric::atan2_batch(Y, X, A, np);
-  const double theta1_front = A[0];
-  for (int b = 0; b < nb; ++b) {
-    const Branch& B = br[b];
-    if (out.count + 2 > Arm5Result::max_solutions) return;
-    const double alpha = A[B.i_angles], beta = A[B.i_angles + 1], gamma = A[B.i_angles + 2];
-    const double theta1 = B.shoulder ? wrap_angle(theta1_front + pi) : theta1_front;
-    const double theta2 = wrap_angle(alpha - B.sign * beta);
-    const double theta3 = wrap_angle(B.sign * (beta + gamma));
-    const double theta4 = A[B.i45], theta5 = A[B.i45 + 1];
-    const unsigned bits = far_bit | (B.shoulder ? arm5_branch::back : 0u) | (B.elbow ? arm5_branch::elbow_down : 0u);
-    out.q[out.count] = {theta1, theta2, theta3, theta4, theta5};
-    out.branch[out.count++] = bits;
-    out.q[out.count] = {theta1, theta2, theta3, wrap_angle(theta4 + pi), wrap_angle(-theta5)};
-    out.branch[out.count++] = bits | arm5_branch::wrist_neg;
-  }
+  for (int b = 0; b < nb; ++b)
+    if (!emit_branch(br[b], A, far_bit, out)) return;
 }
 
 }  // namespace

@@ -138,7 +138,7 @@ PanTiltEntities PanTilt::entities(const Eigen::Vector3d& pt, unsigned bits) cons
   E.pi_1 = to_ipns(pi1_star);                     // IPNS plane, so that the meet is an outer product
   E.P_p2 = E.S_1 ^ E.pi_1 ^ E.S_2;                 // (116)
   Eigen::Vector3d a, b;
-  if (!ik_detail::pair_points(E.P_p2, a, b, ClassifyTolerance{1e-11, 1e-10}))
+  if (!ik_detail::pair_points(E.P_p2, a, b, ClassifyTolerance{ClassifyTolerance{}.flat, ik_tol::entity_camera_radius}))
     throw std::domain_error("PanTilt.entities: P_p2 imaginary");
   // front branch: in pi_1 with s towards p_t, the optical axis p_t - p2 is l_2 turned clockwise
   const double rho = norm2d(pt[0], pt[2]), ux = pt[0] / rho, uz = pt[2] / rho;

@@ -82,6 +82,8 @@ inline constexpr double bracket_max = 2e-2;
 inline constexpr double shoulder_probe = 1e-3;
 /// rad: bisection / golden-section stop width on the circle.
 inline constexpr double bisect_rad = 1e-15;
+/// rad: golden-section stop width of a minimum of |G_sigma|.
+inline constexpr double golden_rad = 1e-14;
 /// rad: the narrower stop width of the bisections of the sampled fallbacks.
 inline constexpr double bisect_fine_rad = 1e-16;
 /// unit: near l_y every branch residual is small; a residual minimum counts as a root
@@ -93,5 +95,10 @@ inline constexpr double scan_close_look = 0.3;
 // ---------------------------------------------------------------- entities (generic algebra)
 /// rel: pi_1* = l_y* ^ p2 (81) counts as zero below this times d0 + d1 + d2.
 inline constexpr double entity_flat_rel = 1e-12;
+/// unit (decompose's relative radius tolerance): P_n1 (85) of a near-straight elbow is a
+/// tangent below this, as the hot path's tangent_rel decides it.
+inline constexpr double entity_elbow_radius = 1e-8;
+/// The same for the pan-tilt's P_p2 (116).
+inline constexpr double entity_camera_radius = 1e-10;
 
 }  // namespace cgakin::ik_tol
