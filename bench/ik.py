@@ -72,10 +72,10 @@ def main():
             times.append(time.perf_counter() - t0)
         return min(times), out
 
-    dt, (sol, valid, _, _) = best_of(lambda: arm.ik_batch(T, match_plane=False))
-    rows.append(("cgakin Arm5.ik_batch (8 branches)", dt / N, valid.any(axis=1).mean(), N))
-    dt, (sol, valid, _, _) = best_of(lambda: arm.ik_batch(T))
-    rows.append(("cgakin Arm5.ik_batch (gripper plane)", dt / N, valid.any(axis=1).mean(), N))
+    dt, b = best_of(lambda: arm.ik_batch(T, match_plane=False))
+    rows.append(("cgakin Arm5.ik_batch (8 branches)", dt / N, b.valid.any(axis=1).mean(), N))
+    dt, b = best_of(lambda: arm.ik_batch(T))
+    rows.append(("cgakin Arm5.ik_batch (gripper plane)", dt / N, b.valid.any(axis=1).mean(), N))
 
     M = 2000
     t0 = time.perf_counter()
@@ -120,8 +120,8 @@ def main():
 
     head = PanTilt()
     X = rng.uniform(-3, 3, size=(N, 3))
-    dt, (_, hv, _) = best_of(lambda: head.ik_batch(X))
-    rows.append(("cgakin PanTilt.ik_batch", dt / N, hv.all(axis=1).mean(), N))
+    dt, hb = best_of(lambda: head.ik_batch(X))
+    rows.append(("cgakin PanTilt.ik_batch", dt / N, hb.valid.all(axis=1).mean(), N))
 
     base = rows[0][1]
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}")
