@@ -38,8 +38,8 @@ __all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS"]
 
 #: Verdict names in the order of the integer codes (``IkBatch.reach_code``).
 REACH_VERDICTS = tuple(reach_verdicts())
-_VERDICTS = np.array(REACH_VERDICTS)
-_REASONS = np.array(reach_reasons())
+_VERDICTS = np.array(REACH_VERDICTS, dtype=object)
+_REASONS = np.array(reach_reasons(), dtype=object)
 _BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
 
 
@@ -69,30 +69,37 @@ class IkBatch:
 
     Slot k holds the branch ``labels[k]`` for every target.  Attributes:
     ``solutions`` (N, K, dof) joint vectors, NaN where ``valid`` is False; ``valid``
-    (N, K); ``within_limits`` (N, K) (False where not valid); ``reach`` (N,) and
-    ``reason`` (N,) the verdict strings of the single call, ``reach_code`` (N,) indices
-    into :data:`REACH_VERDICTS`; ``labels`` (K,); ``extra`` (N,) the number of further
-    branches that had no slot of their own (only where several arm planes solve one
-    pose: the wrist point on the base axis with a gripper plane; :meth:`Arm5.ik` returns
-    them all).
+    (N, K); ``within_limits`` (N, K) (False where not valid); ``reach_code`` (N,)
+    indices into :data:`REACH_VERDICTS` and ``reason_code`` (N,); ``reach`` and
+    ``reason`` (N,) the verdict and reason strings of the single call (object arrays,
+    made on first use); ``labels`` (K,); ``extra`` (N,) the number of further branches
+    that had no slot of their own (only where several arm planes solve one pose: the
+    wrist point on the base axis with a gripper plane; :meth:`Arm5.ik` returns them all).
     """
 
     solutions: np.ndarray
     valid: np.ndarray
     within_limits: np.ndarray
-    reach: np.ndarray
-    reason: np.ndarray
     reach_code: np.ndarray
+    reason_code: np.ndarray
     labels: list
     extra: np.ndarray
 
+    @property
+    def reach(self) -> np.ndarray:
+        return _VERDICTS[self.reach_code]
+
+    @property
+    def reason(self) -> np.ndarray:
+        return _REASONS[self.reason_code]
+
     def __len__(self) -> int:
-        return len(self.reach)
+        return len(self.reach_code)
 
 
 def _batch(d) -> IkBatch:
-    return IkBatch(d["solutions"], d["valid"], d["within_limits"], _VERDICTS[d["reach_code"]],
-                   _REASONS[d["reason_code"]], d["reach_code"], list(d["labels"]), d["extra"])
+    return IkBatch(d["solutions"], d["valid"], d["within_limits"], d["reach_code"], d["reason_code"],
+                   list(d["labels"]), d["extra"])
 
 
 def _branches(answer, entities=None) -> IkBranches:

@@ -42,6 +42,20 @@ inline void require_unit(const Eigen::Vector3d& v, const char* what, double out[
   for (int i = 0; i < 3; ++i) out[i] = v[i] / n;
 }
 
+/// The private steps of Arm5 that the arm5_*.cpp helpers call.
+struct Arm5Access {
+  static void solve_from_wrist(const Arm5& arm, const double p2[3], const double pt[3], unsigned far_bit,
+                               const double* plane_normal, double plane_sin_tol, Arm5Result& out, bool& singular,
+                               int& rejected) noexcept {
+    arm.solve_from_wrist(p2, pt, far_bit, plane_normal, plane_sin_tol, out, singular, rejected);
+  }
+  static unsigned plane_residuals(const Arm5& arm, const double p2[3], const double pt[3], const double normal[3],
+                                  double g[4]) noexcept {
+    return arm.plane_residuals(p2, pt, normal, g);
+  }
+  static void finish_limits(const Arm5& arm, Arm5Result& out) noexcept { arm.finish_limits(out); }
+};
+
 /// The section 8.1 verdict of a position (joint limits ignored), and whether p_t is on l_y.
 struct PositionVerdict {
   Reach reach;
@@ -95,7 +109,7 @@ inline void set_none_verdict(const PositionVerdict& v, ReachReason none_reason, 
 /// else the position's verdict (an unreachable one at the tolerance edge -> tangent).
 inline void finish_verdict(const Arm5& arm, const double pt[3], ReachReason none_reason, bool singular,
                            Arm5Result& out, bool override_reason = false) noexcept {
-  arm.finish_limits(out);
+  Arm5Access::finish_limits(arm, out);
   const PositionVerdict v = position_verdict(arm, pt);
   if (out.count == 0) {
     set_none_verdict(v, none_reason, override_reason, out);

@@ -288,7 +288,7 @@ struct RootSolver {
     zt.point(phi, p2);
     Arm5Result one;
     one.count = 0;
-    arm.solve_from_wrist(p2, pt, 0u, n, sin_tol, one, singular, rejected);
+    Arm5Access::solve_from_wrist(arm, p2, pt, 0u, n, sin_tol, one, singular, rejected);
     if (one.count == 0) return;
     append_root_branches(one, roots, out, [](int) { return true; });
   }
@@ -300,15 +300,15 @@ struct RootSolver {
       constexpr double dl = ik_tol::root_fd_step;
       double q2[3], gp[4], gm[4];
       zt.point(phi + dl, q2);
-      if (!((arm.plane_residuals(q2, pt, n, gp) >> c) & 1u)) break;
+      if (!((Arm5Access::plane_residuals(arm, q2, pt, n, gp) >> c) & 1u)) break;
       zt.point(phi - dl, q2);
-      if (!((arm.plane_residuals(q2, pt, n, gm) >> c) & 1u)) break;
+      if (!((Arm5Access::plane_residuals(arm, q2, pt, n, gm) >> c) & 1u)) break;
       const double d = (gp[c] - gm[c]) / (2.0 * dl);
       if (!(std::abs(d) > 0.0)) break;
       const double pn = phi - gc / d;
       double gn[4];
       zt.point(pn, q2);
-      if (!((arm.plane_residuals(q2, pt, n, gn) >> c) & 1u) || !(std::abs(gn[c]) < std::abs(gc))) break;
+      if (!((Arm5Access::plane_residuals(arm, q2, pt, n, gn) >> c) & 1u) || !(std::abs(gn[c]) < std::abs(gc))) break;
       phi = pn;
       gc = gn[c];
     }
@@ -319,7 +319,7 @@ struct RootSolver {
   void solve_candidate(double phi0) {
     double p2[3], g[4];
     zt.point(phi0, p2);
-    const unsigned valid = arm.plane_residuals(p2, pt, n, g);
+    const unsigned valid = Arm5Access::plane_residuals(arm, p2, pt, n, g);
     bool solved_plain = false;
     for (int c = 0; c < 4; ++c) {
       if (!((valid >> c) & 1u) || !(std::abs(g[c]) < ik_tol::root_polish_window)) continue;

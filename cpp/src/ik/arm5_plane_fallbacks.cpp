@@ -24,7 +24,7 @@ struct ScanSearch {
   unsigned residuals(double phi, double g[4]) const {
     double p2[3];
     zt.point(phi, p2);
-    return arm.plane_residuals(p2, pt, n, g);
+    return Arm5Access::plane_residuals(arm, p2, pt, n, g);
   }
   // Bisection for a sign change of combination c on [lo, hi] (g(lo) = glo), then steps 2-5.
   void refine_and_solve(int c, double lo, double glo, double hi) {
@@ -46,7 +46,7 @@ struct ScanSearch {
     zt.point(0.5 * (lo + hi), p2);
     Arm5Result one;
     one.count = 0;
-    arm.solve_from_wrist(p2, pt, 0u, n, sin_tol, one, singular, rejected);
+    Arm5Access::solve_from_wrist(arm, p2, pt, 0u, n, sin_tol, one, singular, rejected);
     append_root_branches(one, roots, out, [](int) { return true; });  // (numbers every root, even empty)
   }
   // No sign change but |g| small on [phi0, phi1]: two close roots may hide here; look closer.
@@ -135,7 +135,7 @@ struct NearAxisSearch {
   bool res(double th, int c, double& gc) const noexcept {
     double p2[3], gg[4];
     wrist_point(th, p2);
-    const bool ok = (arm.plane_residuals(p2, pt, n, gg) >> c) & 1u;
+    const bool ok = (Arm5Access::plane_residuals(arm, p2, pt, n, gg) >> c) & 1u;
     gc = gg[c];
     return ok;
   }
@@ -149,7 +149,7 @@ struct NearAxisSearch {
     wrist_point(th, p2);
     Arm5Result one;
     one.count = 0;
-    arm.solve_from_wrist(p2, pt, 0u, n, std::min(std::sin(plane_tol), std::max(sin_tol, tol_at)), one, singular,
+    Arm5Access::solve_from_wrist(arm, p2, pt, 0u, n, std::min(std::sin(plane_tol), std::max(sin_tol, tol_at)), one, singular,
                          rejected);
     if (one.count == 0) return;
     append_root_branches(one, roots, out, [&](int i) {

@@ -74,6 +74,10 @@
 
 namespace cgakin {
 
+namespace ik_detail {
+struct Arm5Access;
+}
+
 /// Bits of a branch label of the 5-DOF arm (see the header comment).
 namespace arm5_branch {
 inline constexpr unsigned back = 1u;        ///< shoulder back (else front)
@@ -282,7 +286,8 @@ class Arm5 {
   /// std::domain_error if that branch does not exist.
   [[nodiscard]] Arm5Entities entities(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, unsigned bits) const;
 
-  // ---- internals shared by the arm5_*.cpp files (not part of the API)
+ private:
+  friend struct ik_detail::Arm5Access;  // the arm5_*.cpp files' helpers
   /// Steps 2-5 for a known wrist point p2; with plane_normal, keeps only branches whose
   /// wrist axis lies in the gripper plane (|w . n| <= plane_sin_tol), counting the others.
   void solve_from_wrist(const double p2[3], const double pt[3], unsigned far_bit, const double* plane_normal,
@@ -293,7 +298,6 @@ class Arm5 {
   /// bit i of the return value says whether combination i exists.
   unsigned plane_residuals(const double p2[3], const double pt[3], const double normal[3], double g[4]) const noexcept;
 
- private:
   // A theta_1-free answer: set every theta_1 to the representative 0, drop duplicates,
   // apply the limits and give the verdict (singular_base_axis / theta1_free, or
   // unreachable with `none_reason` if no branch exists).
