@@ -10,7 +10,6 @@ namespace cgakin {
 using namespace ik_detail;
 
 Arm5Entities Arm5::entities(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, unsigned bits) const {
-  using basis::e0;
   using basis::e2;
   using basis::einf;
   require_finite(pt.data(), 3, "target position");
@@ -32,8 +31,8 @@ Arm5Entities Arm5::entities(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt
   const Multivector P2 = up(E.p2);
   // Step 2 (77)-(82)
   const Multivector ly_star = e2 * basis::E;  // (77)
-  E.S_0 = e0 - (0.5 * d0_ * d0_) * einf;       // (78)
-  E.pi_0 = e2 + h_ * einf;                     // (79)
+  E.S_0 = sphere(Eigen::Vector3d::Zero(), d0_);  // (78) e0 - d0^2/2 einf
+  E.pi_0 = plane(Eigen::Vector3d::UnitY(), h_);  // (79) e2 + h einf
   E.z_0 = E.S_0 ^ E.pi_0;                      // (80)
   const Multivector pi1_star = ly_star ^ P2;   // (81), OPNS
   if (pi1_star.max_abs() <= ik_tol::entity_flat_rel * (d0_ + d1_ + d2_))
