@@ -695,13 +695,13 @@ TEST(IkArm5, PoseOnAxisVerticalToolFollowsTheXColumn) {
 // put the wrist axis into the gripper plane.  Poses by FK of joint vectors whose wrist point
 // lies on l_y (the truth must be among the branches), and constructed poses (p2 on l_y, random
 // tilted z, random x perpendicular to z) checked against an independent scan over theta_1.
-TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
+struct WristOnAxisCase {
   const Arm5 arm;
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> ang(-kPi, kPi), uni(0.0, 1.0);
+  std::mt19937 rng{11};
+  std::uniform_real_distribution<double> ang{-kPi, kPi}, uni{0.0, 1.0};
   const double r0 = arm.r0(), h = arm.h(), d1 = arm.d1(), d2 = arm.d2(), d3 = arm.d3();
   // meridian elbow points for p2 = (0, y2): circles |x - (r0, h)| = d1, |x - (0, y2)| = d2
-  auto elbows = [&](double y2, double P[2][2]) -> int {
+  int elbows(double y2, double P[2][2]) const {
     const double ds = -r0, dy = y2 - h, D = std::hypot(ds, dy);
     const double a = 0.5 * (d1 * d1 - d2 * d2 + D * D) / D, hsq = d1 * d1 - a * a;
     if (hsq < 0.0) return 0;
@@ -712,8 +712,8 @@ TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
       P[sd][1] = h + a * ey + sg * hh * ex;
     }
     return 2;
-  };
-  auto check_branches = [&](const double T[16], const Arm5Result& r, const char* what) -> int {
+  }
+  int check_branches(const double T[16], const Arm5Result& r, const char* what) const {
     int exact = 0;
     for (int k = 0; k < r.count; ++k) {
       double F[16], dpose = 0.0;
@@ -724,8 +724,14 @@ TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
       exact += dpose <= 1e-9;
     }
     return exact;
-  };
-  int fk_cases = 0;
+  }
+  void fk_poses(int& fk_cases);
+  void constructed(int fk_cases);
+};
+
+// FK poses of joint vectors whose wrist point lies on l_y: the truth must be among the branches.
+void WristOnAxisCase::fk_poses(int& fk_cases) {
+  fk_cases = 0;
   for (int i = 0; i < 400; ++i) {
     const double y2 = h + (d1 + d2) * (2.0 * uni(rng) - 1.0);
     double P[2][2];
@@ -753,7 +759,10 @@ TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
     EXPECT_TRUE(found) << "FK truth missing, pose " << i;
   }
   EXPECT_GT(fk_cases, 300);
-  // Constructed targets; truth: sign changes / zeros of l_2(theta_1) . (z x x) on a grid.
+}
+
+// Constructed targets; truth: sign changes / zeros of l_2(theta_1) . (z x x) on a grid.
+void WristOnAxisCase::constructed(int fk_cases) {
   int reached = 0, refused = 0;
   for (int i = 0; i < 300; ++i) {
     const double y2 = h + (d1 + d2) * (2.0 * uni(rng) - 1.0);
@@ -801,6 +810,14 @@ TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
   EXPECT_GT(reached, 50);
   std::printf("wrist on axis, tilted tool: %d FK poses, %d constructed reached, %d refused (orientation)\n", fk_cases, reached,
               refused);
+}
+
+TEST(IkArm5, PoseWristOnAxisTiltedToolSolvesTheta1FromThePlane) {
+  WristOnAxisCase C;  // one random stream: the FK poses first, then the constructed targets
+  int fk_cases = 0;
+  C.fk_poses(fk_cases);
+  if (HasFatalFailure()) return;
+  C.constructed(fk_cases);
 }
 
 TEST(IkArm5, PoseWristJustOffAxisTiltedToolFindsTheFkTruth) {
