@@ -1,6 +1,8 @@
 // Arm5::chain() and PanTilt::chain(): the kinematics-layer Chain of each model.
-// Truths: the model's own fk (a different code path: the ik layer's motors on its home
-// frame) and central finite differences of that fk for the Chain's frame Jacobian
+// Truths: the model's own fk, i.e. its joint motors by motor_exp of each line on its home
+// frame (fk_motor(q) * home_frame(), a different code path from the Chain's blocked
+// half-angle joint motors; fk itself is checked against Rodrigues rotations in
+// test_ik_arm5.cpp), and central finite differences of fk for the Chain's frame Jacobian
 // (linear rows: the tip position; angular rows: the axial vector of dR R^T).
 #include <gtest/gtest.h>
 
@@ -11,6 +13,7 @@
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
 #include "cgakin/kinematics/forward.hpp"
+#include "cgakin/kinematics/frames.hpp"
 #include "cgakin/kinematics/jacobian.hpp"
 #include "test_support.hpp"
 
@@ -31,8 +34,11 @@ void expect_chain_is_the_model(const Model& model, const Chain& chain, const std
   for (int i = 0; i < 300; ++i) {
     double q[Dof], T[16], F[16];
     for (int j = 0; j < Dof; ++j) q[j] = test::uniform(-3, 3);
-    model.fk(q, T);
+    kin::motor_to_matrix(model.fk_motor(q) * model.home_frame(), T);  // motor_exp path
     tip_pose(chain, q, Dof, F);
+    double G[16];
+    model.fk(q, G);
+    for (int k = 0; k < 16; ++k) ASSERT_NEAR(G[k], F[k], 1e-12 * (k % 4 == 3 ? scale : 1.0)) << "fk, the chain's tip";
     for (int k = 0; k < 16; ++k) ASSERT_NEAR(F[k], T[k], 1e-12 * (k % 4 == 3 ? scale : 1.0)) << k;
     // frame Jacobian against central differences of the model's fk
     double J[6 * Dof];

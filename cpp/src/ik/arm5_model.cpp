@@ -59,6 +59,10 @@ Arm5::Arm5(double d0, double h, double d1, double d2, double d3, std::array<doub
   // the rotation's columns are x, y, z (row-major below).
   const double R[9] = {1, 0, 0, 0, 0, 1, 0, -1, 0};
   home_ = kin::motor_from_rotation_translation(R, tool_home_.data());
+  chain_ = std::make_shared<const Chain>(chain_from_lines(
+      {lines_.begin(), lines_.end()}, home_, std::vector<JointType>(5, JointType::revolute),
+      {"base", "shoulder", "elbow", "roll", "wrist"}, {lower_.begin(), lower_.end()}, {upper_.begin(), upper_.end()},
+      "base", "gripper"));
 }
 
 Motor Arm5::fk_motor(const double q[5]) const noexcept {
@@ -83,11 +87,5 @@ Arm5Points Arm5::joint_points(const double q[5]) const noexcept {
   return P;
 }
 
-Chain Arm5::chain() const {
-  const std::vector<LineBivector> lines(lines_.begin(), lines_.end());
-  return chain_from_lines(lines, home_, std::vector<JointType>(5, JointType::revolute),
-                          {"base", "shoulder", "elbow", "roll", "wrist"}, {lower_.begin(), lower_.end()},
-                          {upper_.begin(), upper_.end()}, "base", "gripper");
-}
 
 }  // namespace cgakin

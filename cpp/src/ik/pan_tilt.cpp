@@ -49,6 +49,9 @@ PanTilt::PanTilt(double h, double d2, std::array<double, 2> lower, std::array<do
   // axis); the rotation's columns are x, y, z (row-major below).
   const double R[9] = {-1, 0, 0, 0, -1, 0, 0, 0, 1}, o2[3] = {0, h + d2, 0};
   home_ = kin::motor_from_rotation_translation(R, o2);
+  chain_ = std::make_shared<const Chain>(chain_from_lines({lines_[0], lines_[1]}, home_,
+                                                          {JointType::revolute, JointType::revolute}, {"pan", "tilt"},
+                                                          {lower_[0], lower_[1]}, {upper_[0], upper_[1]}, "base", "camera"));
 }
 
 Motor PanTilt::fk_motor(const double q[2]) const noexcept {
@@ -56,11 +59,6 @@ Motor PanTilt::fk_motor(const double q[2]) const noexcept {
 }
 
 void PanTilt::fk(const double q[2], double pose[16]) const noexcept { kin::motor_to_matrix(fk_motor(q) * home_, pose); }
-
-Chain PanTilt::chain() const {
-  return chain_from_lines({lines_[0], lines_[1]}, home_, {JointType::revolute, JointType::revolute}, {"pan", "tilt"},
-                          {lower_[0], lower_[1]}, {upper_[0], upper_[1]}, "base", "camera");
-}
 
 void PanTilt::ik(const Eigen::Vector3d& ptv, PanTiltResult& out) const {
   const double* pt = ptv.data();

@@ -65,6 +65,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 
 #include "cgakin/algebra/motor.hpp"
@@ -177,16 +178,19 @@ class Arm5 {
   /// The home gripper frame as a motor (the pose fk returns at q = 0).
   const Motor& home_frame() const noexcept { return home_; }
 
-  /// Motor of the gripper frame, M1 M2 M3 M4 M5 M_home (eq 58).
+  /// The joints' motor M1 M2 M3 M4 M5 (eq 58) by motor_exp of each joint line (without
+  /// the home frame: the gripper frame's motor is fk_motor(q) * home_frame()).
   [[nodiscard]] Motor fk_motor(const double q[5]) const noexcept;
-  /// Gripper pose as a row-major 4x4 homogeneous matrix (see the header comment).
+  /// Gripper pose as a row-major 4x4 homogeneous matrix (see the header comment):
+  /// fk_motor(q) * home_frame().  (The same pose as chain()'s tip to rounding; the IK's
+  /// near-axis tests are tuned on this evaluation's rounding.)
   void fk(const double q[5], double pose[16]) const noexcept;
   /// The joint points p0, p1, p2, p_t at q (for tests and plotting).
   [[nodiscard]] Arm5Points joint_points(const double q[5]) const noexcept;
   /// The same forward model as a kinematics-layer Chain (joints "base", "shoulder",
   /// "elbow", "roll", "wrist" with this arm's lines and limits, home tip = home_frame()):
   /// its fk equals fk, and it carries the line Jacobian of eqs (71)-(73).
-  [[nodiscard]] Chain chain() const;
+  [[nodiscard]] const Chain& chain() const noexcept { return *chain_; }
 
   /// Steps 1-5 with the tool line l_t through p_t (74-76, 77-95): every branch.
   /// `both_points`: use both points of P_n2 (an unoriented line) or only the near
@@ -317,6 +321,7 @@ class Arm5 {
   std::array<LineBivector, 5> lines_;
   std::array<double, 3> tool_home_;
   Motor home_;
+  std::shared_ptr<const Chain> chain_;  // immutable: copies of the arm share it
 };
 
 }  // namespace cgakin

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
@@ -84,14 +85,14 @@ class PanTilt {
   /// The home camera frame as a motor (the pose fk returns at q = 0).
   const Motor& home_frame() const noexcept { return home_; }
 
-  /// M_pan M_tilt (eq 58), without the home frame.
+  /// M_pan M_tilt (eq 58) by motor_exp of each joint line, without the home frame.
   [[nodiscard]] Motor fk_motor(const double q[2]) const noexcept;
-  /// Camera pose, row-major 4x4 (see the header comment).
+  /// Camera pose, row-major 4x4 (see the header comment): fk_motor(q) * home_frame().
   void fk(const double q[2], double pose[16]) const noexcept;
   /// The same forward model as a kinematics-layer Chain (joints "pan", "tilt", this
   /// head's lines and limits, home tip = home_frame()): its fk equals fk, and it carries
   /// the line Jacobian of eqs (71)-(73) (used by the pan-tilt tracker, section 9).
-  [[nodiscard]] Chain chain() const;
+  [[nodiscard]] const Chain& chain() const noexcept { return *chain_; }
   /// Both branches that fixate p_t (optical axis through p_t, p_t in front), front in
   /// slot 0 and back in slot 1.  Throws std::invalid_argument for a non-finite target.
   void ik(const Eigen::Vector3d& pt, PanTiltResult& out) const;
@@ -104,6 +105,7 @@ class PanTilt {
   std::array<double, 2> lower_, upper_;
   std::array<LineBivector, 2> lines_;
   Motor home_;
+  std::shared_ptr<const Chain> chain_;  // immutable: copies of the head share it
 };
 
 }  // namespace cgakin
