@@ -134,6 +134,18 @@ TEST(NumericTrigRoots, DoubleAndClusteredRootsAreCandidatesOrInLeafWindows) {
   }
 }
 
+TEST(NumericTrigRoots, TripleRootIsACandidateOrInALeafWindow) {
+  for (int rep = 0; rep < 100; ++rep) {
+    const double c = cgakin::test::uniform(-pi, pi);
+    const std::vector<double> r = {c, c, c, wrap_angle(c + 1.0 + 2.0 * cgakin::test::uniform(0, 1)), wrap_angle(c - 2.0),
+                                   wrap_angle(c + 3.0)};
+    const Scan S = scan_of(r, 1.0);
+    // a triple root is only determined to ~cbrt(rounding)
+    expect_complete(S, r, 1e-4, 1e-4);
+    if (HasFailure()) break;
+  }
+}
+
 TEST(NumericTrigRoots, NoRealRootsGiveNoCandidates) {
   constexpr int N = 32;
   for (int rep = 0; rep < 100; ++rep) {
