@@ -89,9 +89,9 @@ TEST(NumericTrigRoots, CoefficientsFromSamplesAreExact) {
     EXPECT_NEAR(d2, -2 * std::cos(t) + 12 * std::sin(2 * t) - 50 * std::cos(10 * t) - 100 * std::sin(10 * t), 1e-11);
     EXPECT_NEAR(d3, 2 * std::sin(t) + 24 * std::cos(2 * t) + 500 * std::sin(10 * t) - 1000 * std::cos(10 * t), 1e-10);
   }
-  EXPECT_THROW(TrigPoly::from_samples(s, 20, 10), std::invalid_argument);  // 20 samples cannot carry degree 10
-  EXPECT_THROW(TrigPoly::from_samples(s, 24, 5), std::invalid_argument);   // does not divide the grid
-  EXPECT_THROW(TrigPoly::from_samples(s, 32, 17), std::invalid_argument);
+  EXPECT_THROW((void)TrigPoly::from_samples(s, 20, 10), std::invalid_argument);  // 20 samples cannot carry degree 10
+  EXPECT_THROW((void)TrigPoly::from_samples(s, 24, 5), std::invalid_argument);   // does not divide the grid
+  EXPECT_THROW((void)TrigPoly::from_samples(s, 32, 17), std::invalid_argument);
 }
 
 TEST(NumericTrigRoots, SimpleRootsAreFoundToRoundingAndNothingElse) {
