@@ -12,6 +12,10 @@ namespace cgakin::numeric {
 
 namespace {
 inline double norm2d(double a, double b) noexcept { return std::sqrt(a * a + b * b); }
+/// rad: a refined root's bracket stops at a few ulp of 2 pi ...
+constexpr double bracket_ulps = 4e-16 * two_pi;
+/// ... or when a Newton step moves it by less than this (rad).
+constexpr double newton_converged = 1e-15;
 }  // namespace
 
 const TrigTable& trig_table() noexcept {
@@ -112,14 +116,14 @@ namespace {
 void refine_root(const TrigPoly& f, const TrigRootOptions& opt, double a, double fa, double b, double fb,
                  TrigRoots& out) noexcept {
   double x = (std::abs(fa) < std::abs(fb)) ? a : b;
-  for (int it = 0; it < 60 && b - a > 4e-16 * two_pi; ++it) {  // to a few ulp of 2 pi
+  for (int it = 0; it < 60 && b - a > bracket_ulps; ++it) {
     double fx, dx;
     f.eval(x, fx, dx);
     if (fx == 0.0) break;
     if ((fx < 0.0) == (fa < 0.0)) { a = x; fa = fx; } else { b = x; fb = fx; }
     double xn = x - fx / dx;
     if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
-    if (std::abs(xn - x) < 1e-15) { x = xn; break; }  // converged to rounding
+    if (std::abs(xn - x) < newton_converged) { x = xn; break; }
     x = xn;
   }
   double fx, dx;
@@ -141,7 +145,9 @@ Step classify_interval(const TrigPoly& f, const TrigRootOptions& opt, double M4,
   const double w = I.b - I.a, r = 0.5 * w, m = I.a + r;
   double f1, f2, f3;
   f.eval3(m, fm, f1, f2, f3);
-  // (the rounding of f', f'' from the coefficients is ~k eps, k^2 eps, k <= 10)
+  // The rounding of f and its derivatives evaluated from the coefficients is ~eps, k eps,
+  // k^2 eps, k^3 eps (k <= 10): hence the factors 10, 50 (~10^2 / 2), 170 (~10^3 / 6) of eps
+  // in the Taylor bound of f, and 10, 100, 1000 in that of f'.
   const double spread = std::abs(f1) * r + (std::abs(f2) * 0.5 + (std::abs(f3) / 6.0 + M4 * r / 24.0) * r) * r * r +
                         eps * (10.0 * r + 50.0 * r * r + 170.0 * r * r * r);
   if (std::abs(fm) - eps > spread) return Step::no_root;
