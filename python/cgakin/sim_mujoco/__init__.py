@@ -1,0 +1,18 @@
+"""cgakin.sim_mujoco: the paper's robots and cameras in MuJoCo (a cgakin.sim backend).
+
+Needs the ``mujoco`` package (``pip install cgakin[mujoco]``); headless rendering
+through EGL: set ``MUJOCO_GL=egl`` before the first ``import mujoco``.
+
+* :mod:`.frames` - the world frame (the paper's, y up, gravity -y), poses;
+* :mod:`.cameras` - cgakin Camera <-> MuJoCo camera (frames and intrinsics);
+* :mod:`.mjcf`, :mod:`.scene` - MJCF generated from ``Arm5`` / ``PanTilt``;
+* :mod:`.backend` - :class:`MujocoSim`, the simulator of the pan-tilt loop.
+"""
+try:
+    import mujoco  # noqa: F401
+except ImportError as exc:  # pragma: no cover - the message is the point
+    raise ImportError("cgakin.sim_mujoco needs MuJoCo: pip install 'cgakin[mujoco]' (or mujoco>=3.1)") from exc
+
+from .cameras import CV_FROM_MJ, camera_from_data, intrinsics_from_model, mjcf_camera_attributes  # noqa: F401
+from .frames import GRAVITY, UP  # noqa: F401
+from .scene import SceneConfig, SceneInfo, build_xml, chessboard_texture, compile_scene, default_camera  # noqa: F401
