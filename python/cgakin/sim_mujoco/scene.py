@@ -43,7 +43,13 @@ def default_camera(image_size=(640, 480), f=500.0) -> Camera:
 
 @dataclass
 class SceneConfig:
-    """What goes into the scene; every length in metres, every pose a (4,4) in the world frame."""
+    """What goes into the scene; every pose a (4,4) in the world frame.
+
+    Lengths are in model units; ``scale`` is model units per metre (1000 for a model in
+    millimetres) and scales only what the scene adds around the given objects: the
+    room (floor, wall), gravity and the cameras' clipping planes.  The defaults of the
+    other lengths are metres.
+    """
 
     head: PanTilt = field(default_factory=PanTilt)
     camera: Camera = field(default_factory=default_camera)
@@ -58,6 +64,7 @@ class SceneConfig:
     chessboard: Optional[tuple] = None  # ((cols, rows) inner corners, square metres)
     walls: bool = True
     timestep: float = 0.002
+    scale: float = 1.0
     head_actuation: mjcf.Actuation = mjcf.HEAD_ACTUATION
     arm_actuation: mjcf.Actuation = mjcf.ARM_ACTUATION
 
@@ -125,9 +132,12 @@ def build_xml(cfg: SceneConfig):
         raise ValueError(f"baseline: expected a positive length, got {cfg.baseline}")
     root = ET.Element("mujoco", model="cgakin_paper_setup")
     _el(root, "compiler", angle="radian", inertiafromgeom="auto")
-    _el(root, "option", timestep=[cfg.timestep], gravity=GRAVITY, integrator="implicitfast")
+    s = float(cfg.scale)
+    if not np.isfinite(s) or s <= 0:
+        raise ValueError(f"scale: expected model units per metre > 0, got {cfg.scale}")
+    _el(root, "option", timestep=[cfg.timestep], gravity=GRAVITY * s, integrator="implicitfast")
     # near / far clipping of the cameras: 0.01 m .. 20 m (vis.map.znear/zfar scale stat.extent)
-    _el(root, "statistic", extent=[1.0], center=[0.0, 0.3, 0.8])
+    _el(root, "statistic", extent=[s], center=np.array([0.0, 0.3, 0.8]) * s)
     vis = _el(root, "visual")
     W, H = cfg.camera.image_size
     _el(vis, "global", offwidth=str(max(W, 640)), offheight=str(max(H, 480)))
@@ -136,13 +146,14 @@ def build_xml(cfg: SceneConfig):
     _el(vis, "headlight", ambient=[0.35, 0.35, 0.35], diffuse=[0.45, 0.45, 0.45], specular=[0.05, 0.05, 0.05])
     _, board_size, board_img = _assets(root, cfg)
     world = _el(root, "worldbody")
-    _el(world, "light", name="sun", directional="true", pos=[0.0, 3.0, 0.0], dir=[0.2, -1.0, 0.3],
+    _el(world, "light", name="sun", directional="true", pos=[0.0, 3.0 * s, 0.0], dir=[0.2, -1.0, 0.3],
         diffuse=[0.5, 0.5, 0.5], castshadow="false")
-    _el(world, "geom", name="floor", type="plane", size=[3.0, 3.0, 0.05], quat=PLANE_UP_QUAT, material="floor")
+    _el(world, "geom", name="floor", type="plane", size=np.array([3.0, 3.0, 0.05]) * s, quat=PLANE_UP_QUAT,
+        material="floor")
     if cfg.walls:
-        # back wall facing the head (normal -z), side wall facing +x
-        _el(world, "geom", name="wall_back", type="plane", size=[3.0, 1.5, 0.05], pos=[0.0, 1.5, 2.2],
-            quat=[0.0, 0.0, 1.0, 0.0], material="wall")
+        # a wall behind the arm, facing the head (normal -z)
+        _el(world, "geom", name="wall_back", type="plane", size=np.array([3.0, 1.5, 0.05]) * s,
+            pos=np.array([0.0, 1.5, 2.2]) * s, quat=[0.0, 0.0, 1.0, 0.0], material="wall")
     head_tool, head_info = mjcf.add_chain(
         world, _actuators(root), cfg.head.chain(), "head_", cfg.world_from_head,
         mjcf.pan_tilt_link_geoms(cfg.head, cfg.baseline), mjcf.pan_tilt_tool_geoms(cfg.baseline),
