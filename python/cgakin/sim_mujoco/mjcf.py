@@ -17,6 +17,12 @@ Link geoms (for mass and looks) come from the robots' own joint points at home.
 The world frame is the paper's, y up (see :mod:`.frames`).  Robot geoms do not
 collide (contype = conaffinity = 0): the arm's gripper has no fingers that close
 yet, and the loops of this project command joint rates, not contacts.
+
+Dynamics: each joint has a velocity servo (MuJoCo's ``velocity`` actuator,
+force = kv (ctrl - qdot)) with a rate limit (ctrlrange) and a torque limit
+(forcerange), rotor inertia (armature) and joint friction (damping); the bodies
+are gravity-compensated (``gravcomp``), as servos with a gravity model are, so a
+zero rate holds the pose.  See :data:`ARM_ACTUATION`, :data:`HEAD_ACTUATION`.
 """
 from __future__ import annotations
 
@@ -110,7 +116,8 @@ def add_chain(worldbody, actuator_el, chain, prefix, world_from_base, link_geoms
     parent, origin = base, np.zeros(3)
     joints, acts = [], []
     for j, ((d, _), a) in enumerate(zip(axes, anchors)):
-        body = _el(parent, "body", name=f"{prefix}{names[j]}_link", pos=a - origin)
+        # gravcomp: the servos carry a gravity model, so a zero rate command holds the pose
+        body = _el(parent, "body", name=f"{prefix}{names[j]}_link", pos=a - origin, gravcomp=[1.0])
         jn = f"{prefix}{names[j]}"
         attrs = dict(name=jn, type="hinge", pos=[0.0, 0.0, 0.0], axis=d, armature=[actuation.armature],
                      damping=[actuation.damping])
@@ -126,7 +133,8 @@ def add_chain(worldbody, actuator_el, chain, prefix, world_from_base, link_geoms
         acts.append(f"{jn}_servo")
         parent, origin = body, a
     tip = np.asarray(chain.home_pose, float)
-    tool = _el(parent, "body", name=f"{prefix}{tool_name}", pos=tip[:3, 3] - origin, quat=quat_from_matrix(tip[:3, :3]))
+    tool = _el(parent, "body", name=f"{prefix}{tool_name}", pos=tip[:3, 3] - origin, quat=quat_from_matrix(tip[:3, :3]),
+               gravcomp=[1.0])
     # tool geoms are given in the tool frame
     for g in tool_geoms:
         _add_geom(tool, g, np.zeros(3))

@@ -34,8 +34,9 @@ from .frames import GRAVITY, PLANE_UP_QUAT, check_pose, num, pose
 _el = mjcf._el
 
 
-def default_camera(image_size=(640, 480), f=500.0) -> Camera:
-    """The head's camera: square pixels, f = 500 px, principal point at the image centre."""
+def default_camera(image_size=(640, 480), f=600.0) -> Camera:
+    """The head's camera (as cgakin.control's StereoHead default): square pixels, f = 600 px,
+    principal point at the image centre."""
     W, H = image_size
     return Camera(np.array([[f, 0.0, (W - 1) / 2.0], [0.0, f, (H - 1) / 2.0], [0.0, 0.0, 1.0]]),
                   image_size=(int(W), int(H)))
@@ -53,7 +54,7 @@ class SceneConfig:
 
     head: PanTilt = field(default_factory=PanTilt)
     camera: Camera = field(default_factory=default_camera)
-    baseline: float = 0.10
+    baseline: float = 0.12
     world_from_head: np.ndarray = field(default_factory=lambda: np.eye(4))
     arm: Optional[Arm5] = field(default_factory=Arm5)
     world_from_arm: np.ndarray = field(default_factory=lambda: pose(p=(-0.25, 0.0, 0.80)))
@@ -65,6 +66,11 @@ class SceneConfig:
     walls: bool = True
     timestep: float = 0.002
     scale: float = 1.0
+    # MSAA samples per pixel of the offscreen buffer: 0 (default) renders both 640x480
+    # cameras in about half the time of 4 (llvmpipe); sphere centroids agree with the
+    # projection to 0.25 px worst without, 0.11 px with (tests/python/test_mujoco_cameras.py)
+    antialias: int = 0
+    tessellation: tuple = (24, 12)  # slices, stacks of rendered spheres, capsules, cylinders
     head_actuation: mjcf.Actuation = mjcf.HEAD_ACTUATION
     arm_actuation: mjcf.Actuation = mjcf.ARM_ACTUATION
 
@@ -141,7 +147,8 @@ def build_xml(cfg: SceneConfig):
     vis = _el(root, "visual")
     W, H = cfg.camera.image_size
     _el(vis, "global", offwidth=str(max(W, 640)), offheight=str(max(H, 480)))
-    _el(vis, "quality", offsamples="4", numslices="48", numstacks="32")
+    _el(vis, "quality", offsamples=str(int(cfg.antialias)), numslices=str(int(cfg.tessellation[0])),
+        numstacks=str(int(cfg.tessellation[1])))
     _el(vis, "map", znear=[0.01], zfar=[20.0])
     _el(vis, "headlight", ambient=[0.35, 0.35, 0.35], diffuse=[0.45, 0.45, 0.45], specular=[0.05, 0.05, 0.05])
     _, board_size, board_img = _assets(root, cfg)

@@ -1,0 +1,53 @@
+"""Render both head cameras and step MuJoCo's physics to the next camera frame.
+
+Usage: MUJOCO_GL=egl python bench/mujoco_sim.py [--size 640x480] [--frames 100] [--rate 50]
+Prints the mean and percentiles of one frame (render left + right as grey
+images, then step(head_rates, 1/rate)) and of each part.
+"""
+import argparse
+import os
+import time
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import numpy as np  # noqa: E402
+
+from cgakin.sim_mujoco import MujocoSim, SceneConfig, circle_path, default_camera  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--size", default="640x480")
+    ap.add_argument("--frames", type=int, default=100)
+    ap.add_argument("--rate", type=float, default=50.0, help="camera rate, Hz")
+    args = ap.parse_args()
+    W, H = (int(v) for v in args.size.lower().split("x"))
+    cfg = SceneConfig(camera=default_camera((W, H)))
+    sim = MujocoSim(cfg, target_path=circle_path((0.0, 0.35, 1.0), 0.1, 4.0), frame_rate=args.rate)
+    rates = np.array([0.3, -0.2])
+    for _ in range(5):  # warm-up (context, textures)
+        sim.render()
+        sim.step(rates)
+    t_render, t_step, t_frame = [], [], []
+    for _ in range(args.frames):
+        t0 = time.perf_counter()
+        sim.render()
+        t1 = time.perf_counter()
+        sim.step(rates)
+        t2 = time.perf_counter()
+        t_render.append(t1 - t0)
+        t_step.append(t2 - t1)
+        t_frame.append(t2 - t0)
+    ms = lambda v: 1e3 * np.asarray(v)  # noqa: E731
+    n_phys = round(sim.frame_dt / sim.timestep)
+    print(f"MuJoCo {__import__('mujoco').__version__}, MUJOCO_GL={os.environ['MUJOCO_GL']}, {W}x{H}, "
+          f"camera {args.rate:g} Hz, physics {1 / sim.timestep:g} Hz ({n_phys} steps per frame)")
+    for name, v in (("render both cameras (grey)", t_render), ("step to the next frame", t_step),
+                    ("render + step (one frame)", t_frame)):
+        v = ms(v)
+        print(f"  {name:28s} mean {v.mean():7.2f} ms   median {np.median(v):7.2f}   p95 {np.percentile(v, 95):7.2f}")
+    sim.close()
+
+
+if __name__ == "__main__":
+    main()

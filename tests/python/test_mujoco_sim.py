@@ -1,0 +1,186 @@
+"""MujocoSim, the MuJoCo backend of the simulator interface (issue 10 / 12).
+
+Truths: cgakin's head model (PanTilt.fk and the baseline, through the head's
+``rig(q)``) against the cameras MuJoCo renders from; the images MuJoCo renders
+against the ground truth the simulator reports (the ball's centroid against
+``truth()['uv_left'/'uv_right']``); the target path against ``truth()['target']``;
+first-order servo dynamics written as formulas (a velocity servo of gain kv on a
+joint of inertia I reaches its commanded rate with time constant I/kv) against
+MuJoCo's integration.  MuJoCo is required: this file fails without it.
+"""
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import mujoco  # noqa: E402,F401  (a missing MuJoCo is a failure, not a skip)
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from cgakin.sim_mujoco import MujocoSim, SceneConfig, circle_path, default_camera, static_path  # noqa: E402
+from cgakin.sim_mujoco.frames import yaw_pose  # noqa: E402
+
+SMALL = (320, 240)
+
+
+@pytest.fixture(scope="module")
+def sim():
+    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0)))
+    yield s
+    s.close()
+
+
+def test_render_gives_two_grey_images(sim):
+    sim.reset()
+    left, right = sim.render()
+    for img in (left, right):
+        assert img.dtype == np.uint8 and img.shape == (SMALL[1], SMALL[0])
+        assert img.std() > 5  # a scene, not a blank buffer
+    assert np.abs(left.astype(int) - right.astype(int)).mean() > 1  # two viewpoints
+
+
+def test_rig_equals_the_head_model_at_every_state():
+    T = yaw_pose(0.6, (0.1, 0.05, -0.2))
+    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0), world_from_head=T, arm=None))
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        s.reset(q_head=rng.uniform([-2.0, -1.2], [2.0, 1.2]))
+        ref, got = s.head.rig(s.q_head), s.rig()
+        for a, b in ((ref.left, got.left), (ref.right, got.right)):
+            np.testing.assert_allclose(b.R, a.R, atol=1e-13)
+            np.testing.assert_allclose(b.t, a.t, atol=1e-13)
+            np.testing.assert_array_equal(b.K, a.K)
+        assert abs(got.baseline - s.config.baseline) < 1e-14
+    s.close()
+
+
+def _ball_centroid(sim, img_pair):
+    """Centroid of the ball in each image: the coverage (I - bg) / (255 - bg) against the scene without it."""
+    d = sim.data
+    saved = d.mocap_pos[sim._target_mocap].copy()
+    d.mocap_pos[sim._target_mocap] = [0.0, -10.0, 0.0]
+    mujoco.mj_forward(sim.model, d)
+    bg = sim.render()
+    d.mocap_pos[sim._target_mocap] = saved
+    mujoco.mj_forward(sim.model, d)
+    out = []
+    for img, b in zip(img_pair, bg):
+        img, b = img.astype(float), b.astype(float)
+        w = np.clip((img - b) / np.maximum(255.0 - b, 1.0), 0.0, 1.0)
+        vv, uu = np.mgrid[0:w.shape[0], 0:w.shape[1]]
+        out.append(np.array([(w * uu).sum(), (w * vv).sum()]) / w.sum())
+    return out
+
+
+def test_truth_matches_the_rendered_ball():
+    cfg = SceneConfig(camera=default_camera(SMALL, f=300.0), arm=None)
+    s = MujocoSim(cfg, target_path=circle_path((0.02, 0.40, 0.9), 0.12, 3.0))
+    s.model.mat_emission[s.model.material("target").id] = 1.0  # uniformly white, for the coverage
+    rng = np.random.default_rng(9)
+    worst = 0.0
+    s.reset(q_head=[0.0, 0.05])
+    for k in range(12):
+        s.step(rng.uniform(-0.3, 0.3, 2), dt=0.1)
+        tr = s.truth()
+        assert tr["visible"]
+        np.testing.assert_allclose(tr["target"], s.target_path(s.t), atol=1e-12)
+        for c, uv in zip(_ball_centroid(s, s.render()), (tr["uv_left"], tr["uv_right"])):
+            worst = max(worst, np.hypot(*(c - uv)))
+    print(f"\nworst |ball centroid - truth uv| {worst:.3f} px")
+    assert worst < 0.5
+    s.close()
+
+
+def test_visible_is_false_behind_the_head_and_behind_the_wall():
+    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0), arm=None),
+                  target_path=static_path((0.0, 0.35, 1.0)))
+    assert s.truth()["visible"]
+    s.target_path = static_path((0.0, 0.35, -1.0))  # behind the cameras
+    s.reset()
+    assert not s.truth()["visible"]
+    s.target_path = static_path((0.0, 0.40, 2.6))  # inside the image, behind the wall at z = 2.2
+    s.reset()
+    tr = s.truth()
+    assert np.all(np.abs(tr["uv_left"] - [160, 120]) < 100) and not tr["visible"]
+    s.close()
+
+
+def test_step_advances_time_exactly_and_moves_the_target(sim):
+    path = circle_path((0.0, 0.35, 1.0), 0.1, 2.0)
+    sim.target_path = path
+    sim.reset(t=0.25)
+    for _ in range(7):
+        sim.step([0.0, 0.0], dt=1.0 / 30.0)  # not a multiple of the 2 ms timestep
+    assert abs(sim.t - (0.25 + 7 / 30.0)) < 1e-12
+    np.testing.assert_allclose(sim.truth()["target"], path(sim.t), atol=1e-12)
+    sim.target_path = static_path(sim.config.ball_start)
+
+
+def _servo_inertia(sim, joint):
+    """Inertia about the joint seen by its servo: MuJoCo's joint-space mass matrix diagonal (incl. armature)."""
+    m, d = sim.model, sim.data
+    M = np.zeros((m.nv, m.nv))
+    mujoco.mj_fullM(m, d, M)  # MuJoCo 4.x signature (m, d, dst)
+    dof = m.joint(joint).dofadr[0]
+    return M[dof, dof]
+
+
+def test_velocity_servo_follows_the_commanded_rate(sim):
+    sim.reset(q_head=[0.0, 0.0])
+    pan = sim.info.head.joints[0]
+    act = sim.config.head_actuation
+    h = sim.timestep
+    tau = _servo_inertia(sim, pan) / (act.kv + act.damping)
+    rate = 0.5  # below the torque limit: kv * rate < max_force
+    assert act.kv * rate < act.max_force
+    qd = []
+    for _ in range(40):
+        sim.step([rate, 0.0], dt=h)
+        qd.append(sim.qdot_head[0])
+    qd = np.array(qd)
+    # I qdd = kv (u - qd) - b qd, integrated implicitly (MuJoCo's implicitfast keeps the servo's
+    # and the damping's velocity derivatives): qd_n = s (1 - (1 + h/tau)^-n), s = u kv / (kv + b)
+    steady = rate * act.kv / (act.kv + act.damping)
+    n = np.arange(1, 41)
+    expected = steady * (1 - (1 + h / tau) ** -n)
+    err = np.abs(qd - expected).max()
+    print(f"\npan servo: tau = {tau * 1e3:.2f} ms, worst |qd - implicit first order| {err:.2e} rad/s")
+    assert err < 1e-7  # what is left: the tilt joint's coupling (Coriolis, M off-diagonal), ~1e-9
+    assert tau < 0.02  # the head follows a 50 Hz loop within a frame
+    k = int(np.ceil(5 * tau / h))
+    assert abs(qd[k] - steady) < 0.02 * rate
+
+
+def test_rates_saturate_and_limits_hold(sim):
+    sim.reset(q_head=[0.0, 1.3])
+    vmax = sim.config.head_actuation.max_rate
+    for _ in range(30):
+        sim.step([10.0 * vmax, 10.0 * vmax], dt=0.02)
+        assert abs(sim.qdot_head[0]) <= vmax * 1.0001
+    assert abs(sim.qdot_head[0] - vmax) < 0.01 * vmax
+    upper_tilt = sim.model.joint(sim.info.head.joints[1]).range[1]
+    assert sim.q_head[1] <= upper_tilt + 0.01  # soft joint limit: within 0.01 rad
+
+
+def test_zero_rates_hold_the_pose_with_gravity():
+    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0)), arm_q=[0.5, 0.6, 0.8, -0.4, 0.7])
+    s.reset(q_head=[0.3, 0.4])
+    arm_qadr = [s.model.joint(n).qposadr[0] for n in s.info.arm.joints]
+    q_arm0, q_head0 = s.data.qpos[arm_qadr].copy(), s.q_head
+    for _ in range(50):
+        s.step([0.0, 0.0])  # one second
+    assert np.abs(s.data.qpos[arm_qadr] - q_arm0).max() < 1e-6
+    assert np.abs(s.q_head - q_head0).max() < 1e-6
+    s.close()
+
+
+def test_bad_input_is_a_clear_error(sim):
+    with pytest.raises(ValueError, match="head_rates"):
+        sim.step([0.1, 0.2, 0.3], dt=0.02)
+    with pytest.raises(ValueError, match="NaN"):
+        sim.step([np.nan, 0.0], dt=0.02)
+    with pytest.raises(ValueError, match="dt"):
+        sim.step([0.0, 0.0], dt=-0.01)
+    with pytest.raises(ValueError, match="q_head"):
+        sim.reset(q_head=[0.1])
+    with pytest.raises(ValueError, match="frame_rate"):
+        MujocoSim(SceneConfig(camera=default_camera(SMALL)), frame_rate=0.0)
