@@ -15,6 +15,8 @@ SUDO   := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtinyxml2-dev \
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libopencv-features2d-dev \
   libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-video-dev
+# Headless OpenGL for MuJoCo's renderer (MUJOCO_GL=egl): Mesa's EGL and its software driver.
+APT_PKGS += libegl1 libegl-mesa0 libgl1-mesa-dri
 
 .PHONY: test demo deps apt venv build install data ctest pytest bench stubs clean
 
@@ -78,6 +80,7 @@ bench: build install data
 	$(VPY) bench/algebra.py
 	$(VPY) bench/kinematics.py
 	$(VPY) bench/vision.py --build $(BUILD)
+	MUJOCO_GL=egl $(VPY) bench/mujoco_sim.py
 	$(VPY) bench/ik.py
 
 # Regenerate the committed type stubs of the extension (tests/python/test_stubs.py checks them).

@@ -1,6 +1,6 @@
 """Render both head cameras and step MuJoCo's physics to the next camera frame.
 
-Usage: MUJOCO_GL=egl python bench/mujoco_sim.py [--size 640x480] [--frames 100] [--rate 50]
+Usage: MUJOCO_GL=egl python bench/mujoco_sim.py [--size 640x480] [--frames 100] [--rate 50] [--antialias 0]
 Prints the mean and percentiles of one frame (render left + right as grey
 images, then step(head_rates, 1/rate)) and of each part.
 """
@@ -20,9 +20,12 @@ def main():
     ap.add_argument("--size", default="640x480")
     ap.add_argument("--frames", type=int, default=100)
     ap.add_argument("--rate", type=float, default=50.0, help="camera rate, Hz")
+    ap.add_argument("--antialias", type=int, default=None, help="MSAA samples (default: SceneConfig's)")
     args = ap.parse_args()
     W, H = (int(v) for v in args.size.lower().split("x"))
     cfg = SceneConfig(camera=default_camera((W, H)))
+    if args.antialias is not None:
+        cfg.antialias = args.antialias
     sim = MujocoSim(cfg, target_path=circle_path((0.0, 0.35, 1.0), 0.1, 4.0), frame_rate=args.rate)
     rates = np.array([0.3, -0.2])
     for _ in range(5):  # warm-up (context, textures)
@@ -41,7 +44,8 @@ def main():
     ms = lambda v: 1e3 * np.asarray(v)  # noqa: E731
     n_phys = round(sim.frame_dt / sim.timestep)
     print(f"MuJoCo {__import__('mujoco').__version__}, MUJOCO_GL={os.environ['MUJOCO_GL']}, {W}x{H}, "
-          f"camera {args.rate:g} Hz, physics {1 / sim.timestep:g} Hz ({n_phys} steps per frame)")
+          f"MSAA {cfg.antialias}, camera {args.rate:g} Hz, physics {1 / sim.timestep:g} Hz ({n_phys} steps per frame), "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
     for name, v in (("render both cameras (grey)", t_render), ("step to the next frame", t_step),
                     ("render + step (one frame)", t_frame)):
         v = ms(v)

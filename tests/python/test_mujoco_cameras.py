@@ -78,14 +78,14 @@ def _ellipse_centre(K, X, r):
     return K[:2, :2] @ x0 + K[:2, 2]
 
 
-@pytest.mark.parametrize("scale", [1.0, 1000.0])
-def test_sphere_centroid_matches_projection(scale):
+@pytest.mark.parametrize("scale,antialias", [(1.0, 0), (1.0, 4), (1000.0, 0)])
+def test_sphere_centroid_matches_projection(scale, antialias):
     size = (320, 240)
     head = PanTilt(h=0.30 * scale, d2=0.05 * scale)
     world_from_head = yaw_pose(0.3, (0.05 * scale, 0.02 * scale, -0.1 * scale))
     cfg = SceneConfig(head=head, camera=Camera(K_ODD, image_size=size), baseline=0.1 * scale,
                       world_from_head=world_from_head, arm=None, walls=True, ball_radius=0.012 * scale,
-                      ball_start=(0.0, 0.35 * scale, 1.0 * scale), scale=scale)
+                      ball_start=(0.0, 0.35 * scale, 1.0 * scale), scale=scale, antialias=antialias)
     model, info = compile_scene(cfg)
     model.mat_emission[model.material("target").id] = 1.0  # uniformly white: coverage = (I - bg)/(255 - bg)
     data = mujoco.MjData(model)
@@ -126,11 +126,11 @@ def test_sphere_centroid_matches_projection(scale):
             errors.append(np.hypot(*(c - p)))
             bias.append(np.hypot(*(c - _ellipse_centre(K_ODD, cam.R @ X + cam.t, r))))
     errors, bias = np.array(errors), np.array(bias)
-    print(f"\nscale {scale}: {len(errors)} centroids: |centroid - Camera.project| worst {errors.max():.3f} px, "
+    print(f"\nscale {scale}, MSAA {antialias}: {len(errors)} centroids: |centroid - Camera.project| worst {errors.max():.3f} px, "
           f"mean {errors.mean():.3f} px; |centroid - exact ellipse centre| worst {bias.max():.3f} px, "
           f"mean {bias.mean():.3f} px")
     assert errors.max() < 0.5
-    assert errors.mean() < 0.15
+    assert errors.mean() < (0.08 if antialias else 0.15)
 
 
 def test_rig_from_mujoco_cameras_equals_fk_rig():

@@ -155,11 +155,12 @@ def build_xml(cfg: SceneConfig):
     world = _el(root, "worldbody")
     _el(world, "light", name="sun", directional="true", pos=[0.0, 3.0 * s, 0.0], dir=[0.2, -1.0, 0.3],
         diffuse=[0.5, 0.5, 0.5], castshadow="false")
-    _el(world, "geom", name="floor", type="plane", size=np.array([3.0, 3.0, 0.05]) * s, quat=PLANE_UP_QUAT,
+    # plane size[2]: the grid spacing MuJoCo draws the plane with (fewer quads render faster)
+    _el(world, "geom", name="floor", type="plane", size=np.array([3.0, 3.0, 0.25]) * s, quat=PLANE_UP_QUAT,
         material="floor")
     if cfg.walls:
         # a wall behind the arm, facing the head (normal -z)
-        _el(world, "geom", name="wall_back", type="plane", size=np.array([3.0, 1.5, 0.05]) * s,
+        _el(world, "geom", name="wall_back", type="plane", size=np.array([3.0, 1.5, 0.25]) * s,
             pos=np.array([0.0, 1.5, 2.2]) * s, quat=[0.0, 0.0, 1.0, 0.0], material="wall")
     head_tool, head_info = mjcf.add_chain(
         world, _actuators(root), cfg.head.chain(), "head_", cfg.world_from_head,
