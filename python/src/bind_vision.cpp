@@ -167,6 +167,20 @@ cv::Scalar colour(const py::handle& c) {
 
 }  // namespace
 
+namespace {
+// Tracker options by name (CentroidTracker's weighting and background model).
+CentroidWeighting tracker_weighting(const std::string& w) {
+  if (w == "mask") return CentroidWeighting::mask;
+  if (w == "difference") return CentroidWeighting::difference;
+  throw std::invalid_argument("CentroidTracker: weighting must be 'mask' or 'difference', got '" + w + "'");
+}
+CentroidBackground tracker_background(const std::string& b) {
+  if (b == "mean") return CentroidBackground::running_mean;
+  if (b == "level") return CentroidBackground::level;
+  throw std::invalid_argument("CentroidTracker: background must be 'mean' or 'level', got '" + b + "'");
+}
+}  // namespace
+
 void wrap_vision(py::module_& parent) {
   py::module_ m = parent.def_submodule("vision", "Stereo vision: cameras as planes, calibration, triangulation, tracking.");
 
@@ -353,9 +367,19 @@ void wrap_vision(py::module_& parent) {
       });
 
   py::class_<CentroidTracker>(m, "CentroidTracker",
-                              "Background (mean of the last n frames, eq 150) subtracted centroid tracker (eq 149-152, "
-                              "read as intended: |I - mean| weighted centroid).")
-      .def(py::init<int, double, double>(), py::arg("n") = 10, py::arg("threshold") = 20.0, py::arg("min_mass") = 2000.0)
+                              "Background-subtracted centroid tracker (eq 149-152, read as intended). background='mean': "
+                              "I_k = |I - mean of the last n frames| (eq 150); background='level': I_k = I - level for "
+                              "pixels brighter than level + threshold (a bright target segmented by intensity, no "
+                              "memory, for a moving camera). weighting='mask': the centroid of the pixels with "
+                              "I_k > threshold; 'difference': weighted by I_k (151-152 as printed). A frame has a "
+                              "target when sum(I_k) >= min_mass.")
+      .def(py::init([](int n, double threshold, double min_mass, const std::string& weighting,
+                       const std::string& background, double level) {
+             return CentroidTracker(n, threshold, min_mass, tracker_weighting(weighting), tracker_background(background),
+                                    level);
+           }),
+           py::arg("n") = 10, py::arg("threshold") = 20.0, py::arg("min_mass") = 2000.0, py::arg("weighting") = "mask",
+           py::arg("background") = "mean", py::arg("level") = 0.0)
       .def("update", [](CentroidTracker& t, const py::array& img) {
             const cv::Mat v = image_view(img, "frame");
             py::gil_scoped_release release;
@@ -363,6 +387,13 @@ void wrap_vision(py::module_& parent) {
           }, py::arg("frame"), "uint8 (H,W) grey or (H,W,3) BGR, C-contiguous; no copy.")
       .def("reset", &CentroidTracker::reset)
       .def_property_readonly("n", &CentroidTracker::n)
+      .def_property_readonly("threshold", &CentroidTracker::threshold)
+      .def_property_readonly("min_mass", &CentroidTracker::min_mass)
+      .def_property_readonly("weighting", [](const CentroidTracker& t) {
+        return std::string(t.weighting() == CentroidWeighting::mask ? "mask" : "difference"); })
+      .def_property_readonly("background_model", [](const CentroidTracker& t) {
+        return std::string(t.background_model() == CentroidBackground::level ? "level" : "mean"); })
+      .def_property_readonly("level", &CentroidTracker::level)
       .def_property_readonly("frames_in_background", &CentroidTracker::frames_in_background)
       .def_property_readonly("background", [](const CentroidTracker& t) -> py::object {
         const cv::Mat b = t.background();
@@ -380,8 +411,14 @@ void wrap_vision(py::module_& parent) {
       .def_readonly("gap", &StereoTrack::gap)
       .def_property_readonly("status", [](const StereoTrack& s) { return static_cast<int>(s.status); });
   py::class_<StereoCentroidTracker>(m, "StereoCentroidTracker")
-      .def(py::init<StereoRig, int, double, double>(), py::arg("rig"), py::arg("n") = 10, py::arg("threshold") = 20.0,
-           py::arg("min_mass") = 2000.0)
+      .def(py::init([](StereoRig rig, int n, double threshold, double min_mass, const std::string& weighting,
+                       const std::string& background, double level) {
+             return StereoCentroidTracker(std::move(rig), n, threshold, min_mass, tracker_weighting(weighting),
+                                          tracker_background(background), level);
+           }),
+           py::arg("rig"), py::arg("n") = 10, py::arg("threshold") = 20.0, py::arg("min_mass") = 2000.0,
+           py::arg("weighting") = "mask", py::arg("background") = "mean", py::arg("level") = 0.0,
+           "Two CentroidTrackers with the same options and the rig's triangulation (eq 153-154).")
       .def("update", [](StereoCentroidTracker& t, const py::array& l, const py::array& r) {
             const cv::Mat a = image_view(l, "left frame"), b = image_view(r, "right frame");
             py::gil_scoped_release release;

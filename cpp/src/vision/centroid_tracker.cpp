@@ -18,21 +18,29 @@ inline int bgr_to_grey(const std::uint8_t* p) noexcept {
 
 }  // namespace
 
-CentroidTracker::CentroidTracker(int n, double threshold, double min_mass)
-    : n_(n), threshold_(threshold), min_mass_(min_mass) {
+CentroidTracker::CentroidTracker(int n, double threshold, double min_mass, CentroidWeighting weighting,
+                                 CentroidBackground background, double level)
+    : n_(n), threshold_(threshold), min_mass_(min_mass), weighting_(weighting), background_(background), level_(level) {
   if (n < 1 || n > 255) throw std::invalid_argument("CentroidTracker: n must be in 1..255, got " + std::to_string(n));
   if (!(threshold >= 0) || !std::isfinite(threshold))
     throw std::invalid_argument("CentroidTracker: threshold must be a finite value >= 0, got " + std::to_string(threshold));
   if (!(min_mass >= 0) || !std::isfinite(min_mass))
     throw std::invalid_argument("CentroidTracker: min_mass must be a finite value >= 0, got " + std::to_string(min_mass));
+  if (weighting != CentroidWeighting::mask && weighting != CentroidWeighting::difference)
+    throw std::invalid_argument("CentroidTracker: weighting must be mask or difference");
+  if (background != CentroidBackground::running_mean && background != CentroidBackground::level)
+    throw std::invalid_argument("CentroidTracker: background must be running_mean or level");
+  if (!(level >= 0 && level <= 255))
+    throw std::invalid_argument("CentroidTracker: level must be a grey level in 0..255, got " + std::to_string(level));
 }
 
 void CentroidTracker::reset() noexcept {
+  // For the level background there is nothing to forget (count_ stays 0).
   count_ = 0;
   head_ = 0;
 }
 
-template <int Channels, bool Full>
+template <int Channels, bool Full, bool Mask>
 void CentroidTracker::pass(const std::uint8_t* data, std::ptrdiff_t row_step, Centroid& out) {
   const std::size_t area = static_cast<std::size_t>(rows_) * cols_;
   // Slot written by this frame: the oldest frame when the ring is full, else the next free one.
@@ -42,12 +50,12 @@ void CentroidTracker::pass(const std::uint8_t* data, std::ptrdiff_t row_step, Ce
   const int count = count_;
   // |I - sum/count| > threshold  <=>  |count I - sum| > count threshold; D is an integer.
   const int T = static_cast<int>(std::floor(count * threshold_));
-  std::int64_t m00 = 0, m10 = 0, m01 = 0, npix = 0;
+  std::int64_t mass = 0, m00 = 0, m10 = 0, m01 = 0, npix = 0;
   for (int r = 0; r < rows_; ++r) {
     const std::uint8_t* src = data + r * row_step;
     std::uint16_t* s = sum + static_cast<std::size_t>(r) * cols_;
     std::uint8_t* old = ring + static_cast<std::size_t>(r) * cols_;
-    std::int64_t row_w = 0, row_wx = 0, row_n = 0;
+    std::int64_t row_d = 0, row_w = 0, row_wx = 0, row_n = 0;
     // Blocks of 64 columns keep every accumulator in int32 (w <= 255 * 255,
     // w * j < 2^22, 64 of them < 2^28), which lets the compiler vectorize the
     // inner loop; the block's offset x0 is added back in int64.
@@ -56,23 +64,26 @@ void CentroidTracker::pass(const std::uint8_t* data, std::ptrdiff_t row_step, Ce
       const std::uint8_t* in = src + (Channels == 1 ? x0 : 3 * x0);
       std::uint16_t* sb = s + x0;
       std::uint8_t* ob = old + x0;
-      std::int32_t bw = 0, bwx = 0, bn = 0;
+      std::int32_t bd = 0, bwx = 0, bn = 0;
       for (int j = 0; j < len; ++j) {
         const int I = Channels == 1 ? in[j] : bgr_to_grey(in + 3 * j);
         const int D = std::abs(count * I - static_cast<int>(sb[j]));
         const int above = D > T;
-        const int w = above ? D : 0;
-        bw += w;
+        const int d = above ? D : 0;
+        bd += d;
         bn += above;
-        bwx += w * j;
+        bwx += (Mask ? above : d) * j;  // the centroid's weight: 1 (mask) or I_k (difference)
         // eq (150) as an exact N-frame mean: add the new frame, drop the oldest.
         sb[j] = static_cast<std::uint16_t>(sb[j] + I - (Full ? ob[j] : 0));
         ob[j] = static_cast<std::uint8_t>(I);
       }
+      const std::int32_t bw = Mask ? bn : bd;
+      row_d += bd;
       row_w += bw;
       row_n += bn;
       row_wx += bwx + static_cast<std::int64_t>(x0) * bw;
     }
+    mass += row_d;
     m00 += row_w;
     m10 += row_wx;
     m01 += static_cast<std::int64_t>(row_w) * r;
@@ -83,11 +94,51 @@ void CentroidTracker::pass(const std::uint8_t* data, std::ptrdiff_t row_step, Ce
   else
     ++count_;
   out.pixels = static_cast<long>(npix);
-  out.mass = static_cast<double>(m00) / count;
-  if (m00 > 0 && out.mass >= min_mass_) {
+  out.mass = static_cast<double>(mass) / count;
+  if (m00 > 0 && mass > 0 && out.mass >= min_mass_) {
     out.found = true;
     out.u = static_cast<double>(m10) / static_cast<double>(m00);  // (151), x and y as intended
     out.v = static_cast<double>(m01) / static_cast<double>(m00);  // (152)
+  }
+}
+
+template <int Channels, bool Mask>
+void CentroidTracker::pass_level(const std::uint8_t* data, std::ptrdiff_t row_step, Centroid& out) const {
+  // I_k = I - level where I > level + threshold; integer moments of I, the
+  // level taken out at the end: sum (I - l) j = sum I j - l sum j.
+  const int T = static_cast<int>(std::floor(level_ + threshold_));  // I > level + threshold <=> I > T
+  std::int64_t sI = 0, sIu = 0, sIv = 0, n = 0, su = 0, sv = 0;
+  for (int r = 0; r < rows_; ++r) {
+    const std::uint8_t* src = data + r * row_step;
+    std::int64_t rI = 0, rIu = 0, rn = 0, ru = 0;
+    for (int j = 0; j < cols_; ++j) {
+      const int I = Channels == 1 ? src[j] : bgr_to_grey(src + 3 * j);
+      const int above = I > T;
+      const int w = above ? I : 0;
+      rI += w;
+      rIu += static_cast<std::int64_t>(w) * j;
+      rn += above;
+      ru += above * j;
+    }
+    sI += rI;
+    sIu += rIu;
+    sIv += rI * r;
+    n += rn;
+    su += ru;
+    sv += rn * r;
+  }
+  const double l = level_;
+  out.pixels = static_cast<long>(n);
+  out.mass = static_cast<double>(sI) - l * static_cast<double>(n);
+  if (n > 0 && out.mass > 0 && out.mass >= min_mass_) {
+    out.found = true;
+    if (Mask) {
+      out.u = static_cast<double>(su) / static_cast<double>(n);
+      out.v = static_cast<double>(sv) / static_cast<double>(n);
+    } else {
+      out.u = (static_cast<double>(sIu) - l * static_cast<double>(su)) / out.mass;
+      out.v = (static_cast<double>(sIv) - l * static_cast<double>(sv)) / out.mass;
+    }
   }
 }
 
@@ -100,6 +151,18 @@ Centroid CentroidTracker::update(const std::uint8_t* data, int rows, int cols, i
   if (row_step < static_cast<std::ptrdiff_t>(cols) * channels)
     throw std::invalid_argument("CentroidTracker: row step shorter than a row");
   Centroid out;
+  const bool mask = weighting_ == CentroidWeighting::mask;
+  if (background_ == CentroidBackground::level) {
+    // No memory: each frame on its own, any size.
+    rows_ = rows;
+    cols_ = cols;
+    if (channels == 1) {
+      if (mask) pass_level<1, true>(data, row_step, out); else pass_level<1, false>(data, row_step, out);
+    } else {
+      if (mask) pass_level<3, true>(data, row_step, out); else pass_level<3, false>(data, row_step, out);
+    }
+    return out;
+  }
   if (count_ == 0) {
     // First frame after construction or reset(): it becomes the background.
     const std::size_t area = static_cast<std::size_t>(rows) * cols;
@@ -130,9 +193,17 @@ Centroid CentroidTracker::update(const std::uint8_t* data, int rows, int cols, i
                                 "; call reset() before changing the image size");
   const bool full = count_ == n_;
   if (channels == 1) {
-    if (full) pass<1, true>(data, row_step, out); else pass<1, false>(data, row_step, out);
+    if (mask) {
+      if (full) pass<1, true, true>(data, row_step, out); else pass<1, false, true>(data, row_step, out);
+    } else {
+      if (full) pass<1, true, false>(data, row_step, out); else pass<1, false, false>(data, row_step, out);
+    }
   } else {
-    if (full) pass<3, true>(data, row_step, out); else pass<3, false>(data, row_step, out);
+    if (mask) {
+      if (full) pass<3, true, true>(data, row_step, out); else pass<3, false, true>(data, row_step, out);
+    } else {
+      if (full) pass<3, true, false>(data, row_step, out); else pass<3, false, false>(data, row_step, out);
+    }
   }
   return out;
 }
@@ -145,6 +216,8 @@ Centroid CentroidTracker::update(const cv::Mat& frame) {
 }
 
 cv::Mat CentroidTracker::background() const {
+  if (background_ == CentroidBackground::level)
+    return rows_ > 0 ? cv::Mat(rows_, cols_, CV_64F, cv::Scalar(level_)) : cv::Mat();
   if (count_ == 0) return cv::Mat();
   cv::Mat b(rows_, cols_, CV_64F);
   for (int r = 0; r < rows_; ++r)

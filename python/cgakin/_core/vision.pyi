@@ -200,9 +200,9 @@ class Centroid:
         ...
 class CentroidTracker:
     """
-    Background (mean of the last n frames, eq 150) subtracted centroid tracker (eq 149-152, read as intended: |I - mean| weighted centroid).
+    Background-subtracted centroid tracker (eq 149-152, read as intended). background='mean': I_k = |I - mean of the last n frames| (eq 150); background='level': I_k = I - level for pixels brighter than level + threshold (a bright target segmented by intensity, no memory, for a moving camera). weighting='mask': the centroid of the pixels with I_k > threshold; 'difference': weighted by I_k (151-152 as printed). A frame has a target when sum(I_k) >= min_mass.
     """
-    def __init__(self, n: typing.SupportsInt | typing.SupportsIndex = 10, threshold: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_mass: typing.SupportsFloat | typing.SupportsIndex = 2000.0) -> None:
+    def __init__(self, n: typing.SupportsInt | typing.SupportsIndex = 10, threshold: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_mass: typing.SupportsFloat | typing.SupportsIndex = 2000.0, weighting: str = 'mask', background: str = 'mean', level: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def reset(self) -> None:
         ...
@@ -214,10 +214,25 @@ class CentroidTracker:
     def background(self) -> typing.Any:
         ...
     @property
+    def background_model(self) -> str:
+        ...
+    @property
     def frames_in_background(self) -> int:
         ...
     @property
+    def level(self) -> float:
+        ...
+    @property
+    def min_mass(self) -> float:
+        ...
+    @property
     def n(self) -> int:
+        ...
+    @property
+    def threshold(self) -> float:
+        ...
+    @property
+    def weighting(self) -> str:
         ...
 class StereoTrack:
     @property
@@ -239,8 +254,10 @@ class StereoTrack:
     def status(self) -> int:
         ...
 class StereoCentroidTracker:
-    def __init__(self, rig: StereoRig, n: typing.SupportsInt | typing.SupportsIndex = 10, threshold: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_mass: typing.SupportsFloat | typing.SupportsIndex = 2000.0) -> None:
-        ...
+    def __init__(self, rig: StereoRig, n: typing.SupportsInt | typing.SupportsIndex = 10, threshold: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_mass: typing.SupportsFloat | typing.SupportsIndex = 2000.0, weighting: str = 'mask', background: str = 'mean', level: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Two CentroidTrackers with the same options and the rig's triangulation (eq 153-154).
+        """
     def reset(self) -> None:
         ...
     def update(self, left: numpy.ndarray, right: numpy.ndarray) -> StereoTrack:

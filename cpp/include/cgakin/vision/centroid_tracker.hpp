@@ -4,16 +4,36 @@
 // as a ring buffer of the N frames and their running per-pixel sum, so that
 // no drift accumulates and each frame costs one add and one subtract per
 // pixel).  Each new frame I_a is differenced against the background of the
-// frames before it, and the target is the intensity-weighted centroid of the
-// difference.  Two departures from the printed equations (DESIGN.md section 3):
+// frames before it.  Two departures from the printed equations (DESIGN.md section 3):
 //   * (149) prints I_k = I_a - I_b x N; the intent, and what is computed, is
 //     I_k = |I_a - I_b|, the difference to the running mean;
 //   * (151)-(152) print x_o with the y moment and y_o with the x moment; here
-//     u_o = sum(I_k u) / sum(I_k) and v_o = sum(I_k v) / sum(I_k), with u the
+//     u_o = sum(w u) / sum(w) and v_o = sum(w v) / sum(w), with u the
 //     column and v the row (pixel centres at integer coordinates, as OpenCV).
 // A pixel counts only if |I_a - I_b| > threshold (sensor noise and the faint
 // trail that a moving target leaves in the mean stay out), and the frame
-// reports "no target" unless the mass sum(I_k) reaches min_mass.
+// reports "no target" unless the mass sum(I_k) over those pixels reaches min_mass.
+//
+// The weight w of a counted pixel in the centroid (CentroidWeighting):
+//   * difference: w = I_k = |I_a - I_b|, (151)-(152) as printed.  Over a
+//     textured background the weight inside the target varies with the
+//     texture behind it, which pulls the centroid toward the texture;
+//   * mask (the default): w = 1, the centroid of the counted pixels.  On
+//     rendered balls in front of textured walls it is the closer of the two
+//     to the projected centre (tests/cpp/test_vision_tracker.cpp,
+//     tests/python/test_sim_tracker.py measure both; README, control section).
+// The mass, and so the min_mass test, is sum(I_k) in both.
+//
+// The background model (CentroidBackground):
+//   * running_mean: eqs (149)-(150).  It only sees what moves against a still
+//     camera: when the camera moves, the whole textured background moves and
+//     the paper resets N to 0 (reset()); the first frame after a reset is
+//     background only;
+//   * level: I_b is a constant grey level for every pixel and only pixels
+//     BRIGHTER than it by more than threshold count (I_k = I_a - level): the
+//     bright target segmented by intensity, with no memory.  It does not care
+//     whether the camera moves, so it is what a moving head tracks with
+//     (python/cgakin/sim/loop.py); n is unused and reset() is a no-op.
 //
 // One fused pass per frame reads the pixel, differences, thresholds,
 // accumulates the moments, and updates the sum and the ring buffer; all
@@ -31,21 +51,29 @@
 
 namespace cgakin {
 
+/// Weight of a counted pixel in the centroid (see the header comment).
+enum class CentroidWeighting : std::uint8_t { mask = 0, difference = 1 };
+/// What a frame is differenced against (see the header comment).
+enum class CentroidBackground : std::uint8_t { running_mean = 0, level = 1 };
+
 /// Result of one frame.
 struct Centroid {
   bool found = false;  ///< false: no target (no background yet, or mass < min_mass)
   double u = std::numeric_limits<double>::quiet_NaN();  ///< column of the centroid (px), NaN if not found
   double v = std::numeric_limits<double>::quiet_NaN();  ///< row of the centroid (px), NaN if not found
-  double mass = 0;     ///< sum of |I_a - I_b| over the pixels above threshold (grey levels x pixels)
+  double mass = 0;     ///< sum of I_k = |I_a - I_b| over the pixels above threshold (grey levels x pixels)
   long pixels = 0;     ///< number of pixels above threshold
 };
 
 class CentroidTracker {
  public:
   /// n: frames in the running mean (1..255); threshold: grey levels (>= 0);
-  /// min_mass: the mass below which there is no target (>= 0).
-  /// Throws std::invalid_argument otherwise.
-  explicit CentroidTracker(int n = 10, double threshold = 20.0, double min_mass = 2000.0);
+  /// min_mass: the mass below which there is no target (>= 0); weighting of
+  /// the centroid; background model; level: the grey level of the `level`
+  /// background (0..255).  Throws std::invalid_argument otherwise.
+  explicit CentroidTracker(int n = 10, double threshold = 20.0, double min_mass = 2000.0,
+                           CentroidWeighting weighting = CentroidWeighting::mask,
+                           CentroidBackground background = CentroidBackground::running_mean, double level = 0.0);
 
   /// Process one frame: rows x cols pixels of `channels` (1 grey or 3 BGR) bytes,
   /// rows `row_step` bytes apart.  Throws std::invalid_argument for another
@@ -55,21 +83,31 @@ class CentroidTracker {
   /// Same on a cv::Mat of type CV_8UC1 or CV_8UC3.
   Centroid update(const cv::Mat& frame);
   /// Forget the background (the camera moved, section 9.5: "reset N to 0").
+  /// No-op for the `level` background.
   void reset() noexcept;
 
   [[nodiscard]] int n() const noexcept { return n_; }
   [[nodiscard]] double threshold() const noexcept { return threshold_; }
   [[nodiscard]] double min_mass() const noexcept { return min_mass_; }
+  [[nodiscard]] CentroidWeighting weighting() const noexcept { return weighting_; }
+  [[nodiscard]] CentroidBackground background_model() const noexcept { return background_; }
+  [[nodiscard]] double level() const noexcept { return level_; }
   /// Frames in the current background mean (0..n).
   [[nodiscard]] int frames_in_background() const noexcept { return count_; }
-  /// The current background I_b as CV_64F (allocates; for inspection).
+  /// The current background I_b as CV_64F (allocates; for inspection); the
+  /// constant level for the `level` background once a frame has set the size.
   [[nodiscard]] cv::Mat background() const;
 
  private:
-  template <int Channels, bool Full>
+  template <int Channels, bool Full, bool Mask>
   void pass(const std::uint8_t* data, std::ptrdiff_t row_step, Centroid& out);
+  template <int Channels, bool Mask>
+  void pass_level(const std::uint8_t* data, std::ptrdiff_t row_step, Centroid& out) const;
   int n_;
   double threshold_, min_mass_;
+  CentroidWeighting weighting_;
+  CentroidBackground background_;
+  double level_;
   int rows_ = 0, cols_ = 0;
   int count_ = 0, head_ = 0;
   std::vector<std::uint8_t> ring_;   // n frames of grey, rows*cols each

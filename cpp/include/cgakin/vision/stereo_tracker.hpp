@@ -19,8 +19,13 @@ struct StereoTrack {
 
 class StereoCentroidTracker {
  public:
-  explicit StereoCentroidTracker(StereoRig rig, int n = 10, double threshold = 20.0, double min_mass = 2000.0)
-      : rig_(std::move(rig)), left_(n, threshold, min_mass), right_(n, threshold, min_mass) {}
+  /// The two trackers take the same options (see CentroidTracker).
+  explicit StereoCentroidTracker(StereoRig rig, int n = 10, double threshold = 20.0, double min_mass = 2000.0,
+                                 CentroidWeighting weighting = CentroidWeighting::mask,
+                                 CentroidBackground background = CentroidBackground::running_mean, double level = 0.0)
+      : rig_(std::move(rig)),
+        left_(n, threshold, min_mass, weighting, background, level),
+        right_(n, threshold, min_mass, weighting, background, level) {}
   StereoTrack update(const cv::Mat& left, const cv::Mat& right);
   void reset() noexcept {
     left_.reset();
