@@ -1,0 +1,88 @@
+"""The stereo head follows a ball (section 9.5-9.6, Figs. 24-26).
+
+Runs the feedback-linearized pan-tilt controller (sections 9.2-9.4) and the
+IBVS baseline (ViSP's point feature) through the closed loop of
+:mod:`cgakin.sim.loop` on the scenarios of :mod:`cgakin.sim.scenarios`
+(a still ball; a ball on a circle and a figure eight; the same with centroid
+noise and dropped frames) and writes
+
+* ``focus_xyz.png`` -- x, y, z of the focus of attention against time: the
+  measured (triangulated) target, the true target and the head's fixation
+  point, on the noisy figure eight (the paper's Figs. 24-26 (a));
+* ``pixel_error.png`` -- the true image error (px) against steps, both laws,
+  the still ball and the noisy figure eight;
+* ``frames.png`` -- tracked left frames with the measured centroid and the
+  true projection drawn (the paper's Figs. 24-26 (b));
+* ``results.json`` -- the numbers of every run (cgakin.sim.scenarios.score).
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+
+import numpy as np
+
+from ..sim.scenarios import SCENARIOS, run_scenario, scenario
+
+LAWS = ("feedback", "ibvs")
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--scenarios", default=",".join(SCENARIOS),
+                   help="comma-separated scenarios (default: %(default)s)")
+    p.add_argument("--gain", type=float, default=4.0, help="k of V = -k e and lambda of IBVS, 1/s (default 4)")
+    p.add_argument("--dt", type=float, default=0.04, help="control period, s (default 0.04)")
+    p.add_argument("--max-rate", type=float, default=2.0, help="joint rate bound, rad/s (default 2)")
+    p.add_argument("--image-scale", type=float, default=1.0,
+                   help="image size relative to 640x480 with f = 600 px (default 1; 0.5 is faster)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the image noise, centroid noise and drops")
+
+
+def make_head(scale: float):
+    """The project's StereoHead with its default camera scaled by `scale`."""
+    from .. import vision
+    from ..control import StereoHead
+
+    w, h = int(round(640 * scale)), int(round(480 * scale))
+    f = 600.0 * scale
+    K = np.array([[f, 0.0, (w - 1) / 2], [0.0, f, (h - 1) / 2], [0.0, 0.0, 1.0]])
+    return StereoHead(camera=vision.Camera(K, image_size=(w, h)))
+
+
+def make_controllers(head, gain: float, max_rate: float) -> dict:
+    from ..control import IbvsController, PanTiltController
+
+    return {"feedback": PanTiltController(head, gain=gain, max_rate=max_rate),
+            "ibvs": IbvsController(head, gain=gain, max_rate=max_rate)}
+
+
+def run(args, sim_factory) -> dict:
+    names = [s.strip() for s in args.scenarios.split(",") if s.strip()]
+    for n in names:
+        scenario(n)  # ValueError for an unknown name, before any work
+    if not (args.image_scale > 0.1 and math.isfinite(args.image_scale)):
+        raise ValueError(f"--image-scale: expected a value > 0.1, got {args.image_scale}")
+    head = make_head(args.image_scale)
+    sim = sim_factory(head=head, rate_limit=(args.max_rate, args.max_rate), seed=args.seed)
+    laws = make_controllers(head, args.gain, args.max_rate)
+    results, histories = {}, {}
+    for n in names:
+        sc = scenario(n)
+        results[n] = {"description": sc.description, "steps": sc.steps, "settle": sc.settle}
+        for law, ctl in laws.items():
+            keep = (0, 10, sc.steps // 2, sc.steps - 1) if law == "feedback" else ()
+            h, s = run_scenario(sim, ctl, sc, dt=args.dt, seed=args.seed, keep_frames=keep)
+            results[n][law] = s
+            histories[(n, law)] = h
+    out = {"experiment": "pantilt", "sim": args.sim,
+           "settings": {"gain": args.gain, "dt": args.dt, "max_rate": args.max_rate,
+                        "image_size": list(head.camera.image_size), "focal_px": float(head.camera.K[0, 0]),
+                        "baseline_m": float(head.baseline), "seed": args.seed},
+           "scenarios": results}
+    with open(os.path.join(args.out, "results.json"), "w") as f:
+        json.dump(out, f, indent=2)
+    from . import _pantilt_figures as figs
+
+    figs.write_all(args.out, histories, names, head)
+    return out
