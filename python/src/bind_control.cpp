@@ -1,4 +1,337 @@
-// Python bindings of the control layer.
-#include "bind.hpp"
+// Python bindings of the control layer (sections 7 and 9): the compiled cores of
+// cgakin.control (the user-facing classes and result objects live in
+// python/cgakin/control.py).  Everything here lives in cgakin._core.control.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
-void wrap_control(pybind11::module_& m) { (void)m; }
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bind.hpp"
+#include "cgakin/control/fixation_loop.hpp"
+#include "cgakin/control/ibvs.hpp"
+#include "cgakin/control/pan_tilt_controller.hpp"
+#include "cgakin/control/stereo_head.hpp"
+#include "cgakin/control/visual_jacobian.hpp"
+#include "cgakin/control/wedge.hpp"
+#include "cgakin/kinematics/forward.hpp"
+#include "numpy_util.hpp"
+
+namespace py = pybind11;
+using namespace cgakin;
+using namespace cgakin::py_util;
+
+namespace {
+
+darray checked(const py::handle& obj, const char* what) {
+  darray a = to_darray(obj, what);
+  check_finite(a, what);
+  return a;
+}
+
+/// A finite array of shape (n,), else ValueError naming it.
+darray vec(const py::handle& obj, py::ssize_t n, const char* what) {
+  darray a = to_darray(obj, what);
+  if (a.ndim() != 1 || a.shape(0) != n)
+    throw std::invalid_argument(std::string(what) + ": expected shape (" + std::to_string(n) + ",), got " + shape_str(a));
+  check_finite(a, what);
+  return a;
+}
+
+Eigen::Vector3d vec3(const py::handle& obj, const char* what) {
+  darray a = vec(obj, 3, what);
+  return {a.at(0), a.at(1), a.at(2)};
+}
+
+py::array_t<double> rowmajor(const double* p, py::ssize_t r, py::ssize_t c) {
+  py::array_t<double> a({r, c});
+  std::copy(p, p + r * c, a.mutable_data());
+  return a;
+}
+
+py::array_t<double> v3(const Eigen::Vector3d& v) {
+  py::array_t<double> a(3);
+  std::copy(v.data(), v.data() + 3, a.mutable_data());
+  return a;
+}
+
+cv::Mat frame_view(const py::array& a, const char* what) {
+  if (!a.dtype().is(py::dtype::of<std::uint8_t>()))
+    throw std::invalid_argument(std::string(what) + ": expected a uint8 image, got dtype " +
+                                py::str(a.dtype()).cast<std::string>());
+  const bool grey = a.ndim() == 2, bgr = a.ndim() == 3 && a.shape(2) == 3;
+  if (!grey && !bgr)
+    throw std::invalid_argument(std::string(what) + ": expected an image of shape (H,W) or (H,W,3), got " + shape_str(a));
+  if (!(a.flags() & py::array::c_style))
+    throw std::invalid_argument(std::string(what) + ": expected a C-contiguous image (use numpy.ascontiguousarray)");
+  return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), grey ? CV_8UC1 : CV_8UC3,
+                 const_cast<void*>(a.data()));
+}
+
+/// (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof)
+py::tuple control_tuple(const ControlResult& r) {
+  py::array_t<double> rates(r.dof);
+  for (int i = 0; i < r.dof; ++i) rates.mutable_at(i) = r.rates[i];
+  return py::make_tuple(rates, v3(r.error), to_string(r.status), v3(r.fixation), r.depth, r.singularity, r.damping,
+                        r.saturated, r.limited, r.dof);
+}
+
+std::vector<LineBivector> lines_of(const std::vector<Multivector>& lines) {
+  std::vector<LineBivector> out;
+  for (const auto& L : lines) out.push_back(LineBivector::from_bivector(Bivector::from_multivector(L)));
+  return out;
+}
+
+/// 2 x n (Camera) or 4 x n (StereoRig, rows left then right) from the kernel.
+template <class F>
+py::array_t<double> per_camera(const py::object& camera, std::size_t n, F&& f) {
+  if (py::isinstance<StereoRig>(camera)) {
+    const StereoRig& rig = camera.cast<const StereoRig&>();
+    std::vector<double> J(4 * n);
+    f(rig.left(), J.data());
+    f(rig.right(), J.data() + 2 * n);
+    return rowmajor(J.data(), 4, static_cast<py::ssize_t>(n));
+  }
+  if (!py::isinstance<Camera>(camera)) throw std::invalid_argument("camera: expected a Camera or a StereoRig");
+  std::vector<double> J(2 * n);
+  f(camera.cast<const Camera&>(), J.data());
+  return rowmajor(J.data(), 2, static_cast<py::ssize_t>(n));
+}
+
+void wrap_head(py::module_& m) {
+  py::class_<StereoHead>(m, "StereoHeadCore", "Compiled core of cgakin.control.StereoHead (use that class).")
+      .def(py::init<PanTilt, double, const Camera&>(), py::arg("pan_tilt"), py::arg("baseline"), py::arg("camera"))
+      .def_property_readonly("baseline", &StereoHead::baseline)
+      .def_property_readonly("camera", &StereoHead::camera)
+      .def_property_readonly("size", &StereoHead::size)
+      .def_property_readonly("home_center", [](const StereoHead& h) { return v3(h.home_center()); })
+      .def_property_readonly("chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.chain()); })
+      .def_property_readonly("fixation_chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.fixation_chain()); })
+      .def("rig", [](const StereoHead& h, const py::object& q) { return h.rig(vec(q, 2, "q").data()); }, py::arg("q"))
+      .def("head_frame", [](const StereoHead& h, const py::object& q) {
+            Eigen::Matrix3d R;
+            Eigen::Vector3d o;
+            h.head_frame(vec(q, 2, "q").data(), R, o);
+            return py::make_tuple(R, v3(o));
+          }, py::arg("q"))
+      .def("fixation_point", [](const StereoHead& h, const py::object& q, double d) {
+            return v3(h.fixation_point(vec(q, 2, "q").data(), d));
+          }, py::arg("q"), py::arg("depth"))
+      .def("visual_jacobian", [](const StereoHead& h, const py::object& q, const py::object& x) {
+            return Eigen::Matrix<double, 4, 2, Eigen::RowMajor>(h.visual_jacobian(vec(q, 2, "q").data(), vec3(x, "point")));
+          }, py::arg("q"), py::arg("point"))
+      .def("fixation_jacobian", [](const StereoHead& h, const py::object& q) {
+            Eigen::Vector3d xp;
+            Eigen::Matrix3d J;
+            h.fixation_jacobian(vec(q, 3, "q").data(), xp, J);
+            return py::make_tuple(v3(xp), J);
+          }, py::arg("q"));
+}
+
+void wrap_controllers(py::module_& m) {
+  py::class_<PanTiltController>(m, "PanTiltControllerCore", "Compiled core of cgakin.control.PanTiltController.")
+      .def(py::init([](const StereoHead& head, double gain, const py::object& max_rate, double damping,
+                       double threshold, double min_depth, double max_depth) {
+             PanTiltControllerOptions o;
+             o.gain = gain;
+             darray r = to_darray(max_rate, "max_rate");
+             for (int i = 0; i < 3; ++i) o.max_rate[i] = r.at(i);
+             o.damping = damping;
+             o.singular_threshold = threshold;
+             o.min_depth = min_depth;
+             o.max_depth = max_depth;
+             return PanTiltController(head, o);
+           }),
+           py::arg("head"), py::arg("gain"), py::arg("max_rate"), py::arg("damping"), py::arg("singular_threshold"),
+           py::arg("min_depth"), py::arg("max_depth"))
+      .def_property_readonly("head", &PanTiltController::head)
+      .def_property_readonly("options", [](const PanTiltController& c) {
+        const auto& o = c.options();
+        return py::dict(py::arg("gain") = o.gain, py::arg("max_rate") = o.max_rate, py::arg("damping") = o.damping,
+                        py::arg("singular_threshold") = o.singular_threshold, py::arg("min_depth") = o.min_depth,
+                        py::arg("max_depth") = o.max_depth);
+      })
+      .def("step", [](const PanTiltController& c, const py::object& qo, const py::object& target, double dt) {
+            darray q = to_darray(qo, "q");
+            if (q.ndim() != 1 || (q.shape(0) != 3 && q.shape(0) != 2))
+              throw std::invalid_argument("q: expected shape (3,) (pan, tilt, depth) or (2,) (pan, tilt), got " +
+                                          shape_str(q));
+            check_finite(q, "q");
+            Eigen::Vector3d t;
+            const bool has = !target.is_none();
+            if (has) t = vec3(target, "target");
+            const ControlResult r = q.shape(0) == 3 ? c.step(q.data(), has ? &t : nullptr, dt)
+                                                    : c.step2(q.data(), has ? &t : nullptr, dt);
+            return control_tuple(r);
+          }, py::arg("q"), py::arg("target"), py::arg("dt"));
+
+  py::class_<IbvsController>(m, "IbvsControllerCore", "Compiled core of cgakin.control.IbvsController.")
+      .def(py::init([](const StereoHead& head, double gain, const py::object& max_rate, double damping, double threshold) {
+             IbvsOptions o;
+             o.gain = gain;
+             darray r = to_darray(max_rate, "max_rate");
+             for (int i = 0; i < 2; ++i) o.max_rate[i] = r.at(i);
+             o.damping = damping;
+             o.singular_threshold = threshold;
+             return IbvsController(head, o);
+           }),
+           py::arg("head"), py::arg("gain"), py::arg("max_rate"), py::arg("damping"), py::arg("singular_threshold"))
+      .def_property_readonly("head", &IbvsController::head)
+      .def_property_readonly("options", [](const IbvsController& c) {
+        const auto& o = c.options();
+        return py::dict(py::arg("gain") = o.gain, py::arg("max_rate") = o.max_rate, py::arg("damping") = o.damping,
+                        py::arg("singular_threshold") = o.singular_threshold);
+      })
+      .def("feature_jacobian", [](const IbvsController& c, const py::object& q, int camera, const py::object& uv,
+                                  double Z) {
+            if (camera != 0 && camera != 1) throw std::invalid_argument("camera: expected 0 (left) or 1 (right)");
+            double LJ[4];
+            c.feature_jacobian(vec(q, 2, "q").data(), camera, vec(uv, 2, "uv").data(), Z, LJ);
+            return rowmajor(LJ, 2, 2);
+          }, py::arg("q"), py::arg("camera"), py::arg("uv"), py::arg("depth"))
+      .def("step", [](const IbvsController& c, const py::object& q, const py::object& uvl, const py::object& uvr,
+                      const py::object& uvdl, const py::object& uvdr, const py::object& depth, double dt) {
+            darray qa = vec(q, 2, "q");
+            darray dl = vec(uvdl, 2, "uv_desired_left"), dr = vec(uvdr, 2, "uv_desired_right");
+            darray d = vec(depth, 2, "depth");
+            darray l, r;
+            if (!uvl.is_none()) l = vec(uvl, 2, "uv_left");
+            if (!uvr.is_none()) r = vec(uvr, 2, "uv_right");
+            const IbvsResult res = c.step(qa.data(), uvl.is_none() ? nullptr : l.data(),
+                                          uvr.is_none() ? nullptr : r.data(), dl.data(), dr.data(), d.data(), dt);
+            py::array_t<double> rates(2), err(4);
+            rates.mutable_at(0) = res.rates[0], rates.mutable_at(1) = res.rates[1];
+            for (int i = 0; i < 4; ++i) err.mutable_at(i) = res.error[i];
+            return py::make_tuple(rates, err, to_string(res.status), res.cameras, res.singularity, res.damping,
+                                  res.saturated, res.limited);
+          }, py::arg("q"), py::arg("uv_left"), py::arg("uv_right"), py::arg("uv_desired_left"),
+          py::arg("uv_desired_right"), py::arg("depth"), py::arg("dt"));
+
+  py::class_<FixationLoop>(m, "FixationLoopCore", "Compiled core of cgakin.control.FixationLoop.")
+      .def(py::init([](const PanTiltController& c, int n, double threshold, double min_mass, bool reset_on_motion) {
+             return FixationLoop(c, FixationLoopOptions{n, threshold, min_mass, reset_on_motion});
+           }),
+           py::arg("controller"), py::arg("n"), py::arg("threshold"), py::arg("min_mass"), py::arg("reset_on_motion"))
+      .def("reset", &FixationLoop::reset)
+      .def("iterate", [](FixationLoop& loop, const py::array& left, const py::array& right, const py::object& q,
+                         double dt) {
+            const cv::Mat l = frame_view(left, "left"), r = frame_view(right, "right");
+            darray qa = vec(q, 3, "q");
+            FixationStep s;
+            {
+              py::gil_scoped_release release;
+              s = loop.iterate(l, r, qa.data(), dt);
+            }
+            py::dict track(py::arg("found") = s.found, py::arg("target") = v3(s.target), py::arg("gap") = s.gap,
+                           py::arg("uv_left") = py::make_tuple(s.left.u, s.left.v),
+                           py::arg("uv_right") = py::make_tuple(s.right.u, s.right.v),
+                           py::arg("found_left") = s.left.found, py::arg("found_right") = s.right.found,
+                           py::arg("triangulation") = static_cast<int>(s.triangulation), py::arg("reset") = s.reset);
+            return py::make_tuple(control_tuple(s.control), track);
+          }, py::arg("left"), py::arg("right"), py::arg("q"), py::arg("dt"));
+}
+
+void wrap_functions(py::module_& m) {
+  m.def("camera_lines", [](const Camera& c) { auto L = camera_lines(c); return py::make_tuple(L[0], L[1]); },
+        py::arg("camera"), "(L_x, L_y) = (pi1 ^ pi3, pi2 ^ pi3) (eqs 109-110).");
+  m.def("image_velocity", [](const Camera& c, const Multivector& X, const Multivector& Xd) {
+        const Eigen::Vector2d s = image_velocity(c, X, Xd);
+        py::array_t<double> a(2);
+        a.mutable_at(0) = s[0], a.mutable_at(1) = s[1];
+        return a;
+      }, py::arg("camera"), py::arg("X"), py::arg("Xdot"));
+  m.def("visual_jacobian_chain", [](const py::object& camera, const Chain& chain, const py::object& q,
+                                    const py::object& point, const std::string& which) {
+        const VisualCase vc = visual_case_from_string(which);
+        darray qa = vec(q, static_cast<py::ssize_t>(chain.dof()), "q");
+        const Eigen::Vector3d x = vec3(point, "point");
+        ChainData data(chain);
+        return per_camera(camera, chain.dof(), [&](const Camera& c, double* J) {
+          visual_jacobian(c, chain, data, qa.data(), chain.dof(), x, vc, J);
+        });
+      }, py::arg("camera"), py::arg("chain"), py::arg("q"), py::arg("point"), py::arg("case"));
+  m.def("visual_jacobian_lines", [](const py::object& camera, const std::vector<Multivector>& lines,
+                                    const py::object& point, const std::string& which, bool reference) {
+        const VisualCase vc = visual_case_from_string(which);
+        const Eigen::Vector3d x = vec3(point, "point");
+        const std::vector<LineBivector> L = lines_of(lines);
+        return per_camera(camera, L.size(), [&](const Camera& c, double* J) {
+          if (reference)
+            visual_jacobian_reference(c, lines, x, vc, J);
+          else
+            visual_jacobian(c, L.data(), L.size(), x, vc, J);
+        });
+      }, py::arg("camera"), py::arg("lines"), py::arg("point"), py::arg("case"), py::arg("reference") = false);
+  m.def("point_interaction_matrix", [](double x, double y, double Z) {
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(Z) || Z == 0)
+          throw std::invalid_argument("point_interaction_matrix: expected finite x, y and a finite non-zero Z");
+        double L[12];
+        point_interaction_matrix(x, y, Z, L);
+        return rowmajor(L, 2, 6);
+      }, py::arg("x"), py::arg("y"), py::arg("Z"));
+  m.def("wedge_solve3", [](const py::object& J, const py::object& V) {
+        darray a = checked(J, "J");
+        if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3)
+          throw std::invalid_argument("J: expected shape (3,3), got " + shape_str(a));
+        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1)),
+            j3(a.at(0, 2), a.at(1, 2), a.at(2, 2));
+        const double det = wedge(j1, j2, j3);
+        if (det == 0.0) throw std::invalid_argument("wedge_solve3: j1 ^ j2 ^ j3 = 0 (singular J)");
+        return v3(cramer_solve(j1, j2, j3, vec3(V, "V"), det));
+      }, py::arg("J"), py::arg("V"), "U = J^-1 V by Cramer's rule in wedges (eq 137).");
+  m.def("wedge_pinv2", [](const py::object& J) {
+        darray a = checked(J, "J");
+        if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 2)
+          throw std::invalid_argument("J: expected shape (3,2), got " + shape_str(a));
+        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        if (wedge(j1, j2).norm2() == 0.0) throw std::invalid_argument("wedge_pinv2: j1 ^ j2 = 0");
+        Eigen::Vector3d r1, r2;
+        pinv2_rows(j1, j2, r1, r2);
+        Eigen::Matrix<double, 2, 3, Eigen::RowMajor> P;
+        P.row(0) = r1.transpose();
+        P.row(1) = r2.transpose();
+        return P;
+      }, py::arg("J"), "J^+ (2,3) of J = (j1 j2) in wedges (eqs 145-147, (147) corrected).");
+  m.def("wedge_pinv2_apply", [](const py::object& J, const py::object& V) {
+        darray a = checked(J, "J");
+        if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 2)
+          throw std::invalid_argument("J: expected shape (3,2), got " + shape_str(a));
+        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        if (wedge(j1, j2).norm2() == 0.0) throw std::invalid_argument("wedge_pinv2_apply: j1 ^ j2 = 0");
+        const Eigen::Vector2d u = pinv2_apply(j1, j2, vec3(V, "V"));
+        py::array_t<double> out(2);
+        out.mutable_at(0) = u[0], out.mutable_at(1) = u[1];
+        return out;
+      }, py::arg("J"), py::arg("V"), "U = (j1 ^ j2)^-1 . (V ^ j2, j1 ^ V) (eq 148).");
+  m.def("damped_solve", [](const py::object& J, const py::object& V, double lambda_max, double h0) {
+        darray a = checked(J, "J");
+        const Eigen::Vector3d Vv = vec3(V, "V");
+        if (a.ndim() != 2 || a.shape(0) != 3 || (a.shape(1) != 3 && a.shape(1) != 2))
+          throw std::invalid_argument("J: expected shape (3,3) or (3,2), got " + shape_str(a));
+        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        double h, lambda;
+        if (a.shape(1) == 3) {
+          const Eigen::Vector3d j3(a.at(0, 2), a.at(1, 2), a.at(2, 2));
+          const Eigen::Vector3d U = damped_solve3(j1, j2, j3, Vv, lambda_max, h0, h, lambda);
+          return py::tuple(py::make_tuple(v3(U), h, lambda));
+        }
+        const Eigen::Vector2d U = damped_solve2(j1, j2, Vv, lambda_max, h0, h, lambda);
+        py::array_t<double> out(2);
+        out.mutable_at(0) = U[0], out.mutable_at(1) = U[1];
+        return py::tuple(py::make_tuple(out, h, lambda));
+      }, py::arg("J"), py::arg("V"), py::arg("damping"), py::arg("singular_threshold"),
+      "(U, h, lambda) of the controller's damped solve.");
+}
+
+}  // namespace
+
+void wrap_control(py::module_& parent) {
+  py::module_ m = parent.def_submodule("control", "Visual control: the visual Jacobian, the pan-tilt controller, IBVS.");
+  wrap_head(m);
+  wrap_controllers(m);
+  wrap_functions(m);
+}

@@ -1,0 +1,56 @@
+// One iteration of the closed loop of section 9.5 without rendering: track the
+// target in both frames (the background-subtracted centroid, eqs 149-152),
+// triangulate it from the head's rig at q (eqs 153-154, section 8.1), and take
+// one controller step (sections 9.2-9.3).
+//
+// Moving background: the paper resets the trackers when the camera moves
+// ("reset N to 0", section 9.5).  With reset_on_motion (the default) the
+// trackers are reset whenever the previous iteration commanded a non-zero
+// pan or tilt rate; while they rebuild their background they find no target
+// and the controller holds.  This is the paper's policy; the simulator layer
+// may replace the trackers.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "cgakin/control/pan_tilt_controller.hpp"
+#include "cgakin/vision/centroid_tracker.hpp"
+#include "cgakin/vision/triangulation.hpp"
+
+namespace cgakin {
+
+struct FixationLoopOptions {
+  int n = 10;               ///< frames in the trackers' background (CentroidTracker)
+  double threshold = 20.0;  ///< grey levels
+  double min_mass = 2000.0;
+  bool reset_on_motion = true;
+};
+
+struct FixationStep {
+  Centroid left, right;
+  bool found = false;  ///< both centroids found and the rays meet in front of both cameras
+  Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< triangulated
+  double gap = std::numeric_limits<double>::quiet_NaN();  ///< common perpendicular of the rays
+  TriangulationStatus triangulation = TriangulationStatus::parallel;
+  ControlResult control;
+  bool reset = false;  ///< the trackers were reset before these frames
+};
+
+class FixationLoop {
+ public:
+  explicit FixationLoop(PanTiltController controller, FixationLoopOptions options = {});
+  /// Track, triangulate at q = (pan, tilt, depth), step.  Throws as the
+  /// controller and the trackers do (bad q, dt, frame sizes or types).
+  FixationStep iterate(const cv::Mat& left, const cv::Mat& right, const double q[3], double dt);
+  /// Forget the trackers' background.
+  void reset() noexcept;
+  [[nodiscard]] const PanTiltController& controller() const noexcept { return controller_; }
+
+ private:
+  PanTiltController controller_;
+  FixationLoopOptions opt_;
+  CentroidTracker left_, right_;
+  bool moved_ = false;
+};
+
+}  // namespace cgakin
