@@ -16,7 +16,9 @@ import mujoco  # noqa: E402,F401  (a missing MuJoCo is a failure, not a skip)
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from cgakin.sim_mujoco import MujocoSim, SceneConfig, circle_path, default_camera, static_path  # noqa: E402
+from cgakin.control import StereoHead  # noqa: E402
+from cgakin.sim import Circle, Simulator, StaticPoint  # noqa: E402
+from cgakin.sim_mujoco import MujocoSim, SceneConfig, default_camera  # noqa: E402
 from cgakin.sim_mujoco.frames import yaw_pose  # noqa: E402
 
 SMALL = (320, 240)
@@ -24,7 +26,7 @@ SMALL = (320, 240)
 
 @pytest.fixture(scope="module")
 def sim():
-    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0)))
+    s = MujocoSim(config=SceneConfig(camera=default_camera(SMALL, f=300.0)))
     yield s
     s.close()
 
@@ -40,7 +42,8 @@ def test_render_gives_two_grey_images(sim):
 
 def test_rig_equals_the_head_model_at_every_state():
     T = yaw_pose(0.6, (0.1, 0.05, -0.2))
-    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0), world_from_head=T, arm=None))
+    s = MujocoSim(config=SceneConfig(camera=default_camera(SMALL, f=300.0), world_from_head=T, arm=None))
+    assert isinstance(s.head, StereoHead) and isinstance(s, Simulator)
     rng = np.random.default_rng(4)
     for _ in range(20):
         s.reset(q_head=rng.uniform([-2.0, -1.2], [2.0, 1.2]))
@@ -73,7 +76,7 @@ def _ball_centroid(sim, img_pair):
 
 def test_truth_matches_the_rendered_ball():
     cfg = SceneConfig(camera=default_camera(SMALL, f=300.0), arm=None)
-    s = MujocoSim(cfg, target_path=circle_path((0.02, 0.40, 0.9), 0.12, 3.0))
+    s = MujocoSim(target=Circle((0.02, 0.40, 0.9), 0.12, 3.0), config=cfg)
     s.model.mat_emission[s.model.material("target").id] = 1.0  # uniformly white, for the coverage
     rng = np.random.default_rng(9)
     worst = 0.0
@@ -81,8 +84,8 @@ def test_truth_matches_the_rendered_ball():
     for k in range(12):
         s.step(rng.uniform(-0.3, 0.3, 2), dt=0.1)
         tr = s.truth()
-        assert tr["visible"]
-        np.testing.assert_allclose(tr["target"], s.target_path(s.t), atol=1e-12)
+        assert tr["visible"].all()
+        np.testing.assert_allclose(tr["target"], s.target.position(s.t), atol=1e-12)
         for c, uv in zip(_ball_centroid(s, s.render()), (tr["uv_left"], tr["uv_right"])):
             worst = max(worst, np.hypot(*(c - uv)))
     print(f"\nworst |ball centroid - truth uv| {worst:.3f} px")
@@ -91,28 +94,29 @@ def test_truth_matches_the_rendered_ball():
 
 
 def test_visible_is_false_behind_the_head_and_behind_the_wall():
-    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0), arm=None),
-                  target_path=static_path((0.0, 0.35, 1.0)))
-    assert s.truth()["visible"]
-    s.target_path = static_path((0.0, 0.35, -1.0))  # behind the cameras
-    s.reset()
-    assert not s.truth()["visible"]
-    s.target_path = static_path((0.0, 0.40, 2.6))  # inside the image, behind the wall at z = 2.2
+    s = MujocoSim(target=StaticPoint((0.0, 0.35, 1.0)), config=SceneConfig(camera=default_camera(SMALL, f=300.0),
+                                                                            arm=None))
+    assert s.truth()["visible"].tolist() == [True, True]
+    s.target = StaticPoint((0.0, 0.35, -1.0))  # behind the cameras
     s.reset()
     tr = s.truth()
-    assert np.all(np.abs(tr["uv_left"] - [160, 120]) < 100) and not tr["visible"]
+    assert tr["visible"].tolist() == [False, False] and np.all(np.isnan(tr["uv_left"]))
+    s.target = StaticPoint((0.0, 0.40, 2.6))  # inside the images, behind the wall at z = 2.2
+    s.reset()
+    tr = s.truth()
+    assert np.all(np.abs(tr["uv_left"] - [160, 120]) < 100) and tr["visible"].tolist() == [False, False]
     s.close()
 
 
 def test_step_advances_time_exactly_and_moves_the_target(sim):
-    path = circle_path((0.0, 0.35, 1.0), 0.1, 2.0)
-    sim.target_path = path
+    path = Circle((0.0, 0.35, 1.0), 0.1, 2.0)
+    sim.target = path
     sim.reset(t=0.25)
     for _ in range(7):
         sim.step([0.0, 0.0], dt=1.0 / 30.0)  # not a multiple of the 2 ms timestep
     assert abs(sim.t - (0.25 + 7 / 30.0)) < 1e-12
-    np.testing.assert_allclose(sim.truth()["target"], path(sim.t), atol=1e-12)
-    sim.target_path = static_path(sim.config.ball_start)
+    np.testing.assert_allclose(sim.truth()["target"], path.position(sim.t), atol=1e-12)
+    sim.target = StaticPoint(sim.config.ball_start)
 
 
 def _servo_inertia(sim, joint):
@@ -162,7 +166,7 @@ def test_rates_saturate_and_limits_hold(sim):
 
 
 def test_zero_rates_hold_the_pose_with_gravity():
-    s = MujocoSim(SceneConfig(camera=default_camera(SMALL, f=300.0)), arm_q=[0.5, 0.6, 0.8, -0.4, 0.7])
+    s = MujocoSim(config=SceneConfig(camera=default_camera(SMALL, f=300.0)), arm_q=[0.5, 0.6, 0.8, -0.4, 0.7])
     s.reset(q_head=[0.3, 0.4])
     arm_qadr = [s.model.joint(n).qposadr[0] for n in s.info.arm.joints]
     q_arm0, q_head0 = s.data.qpos[arm_qadr].copy(), s.q_head
@@ -176,11 +180,13 @@ def test_zero_rates_hold_the_pose_with_gravity():
 def test_bad_input_is_a_clear_error(sim):
     with pytest.raises(ValueError, match="head_rates"):
         sim.step([0.1, 0.2, 0.3], dt=0.02)
-    with pytest.raises(ValueError, match="NaN"):
+    with pytest.raises(ValueError, match="finite"):
         sim.step([np.nan, 0.0], dt=0.02)
     with pytest.raises(ValueError, match="dt"):
         sim.step([0.0, 0.0], dt=-0.01)
     with pytest.raises(ValueError, match="q_head"):
         sim.reset(q_head=[0.1])
     with pytest.raises(ValueError, match="frame_rate"):
-        MujocoSim(SceneConfig(camera=default_camera(SMALL)), frame_rate=0.0)
+        MujocoSim(config=SceneConfig(camera=default_camera(SMALL)), frame_rate=0.0)
+    with pytest.raises(ValueError, match="target"):
+        sim.target = lambda t: np.zeros(3)

@@ -16,4 +16,4 @@ except ImportError as exc:  # pragma: no cover - the message is the point
 from .cameras import CV_FROM_MJ, camera_from_data, intrinsics_from_model, mjcf_camera_attributes  # noqa: F401
 from .frames import GRAVITY, UP  # noqa: F401
 from .scene import SceneConfig, SceneInfo, build_xml, chessboard_texture, compile_scene, default_camera  # noqa: F401
-from .backend import HeadModel, MujocoSim, circle_path, figure_eight_path, static_path  # noqa: F401,E402
+from .backend import MujocoSim  # noqa: F401,E402

@@ -13,109 +13,68 @@ world frame places the head by ``world_from_head`` (identity by default).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Callable, Optional, Sequence
+import dataclasses
+from typing import Optional, Sequence
 
 import numpy as np
 
 import mujoco
 
-from ..vision import Camera, StereoRig
+from ..control import StereoHead
+from ..sim import Simulator
+from ..sim.base import check_dt, check_rates
+from ..sim.paths import StaticPoint, TargetPath
+from ..vision import StereoRig
 from .cameras import camera_from_data
 from .frames import inverse
 from .scene import SceneConfig, compile_scene
 
-try:  # the interface of issue 10 (cgakin.sim), once it exists
-    from ..sim import Simulator as _SimulatorBase  # type: ignore
-except ImportError:  # pragma: no cover - until the sim branch is merged
-    _SimulatorBase = object
+__all__ = ["MujocoSim"]
 
 
-@dataclass(frozen=True)
-class HeadModel:
-    """The stereo head as cgakin.control.StereoHead describes it (pan_tilt, baseline, camera).
+class MujocoSim(Simulator):
+    """The paper's set-up in MuJoCo behind the :class:`cgakin.sim.Simulator` interface.
 
-    Stand-in until cgakin.control.StereoHead is available; ``rig(q)`` places the two
-    cameras at -/+ baseline/2 along the x axis of ``pan_tilt.fk(q)``.
+    ``head``: the :class:`cgakin.control.StereoHead` whose PanTilt, baseline and camera
+    the MuJoCo model is generated from (default: made from ``config``, whose defaults
+    equal ``StereoHead()``); ``target``: a :class:`cgakin.sim.TargetPath` in the head
+    frame (default: still, 1 m along the optical axis at home); ``config``: a
+    :class:`SceneConfig` (the scene, the servos, the physics timestep); its head,
+    camera and baseline are replaced by ``head``'s when both are given;
+    ``frame_rate``: the camera rate (Hz) the loop is meant to run at (``frame_dt``,
+    the default dt of :meth:`step`); ``arm_q``: the arm's pose, held by its servos.
+
+    Joint model: MuJoCo's, not :meth:`Simulator.integrate`: the rates are the
+    velocity servos' commands, clamped to ``rate_limit`` (their ctrlrange); the joints
+    follow with the servos' dynamics (time constant ~4 ms), torque limits and MuJoCo's
+    soft joint limits (``joint_limits``).
     """
 
-    pan_tilt: object
-    baseline: float
-    camera: Camera
-
-    def rig(self, q) -> StereoRig:
-        T = self.pan_tilt.fk(np.asarray(q, dtype=float))
-        cams = []
-        for s in (-1.0, 1.0):
-            R = T[:3, :3].T
-            c = T[:3, 3] + s * self.baseline / 2 * T[:3, 0]
-            cams.append(Camera(self.camera.K, dist=self.camera.dist, R=R, t=-R @ c,
-                               image_size=self.camera.image_size))
-        return StereoRig(*cams)
-
-
-def _make_head(pan_tilt, baseline, camera):
-    try:
-        from ..control import StereoHead  # type: ignore
-    except ImportError:
-        return HeadModel(pan_tilt, baseline, camera)
-    return StereoHead(pan_tilt, baseline, camera)
-
-
-# ---------------------------------------------------------------- target paths (head frame)
-
-def static_path(point) -> Callable[[float], np.ndarray]:
-    """A target at rest at ``point`` (3,)."""
-    p = np.asarray(point, dtype=float).copy()
-    return lambda t: p
-
-
-def circle_path(center, radius, period, normal=(0.0, 0.0, 1.0)) -> Callable[[float], np.ndarray]:
-    """A circle of ``radius`` about ``center`` in the plane normal to ``normal``, one turn per ``period`` s."""
-    c = np.asarray(center, dtype=float)
-    n = np.asarray(normal, dtype=float)
-    n = n / np.linalg.norm(n)
-    a = np.cross(n, [0.0, 1.0, 0.0] if abs(n[1]) < 0.9 else [1.0, 0.0, 0.0])
-    a /= np.linalg.norm(a)
-    b = np.cross(n, a)
-    w = 2 * np.pi / period
-    return lambda t: c + radius * (np.cos(w * t) * a + np.sin(w * t) * b)
-
-
-def figure_eight_path(center, width, height, period) -> Callable[[float], np.ndarray]:
-    """A figure eight (a Lissajous 1:2 curve) in the plane z = center[2], one loop per ``period`` s."""
-    c = np.asarray(center, dtype=float)
-    w = 2 * np.pi / period
-    return lambda t: c + np.array([0.5 * width * np.sin(w * t), 0.5 * height * np.sin(2 * w * t), 0.0])
-
-
-# ---------------------------------------------------------------- the simulator
-
-class MujocoSim(_SimulatorBase):
-    """The pan-tilt scene in MuJoCo: ``reset``, ``render``, ``step``, ``rig``, ``truth``.
-
-    ``config``: a :class:`SceneConfig` (default: the paper's set-up, head at the
-    world origin, the arm beside the target's region); ``target_path``: t -> (3,)
-    in the head frame (default: at rest at ``config.ball_start``); ``frame_rate``:
-    the camera rate in Hz; ``arm_q``: the arm's pose (held by its servos).
-    """
-
-    def __init__(self, config: Optional[SceneConfig] = None, target_path: Optional[Callable] = None,
-                 frame_rate: float = 50.0, arm_q: Optional[Sequence[float]] = None):
-        self.config = config or SceneConfig()
-        if not np.isfinite(frame_rate) or frame_rate <= 0:
+    def __init__(self, head: Optional[StereoHead] = None, target: Optional[TargetPath] = None, *,
+                 config: Optional[SceneConfig] = None, frame_rate: float = 50.0,
+                 arm_q: Optional[Sequence[float]] = None):
+        config = config or SceneConfig()
+        if head is not None:
+            config = dataclasses.replace(config, head=head.pan_tilt, baseline=float(head.baseline), camera=head.camera)
+        else:
+            head = StereoHead(config.head, config.baseline, config.camera)
+        self.config, self.head = config, head
+        if not (np.isfinite(frame_rate) and frame_rate > 0):
             raise ValueError(f"frame_rate: expected a positive rate in Hz, got {frame_rate}")
         self.frame_rate = float(frame_rate)
         self.model, self.info = compile_scene(self.config)
         self.data = mujoco.MjData(self.model)
-        self.head = _make_head(self.config.head, self.config.baseline, self.config.camera)
-        self.target_path = target_path or static_path(self.config.ball_start)
-        self._arm_q = None if arm_q is None else np.asarray(arm_q, dtype=float)
+        self.target = target if target is not None else StaticPoint(head.fixation_point(np.zeros(2), 1.0))
+        self._arm_q = None if arm_q is None else self._vec(arm_q, 5, "arm_q")
         m = self.model
         self._head_qadr = np.array([m.joint(n).qposadr[0] for n in self.info.head.joints])
         self._head_dadr = np.array([m.joint(n).dofadr[0] for n in self.info.head.joints])
         self._head_act = np.array([m.actuator(n).id for n in self.info.head.actuators])
+        self.rate_limit = np.array([m.actuator_ctrlrange[a][1] for a in self._head_act])
+        self.joint_limits = (np.array([m.jnt_range[m.joint(n).id][0] for n in self.info.head.joints]),
+                             np.array([m.jnt_range[m.joint(n).id][1] for n in self.info.head.joints]))
         self._cam_ids = [m.camera(n).id for n in self.info.cameras]
+        self._target_body = m.body("target").id
         self._target_mocap = m.body("target").mocapid[0]
         self._target_geom = m.geom("target").id
         self._T_world_head = np.asarray(self.config.world_from_head, dtype=float)
@@ -125,6 +84,17 @@ class MujocoSim(_SimulatorBase):
         self._luma = np.array([0.299, 0.587, 0.114], dtype=np.float32)
         self.reset()
 
+    @property
+    def target(self) -> TargetPath:
+        """The target's path (head frame); settable (the scenarios set it)."""
+        return self._target
+
+    @target.setter
+    def target(self, path: TargetPath) -> None:
+        if not isinstance(path, TargetPath):
+            raise ValueError(f"target: expected a cgakin.sim.TargetPath, got {type(path).__name__}")
+        self._target = path
+
     # -- state ---------------------------------------------------------------
     def reset(self, q_head=None, t: float = 0.0) -> None:
         """Joints at rest at ``q_head`` (2,) (default 0, 0), the arm at ``arm_q``, scene time t."""
@@ -132,6 +102,8 @@ class MujocoSim(_SimulatorBase):
         mujoco.mj_resetData(m, d)
         if q_head is not None:
             d.qpos[self._head_qadr] = self._vec(q_head, 2, "q_head")
+        if not np.isfinite(t):
+            raise ValueError(f"t: expected a finite time, got {t}")
         if self._arm_q is not None and self.info.arm is not None:
             for name, v in zip(self.info.arm.joints, self._vec(self._arm_q, 5, "arm_q")):
                 d.qpos[m.joint(name).qposadr[0]] = v
@@ -171,10 +143,8 @@ class MujocoSim(_SimulatorBase):
         MuJoCo steps at its own timestep (the last step shortened so the scene time
         advances by dt exactly); the target moves along its path at every step.
         """
-        rates = self._vec(head_rates, 2, "head_rates")
-        dt = self.frame_dt if dt is None else float(dt)
-        if not np.isfinite(dt) or dt < 0:
-            raise ValueError(f"dt: expected a finite duration >= 0 s, got {dt}")
+        rates = check_rates(head_rates)
+        dt = check_dt(self.frame_dt if dt is None else dt)
         m, d = self.model, self.data
         d.ctrl[self._head_act] = rates
         h = m.opt.timestep
@@ -193,7 +163,7 @@ class MujocoSim(_SimulatorBase):
         mujoco.mj_forward(m, d)  # kinematics, cameras at the new state (mj_step leaves them one step old)
 
     def _place_target(self, t):
-        p = np.asarray(self.target_path(t), dtype=float)
+        p = np.asarray(self._target.position(t), dtype=float)
         self.data.mocap_pos[self._target_mocap] = self._T_world_head[:3, :3] @ p + self._T_world_head[:3, 3]
 
     # -- sensing -------------------------------------------------------------
@@ -222,23 +192,26 @@ class MujocoSim(_SimulatorBase):
         return StereoRig(*cams)
 
     def truth(self) -> dict:
-        """Ground truth from MuJoCo: 'target' (3,) head frame, 'uv_left', 'uv_right' (2,),
-        'visible' (in front of both cameras, inside both images, first hit of the ray from
-        each optical centre), 'q_head', 'qdot_head', 't'."""
+        """Ground truth from MuJoCo, in the head frame: 'target' (3,), its projections
+        'uv_left', 'uv_right' (2,) (NaN behind a camera), 'visible' (2,) bool (in front
+        of and inside each image, and the first thing on the ray from that optical
+        centre), 'q_head', 'qdot_head', 't'."""
         d = self.data
-        target_w = d.xpos[self.model.body("target").id].copy()
+        target_w = d.xpos[self._target_body].copy()
         target = self._T_head_world[:3, :3] @ target_w + self._T_head_world[:3, 3]
         rig = self.rig()
-        uv = []
-        visible = True
+        uv, visible = [], []
         W, H = self.config.camera.image_size
         for cam, cid in zip((rig.left, rig.right), self._cam_ids):
-            z = (cam.R @ target + cam.t)[2]
-            p = cam.project(target[None])[0]
+            if (cam.R @ target + cam.t)[2] > 0:
+                p = cam.project(target[None])[0]
+                inside = bool(-0.5 <= p[0] < W - 0.5 and -0.5 <= p[1] < H - 0.5)
+                visible.append(inside and self._first_hit_is_target(d.cam_xpos[cid], target_w))
+            else:
+                p = np.full(2, np.nan)
+                visible.append(False)
             uv.append(p)
-            inside = z > 0 and np.all(np.isfinite(p)) and -0.5 <= p[0] <= W - 0.5 and -0.5 <= p[1] <= H - 0.5
-            visible = visible and bool(inside) and self._first_hit_is_target(d.cam_xpos[cid], target_w)
-        return {"target": target, "uv_left": uv[0], "uv_right": uv[1], "visible": visible,
+        return {"target": target, "uv_left": uv[0], "uv_right": uv[1], "visible": np.array(visible),
                 "q_head": self.q_head, "qdot_head": self.qdot_head, "t": self._t}
 
     def _first_hit_is_target(self, origin, target_w):

@@ -5,15 +5,16 @@ World frame: the paper's, y up, gravity -y, the floor (table top) is y = 0
 (4x4 poses of their base frames, the frames of ``PanTilt.fk`` / ``Arm5.fk``).
 Default placement: the head's base at the world origin (so the head frame IS the
 world frame of the simulator's ground truth), looking along +z at the arm whose
-base stands 0.8 m in front of it and 0.25 m to the side (world -x, the
-right of the head's images), seen broadside.
+base stands 0.9 m in front of it and 0.4 m to the side (world -x, the
+right of the head's images), seen broadside, clear of the target's paths of
+cgakin.sim.scenarios (about (0, 0.35, 1.2)).
 
 Objects:
 * ``target`` - the ball the head tracks: a mocap body (moved kinematically along
   a path), bright, collision-free;
-* ``box`` - the grasp object: a free cube with a black/white checker on every
-  face (2x2 squares per face, so each face has a centre X-corner and its corners
-  stand out against the grey floor);
+* ``box`` - the grasp object: a free cube with a black / light-grey checker on
+  every face (2x2 squares per face, so each face has a centre X-corner and its
+  corners stand out against the grey floor);
 * ``board`` (optional) - a chessboard for calibration, a mocap quad whose texture
   is generated in code (:func:`chessboard_texture`).
 """
@@ -57,10 +58,10 @@ class SceneConfig:
     baseline: float = 0.12
     world_from_head: np.ndarray = field(default_factory=lambda: np.eye(4))
     arm: Optional[Arm5] = field(default_factory=Arm5)
-    world_from_arm: np.ndarray = field(default_factory=lambda: pose(p=(-0.25, 0.0, 0.80)))
+    world_from_arm: np.ndarray = field(default_factory=lambda: pose(p=(-0.40, 0.0, 0.90)))
     box_half: float = 0.025
     box_in_arm: tuple = (0.24, None, -0.08)  # box centre in the arm's base frame (y = resting on the floor)
-    ball_radius: float = 0.02
+    ball_radius: float = 0.03
     ball_start: tuple = (0.0, 0.35, 1.0)  # in the head's base frame
     chessboard: Optional[tuple] = None  # ((cols, rows) inner corners, square metres)
     walls: bool = True
@@ -109,8 +110,10 @@ def _assets(root, cfg):
     _el(asset, "texture", name="wall_tex", type="2d", builtin="checker", width="256", height="256",
         rgb1=[0.30, 0.32, 0.34], rgb2=[0.40, 0.42, 0.44])
     _el(asset, "material", name="wall", texture="wall_tex", texrepeat=[6.0, 4.0])
+    # the box's light squares stay below the level of the bright target (grey ~170 lit,
+    # against the tracker's 195 of cgakin.sim.loop.TRACKER_LEVEL), the dark ones are black
     _el(asset, "texture", name="box_tex", type="cube", builtin="checker", width="128", height="128",
-        rgb1=[1.0, 1.0, 1.0], rgb2=[0.0, 0.0, 0.0])
+        rgb1=[0.55, 0.55, 0.55], rgb2=[0.0, 0.0, 0.0])
     _el(asset, "material", name="box", texture="box_tex", specular=[0.1])
     _el(asset, "material", name="robot", rgba=[0.75, 0.55, 0.2, 1.0], specular=[0.2])
     _el(asset, "material", name="robot_dark", rgba=[0.15, 0.15, 0.17, 1.0])
