@@ -1,13 +1,19 @@
 """cgakin.sim_mujoco: the paper's robots and cameras in MuJoCo (a cgakin.sim backend).
 
-Needs the ``mujoco`` package (``pip install cgakin[mujoco]``); headless rendering
-through EGL: set ``MUJOCO_GL=egl`` before the first ``import mujoco``.
+Needs the ``mujoco`` package (``pip install cgakin[mujoco]``).  Rendering is
+headless through EGL: importing this package sets ``MUJOCO_GL=egl`` unless the
+variable is set already (it must be set before the first ``import mujoco``).
 
 * :mod:`.frames` - the world frame (the paper's, y up, gravity -y), poses;
 * :mod:`.cameras` - cgakin Camera <-> MuJoCo camera (frames and intrinsics);
 * :mod:`.mjcf`, :mod:`.scene` - MJCF generated from ``Arm5`` / ``PanTilt``;
-* :mod:`.backend` - :class:`MujocoSim`, the simulator of the pan-tilt loop.
+* :mod:`.backend` - :class:`MujocoSim`, the simulator of the pan-tilt loop;
+* :mod:`.compare` - both backends on the same loops (``python -m cgakin.sim_mujoco.compare``).
 """
+import os as _os
+
+_os.environ.setdefault("MUJOCO_GL", "egl")
+
 try:
     import mujoco  # noqa: F401
 except ImportError as exc:  # pragma: no cover - the message is the point

@@ -1,0 +1,70 @@
+"""Both simulator backends on the same closed loops: ``python -m cgakin.sim_mujoco.compare``.
+
+Runs the pan-tilt loop of :mod:`cgakin.sim.loop` (the 3-DOF exact-linearization
+law, ``PanTiltController``) on the scenarios of :mod:`cgakin.sim.scenarios` with
+the same head, gain, rate bound and control period, once on the project's
+renderer (:class:`cgakin.sim.RendererSim`) and once on MuJoCo
+(:class:`MujocoSim`: its images, its servo dynamics), and prints a Markdown table:
+steps to fixate within 1 px, final and RMS pixel errors, peak joint rates.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import numpy as np  # noqa: E402
+
+
+def make_head(scale: float):
+    from .. import vision
+    from ..control import StereoHead
+
+    w, h = int(round(640 * scale)), int(round(480 * scale))
+    f = 600.0 * scale
+    K = np.array([[f, 0.0, (w - 1) / 2], [0.0, f, (h - 1) / 2], [0.0, 0.0, 1.0]])
+    return StereoHead(camera=vision.Camera(K, image_size=(w, h)))
+
+
+def run(scenarios, scale=0.5, gain=8.0, max_rate=2.0, dt=0.02, starts=((0.0, 0.0),)):
+    """Rows (backend, scenario, q0, score dict, seconds)."""
+    from ..control import PanTiltController
+    from ..sim import RendererSim
+    from ..sim.scenarios import run_scenario, scenario
+    from .backend import MujocoSim
+
+    head = make_head(scale)
+    rows = []
+    for backend, sim in (("renderer", RendererSim(head)), ("mujoco", MujocoSim(head))):
+        for name in scenarios:
+            for q0 in starts if name == "static" else ((0.0, 0.0),):
+                sc = scenario(name)
+                sc.q0 = q0
+                ctl = PanTiltController(head, gain=gain, max_rate=max_rate)
+                t0 = time.perf_counter()
+                _, s = run_scenario(sim, ctl, sc, dt=dt, dof=3)
+                rows.append((backend, name, q0, s, time.perf_counter() - t0))
+    return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenarios", default="static,circle,figure8")
+    ap.add_argument("--scale", type=float, default=0.5, help="image size relative to 640x480 (default 0.5)")
+    ap.add_argument("--dt", type=float, default=0.02, help="control period, s (default 0.02: 50 Hz)")
+    ap.add_argument("--gain", type=float, default=8.0)
+    args = ap.parse_args(argv)
+    starts = ((0.0, 0.0), (0.25, 0.12), (-0.2, -0.15))
+    rows = run(args.scenarios.split(","), scale=args.scale, gain=args.gain, dt=args.dt, starts=starts)
+    print(f"gain {args.gain} 1/s, dt {args.dt} s, images {int(640 * args.scale)}x{int(480 * args.scale)}\n")
+    print("| backend | scenario | q0 | steps to 1 px | final error (px) | RMS error (px) | peak rates (rad/s) | run (s) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for backend, name, q0, s, sec in rows:
+        print(f"| {backend} | {name} | {q0[0]:+.2f}, {q0[1]:+.2f} | {s['steps_to_fixate']} | {s['final_error_px']:.3f} "
+              f"| {s['rms_error_px']:.3f} | {s['peak_rate'][0]:.2f}, {s['peak_rate'][1]:.2f} | {sec:.1f} |")
+
+
+if __name__ == "__main__":
+    main()
