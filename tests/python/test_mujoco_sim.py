@@ -190,3 +190,58 @@ def test_bad_input_is_a_clear_error(sim):
         MujocoSim(config=SceneConfig(camera=default_camera(SMALL)), frame_rate=0.0)
     with pytest.raises(ValueError, match="target"):
         sim.target = lambda t: np.zeros(3)
+
+
+def test_arm_rates_move_the_gripper_as_arm5_fk_says():
+    s = MujocoSim(config=SceneConfig(camera=default_camera(SMALL, f=300.0)))
+    arm, T_world_arm = s.config.arm, s.config.world_from_arm
+    s.reset(q_arm=[0.2, 0.3, 0.5, 0.0, 0.4])
+    rates = np.array([0.5, -0.4, 0.6, 1.0, -0.8])
+    q0 = s.q_arm
+    for _ in range(25):  # 0.5 s at 50 Hz
+        s.step([0.0, 0.0], arm_rates=rates)
+    tr = s.truth()
+    # the gripper frame MuJoCo reports is Arm5.fk at MuJoCo's joint state, placed by world_from_arm
+    np.testing.assert_allclose(tr["gripper"], T_world_arm @ arm.fk(tr["q_arm"]), atol=1e-12)
+    # the servos followed the rates (their ~4 ms lag and the start from rest cost < 2 %)
+    np.testing.assert_allclose(tr["q_arm"] - q0, rates * 0.5, rtol=0.02)
+    with pytest.raises(ValueError, match="arm_rates"):
+        s.step([0.0, 0.0], arm_rates=[0.1, 0.2])
+    s.close()
+    s = MujocoSim(config=SceneConfig(camera=default_camera(SMALL), arm=None))
+    assert s.q_arm is None and "gripper" not in s.truth()
+    with pytest.raises(ValueError, match="no arm"):
+        s.step([0.0, 0.0], arm_rates=np.zeros(5))
+    s.close()
+
+
+def test_box_face_corners_are_found_where_the_truth_projects_them():
+    """The grasp box's checker: each well-seen face's centre X-corner is found by
+    cgakin's corner detector within 0.25 px of the projection of the true face centre."""
+    from cgakin.vision import detect_corners
+
+    s = MujocoSim()  # 640 x 480
+    adr = s.model.joint("box_free").qposadr[0]
+    rng = np.random.default_rng(0)
+    worst, n = 0.0, 0
+    for _ in range(6):
+        s.reset(q_head=[-0.19 + rng.uniform(-0.1, 0.1), 0.37 + rng.uniform(-0.05, 0.05)])
+        a = rng.uniform(0.0, np.pi / 2)  # the box turned about the vertical
+        s.data.qpos[adr + 3:adr + 7] = [np.cos(a / 2), 0.0, np.sin(a / 2), 0.0]
+        mujoco.mj_forward(s.model, s.data)
+        left, _ = s.render()
+        B, h, cam = s.truth()["box"], s.config.box_half, s.rig().left
+        corners = detect_corners(left, max_corners=300, quality=0.01, min_distance=4)
+        for k in range(3):
+            for sign in (-1.0, 1.0):
+                normal = sign * B[:3, k]
+                centre = B[:3, 3] + h * normal
+                view = centre - cam.center
+                if -(normal @ view) / np.linalg.norm(view) > 0.7:  # faces seen within 45 deg
+                    p = cam.project(centre[None])[0]
+                    worst = max(worst, np.linalg.norm(corners - p, axis=1).min())
+                    n += 1
+    print(f"\n{n} face centres: worst distance to a detected corner {worst:.3f} px")
+    assert n >= 6
+    assert worst < 0.25
+    s.close()

@@ -74,6 +74,11 @@ class MujocoSim(Simulator):
         self.joint_limits = (np.array([m.jnt_range[m.joint(n).id][0] for n in self.info.head.joints]),
                              np.array([m.jnt_range[m.joint(n).id][1] for n in self.info.head.joints]))
         self._cam_ids = [m.camera(n).id for n in self.info.cameras]
+        if self.info.arm is not None:
+            self._arm_qadr = np.array([m.joint(n).qposadr[0] for n in self.info.arm.joints])
+            self._arm_act = np.array([m.actuator(n).id for n in self.info.arm.actuators])
+            self._gripper_body = m.body(self.info.arm.tool_body).id
+            self._box_body = m.body("box").id
         self._target_body = m.body("target").id
         self._target_mocap = m.body("target").mocapid[0]
         self._target_geom = m.geom("target").id
@@ -96,21 +101,28 @@ class MujocoSim(Simulator):
         self._target = path
 
     # -- state ---------------------------------------------------------------
-    def reset(self, q_head=None, t: float = 0.0) -> None:
-        """Joints at rest at ``q_head`` (2,) (default 0, 0), the arm at ``arm_q``, scene time t."""
+    def reset(self, q_head=None, t: float = 0.0, *, q_arm=None) -> None:
+        """Joints at rest at ``q_head`` (2,) (default 0, 0), the arm at ``q_arm`` (5,) (default
+        the constructor's ``arm_q``, else home), the box at its start, scene time t."""
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         if q_head is not None:
             d.qpos[self._head_qadr] = self._vec(q_head, 2, "q_head")
         if not np.isfinite(t):
             raise ValueError(f"t: expected a finite time, got {t}")
-        if self._arm_q is not None and self.info.arm is not None:
-            for name, v in zip(self.info.arm.joints, self._vec(self._arm_q, 5, "arm_q")):
-                d.qpos[m.joint(name).qposadr[0]] = v
+        q_arm = self._arm_q if q_arm is None else self._vec(q_arm, 5, "q_arm")
+        if q_arm is not None:
+            self._require_arm()
+            d.qpos[self._arm_qadr] = q_arm
         self._t = float(t)
         d.time = self._t
         self._place_target(self._t)
         mujoco.mj_forward(m, d)
+
+    @property
+    def q_arm(self) -> Optional[np.ndarray]:
+        """The arm's joint angles (5,) in rad (None without an arm in the scene)."""
+        return None if self.info.arm is None else self.data.qpos[self._arm_qadr].copy()
 
     @property
     def q_head(self) -> np.ndarray:
@@ -137,8 +149,9 @@ class MujocoSim(Simulator):
         return 1.0 / self.frame_rate
 
     # -- dynamics ------------------------------------------------------------
-    def step(self, head_rates, dt: Optional[float] = None) -> None:
-        """Command the head's joint rates (2,) rad/s for dt seconds (default one camera frame).
+    def step(self, head_rates, dt: Optional[float] = None, *, arm_rates=None) -> None:
+        """Command the head's joint rates (2,) rad/s for dt seconds (default one camera frame),
+        and the arm's (5,) if ``arm_rates`` is given (else the arm keeps its last command).
 
         MuJoCo steps at its own timestep (the last step shortened so the scene time
         advances by dt exactly); the target moves along its path at every step.
@@ -147,6 +160,9 @@ class MujocoSim(Simulator):
         dt = check_dt(self.frame_dt if dt is None else dt)
         m, d = self.model, self.data
         d.ctrl[self._head_act] = rates
+        if arm_rates is not None:
+            self._require_arm()
+            d.ctrl[self._arm_act] = self._vec(arm_rates, 5, "arm_rates")
         h = m.opt.timestep
         t_end = self._t + dt
         try:
@@ -195,7 +211,8 @@ class MujocoSim(Simulator):
         """Ground truth from MuJoCo, in the head frame: 'target' (3,), its projections
         'uv_left', 'uv_right' (2,) (NaN behind a camera), 'visible' (2,) bool (in front
         of and inside each image, and the first thing on the ray from that optical
-        centre), 'q_head', 'qdot_head', 't'."""
+        centre), 'q_head', 'qdot_head', 't'; with the arm also 'q_arm' (5,), 'gripper'
+        (4,4) (the gripper frame of Arm5.fk), 'box' (4,4) and 'box_corners' (8,3)."""
         d = self.data
         target_w = d.xpos[self._target_body].copy()
         target = self._T_head_world[:3, :3] @ target_w + self._T_head_world[:3, 3]
@@ -211,8 +228,27 @@ class MujocoSim(Simulator):
                 p = np.full(2, np.nan)
                 visible.append(False)
             uv.append(p)
-        return {"target": target, "uv_left": uv[0], "uv_right": uv[1], "visible": np.array(visible),
-                "q_head": self.q_head, "qdot_head": self.qdot_head, "t": self._t}
+        out = {"target": target, "uv_left": uv[0], "uv_right": uv[1], "visible": np.array(visible),
+               "q_head": self.q_head, "qdot_head": self.qdot_head, "t": self._t}
+        if self.info.arm is not None:
+            out["q_arm"] = self.q_arm
+            out["gripper"] = self._T_head_world @ self._body_pose(self._gripper_body)
+            box = self._T_head_world @ self._body_pose(self._box_body)
+            out["box"] = box
+            a = self.config.box_half
+            signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
+            out["box_corners"] = (a * signs) @ box[:3, :3].T + box[:3, 3]
+        return out
+
+    def _body_pose(self, body):
+        T = np.eye(4)
+        T[:3, :3] = self.data.xmat[body].reshape(3, 3)
+        T[:3, 3] = self.data.xpos[body]
+        return T
+
+    def _require_arm(self):
+        if self.info.arm is None:
+            raise ValueError("this scene has no arm (SceneConfig.arm is None)")
 
     def _first_hit_is_target(self, origin, target_w):
         v = target_w - origin

@@ -105,7 +105,7 @@ def chessboard_texture(board=(9, 6), px_per_square=48, margin=1):
 def _assets(root, cfg):
     asset = _el(root, "asset")
     _el(asset, "texture", name="floor_tex", type="2d", builtin="checker", width="256", height="256",
-        rgb1=[0.42, 0.42, 0.42], rgb2=[0.52, 0.52, 0.52])
+        rgb1=[0.28, 0.28, 0.28], rgb2=[0.36, 0.36, 0.36])
     _el(asset, "material", name="floor", texture="floor_tex", texrepeat=[8.0, 8.0], reflectance=[0.0])
     _el(asset, "texture", name="wall_tex", type="2d", builtin="checker", width="256", height="256",
         rgb1=[0.30, 0.32, 0.34], rgb2=[0.40, 0.42, 0.44])
