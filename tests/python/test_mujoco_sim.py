@@ -245,3 +245,24 @@ def test_box_face_corners_are_found_where_the_truth_projects_them():
     assert n >= 6
     assert worst < 0.25
     s.close()
+
+
+def test_rate_limit_and_sensor_noise_options():
+    cfg = SceneConfig(camera=default_camera(SMALL, f=300.0), arm=None)
+    s = MujocoSim(config=cfg, rate_limit=(1.0, 0.5), noise_sigma=2.0, seed=3)
+    np.testing.assert_array_equal(s.rate_limit, [1.0, 0.5])
+    for _ in range(10):
+        s.step([5.0, -5.0], dt=0.02)
+    act = cfg.head_actuation  # steady state of the servo against the joint friction: u kv / (kv + b)
+    np.testing.assert_allclose(s.qdot_head, np.array([1.0, -0.5]) * act.kv / (act.kv + act.damping), rtol=1e-4)
+    clean = MujocoSim(config=cfg)
+    s.reset()
+    noisy, _ = s.render()
+    ref, _ = clean.render()
+    d = noisy.astype(float) - ref.astype(float)
+    inner = (ref > 10) & (ref < 245)  # away from the clipping at 0 and 255
+    assert abs(d[inner].std() - 2.0) < 0.1 and abs(d[inner].mean()) < 0.05
+    with pytest.raises(ValueError, match="rate_limit"):
+        MujocoSim(config=cfg, rate_limit=(1.0, -1.0))
+    s.close()
+    clean.close()

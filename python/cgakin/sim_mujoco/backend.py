@@ -42,7 +42,11 @@ class MujocoSim(Simulator):
     :class:`SceneConfig` (the scene, the servos, the physics timestep); its head,
     camera and baseline are replaced by ``head``'s when both are given;
     ``frame_rate``: the camera rate (Hz) the loop is meant to run at (``frame_dt``,
-    the default dt of :meth:`step`); ``arm_q``: the arm's pose, held by its servos.
+    the default dt of :meth:`step`); ``arm_q``: the arm's pose, held by its servos;
+    ``rate_limit`` (2,) rad/s: the head servos' command bound (default the config's
+    ``head_actuation.max_rate``); ``noise_sigma``: Gaussian sensor noise (grey levels)
+    added to the rendered images, seeded by ``seed`` and the frame count (default none:
+    MuJoCo's images are noise-free).
 
     Joint model: MuJoCo's, not :meth:`Simulator.integrate`: the rates are the
     velocity servos' commands, clamped to ``rate_limit`` (their ctrlrange); the joints
@@ -52,7 +56,8 @@ class MujocoSim(Simulator):
 
     def __init__(self, head: Optional[StereoHead] = None, target: Optional[TargetPath] = None, *,
                  config: Optional[SceneConfig] = None, frame_rate: float = 50.0,
-                 arm_q: Optional[Sequence[float]] = None):
+                 arm_q: Optional[Sequence[float]] = None, rate_limit=None, noise_sigma: float = 0.0,
+                 seed: int = 0):
         config = config or SceneConfig()
         if head is not None:
             config = dataclasses.replace(config, head=head.pan_tilt, baseline=float(head.baseline), camera=head.camera)
@@ -70,7 +75,18 @@ class MujocoSim(Simulator):
         self._head_qadr = np.array([m.joint(n).qposadr[0] for n in self.info.head.joints])
         self._head_dadr = np.array([m.joint(n).dofadr[0] for n in self.info.head.joints])
         self._head_act = np.array([m.actuator(n).id for n in self.info.head.actuators])
+        if rate_limit is not None:
+            r = np.asarray(rate_limit, dtype=float).reshape(-1)
+            r = np.broadcast_to(r, (2,)) if r.size == 1 else r
+            if r.shape != (2,) or not np.all(np.isfinite(r) & (r > 0)):
+                raise ValueError(f"rate_limit: expected two rates > 0 (rad/s), got {rate_limit}")
+            for a, v in zip(self._head_act, r):
+                m.actuator_ctrlrange[a] = [-v, v]
         self.rate_limit = np.array([m.actuator_ctrlrange[a][1] for a in self._head_act])
+        if not (np.isfinite(noise_sigma) and noise_sigma >= 0):
+            raise ValueError(f"noise_sigma: expected grey levels >= 0, got {noise_sigma}")
+        self.noise_sigma, self.seed = float(noise_sigma), int(seed)
+        self._frame = 0
         self.joint_limits = (np.array([m.jnt_range[m.joint(n).id][0] for n in self.info.head.joints]),
                              np.array([m.jnt_range[m.joint(n).id][1] for n in self.info.head.joints]))
         self._cam_ids = [m.camera(n).id for n in self.info.cameras]
@@ -184,12 +200,17 @@ class MujocoSim(Simulator):
 
     # -- sensing -------------------------------------------------------------
     def render(self):
-        """(left, right) grey images, uint8 (H, W), luma of MuJoCo's RGB (ITU-R BT.601)."""
+        """(left, right) grey images, uint8 (H, W), luma of MuJoCo's RGB (ITU-R BT.601),
+        plus the sensor noise (``noise_sigma``)."""
         out = []
+        rng = np.random.default_rng(self.seed + self._frame) if self.noise_sigma > 0 else None
+        self._frame += 1
         for cid in self._cam_ids:
             self._renderer.update_scene(self.data, cid)
-            rgb = self._renderer.render()
-            out.append(np.rint(rgb @ self._luma).astype(np.uint8))
+            grey = self._renderer.render() @ self._luma
+            if rng is not None:
+                grey = grey + rng.normal(0.0, self.noise_sigma, grey.shape)
+            out.append(np.clip(np.rint(grey), 0, 255).astype(np.uint8))
         return out[0], out[1]
 
     def render_rgb(self):
