@@ -254,7 +254,7 @@ def test_rate_limit_and_sensor_noise_options():
     for _ in range(10):
         s.step([5.0, -5.0], dt=0.02)
     act = cfg.head_actuation  # steady state of the servo against the joint friction: u kv / (kv + b)
-    np.testing.assert_allclose(s.qdot_head, np.array([1.0, -0.5]) * act.kv / (act.kv + act.damping), rtol=1e-4)
+    np.testing.assert_allclose(s.qdot_head, np.array([1.0, -0.5]) * act.kv / (act.kv + act.damping), rtol=1e-3)  # + pan-tilt coupling
     clean = MujocoSim(config=cfg)
     s.reset()
     noisy, _ = s.render()
