@@ -258,10 +258,11 @@ def test_rate_limit_and_sensor_noise_options():
     clean = MujocoSim(config=cfg)
     s.reset()
     noisy, _ = s.render()
-    ref, _ = clean.render()
-    d = noisy.astype(float) - ref.astype(float)
+    ref = clean.render_rgb()[0] @ np.array([0.299, 0.587, 0.114])  # the grey before rounding
+    d = noisy.astype(float) - ref
     inner = (ref > 10) & (ref < 245)  # away from the clipping at 0 and 255
-    assert abs(d[inner].std() - 2.0) < 0.1 and abs(d[inner].mean()) < 0.05
+    # Gaussian noise of 2 grey levels, then rounding to integers (variance + 1/12)
+    assert abs(d[inner].std() - np.sqrt(4.0 + 1.0 / 12.0)) < 0.05 and abs(d[inner].mean()) < 0.03
     with pytest.raises(ValueError, match="rate_limit"):
         MujocoSim(config=cfg, rate_limit=(1.0, -1.0))
     s.close()
