@@ -7,8 +7,10 @@ import numpy as np
 
 from ._plot import pyplot
 
-LABEL = {"feedback": "feedback linearization (9.2-9.4)", "ibvs": "IBVS baseline (ViSP point feature)"}
-COLOR = {"feedback": "tab:blue", "ibvs": "tab:orange"}
+LABEL = {"feedback": "feedback linearization, 3-DOF (9.2-9.3)", "pseudo_inverse": "pseudo-inverse, 2-DOF (9.4)",
+         "ibvs": "IBVS baseline (ViSP point feature)"}
+COLOR = {"feedback": "tab:blue", "pseudo_inverse": "tab:purple", "ibvs": "tab:orange"}
+STYLE = {"feedback": "-", "pseudo_inverse": "--", "ibvs": ":"}
 
 
 def _pick(names, *prefs):
@@ -21,32 +23,43 @@ def _pick(names, *prefs):
 def focus_xyz(path, h, title):
     """x, y, z of the focus of attention against time (Figs. 24-26 (a))."""
     plt = pyplot()
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7.5), sharex=True)
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7.8), sharex=True)
     for i, (ax, c) in enumerate(zip(axes, "xyz")):
-        ax.plot(h.t, h.measured[:, i], ".", color="0.45", ms=3.5, label="measured target (triangulated)")
-        ax.plot(h.t, h.target[:, i], "--", color="tab:green", lw=1.2, label="true target")
+        ax.plot(h.t, h.measured[:, i], ".", color="0.35", ms=4, label="measured target (triangulated centroids)")
+        ax.plot(h.t, h.target[:, i], "--", color="tab:green", lw=1.3, label="true target")
         ax.plot(h.t, h.fixation[:, i], "-", color="tab:blue", lw=2.0, label="head: focus of attention x'_p")
         ax.set_ylabel(f"{c} (m)")
         ax.grid(alpha=0.3)
-    axes[0].set_title(title, fontsize=10)
-    axes[0].legend(loc="upper right", fontsize=8, ncol=3, framealpha=0.9)
+    lost = ~h.found
+    if lost.any():
+        for ax in axes:
+            ax.plot(h.t[lost], np.full(lost.sum(), ax.get_ylim()[0]), "|", color="tab:red", ms=8)
+        axes[0].plot([], [], "|", color="tab:red", ms=8, label="no measurement (dropped frame)")
     axes[-1].set_xlabel("time (s)")
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", ncol=2, fontsize=8.5, bbox_to_anchor=(0.5, 0.955))
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.91))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
 def pixel_error(path, runs, titles):
-    """True image error (px, larger of the two images) against steps, both laws."""
+    """True image error (px, larger of the two images) against steps, all laws."""
     plt = pyplot()
-    fig, axes = plt.subplots(1, len(runs), figsize=(5.2 * len(runs), 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(runs), figsize=(5.4 * len(runs), 4.3), squeeze=False)
     for ax, (name, by_law), title in zip(axes[0], runs, titles):
+        moving = name != "static"
         for law, h in by_law.items():
             e = h.pixel_error.max(axis=1)
-            ax.semilogy(np.arange(len(e)), np.maximum(e, 1e-3), color=COLOR[law], lw=1.6, label=LABEL[law])
+            x = np.arange(len(e))
+            if moving:
+                ax.plot(x, e, STYLE[law], color=COLOR[law], lw=1.8, label=LABEL[law])
+            else:
+                ax.semilogy(x, np.maximum(e, 1e-2), STYLE[law], color=COLOR[law], lw=1.8, label=LABEL[law])
         ax.axhline(1.0, color="k", ls=":", lw=1, label="1 px")
         ax.set_xlabel("step")
-        ax.set_ylabel("image error, max of left/right (px)")
+        ax.set_ylabel("image error, larger of left/right (px)" + ("" if moving else ", log scale"))
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
@@ -55,27 +68,40 @@ def pixel_error(path, runs, titles):
     plt.close(fig)
 
 
-def frames(path, h, title):
-    """Tracked left frames with the measured centroid and the true projection (Figs. 24-26 (b))."""
+def _marks(ax, h, k, m, ms):
+    d, t = h.uv_desired[k, 0], h.uv_true[k, 0]
+    ax.plot(d[0], d[1], "x", color="tab:cyan", ms=ms, mew=2, label="fixation (desired)")
+    ax.plot(t[0], t[1], "o", mfc="none", color="tab:green", ms=ms, mew=1.5, label="true ball centre")
+    if m.found:
+        ax.plot(m.uv_left[0], m.uv_left[1], "+", color="red", ms=ms, mew=2, label="measured centroid")
+
+
+def frames(path, h, title, zoom=48):
+    """Tracked left frames (top) and a zoom on the ball (bottom) with the measured
+    centroid, the true projection and the fixation drawn (Figs. 24-26 (b))."""
     plt = pyplot()
     ks = sorted(h.frames)
-    fig, axes = plt.subplots(1, len(ks), figsize=(3.6 * len(ks), 3.3), squeeze=False)
-    for ax, k in zip(axes[0], ks):
+    fig, axes = plt.subplots(2, len(ks), figsize=(3.6 * len(ks), 6.6), squeeze=False)
+    for j, k in enumerate(ks):
         left, _, m = h.frames[k]
-        ax.imshow(left, cmap="gray", vmin=0, vmax=255, interpolation="nearest")
         H, W = left.shape
-        d = h.uv_desired[k, 0]
-        ax.plot(d[0], d[1], "x", color="tab:cyan", ms=12, mew=2, label="fixation (desired)")
-        t = h.uv_true[k, 0]
-        ax.plot(t[0], t[1], "o", mfc="none", color="tab:green", ms=14, mew=1.5, label="true ball centre")
-        if m.found:
-            ax.plot(m.uv_left[0], m.uv_left[1], "+", color="red", ms=14, mew=2, label="measured centroid")
-        ax.set_title(f"step {k}, t = {h.t[k]:.2f} s, error {h.pixel_error[k, 0]:.1f} px", fontsize=9)
-        ax.set_xlim(0, W - 1)
-        ax.set_ylim(H - 1, 0)
-        ax.set_xlabel("u (px)")
-        ax.set_ylabel("v (px)")
-    axes[0][0].legend(loc="lower left", fontsize=7, framealpha=0.9)
+        for row in (0, 1):
+            ax = axes[row][j]
+            ax.imshow(left, cmap="gray", vmin=0, vmax=255, interpolation="nearest")
+            _marks(ax, h, k, m, 9 if row == 0 else 16)
+            if row == 0:
+                ax.set_xlim(-0.5, W - 0.5)
+                ax.set_ylim(H - 0.5, -0.5)
+                ax.set_title(f"step {k}, t = {h.t[k]:.2f} s\nerror {h.pixel_error[k, 0]:.1f} px"
+                             + ("" if m.found else ", no measurement"), fontsize=9)
+            else:
+                c = h.uv_true[k, 0]
+                ax.set_xlim(c[0] - zoom, c[0] + zoom)
+                ax.set_ylim(c[1] + zoom, c[1] - zoom)
+                ax.set_title(f"zoom: {2 * zoom} x {2 * zoom} px around the ball", fontsize=8.5)
+            ax.set_xlabel("u (px)")
+            ax.set_ylabel("v (px)")
+    axes[1][0].legend(loc="lower left", fontsize=7, framealpha=0.9)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -86,10 +112,11 @@ def write_all(out, histories, names, head):
     moving = _pick(names, "figure8_noisy", "circle_noisy", "figure8", "circle", "static")
     h = histories[(moving, "feedback")]
     focus_xyz(os.path.join(out, "focus_xyz.png"), h,
-              f"focus of attention, '{moving}', feedback-linearized law: smooth head path from rough measurements")
+              f"focus of attention, '{moving}', feedback-linearized law (3-DOF)")
     runs, titles = [], []
     for n in dict.fromkeys([_pick(names, "static"), moving]):
-        runs.append((n, {law: histories[(n, law)] for law in ("feedback", "ibvs") if (n, law) in histories}))
-        titles.append(f"image error, '{n}'")
+        runs.append((n, {law: histories[(n, law)] for law in LABEL if (n, law) in histories}))
+        titles.append(f"image error, '{n}'" + (" (the three laws nearly coincide)" if n == "static" else ""))
     pixel_error(os.path.join(out, "pixel_error.png"), runs, titles)
-    frames(os.path.join(out, "frames.png"), h, f"tracked left frames, '{moving}', feedback-linearized law")
+    frames(os.path.join(out, "frames.png"), h, f"tracked left frames, '{moving}', feedback-linearized law",
+           zoom=max(12, int(round(0.08 * head.camera.image_size[0]))))

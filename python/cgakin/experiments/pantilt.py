@@ -1,10 +1,18 @@
 """The stereo head follows a ball (section 9.5-9.6, Figs. 24-26).
 
-Runs the feedback-linearized pan-tilt controller (sections 9.2-9.4) and the
-IBVS baseline (ViSP's point feature) through the closed loop of
+Runs three laws through the closed loop of
 :mod:`cgakin.sim.loop` on the scenarios of :mod:`cgakin.sim.scenarios`
 (a still ball; a ball on a circle and a figure eight; the same with centroid
-noise and dropped frames) and writes
+noise and dropped frames):
+
+* ``feedback`` -- the exact linearization of the 3-DOF head with the virtual
+  depth joint (sections 9.1-9.3, eqs 130-137), the paper's controller;
+* ``pseudo_inverse`` -- the 2-DOF head's pseudo-inverse in wedges (9.4,
+  eqs 139-148) at the measured depth;
+* ``ibvs`` -- the baseline users would otherwise pick, ViSP's point feature
+  q' = -lambda (L J)^+ (s - s*) at the measured depth;
+
+and writes
 
 * ``focus_xyz.png`` -- x, y, z of the focus of attention against time: the
   measured (triangulated) target, the true target and the head's fixation
@@ -25,13 +33,14 @@ import numpy as np
 
 from ..sim.scenarios import SCENARIOS, run_scenario, scenario
 
-LAWS = ("feedback", "ibvs")
+#: law name -> degrees of freedom of the state the loop carries
+LAWS = {"feedback": 3, "pseudo_inverse": 2, "ibvs": 2}
 
 
 def add_arguments(p) -> None:
     p.add_argument("--scenarios", default=",".join(SCENARIOS),
                    help="comma-separated scenarios (default: %(default)s)")
-    p.add_argument("--gain", type=float, default=4.0, help="k of V = -k e and lambda of IBVS, 1/s (default 4)")
+    p.add_argument("--gain", type=float, default=8.0, help="k of V = -k e and lambda of IBVS, 1/s (default 8)")
     p.add_argument("--dt", type=float, default=0.04, help="control period, s (default 0.04)")
     p.add_argument("--max-rate", type=float, default=2.0, help="joint rate bound, rad/s (default 2)")
     p.add_argument("--image-scale", type=float, default=1.0,
@@ -54,7 +63,19 @@ def make_controllers(head, gain: float, max_rate: float) -> dict:
     from ..control import IbvsController, PanTiltController
 
     return {"feedback": PanTiltController(head, gain=gain, max_rate=max_rate),
+            "pseudo_inverse": PanTiltController(head, gain=gain, max_rate=max_rate),
             "ibvs": IbvsController(head, gain=gain, max_rate=max_rate)}
+
+
+def _finite(x):
+    """NaN and infinities as null: strict JSON."""
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
 
 
 def run(args, sim_factory) -> dict:
@@ -72,16 +93,19 @@ def run(args, sim_factory) -> dict:
         results[n] = {"description": sc.description, "steps": sc.steps, "settle": sc.settle}
         for law, ctl in laws.items():
             keep = (0, 10, sc.steps // 2, sc.steps - 1) if law == "feedback" else ()
-            h, s = run_scenario(sim, ctl, sc, dt=args.dt, seed=args.seed, keep_frames=keep)
+            h, s = run_scenario(sim, ctl, sc, dt=args.dt, dof=LAWS[law], seed=args.seed, keep_frames=keep)
             results[n][law] = s
             histories[(n, law)] = h
     out = {"experiment": "pantilt", "sim": args.sim,
+           "laws": {"feedback": "exact linearization, 3-DOF head with the virtual depth joint (eqs 130-137)",
+                    "pseudo_inverse": "2-DOF head, pseudo-inverse in wedges at the measured depth (eqs 139-148)",
+                    "ibvs": "ViSP point feature, q' = -lambda (L J)^+ (s - s*), at the measured depth"},
            "settings": {"gain": args.gain, "dt": args.dt, "max_rate": args.max_rate,
                         "image_size": list(head.camera.image_size), "focal_px": float(head.camera.K[0, 0]),
                         "baseline_m": float(head.baseline), "seed": args.seed},
            "scenarios": results}
     with open(os.path.join(args.out, "results.json"), "w") as f:
-        json.dump(out, f, indent=2)
+        json.dump(_finite(out), f, indent=2, allow_nan=False)
     from . import _pantilt_figures as figs
 
     figs.write_all(args.out, histories, names, head)

@@ -109,7 +109,8 @@ class ClosedLoop:
 
     controller: a :class:`cgakin.control.PanTiltController` (the 2-DOF law
     on q = (pan, tilt), or the 3-DOF law with the virtual depth joint when
-    ``dof=3``: the loop carries the depth state, starting at ``depth0``) or a
+    ``dof=3``: the loop carries the depth state, starting at ``depth0``, by
+    default the depth of the first measurement along the optical axis) or a
     :class:`cgakin.control.IbvsController` (fed the measured pixels and the
     triangulated depth).  tracker: CentroidTracker options (dict;
     ``TRACKER_LEVEL`` default, ``TRACKER_PAPER`` the paper's); with the
@@ -120,7 +121,7 @@ class ClosedLoop:
     drops); keep_frames: steps whose images are kept in History.frames.
     """
 
-    def __init__(self, sim: Simulator, controller, *, dt=0.04, dof=2, depth0=1.0, tracker=None, pixel_noise=0.0,
+    def __init__(self, sim: Simulator, controller, *, dt=0.04, dof=2, depth0=None, tracker=None, pixel_noise=0.0,
                  drop_rate=0.0, drop_steps=(), seed=0, keep_frames=()):
         if not isinstance(sim, Simulator):
             raise ValueError(f"sim: expected a cgakin.sim.Simulator, got {type(sim).__name__}")
@@ -132,7 +133,7 @@ class ClosedLoop:
         self.ibvs = type(controller).__name__.startswith("Ibvs")
         if self.ibvs and dof != 2:
             raise ValueError("dof: the IBVS law drives (pan, tilt) only; use dof=2")
-        self.depth0 = float(depth0)
+        self.depth0 = math.nan if depth0 is None else float(depth0)
         self.tracker_options = dict(TRACKER_LEVEL if tracker is None else tracker)
         self.reset_on_motion = self.tracker_options.get("background", "mean") == "mean"
         if not (pixel_noise >= 0 and 0 <= drop_rate <= 1):
@@ -159,25 +160,33 @@ class ClosedLoop:
         return Measurement(ok, uvl, uvr, np.asarray(res.points, float).reshape(3) if ok else nan3,
                            float(np.asarray(res.gap).ravel()[0]))
 
+    def _axis_depth(self, q, point) -> float:
+        """Depth of a point along the optical axis at q (its camera z)."""
+        p2 = np.asarray(self.sim.head.fixation_point(q, 0.0))
+        z = np.asarray(self.sim.head.fixation_point(q, 1.0)) - p2
+        return float((np.asarray(point) - p2) @ z)
+
     def _control(self, q, depth, m: Measurement):
         """Step 4: (rates (2,), depth rate, status, the depth of the focus of attention)."""
         c = self.controller
         if self.ibvs:
             if m.found:
-                p2 = np.asarray(self.sim.head.fixation_point(q, 0.0))
-                z = np.asarray(self.sim.head.fixation_point(q, 1.0)) - p2
-                depth = float((m.point - p2) @ z)
-            r = c.step(q, m.uv_left if m.found else None, m.uv_right if m.found else None, depth, self.dt)
+                depth = self._axis_depth(q, m.point)
+            if not math.isfinite(depth):
+                depth = 1.0  # unused: IBVS holds without a measurement
+            r = c.step(q, m.uv_left if m.found else None, m.uv_right if m.found else None, depth=depth, dt=self.dt)
             return np.asarray(r.rates, float)[:2], 0.0, str(r.status), depth
         if self.dof == 3:
+            if not math.isfinite(depth):
+                if not m.found:  # no depth state yet: hold until the first measurement
+                    return np.zeros(2), 0.0, "no_target", depth
+                depth = self._axis_depth(q, m.point)
             r = c.step(np.array([q[0], q[1], depth]), m.target, self.dt)
             rates = np.asarray(r.rates, float)
             return rates[:2], float(rates[2]), str(r.status), depth
         r = c.step(q, m.target, self.dt)
         if m.found:
-            p2 = np.asarray(self.sim.head.fixation_point(q, 0.0))
-            z = np.asarray(self.sim.head.fixation_point(q, 1.0)) - p2
-            depth = float((m.point - p2) @ z)
+            depth = self._axis_depth(q, m.point)
         return np.asarray(r.rates, float)[:2], 0.0, str(r.status), depth
 
     # -- a run ----------------------------------------------------------------
@@ -218,10 +227,7 @@ class ClosedLoop:
             if k in self.keep_frames:
                 h.frames[k] = (left, right, m)
             sim.step(rates, self.dt)                                     # 5.
-            if self.dof == 3:
-                depth = depth + depth_rate * self.dt
-            else:
-                depth = depth_used
+            depth = depth_used + depth_rate * self.dt if self.dof == 3 else depth_used
             if self.reset_on_motion and np.any(sim.q_head != q):
                 for t in trackers:  # section 9.5: the background changed
                     t.reset()

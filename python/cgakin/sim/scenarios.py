@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 
 import numpy as np
 
@@ -33,14 +34,16 @@ __all__ = ["Scenario", "SCENARIOS", "scenario", "score", "msd2", "run_scenario",
 
 
 def msd2(x) -> float:
-    """Mean squared second difference of a path (N,) or (N,d) (rows with NaN skipped)."""
+    """Mean squared second difference of a path (N,) or (N,d) per step: the mean
+    of |x[k+1] - 2 x[k] + x[k-1]|^2 over the triples of consecutive steps
+    without NaN (a lost measurement drops the triples it is in)."""
     x = np.asarray(x, float)
     x = x.reshape(len(x), -1)
-    x = x[np.all(np.isfinite(x), axis=1)]
     if len(x) < 3:
         return math.nan
     d2 = x[2:] - 2 * x[1:-1] + x[:-2]
-    return float(np.mean(np.sum(d2 * d2, axis=1)))
+    d2 = d2[np.all(np.isfinite(d2), axis=1)]
+    return float(np.mean(np.sum(d2 * d2, axis=1))) if len(d2) else math.nan
 
 
 def measured_joint_path(head, measured) -> np.ndarray:
@@ -104,6 +107,12 @@ SCENARIOS = ("static", "circle", "figure8", "circle_noisy", "figure8_noisy")
 
 def score(h: History, head, settle: int = 0) -> dict:
     """The numbers of a run (see the module docstring)."""
+    with warnings.catch_warnings():  # all-NaN slices (no measurement at all) give NaN, not a warning
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _score(h, head, settle)
+
+
+def _score(h: History, head, settle: int) -> dict:
     e = h.pixel_error.max(axis=1)
     ok = e <= 1.0
     steps_to_fixate = None
@@ -138,7 +147,6 @@ def run_scenario(sim, controller, sc: Scenario, *, dt=0.04, dof=2, tracker=None,
     (History, score dict)."""
     sim.target = sc.target
     loop = ClosedLoop(sim, controller, dt=dt, dof=dof, tracker=tracker, pixel_noise=sc.pixel_noise,
-                      drop_rate=sc.drop_rate, seed=seed, keep_frames=keep_frames,
-                      depth0=float(np.linalg.norm(sc.target.position(0.0) - sim.head.fixation_point(np.zeros(2), 0.0))))
+                      drop_rate=sc.drop_rate, seed=seed, keep_frames=keep_frames)
     h = loop.run(sc.steps, q0=sc.q0)
     return h, score(h, sim.head, sc.settle)
