@@ -5,7 +5,8 @@ writes the experiment's figures (PNG, matplotlib: ``pip install cgakin[plot]``)
 and a JSON file of its measured numbers into DIR and prints DIR.
 
 Experiments register themselves with :func:`experiment`; each is a module
-with ``add_arguments(parser)`` and ``run(args, sim_factory) -> dict``.
+with ``add_arguments(parser)`` and ``run(args, sim_factory) -> dict``, where
+``sim_factory(head, rate_limit=None, seed=0)`` builds the chosen backend.
 Today: ``pantilt`` (section 9.5-9.6, Figs. 24-26).  The simulator is chosen
 by ``--sim``: ``renderer`` (:class:`cgakin.sim.RendererSim`); ``mujoco``
 is reserved for the MuJoCo backend (``cgakin.sim_mujoco``).
@@ -30,13 +31,16 @@ def experiment(name: str, module: str) -> None:
 experiment("pantilt", "cgakin.experiments.pantilt")
 
 
-def make_simulator(kind: str, **kwargs):
-    """A simulator backend by name: 'renderer' -> cgakin.sim.RendererSim(**kwargs);
-    'mujoco' -> cgakin.sim_mujoco's simulator (when installed)."""
+def make_simulator(kind: str, head, *, rate_limit=None, seed: int = 0):
+    """A simulator backend by name, with the head `head`:
+    'renderer' -> cgakin.sim.RendererSim(head, rate_limit=..., seed=...);
+    'mujoco' -> cgakin.sim_mujoco.MujocoSim(head) (its servos set the rate
+    limits), when that package is there.  ValueError otherwise."""
     if kind == "renderer":
         from ..sim import RendererSim
 
-        return RendererSim(**kwargs)
+        kw = {} if rate_limit is None else {"rate_limit": rate_limit}
+        return RendererSim(head, seed=seed, **kw)
     if kind == "mujoco":
         try:
             mod = importlib.import_module("cgakin.sim_mujoco")
@@ -45,7 +49,7 @@ def make_simulator(kind: str, **kwargs):
         cls = getattr(mod, "MujocoSim", None)
         if cls is None:
             raise ValueError("--sim mujoco: cgakin.sim_mujoco has no MujocoSim")
-        return cls(**kwargs)
+        return cls(head)
     raise ValueError(f"--sim: expected one of {SIMULATORS}, got {kind!r}")
 
 

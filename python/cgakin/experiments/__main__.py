@@ -29,7 +29,7 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     try:
-        args._module.run(args, lambda **kw: make_simulator(args.sim, **kw))
+        args._module.run(args, lambda head, **kw: make_simulator(args.sim, head, **kw))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

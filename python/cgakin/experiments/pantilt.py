@@ -85,7 +85,7 @@ def run(args, sim_factory) -> dict:
     if not (args.image_scale > 0.1 and math.isfinite(args.image_scale)):
         raise ValueError(f"--image-scale: expected a value > 0.1, got {args.image_scale}")
     head = make_head(args.image_scale)
-    sim = sim_factory(head=head, rate_limit=(args.max_rate, args.max_rate), seed=args.seed)
+    sim = sim_factory(head, rate_limit=(args.max_rate, args.max_rate), seed=args.seed)
     laws = make_controllers(head, args.gain, args.max_rate)
     results, histories = {}, {}
     for n in names:
