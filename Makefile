@@ -69,6 +69,7 @@ test: build install data
 demo: build install data
 	$(BUILD)/cgakin_demo
 	$(VPY) -m cgakin.tour
+	$(VPY) -m cgakin.experiments pantilt
 
 bench: build install data
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2
