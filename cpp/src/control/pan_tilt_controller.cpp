@@ -25,14 +25,11 @@ const char* to_string(ControlStatus s) noexcept {
 
 namespace {
 
-void check_finite(const double* v, int n, const char* what) {
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(v[i]))
-      throw std::invalid_argument(std::string(what) + " contains NaN or infinity (entry " + std::to_string(i) + ")");
-}
-
 void check_step_input(const double* q, int n, const Eigen::Vector3d* target, double dt, const char* who) {
-  check_finite(q, n, (std::string(who) + ": q").c_str());
+  // messages are built only on failure: the check is on the hot path
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(q[i]))
+      throw std::invalid_argument(std::string(who) + ": q contains NaN or infinity (entry " + std::to_string(i) + ")");
   if (target && !target->allFinite())
     throw std::invalid_argument(std::string(who) + ": the target contains NaN or infinity");
   if (!std::isfinite(dt) || !(dt > 0))
