@@ -261,8 +261,9 @@ class PanTiltController:
     the singularity (the fixation point on the pan axis), in lengths; it acts
     when the singularity measure h = |j1 ^ j2 ^ j3| / |j2 ^ j3| (the distance of
     x'_p from the pan axis) falls below ``singular_threshold``, as
-    lambda^2 = damping^2 (1 - (h/h0)^2), so |U| <= |V| / (2 lambda) (status
-    ``"singular"``).  Defaults: damping = singular_threshold = min_depth =
+    lambda^2 = damping^2 (1 - (h/h0)^2), so |(u1, u2, u3 / l)| <= |V| / (2 lambda)
+    (status ``"singular"``; the depth column is scaled by the head's size
+    l = |h| + d2 in the solve, so the damping is the same in any length unit).  Defaults: damping = singular_threshold = min_depth =
     0.15 (|h| + d2) of the head.  Joint limits: the PanTilt's for pan and tilt,
     [min_depth, max_depth] for the depth; rates are clipped so that q + rates dt
     stays within them.  A lost target (``target=None``) holds: zero rates, status

@@ -145,8 +145,13 @@ ControlResult PanTiltController::step(const double q[3], const Eigen::Vector3d* 
   }
   r.error = r.fixation - *target;  // e = e_inf . (x'_p ^ x_t) = x'_p - x_t (132, corrected)
   const Eigen::Vector3d V = -opt_.gain * r.error;  // (132)
-  r.rates = damped_solve3(J.col(0), J.col(1), J.col(2), V, opt_.damping, opt_.singular_threshold, r.singularity,
-                          r.damping);  // U = J^-1 V (133, 137)
+  // U = J^-1 V (133, 137).  The depth column (unitless) is scaled by the head's size l so that
+  // every column is a length and the damping does not depend on the unit: J_s = J diag(1, 1, l),
+  // U = diag(1, 1, l) U_s.  Undamped, this is the same U.
+  const double l = head_.size();
+  r.rates = damped_solve3(J.col(0), J.col(1), l * J.col(2), V, opt_.damping, opt_.singular_threshold,
+                          r.singularity, r.damping);
+  r.rates[2] *= l;
   limit(q, 3, dt, r);
   r.status = status_of(r);
   return r;

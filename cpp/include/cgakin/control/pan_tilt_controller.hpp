@@ -29,6 +29,10 @@
 // which bounds |U| <= |V| / (2 lambda) (each singular direction gains
 // sigma / (sigma^2 + lambda^2) <= 1 / (2 lambda)) and at h = 0 leaves the pan
 // rate at zero instead of a blow-up.  Status `singular` says the damping acted.
+// In the 3-DOF law the (unitless) depth column is scaled by the head's size
+// l = |h| + d2 before the solve (U = diag(1, 1, l) U_s, J_s = J diag(1, 1, l)),
+// so that every column is a length and the damping is the same in metres and
+// millimetres; the bound then reads |(u1, u2, u3 / l)| <= |V| / (2 lambda).
 //
 // Rates and limits.  The rates are then scaled down together (direction kept)
 // so that |u_i| <= max_rate_i (status `saturated`), and each is clipped so that
