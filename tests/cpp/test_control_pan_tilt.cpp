@@ -221,7 +221,8 @@ TEST(ControlPanTilt, SingularTargetOnThePanAxisIsDampedAndBounded) {
       EXPECT_GT(r.damping, 0.0);
       EXPECT_LT(r.singularity, 2e-3 * s);
       const Eigen::Vector3d V = -ctl.options().gain * r.error;
-      EXPECT_LE(r.rates.norm(), V.norm() / (2 * r.damping) * (1 + 1e-9));  // the DLS bound
+      const Eigen::Vector3d Us(r.rates[0], r.rates[1], r.rates[2] / head.size());  // the scaled solve
+      EXPECT_LE(Us.norm(), V.norm() / (2 * r.damping) * (1 + 1e-9));  // the DLS bound
       // without damping the same configuration would need |U| ~ |V| / h: far larger
       EXPECT_LT(std::abs(r.rates[0]), 0.1 * V.norm() / std::max(r.singularity, 1e-300) + 1e-300);
     }
