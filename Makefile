@@ -72,6 +72,8 @@ demo: build install data
 	$(BUILD)/cgakin_demo
 	$(VPY) -m cgakin.tour
 	$(VPY) -m cgakin.experiments pantilt
+	MUJOCO_GL=egl $(VPY) -m cgakin.experiments pantilt --sim mujoco --dt 0.02 --scenarios static,circle,figure8_noisy \
+	  --out build/experiments/pantilt_mujoco
 
 bench: build install data
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2
