@@ -33,7 +33,7 @@ import numpy as np
 
 from ..geometry import decompose
 from .cameras import MJ_CAMERA_IN_CV_FRAME_QUAT, mjcf_camera_attributes
-from .frames import GRAVITY, PLANE_UP_QUAT, check_pose, num, quat_from_matrix
+from .frames import check_pose, num, quat_from_matrix
 
 
 @dataclass(frozen=True)

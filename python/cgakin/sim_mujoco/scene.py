@@ -30,7 +30,7 @@ from ..ik import Arm5, PanTilt
 from ..vision import Camera
 from . import mjcf
 from .cameras import check_renderable
-from .frames import GRAVITY, PLANE_UP_QUAT, check_pose, num, pose
+from .frames import GRAVITY, PLANE_UP_QUAT, check_pose, pose
 
 _el = mjcf._el
 
