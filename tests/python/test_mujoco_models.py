@@ -141,3 +141,32 @@ def test_gravity_is_minus_y_and_the_floor_is_y_zero():
     half = info.config.box_half
     assert abs(data.xpos[box][1] - half) < 2e-3, data.xpos[box]  # resting on y = 0 (soft contact)
     np.testing.assert_allclose(data.xpos[box][[0, 2]], start[[0, 2]], atol=1e-6)
+
+
+def test_every_link_body_follows_the_cgakin_chain():
+    """Not only the tool: body i moves by the product of the first i joint motors,
+    M_1..M_i (eq 58), read from Chain.joint_poses as J_i(q) J_i(0)^-1."""
+    arm, head = Arm5(), PanTilt()
+    T_arm = pose(_random_rotation(np.random.default_rng(21)), (0.3, 0.1, -0.4))
+    model, info = compile_scene(SceneConfig(arm=arm, head=head, world_from_arm=T_arm, walls=False))
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(22)
+    worst = 0.0
+    for robot, chain, T, dof in ((info.arm, arm.chain(), T_arm, 5), (info.head, head.chain(), np.eye(4), 2)):
+        bodies = [model.body(f"{j}_link").id for j in robot.joints]
+        mujoco.mj_resetData(model, data)
+        mujoco.mj_kinematics(model, data)
+        home = [_body_pose(model, data, model.body(b).name) for b in bodies]
+        J0 = chain.joint_poses(np.zeros(dof))
+        lo, hi = np.asarray(chain.lower), np.asarray(chain.upper)
+        for _ in range(200):
+            q = rng.uniform(lo, hi)
+            _set(model, data, robot.joints, q)
+            mujoco.mj_kinematics(model, data)
+            Jq = chain.joint_poses(q)
+            for i, b in enumerate(bodies):
+                # home bodies are in the world; the chain's joint frames in the robot base frame
+                expected = T @ Jq[i] @ np.linalg.inv(J0[i]) @ np.linalg.inv(T) @ home[i]
+                worst = max(worst, np.abs(_body_pose(model, data, model.body(b).name) - expected).max())
+    print(f"worst |link body - chain| {worst:.2e}")
+    assert worst < 1e-12
