@@ -178,3 +178,18 @@ def test_loop_bad_input(head):
         ClosedLoop(sim, ctl, drop_rate=2.0)
     with pytest.raises(ValueError, match="steps"):
         ClosedLoop(sim, ctl).run(0)
+
+
+def test_coasting_keeps_the_last_rates_over_a_few_dropped_frames(head):
+    path = S.Circle(P2 + [0, 0, 1.2], 0.15, 4.0)
+    h = run(head, path, 40, drop_steps=[20, 30, 31, 32], coast=2)
+    assert [h.status[k] for k in (20, 30, 31, 32)] == ["coasting", "coasting", "coasting", "no_target"]
+    assert np.array_equal(h.rates[20], h.rates[19]) and np.array_equal(h.rates[31], h.rates[29])
+    assert np.all(h.rates[32] == 0) and h.status[33] != "no_target"
+    # over single drops, coasting keeps the joints as smooth as without drops; holding does not
+    clean = run(head, path, 100)
+    drops = list(range(30, 100, 7))
+    held = run(head, path, 100, drop_steps=drops)
+    coasted = run(head, path, 100, drop_steps=drops, coast=1)
+    assert msd2(coasted.q[25:]) < 1.5 * msd2(clean.q[25:]) < msd2(held.q[25:]), (
+        msd2(coasted.q[25:]), msd2(clean.q[25:]), msd2(held.q[25:]))

@@ -21,7 +21,11 @@ and writes
   the still ball and the noisy figure eight;
 * ``frames.png`` -- tracked left frames with the measured centroid and the
   true projection drawn (the paper's Figs. 24-26 (b));
-* ``results.json`` -- the numbers of every run (cgakin.sim.scenarios.score).
+* ``results.json`` -- the numbers of every run (cgakin.sim.scenarios.score),
+  and of the feedback law with section 9.5's own tracker (the running mean,
+  reset when the head moves) on the noise-free scenarios,
+  ``feedback_paper_tracker``; and, where frames are dropped, of the
+  feedback law coasting over up to 3 lost frames, ``feedback_coast``.
 """
 from __future__ import annotations
 
@@ -31,6 +35,7 @@ import os
 
 import numpy as np
 
+from ..sim.loop import TRACKER_PAPER
 from ..sim.scenarios import SCENARIOS, run_scenario, scenario
 
 #: law name -> degrees of freedom of the state the loop carries
@@ -46,6 +51,8 @@ def add_arguments(p) -> None:
     p.add_argument("--image-scale", type=float, default=1.0,
                    help="image size relative to 640x480 with f = 600 px (default 1; 0.5 is faster)")
     p.add_argument("--seed", type=int, default=0, help="seed of the image noise, centroid noise and drops")
+    p.add_argument("--no-paper-tracker", action="store_true",
+                   help="skip the runs of the feedback law with section 9.5's running-mean tracker")
 
 
 def make_head(scale: float):
@@ -96,10 +103,20 @@ def run(args, sim_factory) -> dict:
             h, s = run_scenario(sim, ctl, sc, dt=args.dt, dof=LAWS[law], seed=args.seed, keep_frames=keep)
             results[n][law] = s
             histories[(n, law)] = h
+        if sc.drop_rate > 0:
+            # the same feedback law coasting over up to 3 lost frames (constant rates)
+            _, s = run_scenario(sim, laws["feedback"], sc, dt=args.dt, dof=3, seed=args.seed, coast=3)
+            results[n]["feedback_coast"] = s
+        if not args.no_paper_tracker and not n.endswith("_noisy"):
+            # the same feedback law with section 9.5's tracker: running mean, reset when the head moves
+            _, s = run_scenario(sim, laws["feedback"], sc, dt=args.dt, dof=3, seed=args.seed, tracker=TRACKER_PAPER)
+            results[n]["feedback_paper_tracker"] = s
     out = {"experiment": "pantilt", "sim": args.sim,
            "laws": {"feedback": "exact linearization, 3-DOF head with the virtual depth joint (eqs 130-137)",
                     "pseudo_inverse": "2-DOF head, pseudo-inverse in wedges at the measured depth (eqs 139-148)",
-                    "ibvs": "ViSP point feature, q' = -lambda (L J)^+ (s - s*), at the measured depth"},
+                    "ibvs": "ViSP point feature, q' = -lambda (L J)^+ (s - s*), at the measured depth",
+                    "feedback_paper_tracker": "feedback, with the running-mean tracker reset on motion (9.5)",
+                    "feedback_coast": "feedback, keeping the last rates over up to 3 lost frames"},
            "settings": {"gain": args.gain, "dt": args.dt, "max_rate": args.max_rate,
                         "image_size": list(head.camera.image_size), "focal_px": float(head.camera.K[0, 0]),
                         "baseline_m": float(head.baseline), "seed": args.seed},

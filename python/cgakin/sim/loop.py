@@ -118,11 +118,15 @@ class ClosedLoop:
     the head moved (section 9.5).  dt: the control period (s); pixel_noise
     (px, Gaussian, on both centroids), drop_rate (probability of losing a
     frame), drop_steps (steps whose frame is lost), seed (of the noise and
-    drops); keep_frames: steps whose images are kept in History.frames.
+    drops); keep_frames: steps whose images are kept in History.frames;
+    coast: on a lost measurement keep the last rates (pan, tilt and the
+    depth rate) for up to `coast` steps -- a constant-velocity prediction of
+    the target over a dropped frame, status ``"coasting"`` -- then hold as
+    the controller does (zero rates, ``"no_target"``); default 0: hold at once.
     """
 
     def __init__(self, sim: Simulator, controller, *, dt=0.04, dof=2, depth0=None, tracker=None, pixel_noise=0.0,
-                 drop_rate=0.0, drop_steps=(), seed=0, keep_frames=()):
+                 drop_rate=0.0, drop_steps=(), seed=0, keep_frames=(), coast=0):
         if not isinstance(sim, Simulator):
             raise ValueError(f"sim: expected a cgakin.sim.Simulator, got {type(sim).__name__}")
         self.sim, self.controller = sim, controller
@@ -142,6 +146,9 @@ class ClosedLoop:
         self.drop_steps = set(int(k) for k in drop_steps)
         self.seed = seed
         self.keep_frames = set(int(k) for k in keep_frames)
+        self.coast = int(coast)
+        if self.coast < 0:
+            raise ValueError(f"coast: expected a number of steps >= 0, got {coast}")
 
     # -- one step -----------------------------------------------------------
     def measure(self, left, right, rig, trackers, rng, k) -> Measurement:
@@ -206,12 +213,18 @@ class ClosedLoop:
                     uv_measured=np.full((N, 2, 2), np.nan), uv_true=np.full((N, 2, 2), np.nan),
                     uv_desired=np.full((N, 2, 2), np.nan), visible=np.zeros((N, 2), bool), frames={})
         depth = self.depth0
+        last, lost = (np.zeros(2), 0.0), 0
         for k in range(N):
             q = sim.q_head
             left, right = sim.render()                                   # 1.
             rig = sim.rig()
             m = self.measure(left, right, rig, trackers, rng, k)         # 2.-3.
             rates, depth_rate, status, depth_used = self._control(q, depth, m)   # 4.
+            if status == "no_target" and lost < self.coast and k > 0 and h.found[k - 1 - lost]:
+                rates, depth_rate, status = last[0], last[1], "coasting"
+                lost += 1
+            elif status != "no_target":
+                last, lost = (rates, depth_rate), 0
             tr = sim.truth()
             h.t[k], h.q[k], h.rates[k], h.found[k] = sim.t, q, rates, m.found
             h.status.append(status)
