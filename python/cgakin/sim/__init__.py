@@ -5,9 +5,15 @@
 * :class:`RendererSim` -- the backend on the project's StereoRenderer: a
   bright ball in front of a textured, checkered wall.
 * target paths :class:`StaticPoint`, :class:`Circle`, :class:`FigureEight`.
+* :class:`ClosedLoop` -- render, track, triangulate, control, move
+  (:mod:`cgakin.sim.loop`), recording a :class:`History`;
+  :mod:`cgakin.sim.scenarios` -- the scenarios and the numbers of a run.
 """
+from . import scenarios
 from .base import Simulator
+from .loop import TRACKER_LEVEL, TRACKER_PAPER, ClosedLoop, History, Measurement
 from .paths import Circle, FigureEight, StaticPoint, TargetPath
 from .renderer_sim import RendererSim
 
-__all__ = ["Simulator", "RendererSim", "TargetPath", "StaticPoint", "Circle", "FigureEight"]
+__all__ = ["Simulator", "RendererSim", "TargetPath", "StaticPoint", "Circle", "FigureEight", "ClosedLoop", "History",
+           "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "scenarios"]
