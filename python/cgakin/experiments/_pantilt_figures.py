@@ -8,9 +8,10 @@ import numpy as np
 from ._plot import pyplot
 
 LABEL = {"feedback": "feedback linearization, 3-DOF (9.2-9.3)", "pseudo_inverse": "pseudo-inverse, 2-DOF (9.4)",
-         "ibvs": "IBVS baseline (ViSP point feature)"}
-COLOR = {"feedback": "tab:blue", "pseudo_inverse": "tab:purple", "ibvs": "tab:orange"}
-STYLE = {"feedback": "-", "pseudo_inverse": "--", "ibvs": ":"}
+         "ibvs": "IBVS baseline (ViSP point feature)",
+         "feedback_coast": "feedback, coasting over lost frames"}
+COLOR = {"feedback": "tab:blue", "pseudo_inverse": "tab:purple", "ibvs": "tab:orange", "feedback_coast": "tab:green"}
+STYLE = {"feedback": "-", "pseudo_inverse": "--", "ibvs": ":", "feedback_coast": "-"}
 
 
 def _pick(names, *prefs):
@@ -58,11 +59,14 @@ def pixel_error(path, runs, titles):
             else:
                 ax.semilogy(x, np.maximum(e, 1e-2), STYLE[law], color=COLOR[law], lw=1.8, label=LABEL[law])
         ax.axhline(1.0, color="k", ls=":", lw=1, label="1 px")
+        if moving:  # room above the curves for the legend
+            top = max(np.nanmax(h.pixel_error) for h in by_law.values())
+            ax.set_ylim(0, 1.8 * top)
         ax.set_xlabel("step")
         ax.set_ylabel("image error, larger of left/right (px)" + ("" if moving else ", log scale"))
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="upper right" if not moving else "upper left")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -116,7 +120,7 @@ def write_all(out, histories, names, head):
     runs, titles = [], []
     for n in dict.fromkeys([_pick(names, "static"), moving]):
         runs.append((n, {law: histories[(n, law)] for law in LABEL if (n, law) in histories}))
-        titles.append(f"image error, '{n}'" + (" (the three laws nearly coincide)" if n == "static" else ""))
+        titles.append(f"image error, '{n}' (the three laws nearly coincide)")
     pixel_error(os.path.join(out, "pixel_error.png"), runs, titles)
     frames(os.path.join(out, "frames.png"), h, f"tracked left frames, '{moving}', feedback-linearized law",
            zoom=max(12, int(round(0.08 * head.camera.image_size[0]))))

@@ -17,8 +17,9 @@ and writes
 * ``focus_xyz.png`` -- x, y, z of the focus of attention against time: the
   measured (triangulated) target, the true target and the head's fixation
   point, on the noisy figure eight (the paper's Figs. 24-26 (a));
-* ``pixel_error.png`` -- the true image error (px) against steps, both laws,
-  the still ball and the noisy figure eight;
+* ``pixel_error.png`` -- the true image error (px) against steps, every law
+  (and the feedback law coasting over lost frames), the still ball and the
+  noisy figure eight;
 * ``frames.png`` -- tracked left frames with the measured centroid and the
   true projection drawn (the paper's Figs. 24-26 (b));
 * ``results.json`` -- the numbers of every run (cgakin.sim.scenarios.score),
@@ -105,8 +106,9 @@ def run(args, sim_factory) -> dict:
             histories[(n, law)] = h
         if sc.drop_rate > 0:
             # the same feedback law coasting over up to 3 lost frames (constant rates)
-            _, s = run_scenario(sim, laws["feedback"], sc, dt=args.dt, dof=3, seed=args.seed, coast=3)
+            h, s = run_scenario(sim, laws["feedback"], sc, dt=args.dt, dof=3, seed=args.seed, coast=3)
             results[n]["feedback_coast"] = s
+            histories[(n, "feedback_coast")] = h
         if not args.no_paper_tracker and not n.endswith("_noisy"):
             # the same feedback law with section 9.5's tracker: running mean, reset when the head moves
             _, s = run_scenario(sim, laws["feedback"], sc, dt=args.dt, dof=3, seed=args.seed, tracker=TRACKER_PAPER)
