@@ -117,6 +117,16 @@ def _q(q, n, what="q") -> np.ndarray:
     return a
 
 
+def _q23(q) -> np.ndarray:
+    """q (2,) = (pan, tilt) or (3,) = (pan, tilt, depth)."""
+    a = np.asarray(q, dtype=float)
+    if a.shape not in ((2,), (3,)):
+        raise ValueError(f"q: expected shape (2,) (pan, tilt) or (3,) (pan, tilt, depth), got {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError("q contains NaN or infinity")
+    return a
+
+
 class StereoHead:
     """The pan-tilt head carrying two cameras (sections 7.1, 9.1).
 
@@ -165,16 +175,33 @@ class StereoHead:
         return self._core.fixation_chain
 
     def head_frame(self, q):
-        """(R_wc (3,3), origin (3,)) of the head camera frame at q = (pan, tilt)."""
-        return self._core.head_frame(_q(q, 2))
+        """(R_wc (3,3), origin (3,)) of the head camera frame (x right, y down, z the
+        optical axis; origin the cameras' centre) at q (2,) = (pan, tilt) or (3,)
+        (the depth is not used)."""
+        return self._core.head_frame(_q23(q))
 
     def rig(self, q):
-        """The :class:`cgakin.vision.StereoRig` of the two cameras at q (2,) = (pan, tilt)."""
-        return self._core.rig(_q(q, 2))
+        """The :class:`cgakin.vision.StereoRig` of the two cameras at q (2,) = (pan, tilt)
+        or (3,) (the depth is not used)."""
+        return self._core.rig(_q23(q))
 
-    def fixation_point(self, q, depth: float) -> np.ndarray:
-        """x'_p (3,): the point at ``depth`` on the optical axis at q (2,) (eq 128)."""
-        return self._core.fixation_point(_q(q, 2), float(depth))
+    def fixation_point(self, q, depth: Optional[float] = None) -> np.ndarray:
+        """x'_p (3,): the point at ``depth`` on the optical axis at q (eq 128); with
+        q (3,) = (pan, tilt, depth) the depth may be omitted."""
+        q = _q23(q)
+        if depth is None:
+            if q.shape != (3,):
+                raise ValueError("fixation_point: give depth, or q of shape (3,) = (pan, tilt, depth)")
+            depth = q[2]
+        return self._core.fixation_point(q[:2], float(depth))
+
+    def axis_depth(self, q, point) -> float:
+        """The depth of a world point (3,) along the optical axis at q: (x - p2') . z."""
+        R, o = self.head_frame(q)
+        p = np.asarray(point, dtype=float)
+        if p.shape != (3,) or not np.all(np.isfinite(p)):
+            raise ValueError(f"point: expected a finite (3,), got shape {p.shape}")
+        return float((p - o) @ R[:, 2])
 
     def fixation_jacobian(self, q):
         """(x'_p (3,), J (3,3)) at q (3,) = (pan, tilt, depth): the columns
@@ -183,8 +210,9 @@ class StereoHead:
 
     def visual_jacobian(self, q, point) -> np.ndarray:
         """(4,2) eye-in-hand visual Jacobian (eq 113) of the fixed world point (3,) at
-        q (2,): rows (u_left, v_left, u_right, v_right) pixels per rad of (pan, tilt)."""
-        return self._core.visual_jacobian(_q(q, 2), point)
+        q (2,) [or (3,), the depth not used]: rows (u_left, v_left, u_right, v_right)
+        pixels per rad of (pan, tilt)."""
+        return self._core.visual_jacobian(_q23(q), point)
 
 
 def _make_head(h, d2, limits, baseline, K, dist, image_size):
@@ -325,13 +353,11 @@ class IbvsController:
     def __reduce__(self):
         return (IbvsController, (self._head,) + self._args)
 
-    def desired_features(self, q, depth: float):
-        """(uv_left, uv_right): the pixels of the fixation point at ``depth`` on the
-        optical axis at q (2,) -- the default s*."""
-        q = _q(q, 2)
-        rig = self._head.rig(q)
-        x = self._head.fixation_point(q, depth)
-        return rig.left.project(x), rig.right.project(x)
+    def desired_features(self, depth: float):
+        """(uv_left, uv_right): the distortion-free pixels of the fixation point at
+        ``depth`` on the optical axis, (cx + fx b / (2 depth), cy) and
+        (cx - fx b / (2 depth), cy) whatever q -- the default s*."""
+        return self._core.desired_features(float(depth))
 
     def feature_jacobian(self, q, camera: int, uv, depth: float) -> np.ndarray:
         """L J (2,2) for one camera (0 left, 1 right) at the pixel uv and depth Z."""
@@ -343,27 +369,19 @@ class IbvsController:
 
         ``uv_left``, ``uv_right``: measured pixels (2,) or None (not seen);
         ``uv_desired_*``: s* (2,), default the pixels of the fixation point at
-        ``depth`` on the optical axis (:meth:`desired_features`); ``depth``: the
+        the mean ``depth`` on the optical axis (:meth:`desired_features`); ``depth``: the
         point's depth Z in the cameras, a scalar or (2,) (left, right);
         ``dt``: the step for the joint limits.  Returns a :class:`ControlResult`
         with ``rates`` (2,) and ``error`` = s - s* (4,).
         """
-        qa = _q(q, 2)
-        d = np.atleast_1d(np.asarray(depth, dtype=float))
-        if d.shape == (1,):
-            d = np.array([d[0], d[0]])
-        if d.shape != (2,):
-            raise ValueError(f"depth: expected a scalar or (2,), got shape {d.shape}")
-        if uv_desired_left is None or uv_desired_right is None:
-            if not np.all(np.isfinite(d)):
-                raise ValueError("depth contains NaN or infinity")
-            dl, dr = self.desired_features(qa, float(d.mean()))
-            uv_desired_left = dl if uv_desired_left is None else uv_desired_left
-            uv_desired_right = dr if uv_desired_right is None else uv_desired_right
+        d = (float(depth), float(depth)) if np.ndim(depth) == 0 else depth
+        if np.shape(d) != (2,):
+            raise ValueError(f"depth: expected a scalar or (2,), got shape {np.shape(d)}")
         rates, err, status, cams, h, lam, sat, lim = self._core.step(
-            qa, uv_left, uv_right, uv_desired_left, uv_desired_right, d, float(dt))
+            q, uv_left, uv_right, uv_desired_left, uv_desired_right, d, float(dt))
         nan3 = np.full(3, np.nan)
-        return ControlResult(rates, err, status, nan3, float(d.mean()), 0.0, h, lam, sat, lim, cams)
+        dm = 0.5 * (float(d[0]) + float(d[1]))
+        return ControlResult(rates, err, status, nan3, dm, 0.0, h, lam, sat, lim, cams)
 
 
 class FixationLoop:

@@ -33,6 +33,15 @@ darray checked(const py::handle& obj, const char* what) {
   return a;
 }
 
+/// q of the head: (2,) = (pan, tilt) or (3,) = (pan, tilt, depth) (the depth is not used).
+darray head_q(const py::handle& obj) {
+  darray a = to_darray(obj, "q");
+  if (a.ndim() != 1 || (a.shape(0) != 2 && a.shape(0) != 3))
+    throw std::invalid_argument("q: expected shape (2,) (pan, tilt) or (3,) (pan, tilt, depth), got " + shape_str(a));
+  check_finite(a, "q");
+  return a;
+}
+
 /// A finite array of shape (n,), else ValueError naming it.
 darray vec(const py::handle& obj, py::ssize_t n, const char* what) {
   darray a = to_darray(obj, what);
@@ -111,18 +120,18 @@ void wrap_head(py::module_& m) {
       .def_property_readonly("home_center", [](const StereoHead& h) { return v3(h.home_center()); })
       .def_property_readonly("chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.chain()); })
       .def_property_readonly("fixation_chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.fixation_chain()); })
-      .def("rig", [](const StereoHead& h, const py::object& q) { return h.rig(vec(q, 2, "q").data()); }, py::arg("q"))
+      .def("rig", [](const StereoHead& h, const py::object& q) { return h.rig(head_q(q).data()); }, py::arg("q"))
       .def("head_frame", [](const StereoHead& h, const py::object& q) {
             Eigen::Matrix3d R;
             Eigen::Vector3d o;
-            h.head_frame(vec(q, 2, "q").data(), R, o);
+            h.head_frame(head_q(q).data(), R, o);
             return py::make_tuple(R, v3(o));
           }, py::arg("q"))
       .def("fixation_point", [](const StereoHead& h, const py::object& q, double d) {
             return v3(h.fixation_point(vec(q, 2, "q").data(), d));
           }, py::arg("q"), py::arg("depth"))
       .def("visual_jacobian", [](const StereoHead& h, const py::object& q, const py::object& x) {
-            return Eigen::Matrix<double, 4, 2, Eigen::RowMajor>(h.visual_jacobian(vec(q, 2, "q").data(), vec3(x, "point")));
+            return Eigen::Matrix<double, 4, 2, Eigen::RowMajor>(h.visual_jacobian(head_q(q).data(), vec3(x, "point")));
           }, py::arg("q"), py::arg("point"))
       .def("fixation_jacobian", [](const StereoHead& h, const py::object& q) {
             Eigen::Vector3d xp;
@@ -196,20 +205,28 @@ void wrap_controllers(py::module_& m) {
       .def("step", [](const IbvsController& c, const py::object& q, const py::object& uvl, const py::object& uvr,
                       const py::object& uvdl, const py::object& uvdr, const py::object& depth, double dt) {
             darray qa = vec(q, 2, "q");
-            darray dl = vec(uvdl, 2, "uv_desired_left"), dr = vec(uvdr, 2, "uv_desired_right");
             darray d = vec(depth, 2, "depth");
-            darray l, r;
+            darray l, r, dl, dr;
             if (!uvl.is_none()) l = vec(uvl, 2, "uv_left");
             if (!uvr.is_none()) r = vec(uvr, 2, "uv_right");
+            if (!uvdl.is_none()) dl = vec(uvdl, 2, "uv_desired_left");
+            if (!uvdr.is_none()) dr = vec(uvdr, 2, "uv_desired_right");
             const IbvsResult res = c.step(qa.data(), uvl.is_none() ? nullptr : l.data(),
-                                          uvr.is_none() ? nullptr : r.data(), dl.data(), dr.data(), d.data(), dt);
+                                          uvr.is_none() ? nullptr : r.data(), uvdl.is_none() ? nullptr : dl.data(),
+                                          uvdr.is_none() ? nullptr : dr.data(), d.data(), dt);
             py::array_t<double> rates(2), err(4);
             rates.mutable_at(0) = res.rates[0], rates.mutable_at(1) = res.rates[1];
             for (int i = 0; i < 4; ++i) err.mutable_at(i) = res.error[i];
             return py::make_tuple(rates, err, to_string(res.status), res.cameras, res.singularity, res.damping,
                                   res.saturated, res.limited);
           }, py::arg("q"), py::arg("uv_left"), py::arg("uv_right"), py::arg("uv_desired_left"),
-          py::arg("uv_desired_right"), py::arg("depth"), py::arg("dt"));
+          py::arg("uv_desired_right"), py::arg("depth"), py::arg("dt"))
+      .def("desired_features", [](const IbvsController& c, double depth) {
+            if (!std::isfinite(depth) || !(depth > 0)) throw std::invalid_argument("depth: expected a finite depth > 0");
+            py::array_t<double> l(2), r(2);
+            c.desired_features(depth, l.mutable_data(), r.mutable_data());
+            return py::make_tuple(l, r);
+          }, py::arg("depth"));
 
   py::class_<FixationLoop>(m, "FixationLoopCore", "Compiled core of cgakin.control.FixationLoop.")
       .def(py::init([](const PanTiltController& c, int n, double threshold, double min_mass, bool reset_on_motion) {

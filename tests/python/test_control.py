@@ -477,3 +477,23 @@ def test_fixation_loop_on_rendered_frames():
     assert el < 1.0 and er < 1.0
     assert np.linalg.norm(track["target"] - ball) < 0.02 * (el + er) + 0.005
     assert np.array_equal(r.rates, ctl.step(q, track["target"], 0.02).rates)
+
+
+def test_head_accepts_the_three_dof_state_and_desired_features(rng):
+    head = _head()
+    ib = C.IbvsController(head)
+    for _ in range(10):
+        q = np.r_[rng.uniform([-3, -1.4], [3, 1.4]), rng.uniform(0.3, 3)]
+        assert np.array_equal(head.rig(q).left.P, head.rig(q[:2]).left.P)
+        x = head.fixation_point(q)
+        assert np.allclose(x, head.fixation_point(q[:2], q[2]))
+        assert head.axis_depth(q, x) == pytest.approx(q[2], abs=1e-14)
+        assert np.array_equal(head.visual_jacobian(q, x + 0.1), head.visual_jacobian(q[:2], x + 0.1))
+        # the default s*: the fixation point's pixels in both cameras (projected by the vision layer)
+        dl, dr = ib.desired_features(q[2])
+        rig = head.rig(q)
+        assert np.allclose(dl, rig.left.project(x), atol=1e-9) and np.allclose(dr, rig.right.project(x), atol=1e-9)
+    with pytest.raises(ValueError):
+        head.fixation_point([0.1, 0.2])  # no depth
+    with pytest.raises(ValueError):
+        head.rig([0.1, 0.2, 0.3, 0.4])

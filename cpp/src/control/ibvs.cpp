@@ -71,6 +71,14 @@ void IbvsController::feature_jacobian(const double q[2], int camera, const doubl
   }
 }
 
+void IbvsController::desired_features(double depth, double uvd_left[2], double uvd_right[2]) const noexcept {
+  // The point o + depth z seen from the centres o -+ (b/2) x: camera coordinates (+-b/2, 0, depth).
+  const cv::Matx33d& K = head_.camera().K();
+  const double du = K(0, 0) * 0.5 * head_.baseline() / depth;
+  uvd_left[0] = K(0, 2) + du, uvd_left[1] = K(1, 2);
+  uvd_right[0] = K(0, 2) - du, uvd_right[1] = K(1, 2);
+}
+
 IbvsResult IbvsController::step(const double q[2], const double* uv_left, const double* uv_right,
                                 const double uvd_left[2], const double uvd_right[2], const double depth[2],
                                 double dt) const {
@@ -81,11 +89,15 @@ IbvsResult IbvsController::step(const double q[2], const double* uv_left, const 
   finite(q, 2, "q");
   if (uv_left) finite(uv_left, 2, "uv_left");
   if (uv_right) finite(uv_right, 2, "uv_right");
-  finite(uvd_left, 2, "uv_desired_left");
-  finite(uvd_right, 2, "uv_desired_right");
+  if (uvd_left) finite(uvd_left, 2, "uv_desired_left");
+  if (uvd_right) finite(uvd_right, 2, "uv_desired_right");
   finite(depth, 2, "depth");
   if (!(depth[0] > 0) || !(depth[1] > 0))
     throw std::invalid_argument("IbvsController.step: depth must be > 0 in both cameras");
+  double dl[2], dr[2];
+  desired_features(0.5 * (depth[0] + depth[1]), dl, dr);
+  if (!uvd_left) uvd_left = dl;
+  if (!uvd_right) uvd_right = dr;
   if (!std::isfinite(dt) || !(dt > 0)) throw std::invalid_argument("IbvsController.step: dt must be finite and > 0");
   IbvsResult r;
   const double* uv[2] = {uv_left, uv_right};

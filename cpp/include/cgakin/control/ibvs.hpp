@@ -62,8 +62,14 @@ class IbvsController {
   /// columns pan, tilt).  q, uv unchecked.
   void feature_jacobian(const double q[2], int camera, const double uv[2], double Z, double LJ[4]) const noexcept;
 
+  /// The default desired features: the (distortion-free) pixels of the fixation
+  /// point at `depth` on the optical axis, (cx +- fx b / (2 depth), cy) in the
+  /// left / right camera, whatever q.
+  void desired_features(double depth, double uvd_left[2], double uvd_right[2]) const noexcept;
+
   /// One step at q = (pan, tilt): uv_left / uv_right the measured pixels (nullptr:
-  /// not seen), uvd_* the desired pixels, depth[2] the point's depth in each
+  /// not seen), uvd_* the desired pixels (nullptr: desired_features at the mean
+  /// of the two depths), depth[2] the point's depth in each
   /// camera, dt the step (for the joint limits).  Throws std::invalid_argument
   /// for non-finite input, depth <= 0 or dt <= 0.
   [[nodiscard]] IbvsResult step(const double q[2], const double* uv_left, const double* uv_right,
