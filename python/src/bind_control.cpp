@@ -141,7 +141,7 @@ void wrap_head(py::module_& m) {
           }, py::arg("q"));
 }
 
-void wrap_controllers(py::module_& m) {
+void wrap_pan_tilt_controller(py::module_& m) {
   py::class_<PanTiltController>(m, "PanTiltControllerCore", "Compiled core of cgakin.control.PanTiltController.")
       .def(py::init([](const StereoHead& head, double gain, const py::object& max_rate, double damping,
                        double threshold, double min_depth, double max_depth) {
@@ -177,7 +177,9 @@ void wrap_controllers(py::module_& m) {
                                                     : c.step2(q.data(), has ? &t : nullptr, dt);
             return control_tuple(r);
           }, py::arg("q"), py::arg("target"), py::arg("dt"));
+}
 
+void wrap_ibvs_and_loop(py::module_& m) {
   py::class_<IbvsController>(m, "IbvsControllerCore", "Compiled core of cgakin.control.IbvsController.")
       .def(py::init([](const StereoHead& head, double gain, const py::object& max_rate, double damping, double threshold) {
              IbvsOptions o;
@@ -252,7 +254,7 @@ void wrap_controllers(py::module_& m) {
           }, py::arg("left"), py::arg("right"), py::arg("q"), py::arg("dt"));
 }
 
-void wrap_functions(py::module_& m) {
+void wrap_visual_jacobian(py::module_& m) {
   m.def("camera_lines", [](const Camera& c) { auto L = camera_lines(c); return py::make_tuple(L[0], L[1]); },
         py::arg("camera"), "(L_x, L_y) = (pi1 ^ pi3, pi2 ^ pi3) (eqs 109-110).");
   m.def("image_velocity", [](const Camera& c, const Multivector& X, const Multivector& Xd) {
@@ -290,12 +292,16 @@ void wrap_functions(py::module_& m) {
         point_interaction_matrix(x, y, Z, L);
         return rowmajor(L, 2, 6);
       }, py::arg("x"), py::arg("y"), py::arg("Z"));
+}
+
+Eigen::Vector3d column(const darray& a, int j) { return {a.at(0, j), a.at(1, j), a.at(2, j)}; }
+
+void wrap_solves(py::module_& m) {
   m.def("wedge_solve3", [](const py::object& J, const py::object& V) {
         darray a = checked(J, "J");
         if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3)
           throw std::invalid_argument("J: expected shape (3,3), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1)),
-            j3(a.at(0, 2), a.at(1, 2), a.at(2, 2));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1), j3 = column(a, 2);
         const double det = wedge(j1, j2, j3);
         if (det == 0.0) throw std::invalid_argument("wedge_solve3: j1 ^ j2 ^ j3 = 0 (singular J)");
         return v3(cramer_solve(j1, j2, j3, vec3(V, "V"), det));
@@ -304,7 +310,7 @@ void wrap_functions(py::module_& m) {
         darray a = checked(J, "J");
         if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 2)
           throw std::invalid_argument("J: expected shape (3,2), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1);
         if (wedge(j1, j2).norm2() == 0.0) throw std::invalid_argument("wedge_pinv2: j1 ^ j2 = 0");
         Eigen::Vector3d r1, r2;
         pinv2_rows(j1, j2, r1, r2);
@@ -317,7 +323,7 @@ void wrap_functions(py::module_& m) {
         darray a = checked(J, "J");
         if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 2)
           throw std::invalid_argument("J: expected shape (3,2), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1);
         if (wedge(j1, j2).norm2() == 0.0) throw std::invalid_argument("wedge_pinv2_apply: j1 ^ j2 = 0");
         const Eigen::Vector2d u = pinv2_apply(j1, j2, vec3(V, "V"));
         py::array_t<double> out(2);
@@ -329,10 +335,10 @@ void wrap_functions(py::module_& m) {
         const Eigen::Vector3d Vv = vec3(V, "V");
         if (a.ndim() != 2 || a.shape(0) != 3 || (a.shape(1) != 3 && a.shape(1) != 2))
           throw std::invalid_argument("J: expected shape (3,3) or (3,2), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1);
         double h, lambda;
         if (a.shape(1) == 3) {
-          const Eigen::Vector3d j3(a.at(0, 2), a.at(1, 2), a.at(2, 2));
+          const Eigen::Vector3d j3 = column(a, 2);
           const Eigen::Vector3d U = damped_solve3(j1, j2, j3, Vv, lambda_max, h0, h, lambda);
           return py::tuple(py::make_tuple(v3(U), h, lambda));
         }
@@ -349,6 +355,8 @@ void wrap_functions(py::module_& m) {
 void wrap_control(py::module_& parent) {
   py::module_ m = parent.def_submodule("control", "Visual control: the visual Jacobian, the pan-tilt controller, IBVS.");
   wrap_head(m);
-  wrap_controllers(m);
-  wrap_functions(m);
+  wrap_pan_tilt_controller(m);
+  wrap_ibvs_and_loop(m);
+  wrap_visual_jacobian(m);
+  wrap_solves(m);
 }

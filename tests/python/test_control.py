@@ -6,6 +6,8 @@ import pickle
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, strategies as st
+from hypothesis.extra.numpy import arrays
 from scipy.integrate import solve_ivp
 
 import cgakin
@@ -497,3 +499,19 @@ def test_head_accepts_the_three_dof_state_and_desired_features(rng):
         head.fixation_point([0.1, 0.2])  # no depth
     with pytest.raises(ValueError):
         head.rig([0.1, 0.2, 0.3, 0.4])
+
+
+@given(arrays(np.float64, (3, 3), elements=st.floats(-1, 1)), arrays(np.float64, (3,), elements=st.floats(-1, 1)))
+def test_wedge_solve_property(J, V):
+    """Cramer's rule in wedges (137) against numpy on arbitrary matrices with condition < 1e3."""
+    s = np.linalg.svd(J, compute_uv=False)
+    assume(s[-1] > 1e-3 * s[0])
+    ref = np.linalg.solve(J, V)
+    assert np.linalg.norm(C.wedge_solve3(J, V) - ref) <= 1e-12 * max(np.linalg.norm(ref), 1e-300) * s[0] / s[-1]
+
+
+def test_wedge_solve_singular_raises():
+    with pytest.raises(ValueError, match="singular"):
+        C.wedge_solve3(np.array([[1.0, 2, 3], [2, 4, 6], [0, 0, 1]]).T, [1, 2, 3])
+    with pytest.raises(ValueError):
+        C.wedge_pinv2(np.array([[1.0, 2], [2, 4], [3, 6]]))
