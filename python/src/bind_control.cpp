@@ -33,6 +33,15 @@ darray checked(const py::handle& obj, const char* what) {
   return a;
 }
 
+/// q of the head: (2,) = (pan, tilt) or (3,) = (pan, tilt, depth) (the depth is not used).
+darray head_q(const py::handle& obj) {
+  darray a = to_darray(obj, "q");
+  if (a.ndim() != 1 || (a.shape(0) != 2 && a.shape(0) != 3))
+    throw std::invalid_argument("q: expected shape (2,) (pan, tilt) or (3,) (pan, tilt, depth), got " + shape_str(a));
+  check_finite(a, "q");
+  return a;
+}
+
 /// A finite array of shape (n,), else ValueError naming it.
 darray vec(const py::handle& obj, py::ssize_t n, const char* what) {
   darray a = to_darray(obj, what);
@@ -111,18 +120,18 @@ void wrap_head(py::module_& m) {
       .def_property_readonly("home_center", [](const StereoHead& h) { return v3(h.home_center()); })
       .def_property_readonly("chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.chain()); })
       .def_property_readonly("fixation_chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.fixation_chain()); })
-      .def("rig", [](const StereoHead& h, const py::object& q) { return h.rig(vec(q, 2, "q").data()); }, py::arg("q"))
+      .def("rig", [](const StereoHead& h, const py::object& q) { return h.rig(head_q(q).data()); }, py::arg("q"))
       .def("head_frame", [](const StereoHead& h, const py::object& q) {
             Eigen::Matrix3d R;
             Eigen::Vector3d o;
-            h.head_frame(vec(q, 2, "q").data(), R, o);
+            h.head_frame(head_q(q).data(), R, o);
             return py::make_tuple(R, v3(o));
           }, py::arg("q"))
       .def("fixation_point", [](const StereoHead& h, const py::object& q, double d) {
             return v3(h.fixation_point(vec(q, 2, "q").data(), d));
           }, py::arg("q"), py::arg("depth"))
       .def("visual_jacobian", [](const StereoHead& h, const py::object& q, const py::object& x) {
-            return Eigen::Matrix<double, 4, 2, Eigen::RowMajor>(h.visual_jacobian(vec(q, 2, "q").data(), vec3(x, "point")));
+            return Eigen::Matrix<double, 4, 2, Eigen::RowMajor>(h.visual_jacobian(head_q(q).data(), vec3(x, "point")));
           }, py::arg("q"), py::arg("point"))
       .def("fixation_jacobian", [](const StereoHead& h, const py::object& q) {
             Eigen::Vector3d xp;
@@ -132,7 +141,7 @@ void wrap_head(py::module_& m) {
           }, py::arg("q"));
 }
 
-void wrap_controllers(py::module_& m) {
+void wrap_pan_tilt_controller(py::module_& m) {
   py::class_<PanTiltController>(m, "PanTiltControllerCore", "Compiled core of cgakin.control.PanTiltController.")
       .def(py::init([](const StereoHead& head, double gain, const py::object& max_rate, double damping,
                        double threshold, double min_depth, double max_depth) {
@@ -168,7 +177,9 @@ void wrap_controllers(py::module_& m) {
                                                     : c.step2(q.data(), has ? &t : nullptr, dt);
             return control_tuple(r);
           }, py::arg("q"), py::arg("target"), py::arg("dt"));
+}
 
+void wrap_ibvs_and_loop(py::module_& m) {
   py::class_<IbvsController>(m, "IbvsControllerCore", "Compiled core of cgakin.control.IbvsController.")
       .def(py::init([](const StereoHead& head, double gain, const py::object& max_rate, double damping, double threshold) {
              IbvsOptions o;
@@ -196,20 +207,28 @@ void wrap_controllers(py::module_& m) {
       .def("step", [](const IbvsController& c, const py::object& q, const py::object& uvl, const py::object& uvr,
                       const py::object& uvdl, const py::object& uvdr, const py::object& depth, double dt) {
             darray qa = vec(q, 2, "q");
-            darray dl = vec(uvdl, 2, "uv_desired_left"), dr = vec(uvdr, 2, "uv_desired_right");
             darray d = vec(depth, 2, "depth");
-            darray l, r;
+            darray l, r, dl, dr;
             if (!uvl.is_none()) l = vec(uvl, 2, "uv_left");
             if (!uvr.is_none()) r = vec(uvr, 2, "uv_right");
+            if (!uvdl.is_none()) dl = vec(uvdl, 2, "uv_desired_left");
+            if (!uvdr.is_none()) dr = vec(uvdr, 2, "uv_desired_right");
             const IbvsResult res = c.step(qa.data(), uvl.is_none() ? nullptr : l.data(),
-                                          uvr.is_none() ? nullptr : r.data(), dl.data(), dr.data(), d.data(), dt);
+                                          uvr.is_none() ? nullptr : r.data(), uvdl.is_none() ? nullptr : dl.data(),
+                                          uvdr.is_none() ? nullptr : dr.data(), d.data(), dt);
             py::array_t<double> rates(2), err(4);
             rates.mutable_at(0) = res.rates[0], rates.mutable_at(1) = res.rates[1];
             for (int i = 0; i < 4; ++i) err.mutable_at(i) = res.error[i];
             return py::make_tuple(rates, err, to_string(res.status), res.cameras, res.singularity, res.damping,
                                   res.saturated, res.limited);
           }, py::arg("q"), py::arg("uv_left"), py::arg("uv_right"), py::arg("uv_desired_left"),
-          py::arg("uv_desired_right"), py::arg("depth"), py::arg("dt"));
+          py::arg("uv_desired_right"), py::arg("depth"), py::arg("dt"))
+      .def("desired_features", [](const IbvsController& c, double depth) {
+            if (!std::isfinite(depth) || !(depth > 0)) throw std::invalid_argument("depth: expected a finite depth > 0");
+            py::array_t<double> l(2), r(2);
+            c.desired_features(depth, l.mutable_data(), r.mutable_data());
+            return py::make_tuple(l, r);
+          }, py::arg("depth"));
 
   py::class_<FixationLoop>(m, "FixationLoopCore", "Compiled core of cgakin.control.FixationLoop.")
       .def(py::init([](const PanTiltController& c, int n, double threshold, double min_mass, bool reset_on_motion) {
@@ -235,7 +254,7 @@ void wrap_controllers(py::module_& m) {
           }, py::arg("left"), py::arg("right"), py::arg("q"), py::arg("dt"));
 }
 
-void wrap_functions(py::module_& m) {
+void wrap_visual_jacobian(py::module_& m) {
   m.def("camera_lines", [](const Camera& c) { auto L = camera_lines(c); return py::make_tuple(L[0], L[1]); },
         py::arg("camera"), "(L_x, L_y) = (pi1 ^ pi3, pi2 ^ pi3) (eqs 109-110).");
   m.def("image_velocity", [](const Camera& c, const Multivector& X, const Multivector& Xd) {
@@ -273,12 +292,16 @@ void wrap_functions(py::module_& m) {
         point_interaction_matrix(x, y, Z, L);
         return rowmajor(L, 2, 6);
       }, py::arg("x"), py::arg("y"), py::arg("Z"));
+}
+
+Eigen::Vector3d column(const darray& a, int j) { return {a.at(0, j), a.at(1, j), a.at(2, j)}; }
+
+void wrap_solves(py::module_& m) {
   m.def("wedge_solve3", [](const py::object& J, const py::object& V) {
         darray a = checked(J, "J");
         if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3)
           throw std::invalid_argument("J: expected shape (3,3), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1)),
-            j3(a.at(0, 2), a.at(1, 2), a.at(2, 2));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1), j3 = column(a, 2);
         const double det = wedge(j1, j2, j3);
         if (det == 0.0) throw std::invalid_argument("wedge_solve3: j1 ^ j2 ^ j3 = 0 (singular J)");
         return v3(cramer_solve(j1, j2, j3, vec3(V, "V"), det));
@@ -287,7 +310,7 @@ void wrap_functions(py::module_& m) {
         darray a = checked(J, "J");
         if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 2)
           throw std::invalid_argument("J: expected shape (3,2), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1);
         if (wedge(j1, j2).norm2() == 0.0) throw std::invalid_argument("wedge_pinv2: j1 ^ j2 = 0");
         Eigen::Vector3d r1, r2;
         pinv2_rows(j1, j2, r1, r2);
@@ -300,7 +323,7 @@ void wrap_functions(py::module_& m) {
         darray a = checked(J, "J");
         if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 2)
           throw std::invalid_argument("J: expected shape (3,2), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1);
         if (wedge(j1, j2).norm2() == 0.0) throw std::invalid_argument("wedge_pinv2_apply: j1 ^ j2 = 0");
         const Eigen::Vector2d u = pinv2_apply(j1, j2, vec3(V, "V"));
         py::array_t<double> out(2);
@@ -312,10 +335,10 @@ void wrap_functions(py::module_& m) {
         const Eigen::Vector3d Vv = vec3(V, "V");
         if (a.ndim() != 2 || a.shape(0) != 3 || (a.shape(1) != 3 && a.shape(1) != 2))
           throw std::invalid_argument("J: expected shape (3,3) or (3,2), got " + shape_str(a));
-        const Eigen::Vector3d j1(a.at(0, 0), a.at(1, 0), a.at(2, 0)), j2(a.at(0, 1), a.at(1, 1), a.at(2, 1));
+        const Eigen::Vector3d j1 = column(a, 0), j2 = column(a, 1);
         double h, lambda;
         if (a.shape(1) == 3) {
-          const Eigen::Vector3d j3(a.at(0, 2), a.at(1, 2), a.at(2, 2));
+          const Eigen::Vector3d j3 = column(a, 2);
           const Eigen::Vector3d U = damped_solve3(j1, j2, j3, Vv, lambda_max, h0, h, lambda);
           return py::tuple(py::make_tuple(v3(U), h, lambda));
         }
@@ -332,6 +355,8 @@ void wrap_functions(py::module_& m) {
 void wrap_control(py::module_& parent) {
   py::module_ m = parent.def_submodule("control", "Visual control: the visual Jacobian, the pan-tilt controller, IBVS.");
   wrap_head(m);
-  wrap_controllers(m);
-  wrap_functions(m);
+  wrap_pan_tilt_controller(m);
+  wrap_ibvs_and_loop(m);
+  wrap_visual_jacobian(m);
+  wrap_solves(m);
 }
