@@ -6,6 +6,8 @@ import pickle
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, strategies as st
+from hypothesis.extra.numpy import arrays
 from scipy.integrate import solve_ivp
 
 import cgakin
@@ -477,3 +479,39 @@ def test_fixation_loop_on_rendered_frames():
     assert el < 1.0 and er < 1.0
     assert np.linalg.norm(track["target"] - ball) < 0.02 * (el + er) + 0.005
     assert np.array_equal(r.rates, ctl.step(q, track["target"], 0.02).rates)
+
+
+def test_head_accepts_the_three_dof_state_and_desired_features(rng):
+    head = _head()
+    ib = C.IbvsController(head)
+    for _ in range(10):
+        q = np.r_[rng.uniform([-3, -1.4], [3, 1.4]), rng.uniform(0.3, 3)]
+        assert np.array_equal(head.rig(q).left.P, head.rig(q[:2]).left.P)
+        x = head.fixation_point(q)
+        assert np.allclose(x, head.fixation_point(q[:2], q[2]))
+        assert head.axis_depth(q, x) == pytest.approx(q[2], abs=1e-14)
+        assert np.array_equal(head.visual_jacobian(q, x + 0.1), head.visual_jacobian(q[:2], x + 0.1))
+        # the default s*: the fixation point's pixels in both cameras (projected by the vision layer)
+        dl, dr = ib.desired_features(q[2])
+        rig = head.rig(q)
+        assert np.allclose(dl, rig.left.project(x), atol=1e-9) and np.allclose(dr, rig.right.project(x), atol=1e-9)
+    with pytest.raises(ValueError):
+        head.fixation_point([0.1, 0.2])  # no depth
+    with pytest.raises(ValueError):
+        head.rig([0.1, 0.2, 0.3, 0.4])
+
+
+@given(arrays(np.float64, (3, 3), elements=st.floats(-1, 1)), arrays(np.float64, (3,), elements=st.floats(-1, 1)))
+def test_wedge_solve_property(J, V):
+    """Cramer's rule in wedges (137) against numpy on arbitrary matrices with condition < 1e3."""
+    s = np.linalg.svd(J, compute_uv=False)
+    assume(s[-1] > 1e-3 * s[0])
+    ref = np.linalg.solve(J, V)
+    assert np.linalg.norm(C.wedge_solve3(J, V) - ref) <= 1e-12 * max(np.linalg.norm(ref), 1e-300) * s[0] / s[-1]
+
+
+def test_wedge_solve_singular_raises():
+    with pytest.raises(ValueError, match="singular"):
+        C.wedge_solve3(np.array([[1.0, 2, 3], [2, 4, 6], [0, 0, 1]]).T, [1, 2, 3])
+    with pytest.raises(ValueError):
+        C.wedge_pinv2(np.array([[1.0, 2], [2, 4], [3, 6]]))
