@@ -293,6 +293,27 @@ TEST(ControlPanTilt, NoTargetHoldsAndBadInputThrows) {
   EXPECT_THROW(PanTiltController(StereoHead(), bad), std::invalid_argument);
 }
 
+TEST(ControlPanTilt, TheLawIsTheSameInMetresAndMillimetres) {
+  // Scaling every length by 1000 (head, depth state, target; damping defaults follow the head's
+  // size) leaves the pan and tilt rates and the status unchanged and scales the depth rate.
+  const StereoHead m(PanTilt(0.3, 0.05), 0.12), mm(PanTilt(300, 50), 120);
+  PanTiltControllerOptions om, omm;
+  om.max_rate = omm.max_rate = {2.0, 2.0, std::numeric_limits<double>::infinity()};
+  const PanTiltController cm(m, om), cmm(mm, omm);
+  for (int it = 0; it < 300; ++it) {
+    const double q[3] = {uniform(-3, 3), uniform(-1.55, 1.55), uniform(0.3, 2)};
+    const double qmm[3] = {q[0], q[1], 1000 * q[2]};
+    const Eigen::Vector3d t = m.fixation_point(q, q[2]) + rand3(0.4);
+    const Eigen::Vector3d tmm = 1000 * t;
+    const ControlResult a = cm.step(q, &t, 0.01), b = cmm.step(qmm, &tmm, 0.01);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_NEAR(a.rates[0], b.rates[0], 1e-9 * (1 + std::abs(a.rates[0])));
+    EXPECT_NEAR(a.rates[1], b.rates[1], 1e-9 * (1 + std::abs(a.rates[1])));
+    EXPECT_NEAR(1000 * a.rates[2], b.rates[2], 1e-6 * (1 + std::abs(b.rates[2])));
+    EXPECT_NEAR(1000 * a.damping, b.damping, 1e-9 * (1 + b.damping));
+  }
+}
+
 TEST(ControlPanTilt, EulerLoopConvergesFromSeveralStarts) {
   // Joint-space Euler q += U dt on a constant target: |e| below 1e-9 of its start in a
   // number of steps (1 - k dt)^n predicts to within a factor 2, from 50 starts.
