@@ -52,7 +52,8 @@ ARM_ACTUATION = Actuation(kv=8.0, max_rate=2.0, max_force=6.0)
 HEAD_ACTUATION = Actuation(kv=1.5, max_rate=4.0, max_force=1.5, armature=0.005, damping=0.005)
 
 
-def _el(parent, tag, **attrs):
+def element(parent, tag, **attrs):
+    """Append an MJCF element; numeric attribute values are written exactly (:func:`.frames.num`)."""
     e = ET.SubElement(parent, tag)
     for k, v in attrs.items():
         e.set(k, v if isinstance(v, str) else num(v))
@@ -107,7 +108,7 @@ def add_chain(worldbody, actuator_el, chain, prefix, world_from_base, link_geoms
     Returns (the tool body element, RobotInfo).
     """
     world_from_base = check_pose(world_from_base, "world_from_base")
-    base = _el(worldbody, "body", name=f"{prefix}base", pos=world_from_base[:3, 3],
+    base = element(worldbody, "body", name=f"{prefix}base", pos=world_from_base[:3, 3],
                quat=quat_from_matrix(world_from_base[:3, :3]))
     axes = _joint_axes(chain)
     anchors = chain_anchors(chain)
@@ -117,28 +118,28 @@ def add_chain(worldbody, actuator_el, chain, prefix, world_from_base, link_geoms
     joints, acts = [], []
     for j, ((d, _), a) in enumerate(zip(axes, anchors)):
         # gravcomp: the servos carry a gravity model, so a zero rate command holds the pose
-        body = _el(parent, "body", name=f"{prefix}{names[j]}_link", pos=a - origin, gravcomp=[1.0])
+        body = element(parent, "body", name=f"{prefix}{names[j]}_link", pos=a - origin, gravcomp=[1.0])
         jn = f"{prefix}{names[j]}"
         attrs = dict(name=jn, type="hinge", pos=[0.0, 0.0, 0.0], axis=d, armature=[actuation.armature],
                      damping=[actuation.damping])
         if np.isfinite(lower[j]) and np.isfinite(upper[j]):
             attrs.update(limited="true", range=[lower[j], upper[j]])
-        _el(body, "joint", **attrs)
+        element(body, "joint", **attrs)
         for g in link_geoms[j]:
             _add_geom(body, g, a)
-        _el(actuator_el, "velocity", name=f"{jn}_servo", joint=jn, kv=[actuation.kv], ctrllimited="true",
+        element(actuator_el, "velocity", name=f"{jn}_servo", joint=jn, kv=[actuation.kv], ctrllimited="true",
             ctrlrange=[-actuation.max_rate, actuation.max_rate], forcelimited="true",
             forcerange=[-actuation.max_force, actuation.max_force])
         joints.append(jn)
         acts.append(f"{jn}_servo")
         parent, origin = body, a
     tip = np.asarray(chain.home_pose, float)
-    tool = _el(parent, "body", name=f"{prefix}{tool_name}", pos=tip[:3, 3] - origin, quat=quat_from_matrix(tip[:3, :3]),
+    tool = element(parent, "body", name=f"{prefix}{tool_name}", pos=tip[:3, 3] - origin, quat=quat_from_matrix(tip[:3, :3]),
                gravcomp=[1.0])
     # tool geoms are given in the tool frame
     for g in tool_geoms:
         _add_geom(tool, g, np.zeros(3))
-    _el(tool, "site", name=f"{prefix}{tool_name}_site", pos=[0.0, 0.0, 0.0], size=[0.004], rgba=[1, 0, 0, 0.0])
+    element(tool, "site", name=f"{prefix}{tool_name}_site", pos=[0.0, 0.0, 0.0], size=[0.004], rgba=[1, 0, 0, 0.0])
     return tool, RobotInfo(prefix, joints, acts, f"{prefix}{tool_name}", world_from_base)
 
 
@@ -151,7 +152,7 @@ def _add_geom(body, g, origin):
         g["pos"] = np.asarray(g["pos"], float) - origin
     g.setdefault("contype", "0")
     g.setdefault("conaffinity", "0")
-    _el(body, "geom", **g)
+    element(body, "geom", **g)
 
 
 def arm5_link_geoms(arm, radius=0.018):
@@ -214,7 +215,7 @@ def head_cameras(tool, camera, baseline, prefix):
     names = []
     for side, s in (("left", -1.0), ("right", 1.0)):
         n = f"{prefix}{side}"
-        _el(tool, "camera", name=n, pos=[s * baseline / 2, 0.0, 0.0], quat=MJ_CAMERA_IN_CV_FRAME_QUAT,
+        element(tool, "camera", name=n, pos=[s * baseline / 2, 0.0, 0.0], quat=MJ_CAMERA_IN_CV_FRAME_QUAT,
             **mjcf_camera_attributes(camera))
         names.append(n)
     return names

@@ -32,7 +32,7 @@ from . import mjcf
 from .cameras import check_renderable
 from .frames import GRAVITY, PLANE_UP_QUAT, check_pose, pose
 
-_el = mjcf._el
+element = mjcf.element
 
 
 def default_camera(image_size=(640, 480), f=600.0) -> Camera:
@@ -103,31 +103,31 @@ def chessboard_texture(board=(9, 6), px_per_square=48, margin=1):
 
 
 def _assets(root, cfg):
-    asset = _el(root, "asset")
-    _el(asset, "texture", name="floor_tex", type="2d", builtin="checker", width="256", height="256",
+    asset = element(root, "asset")
+    element(asset, "texture", name="floor_tex", type="2d", builtin="checker", width="256", height="256",
         rgb1=[0.28, 0.28, 0.28], rgb2=[0.36, 0.36, 0.36])
-    _el(asset, "material", name="floor", texture="floor_tex", texrepeat=[8.0, 8.0], reflectance=[0.0])
-    _el(asset, "texture", name="wall_tex", type="2d", builtin="checker", width="256", height="256",
+    element(asset, "material", name="floor", texture="floor_tex", texrepeat=[8.0, 8.0], reflectance=[0.0])
+    element(asset, "texture", name="wall_tex", type="2d", builtin="checker", width="256", height="256",
         rgb1=[0.30, 0.32, 0.34], rgb2=[0.40, 0.42, 0.44])
-    _el(asset, "material", name="wall", texture="wall_tex", texrepeat=[6.0, 4.0])
+    element(asset, "material", name="wall", texture="wall_tex", texrepeat=[6.0, 4.0])
     # the box's light squares stay below the level of the bright target (grey ~170 lit,
     # against the tracker's 195 of cgakin.sim.loop.TRACKER_LEVEL), the dark ones are black
-    _el(asset, "texture", name="box_tex", type="cube", builtin="checker", width="128", height="128",
+    element(asset, "texture", name="box_tex", type="cube", builtin="checker", width="128", height="128",
         rgb1=[0.55, 0.55, 0.55], rgb2=[0.0, 0.0, 0.0])
-    _el(asset, "material", name="box", texture="box_tex", specular=[0.1])
-    _el(asset, "material", name="robot", rgba=[0.75, 0.55, 0.2, 1.0], specular=[0.2])
-    _el(asset, "material", name="robot_dark", rgba=[0.15, 0.15, 0.17, 1.0])
-    _el(asset, "material", name="camera_body", rgba=[0.05, 0.05, 0.05, 1.0])
-    _el(asset, "material", name="target", rgba=[1.0, 1.0, 1.0, 1.0], emission=[0.7])
+    element(asset, "material", name="box", texture="box_tex", specular=[0.1])
+    element(asset, "material", name="robot", rgba=[0.75, 0.55, 0.2, 1.0], specular=[0.2])
+    element(asset, "material", name="robot_dark", rgba=[0.15, 0.15, 0.17, 1.0])
+    element(asset, "material", name="camera_body", rgba=[0.05, 0.05, 0.05, 1.0])
+    element(asset, "material", name="target", rgba=[1.0, 1.0, 1.0, 1.0], emission=[0.7])
     if cfg.chessboard is not None:
         (cols, rows), square = cfg.chessboard
         img, (nx, ny) = chessboard_texture((cols, rows))
-        _el(asset, "texture", name="board_tex", type="2d", builtin="flat", width=str(img.shape[1]),
+        element(asset, "texture", name="board_tex", type="2d", builtin="flat", width=str(img.shape[1]),
             height=str(img.shape[0]), rgb1=[1.0, 1.0, 1.0])
-        _el(asset, "material", name="board", texture="board_tex", specular=[0.0], shininess=[0.0])
+        element(asset, "material", name="board", texture="board_tex", specular=[0.0], shininess=[0.0])
         w, h = nx * square, ny * square
         # A quad in the board's x-y plane, normal +z, texture corner (0,0) at (-w/2, +h/2).
-        _el(asset, "mesh", name="board_quad", inertia="shell",
+        element(asset, "mesh", name="board_quad", inertia="shell",
             vertex=[-w / 2, -h / 2, 0, w / 2, -h / 2, 0, w / 2, h / 2, 0, -w / 2, h / 2, 0],
             face="0 1 2 0 2 3", texcoord=[0, 1, 1, 1, 1, 0, 0, 0])
         return asset, (w, h), img
@@ -140,65 +140,62 @@ def build_xml(cfg: SceneConfig):
     if not np.isfinite(cfg.baseline) or cfg.baseline <= 0:
         raise ValueError(f"baseline: expected a positive length, got {cfg.baseline}")
     root = ET.Element("mujoco", model="cgakin_paper_setup")
-    _el(root, "compiler", angle="radian", inertiafromgeom="auto")
+    element(root, "compiler", angle="radian", inertiafromgeom="auto")
     s = float(cfg.scale)
     if not np.isfinite(s) or s <= 0:
         raise ValueError(f"scale: expected model units per metre > 0, got {cfg.scale}")
-    _el(root, "option", timestep=[cfg.timestep], gravity=GRAVITY * s, integrator="implicitfast")
+    element(root, "option", timestep=[cfg.timestep], gravity=GRAVITY * s, integrator="implicitfast")
     # near / far clipping of the cameras: 0.01 m .. 20 m (vis.map.znear/zfar scale stat.extent)
-    _el(root, "statistic", extent=[s], center=np.array([0.0, 0.3, 0.8]) * s)
-    vis = _el(root, "visual")
+    element(root, "statistic", extent=[s], center=np.array([0.0, 0.3, 0.8]) * s)
+    vis = element(root, "visual")
     W, H = cfg.camera.image_size
-    _el(vis, "global", offwidth=str(max(W, 640)), offheight=str(max(H, 480)))
-    _el(vis, "quality", offsamples=str(int(cfg.antialias)), numslices=str(int(cfg.tessellation[0])),
+    element(vis, "global", offwidth=str(max(W, 640)), offheight=str(max(H, 480)))
+    element(vis, "quality", offsamples=str(int(cfg.antialias)), numslices=str(int(cfg.tessellation[0])),
         numstacks=str(int(cfg.tessellation[1])))
-    _el(vis, "map", znear=[0.01], zfar=[20.0])
-    _el(vis, "headlight", ambient=[0.35, 0.35, 0.35], diffuse=[0.45, 0.45, 0.45], specular=[0.05, 0.05, 0.05])
+    element(vis, "map", znear=[0.01], zfar=[20.0])
+    element(vis, "headlight", ambient=[0.35, 0.35, 0.35], diffuse=[0.45, 0.45, 0.45], specular=[0.05, 0.05, 0.05])
     _, board_size, board_img = _assets(root, cfg)
-    world = _el(root, "worldbody")
-    _el(world, "light", name="sun", directional="true", pos=[0.0, 3.0 * s, 0.0], dir=[0.2, -1.0, 0.3],
+    world = element(root, "worldbody")
+    element(world, "light", name="sun", directional="true", pos=[0.0, 3.0 * s, 0.0], dir=[0.2, -1.0, 0.3],
         diffuse=[0.5, 0.5, 0.5], castshadow="false")
     # plane size[2]: the grid spacing MuJoCo draws the plane with (fewer quads render faster)
-    _el(world, "geom", name="floor", type="plane", size=np.array([3.0, 3.0, 0.25]) * s, quat=PLANE_UP_QUAT,
+    element(world, "geom", name="floor", type="plane", size=np.array([3.0, 3.0, 0.25]) * s, quat=PLANE_UP_QUAT,
         material="floor")
     if cfg.walls:
         # a wall behind the arm, facing the head (normal -z)
-        _el(world, "geom", name="wall_back", type="plane", size=np.array([3.0, 1.5, 0.25]) * s,
+        element(world, "geom", name="wall_back", type="plane", size=np.array([3.0, 1.5, 0.25]) * s,
             pos=np.array([0.0, 1.5, 2.2]) * s, quat=[0.0, 0.0, 1.0, 0.0], material="wall")
+    actuators = element(root, "actuator")
     head_tool, head_info = mjcf.add_chain(
-        world, _actuators(root), cfg.head.chain(), "head_", cfg.world_from_head,
+        world, actuators, cfg.head.chain(), "head_", cfg.world_from_head,
         mjcf.pan_tilt_link_geoms(cfg.head, cfg.baseline), mjcf.pan_tilt_tool_geoms(cfg.baseline),
         cfg.head_actuation, tool_name="camera")
     head_info.cameras = mjcf.head_cameras(head_tool, cfg.camera, cfg.baseline, "head_")
     arm_info = None
     if cfg.arm is not None:
-        arm_info = mjcf.add_chain(world, root.find("actuator"), cfg.arm.chain(), "arm_", cfg.world_from_arm,
+        arm_info = mjcf.add_chain(world, actuators, cfg.arm.chain(), "arm_", cfg.world_from_arm,
                                   mjcf.arm5_link_geoms(cfg.arm), mjcf.arm5_tool_geoms(cfg.arm),
                                   cfg.arm_actuation, tool_name="gripper")[1]
         T = check_pose(cfg.world_from_arm, "world_from_arm")
         bx, by, bz = cfg.box_in_arm
         local = np.array([bx, cfg.box_half if by is None else by, bz])
-        box = _el(world, "body", name="box", pos=T[:3, :3] @ local + T[:3, 3])
-        _el(box, "freejoint", name="box_free")
-        _el(box, "geom", name="box", type="box", size=[cfg.box_half] * 3, material="box", mass=[0.08])
+        box = element(world, "body", name="box", pos=T[:3, :3] @ local + T[:3, 3])
+        element(box, "freejoint", name="box_free")
+        element(box, "geom", name="box", type="box", size=[cfg.box_half] * 3, material="box", mass=[0.08])
     Th = check_pose(cfg.world_from_head, "world_from_head")
-    ball = _el(world, "body", name="target", mocap="true", pos=Th[:3, :3] @ np.asarray(cfg.ball_start) + Th[:3, 3])
-    _el(ball, "geom", name="target", type="sphere", size=[cfg.ball_radius], material="target",
+    ball = element(world, "body", name="target", mocap="true", pos=Th[:3, :3] @ np.asarray(cfg.ball_start) + Th[:3, 3])
+    element(ball, "geom", name="target", type="sphere", size=[cfg.ball_radius], material="target",
         contype="0", conaffinity="0")
     textures = {}
     if cfg.chessboard is not None:
-        board = _el(world, "body", name="board", mocap="true", pos=[0.0, -5.0, 0.0])  # parked below the floor
-        _el(board, "inertial", pos=[0.0, 0.0, 0.0], mass=[0.1], diaginertia=[1e-3, 1e-3, 1e-3])
-        _el(board, "geom", name="board", type="mesh", mesh="board_quad", material="board", contype="0",
+        board = element(world, "body", name="board", mocap="true", pos=[0.0, -5.0, 0.0])  # parked below the floor
+        element(board, "inertial", pos=[0.0, 0.0, 0.0], mass=[0.1], diaginertia=[1e-3, 1e-3, 1e-3])
+        element(board, "geom", name="board", type="mesh", mesh="board_quad", material="board", contype="0",
             conaffinity="0")
         textures["board_tex"] = board_img
     info = SceneInfo(cfg, head_info, arm_info, tuple(head_info.cameras), board_size)
     ET.indent(root)
     return ET.tostring(root, encoding="unicode"), info, textures
-
-
-def _actuators(root):
-    return _el(root, "actuator")
 
 
 def compile_scene(cfg: Optional[SceneConfig] = None):
