@@ -8,7 +8,7 @@ import numpy.typing
 import typing
 from . import vision
 from . import control
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -374,20 +374,32 @@ class Arm5Core:
     """
     Compiled core of cgakin.ik.Arm5 (use that class).
     """
-    def __init__(self, d0: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, d1: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, d3: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any, upper: typing.Any) -> None:
+    def __init__(self, d0: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, d1: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, d3: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any = None, upper: typing.Any = None) -> None:
         ...
+    def chain(self) -> Chain:
+        """
+        The arm as a kinematics Chain (same fk, line Jacobian of eqs 71-73).
+        """
     def entities(self, position: typing.Any, direction: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
         ...
     def fk(self, q: typing.Any) -> typing.Any:
         """
         Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).
         """
-    def ik_batch(self, poses: typing.Any, match_plane: bool = True, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.bool], numpy.typing.NDArray[numpy.bool], numpy.typing.NDArray[numpy.int32]]:
-        ...
+    def ik_batch(self, poses: typing.Any, match_plane: bool = True, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+        """
+        IK of N poses (N,4,4) in the 8 fixed slots of a pose target, GIL released: a dict of arrays.
+        """
     def ik_direction(self, position: typing.Any, direction: typing.Any, both_points: bool = True) -> tuple:
         ...
-    def ik_plane(self, position: typing.Any, normal: typing.Any, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
-        ...
+    def ik_direction_plane(self, position: typing.Any, direction: typing.Any, plane: typing.Any, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        A tool line with a gripper plane (normal (3,), or [n, d] (4,) of which only n is used).
+        """
+    def ik_plane(self, position: typing.Any, plane: typing.Any, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Position and gripper plane (normal (3,), or [n, d] (4,) of which only n is used), eqs 96-101.
+        """
     def ik_pose(self, pose: typing.Any, match_plane: bool = True, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
         ...
     def ik_position(self, position: typing.Any) -> tuple:
@@ -430,16 +442,24 @@ class PanTiltCore:
     """
     Compiled core of cgakin.ik.PanTilt (use that class).
     """
-    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any, upper: typing.Any) -> None:
+    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any = None, upper: typing.Any = None) -> None:
         ...
+    def chain(self) -> Chain:
+        """
+        The head as a kinematics Chain (same fk, line Jacobian of eqs 71-73).
+        """
     def entities(self, target: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
         ...
     def fk(self, q: typing.Any) -> typing.Any:
-        ...
+        """
+        Camera pose(s): q (2,) -> (4,4), or (N,2) -> (N,4,4).
+        """
     def ik(self, target: typing.Any) -> tuple:
         ...
-    def ik_batch(self, targets: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.bool], numpy.typing.NDArray[numpy.bool]]:
-        ...
+    def ik_batch(self, targets: typing.Any) -> dict:
+        """
+        IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.
+        """
     def joint_lines(self) -> list[Multivector]:
         """
         The pan and tilt axis lines at the home pose (IPNS line bivectors).
@@ -590,6 +610,14 @@ def point_plane_distance(x: typing.Any, plane: Multivector) -> float:
 def point_sphere_distance(x: typing.Any, sphere: Multivector) -> float:
     """
     Signed distance |x - c| - r from the surface of a real IPNS sphere.
+    """
+def reach_reasons() -> list[str]:
+    """
+    The reason texts, indexed by the reason codes of the batch forms.
+    """
+def reach_verdicts() -> list[str]:
+    """
+    The verdict names, indexed by the reach codes of the batch forms.
     """
 def reflection(plane: Multivector) -> Multivector:
     """
