@@ -33,24 +33,61 @@ find_package(OpenCVModules REQUIRED COMPONENTS core imgproc calib3d features2d i
 find_package(tinyxml2 REQUIRED CONFIG)
 
 # ---------------------------------------------------------------- library
-file(GLOB_RECURSE CGAKIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
-add_library(cgakin STATIC ${CGAKIN_SOURCES})
-add_library(cgakin::cgakin ALIAS cgakin)
-target_include_directories(cgakin PUBLIC
+# One static library per layer (docs/design.md section 1).  Each links only
+# the layers below it: algebra -> geometry -> kinematics -> ik -> vision ->
+# control.  numeric (Eigen only) is a leaf that the ik layer links.
+# Each layer's sources are compiled with CGAKIN_LAYER_LEVEL=<its level>; every
+# public header states its level with CGAKIN_LAYER (cgakin/algebra/layer.hpp),
+# so a source that includes a header of a higher layer does not compile.
+# `cgakin` (cgakin::cgakin) is the umbrella over all layers.
+add_library(cgakin_options INTERFACE)
+target_include_directories(cgakin_options INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>)
-target_link_libraries(cgakin PUBLIC Eigen3::Eigen ${OpenCVModules_LIBRARIES} PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(cgakin_options INTERFACE Eigen3::Eigen)
 if(CGAKIN_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native CGAKIN_HAS_MARCH_NATIVE)
   if(CGAKIN_HAS_MARCH_NATIVE)
-    target_compile_options(cgakin PUBLIC -march=native)
+    target_compile_options(cgakin_options INTERFACE -march=native)
     # The extension is linked with -flto: the link-time recompile needs the flag too.
-    target_link_options(cgakin PUBLIC -march=native)
+    target_link_options(cgakin_options INTERFACE -march=native)
   endif()
 endif()
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(cgakin PRIVATE -Wall -Wextra -Wpedantic)
-endif()
+
+# cgakin_layer(<name> <level> [deps...]): the target cgakin_<name> from
+# cpp/src/<name>/*.cpp, or an INTERFACE target while the folder has no sources.
+function(cgakin_layer name level)
+  file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/${name}/*.cpp)
+  set(_t cgakin_${name})
+  if(_src)
+    add_library(${_t} STATIC ${_src})
+    target_link_libraries(${_t} PUBLIC cgakin_options ${ARGN})
+    target_compile_definitions(${_t} PRIVATE CGAKIN_LAYER_LEVEL=${level})
+    if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+      target_compile_options(${_t} PRIVATE -Wall -Wextra -Wpedantic)
+    endif()
+  else()
+    add_library(${_t} INTERFACE)
+    target_link_libraries(${_t} INTERFACE cgakin_options ${ARGN})
+  endif()
+  add_library(cgakin::${name} ALIAS ${_t})
+endfunction()
+
+# Levels: keep in step with cgakin/algebra/layer.hpp.
+cgakin_layer(numeric    0)
+cgakin_layer(algebra    1)
+cgakin_layer(geometry   2 cgakin_algebra)
+cgakin_layer(kinematics 3 cgakin_geometry)
+cgakin_layer(ik         4 cgakin_kinematics cgakin_geometry cgakin_numeric)
+cgakin_layer(vision     5 cgakin_ik ${OpenCVModules_LIBRARIES})
+cgakin_layer(control    6 cgakin_vision)
+# TinyXML-2 only for the URDF parser of the kinematics layer.
+target_link_libraries(cgakin_kinematics PRIVATE tinyxml2::tinyxml2)
+
+add_library(cgakin INTERFACE)
+add_library(cgakin::cgakin ALIAS cgakin)
+target_link_libraries(cgakin INTERFACE cgakin_control cgakin_vision cgakin_ik cgakin_numeric
+  cgakin_kinematics cgakin_geometry cgakin_algebra)
 
 # ---------------------------------------------------------------- python
 if(CGAKIN_BUILD_PYTHON)
@@ -91,6 +128,33 @@ if(CGAKIN_BUILD_TESTS)
   target_compile_definitions(cgakin_tests PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   include(GoogleTest)
   gtest_discover_tests(cgakin_tests DISCOVERY_TIMEOUT 60)
+
+  # The layer check (docs/design.md section 1): a translation unit that
+  # includes a header of layer X builds as a source of X and stops with the
+  # check's message as a source of the layer below X.  The tests build these
+  # targets (excluded from `all`) one at a time in this build tree.
+  set(_levels numeric 0 algebra 1 geometry 2 kinematics 3 ik 4 vision 5 control 6)
+  foreach(_pair "algebra;numeric" "geometry;algebra" "kinematics;geometry" "vision;ik")
+    list(GET _pair 0 _upper)
+    list(GET _pair 1 _lower)
+    foreach(_src ${_upper} ${_lower})
+      list(FIND _levels ${_src} _i)
+      math(EXPR _i "${_i} + 1")
+      list(GET _levels ${_i} _level)
+      set(_t cgakin_layercheck_${_src}_uses_${_upper})
+      add_library(${_t} OBJECT EXCLUDE_FROM_ALL tests/layers/uses_${_upper}.cpp)
+      target_link_libraries(${_t} PRIVATE cgakin)
+      target_compile_definitions(${_t} PRIVATE CGAKIN_LAYER_LEVEL=${_level})
+      add_test(NAME layers.${_src}_source_includes_${_upper}_header
+               COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR} --target ${_t})
+      set_tests_properties(layers.${_src}_source_includes_${_upper}_header PROPERTIES
+        RESOURCE_LOCK cgakin_build_tree TIMEOUT 300)
+      if(_src STREQUAL _lower)
+        set_tests_properties(layers.${_src}_source_includes_${_upper}_header PROPERTIES
+          PASS_REGULAR_EXPRESSION "cgakin layer check: a header of the ${_upper} layer")
+      endif()
+    endforeach()
+  endforeach()
 endif()
 
 # ---------------------------------------------------------------- benchmarks

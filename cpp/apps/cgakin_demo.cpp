@@ -24,6 +24,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/spheres.hpp"
 #include "cgakin/kinematics/frames.hpp"
@@ -38,7 +39,6 @@ namespace {
 
 const cv::Size kBoard(9, 6);  // inner corners (columns, rows)
 constexpr double kSquare = 0.025;
-constexpr double kPi = 3.14159265358979323846;
 const std::vector<std::string> kCalibIds = {"01", "02", "03", "04", "05", "06", "07", "08", "09"};
 const std::vector<std::string> kTestIds = {"11", "12", "13", "14"};
 
@@ -115,7 +115,7 @@ double print_branches(const Arm5& arm, const Arm5Result& r, const double pt[3], 
     const double err = std::hypot(pose[3] - pt[0], pose[7] - pt[1], pose[11] - pt[2]);
     worst = std::max(worst, err);
     std::printf("     %-17s", arm5_label(r.branch[k]).c_str());
-    for (double q : r.q[k]) std::printf(" %7.2f", q * 180 / kPi);
+    for (double q : r.q[k]) std::printf(" %7.2f", q * 180 / pi);
     std::printf("  %-6s  %.1e m", r.within_limits[k] ? "inside" : "out", err);
     if (lt) {  // the gripper's z axis is the tool direction l_t (from p2 towards p_t)
       const cv::Vec3d z(pose[2], pose[6], pose[10]), l(lt[0], lt[1], lt[2]);
@@ -233,8 +233,8 @@ static int run(const std::string& dir) {
   // (x_cam -> +z, y_cam -> -y, z_cam -> +x: half a turn about (e1 + e3)/sqrt 2), R_tilt turns
   // by -20 degrees about e3, T_c = 1 - 1/2 c einf moves the head to c; x_arm = M x_cam ~M.
   const double axis0[3] = {std::sqrt(0.5), 0, std::sqrt(0.5)}, e3[3] = {0, 0, 1}, c_head[3] = {-0.15, 0.35, 0.0};
-  const Motor M_ra = kin::translator(c_head) * kin::rotor_axis_angle(e3, -20 * kPi / 180) *
-                     kin::rotor_axis_angle(axis0, kPi);
+  const Motor M_ra = kin::translator(c_head) * kin::rotor_axis_angle(e3, -20 * pi / 180) *
+                     kin::rotor_axis_angle(axis0, pi);
   double pt[3];
   apply_point(M_ra, pc, pt);
   const Arm5 arm;  // the paper's proportions (arm5.hpp)

@@ -22,8 +22,8 @@ from ._core import (  # noqa: F401
     _decompose,
     _meet,
     _meet3,
-    _motor_log,
-    chain,
+    _motor_screw,
+    motor_product,
     circle,
     circle_r2,
     circle_through,
@@ -67,8 +67,8 @@ __all__ = [
     "to_opns", "to_ipns", "decompose", "classify", "meet", "join", "sphere_of",
     "point_distance", "point_plane_distance", "point_line_distance", "point_sphere_distance",
     "support_point", "directed_distance", "closest_points",
-    "reflection", "translator", "rotor", "motor", "screw", "dilator", "chain",
-    "motor_to_matrix", "matrix_to_motor", "motor_to_rt", "rt_to_motor", "motor_log",
+    "reflection", "translator", "rotor", "motor", "screw", "dilator", "motor_product",
+    "motor_to_matrix", "matrix_to_motor", "motor_to_rt", "rt_to_motor", "motor_screw",
 ]
 
 # which Euclidean parameters each kind has
@@ -198,7 +198,7 @@ class Screw:
                 f"translation={self.translation:.6g}, pitch={self.pitch:.6g})")
 
 
-def motor_log(M) -> Screw:
+def motor_screw(M) -> Screw:
     """Screw axis, angle and pitch of a unit motor (Chasles), from the motor's
     log: ``screw(s.axis, s.angle, s.translation)`` is the same motion."""
-    return Screw(_motor_log(M))
+    return Screw(_motor_screw(M))

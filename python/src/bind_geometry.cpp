@@ -165,10 +165,10 @@ void wrap_geometry(py::module_& m) {
         "D = exp(-1/2 ln(factor) E), scaling about the origin (eqs 119-120).");
   m.def("dilator", [](const py::object& c, double k) { return cgakin::dilator(vec3(c, "dilator: center"), k); },
         py::arg("center"), py::arg("factor"), "Dilator about a centre.");
-  m.def("chain", [](const std::vector<Multivector>& Ms) {
+  m.def("motor_product", [](const std::vector<Multivector>& Ms) {
           std::vector<cgakin::Motor> v;
           for (const auto& M : Ms) v.push_back(to_motor(M));
-          return cgakin::chain(v).to_multivector(); }, py::arg("motors"), "M1 M2 ... Mn (eq 58).");
+          return cgakin::motor_product(v).to_multivector(); }, py::arg("motors"), "M1 M2 ... Mn (eq 58).");
   m.def("motor_to_matrix", [](const py::object& obj) -> py::array_t<double> {
           if (py::isinstance<Multivector>(obj)) return mat4(cgakin::motor_to_matrix(to_motor(py::cast<const Multivector&>(obj))));
           darray X = to_darray(obj, "motor_to_matrix");
@@ -222,7 +222,7 @@ void wrap_geometry(py::module_& m) {
             for (int j = 0; j < 3; ++j) R(i, j) = Ra.at(i, j);
           return cgakin::rt_to_motor(R, vec3(tobj, "rt_to_motor: t")).to_multivector(); },
         py::arg("R"), py::arg("t"), "The unit motor of a rotation matrix R and a translation t.");
-  m.def("_motor_log", [](const Multivector& M) {
-          const cgakin::Screw s = cgakin::motor_log(to_motor(M));
+  m.def("_motor_screw", [](const Multivector& M) {
+          const cgakin::Screw s = cgakin::motor_screw(to_motor(M));
           return py::make_tuple(s.axis, arr(s.point), arr(s.direction), s.angle, s.translation, s.pitch); });
 }

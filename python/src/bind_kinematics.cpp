@@ -286,7 +286,7 @@ ChainPtr from_lines(const py::list& lines, const py::object& joint_types, const 
         throw std::invalid_argument("lines[" + std::to_string(j) +
                                     "]: expected a Multivector line or (point, direction) of shape (6,), got " + shape_str(a));
       check_finite(a, "line");
-      jt.axis = jt.type == JointType::revolute ? kin::line_through(a.data(), a.data() + 3) : kin::line_at_infinity(a.data() + 3);
+      jt.axis = jt.type == JointType::revolute ? kin::line_bivector(a.data(), a.data() + 3) : kin::line_at_infinity(a.data() + 3);
     }
     if (jt.type == JointType::revolute) {
       // home frame: at the foot of the perpendicular from the origin, n x m / |n|^2

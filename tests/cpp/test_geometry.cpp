@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/geometry/decompose.hpp"
 #include "cgakin/geometry/entities.hpp"
 #include "cgakin/geometry/incidence.hpp"
@@ -365,8 +366,8 @@ TEST(GeometryVersor, MotorMatrixAgainstRodrigues) {
     // screw (56-57) and its log
     const Motor S = screw(line(p, u), th, d);
     expect_vec(down(apply(S.to_multivector(), up(x))), p + rodrigues(u, th, x - p) + d * u, 1e-11);
-    const Screw sc = motor_log(S);
-    double th0 = th - 2 * M_PI * std::round(th / (2 * M_PI));  // the least rotation of the motion
+    const Screw sc = motor_screw(S);
+    double th0 = th - 2 * pi * std::round(th / (2 * pi));  // the least rotation of the motion
     Vector3d u0 = u;
     if (th0 < 0) th0 = -th0, u0 = -u;
     EXPECT_NEAR(sc.angle, th0, 1e-9);
@@ -379,12 +380,12 @@ TEST(GeometryVersor, MotorMatrixAgainstRodrigues) {
     EXPECT_NEAR((motor_to_matrix(S2) - motor_to_matrix(S)).norm(), 0.0, 1e-9);
   }
   // pure translation, translator (53) and rotor (55)
-  const Screw tr = motor_log(translator(Vector3d(0, 3, 4)));
+  const Screw tr = motor_screw(translator(Vector3d(0, 3, 4)));
   EXPECT_EQ(tr.angle, 0.0);
   EXPECT_NEAR(tr.translation, 5.0, 1e-14);
   EXPECT_TRUE(std::isinf(tr.pitch));
   expect_vec(down(apply(translator(Vector3d(1, 2, 3)).to_multivector(), up(Vector3d(1, 1, 1)))), Vector3d(2, 3, 4), 1e-14);
-  expect_vec(down(apply(rotor(Vector3d(0, 0, 2), M_PI / 2).to_multivector(), up(Vector3d(1, 0, 0)))), Vector3d(0, 1, 0), 1e-15);
+  expect_vec(down(apply(rotor(Vector3d(0, 0, 2), pi / 2).to_multivector(), up(Vector3d(1, 0, 0)))), Vector3d(0, 1, 0), 1e-15);
   Eigen::Matrix4d bad = Eigen::Matrix4d::Identity();
   bad(0, 0) = -1;
   EXPECT_THROW((void)matrix_to_motor(bad), std::invalid_argument);
@@ -393,7 +394,7 @@ TEST(GeometryVersor, MotorMatrixAgainstRodrigues) {
   EXPECT_THROW((void)matrix_to_motor(bad), std::invalid_argument);
   // chain product (58)
   const Motor A = motor(rvec(), runit(), 0.7), B = motor(rvec(), runit(), -1.3);
-  EXPECT_NEAR((motor_to_matrix(chain({A, B})) - motor_to_matrix(A) * motor_to_matrix(B)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((motor_to_matrix(motor_product({A, B})) - motor_to_matrix(A) * motor_to_matrix(B)).norm(), 0.0, 1e-12);
 }
 
 TEST(GeometryVersor, DilatorAndReflection) {

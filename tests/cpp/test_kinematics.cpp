@@ -29,7 +29,7 @@ Chain random_chain(int n, bool with_prismatic) {
     double d[3] = {uniform(), uniform(), uniform() + 0.2}, p[3] = {uniform(), uniform(), uniform()};
     const bool prism = with_prismatic && j % 3 == 1;
     joints[j].type = prism ? JointType::prismatic : JointType::revolute;
-    joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_through(p, d);
+    joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_bivector(p, d);
     joints[j].name = "j" + std::to_string(j);
   }
   return Chain(joints, test::random_motor());
@@ -286,7 +286,7 @@ TEST(Kinematics, BadJointVectorsAndAxes) {
   bad[0].axis = kin::line_at_infinity(d);
   expect_invalid([&] { Chain x(bad, Motor{}); }, "line at infinity");
   bad[0].type = JointType::prismatic;
-  bad[0].axis = kin::line_through(p, d);
+  bad[0].axis = kin::line_bivector(p, d);
   expect_invalid([&] { Chain x(bad, Motor{}); }, "prismatic");
   bad[0].type = JointType::revolute;
   bad[0].axis.c[5] += 0.3;  // moment not perpendicular to n: a screw

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/kinematics/batch.hpp"
 #include "cgakin/kinematics/chain.hpp"
 #include "cgakin/kinematics/forward.hpp"
@@ -24,7 +25,7 @@ Chain random_mixed_chain(int n) {
     double d[3] = {uniform(), uniform(), uniform() + 0.2}, p[3] = {uniform(-2, 2), uniform(-2, 2), uniform(-2, 2)};
     const bool prism = uniform() < -0.33;
     joints[j].type = prism ? JointType::prismatic : JointType::revolute;
-    joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_through(p, d);
+    joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_bivector(p, d);
     joints[j].name = "j" + std::to_string(j);
   }
   return Chain(joints, test::random_motor());
@@ -100,7 +101,7 @@ TEST(KinematicsBatch, AllPrismaticAndAllRevolute) {
     for (int j = 0; j < 6; ++j) {
       double d[3] = {uniform(), uniform(), uniform() + 0.2}, p[3] = {uniform(), uniform(), uniform()};
       joints[j].type = prism ? JointType::prismatic : JointType::revolute;
-      joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_through(p, d);
+      joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_bivector(p, d);
       joints[j].name = "j" + std::to_string(j);
     }
     const Chain c(joints, test::random_motor());
@@ -116,7 +117,7 @@ TEST(KinematicsBatch, LargeAnglesAndHalfTurns) {
   const Chain c = random_mixed_chain(5);
   const std::size_t n = c.dof(), rows = 4 * batch_lanes() + 3;
   auto Q = random_rows(c, rows, 3.0);
-  const double special[] = {M_PI, -M_PI, 2 * M_PI, 3 * M_PI, 0.5 * M_PI, 1e3 + 0.1, -4e4, 3e5, -1e7, 0.0};
+  const double special[] = {pi, -pi, 2 * pi, 3 * pi, 0.5 * pi, 1e3 + 0.1, -4e4, 3e5, -1e7, 0.0};
   for (std::size_t k = 0; k < rows * n; k += 3) Q[k] = special[(k / 3) % 10];
   // A prismatic joint moved far scales the tolerance: keep the test to revolute
   // lanes for huge values by clamping prismatic entries.

@@ -40,7 +40,7 @@ TEST(KinematicsFrames, RevoluteLineTurnsByPlusQRightHanded) {
     random_unit(n);
     for (int i = 0; i < 3; ++i) p[i] = uniform(-2, 2), x[i] = uniform(-2, 2);
     const double q = uniform(-3, 3);
-    const LineBivector L = line_through(p, n);
+    const LineBivector L = line_bivector(p, n);
     double got[3], rel[3] = {x[0] - p[0], x[1] - p[1], x[2] - p[2]}, want[3];
     apply_point(motor_exp(L, q), x, got);
     rodrigues(n, q, rel, want);
@@ -54,7 +54,7 @@ TEST(KinematicsFrames, RevoluteLineTurnsByPlusQRightHanded) {
 
 TEST(KinematicsFrames, LineThroughPointIsTableIForm) {
   // Table I: L = n I_E - einf m I_E ... here built by translating n I_E to p
-  // with the generic sandwich, independent of line_through's closed form.
+  // with the generic sandwich, independent of line_bivector's closed form.
   for (int trial = 0; trial < 50; ++trial) {
     double n[3], p[3];
     random_unit(n);
@@ -63,7 +63,7 @@ TEST(KinematicsFrames, LineThroughPointIsTableIForm) {
     const Multivector IE = basis::e1 * basis::e2 * basis::e3;
     const Multivector T = translator(p).to_multivector();
     const Multivector want = apply(T, nv * IE);
-    test::expect_close(line_through(p, n).to_bivector().to_multivector(), want, 1e-12);
+    test::expect_close(line_bivector(p, n).to_bivector().to_multivector(), want, 1e-12);
   }
 }
 
@@ -87,7 +87,7 @@ TEST(KinematicsFrames, JointMotorClosedFormEqualsExp) {
     random_unit(n);
     for (int i = 0; i < 3; ++i) p[i] = uniform(-2, 2);
     const double q = uniform(-6, 6);
-    const Motor a = joint_motor(line_through(p, n), false, q), b = motor_exp(line_through(p, n), q);
+    const Motor a = joint_motor(line_bivector(p, n), false, q), b = motor_exp(line_bivector(p, n), q);
     const Motor c = joint_motor(line_at_infinity(n), true, q), d = motor_exp(line_at_infinity(n), q);
     for (int k = 0; k < 8; ++k) { EXPECT_NEAR(a.c[k], b.c[k], 1e-13); EXPECT_NEAR(c.c[k], d.c[k], 1e-13); }
   }

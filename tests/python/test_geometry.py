@@ -186,7 +186,7 @@ def test_motor_matrix_against_scipy(rng):
         np.testing.assert_allclose(T[:3, :3], R, atol=1e-12)
         np.testing.assert_allclose(T[:3, 3], p - R @ p + d * u, atol=1e-12)
         np.testing.assert_allclose(g.motor_to_matrix(g.matrix_to_motor(T)), T, atol=1e-12)
-        s = g.motor_log(g.matrix_to_motor(T))
+        s = g.motor_screw(g.matrix_to_motor(T))
         np.testing.assert_allclose(g.motor_to_matrix(g.screw(s.axis, s.angle, s.translation)), T, atol=1e-10)
     # batches
     Ts = np.stack([g.motor_to_matrix(g.motor(rng.normal(size=3), rng.normal(size=3), a)) for a in (0.1, 1, 2)])

@@ -3,13 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
 
 namespace cgakin {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // sin(t)/t, stable at 0.
 double sinc(double t) {
@@ -192,7 +191,7 @@ LineBivector log(const Motor& M) {
   // M = -exp(B): add a half turn (pi to the half-angle) about B's own axis,
   // exp(B + (pi/theta) B_rotation) = -exp(B) with B_rotation = B + P B_rot / theta^2.
   if (theta > 1e-12) {
-    const double k = kPi / theta, g = p / (theta * theta);
+    const double k = pi / theta, g = p / (theta * theta);
     B.c[0] += k * b12;
     B.c[1] += k * b13;
     B.c[2] += k * b23;
@@ -211,9 +210,9 @@ LineBivector log(const Motor& M) {
   }
   // A rotation by angle phi about the unit direction d through the origin has
   // half-angle bivector -(phi/2) d I3 with d I3 = d1 e23 - d2 e13 + d3 e12 (e123 d = dual of d).
-  B.c[0] += kPi * d3 / dn;
-  B.c[1] += -kPi * d2 / dn;
-  B.c[2] += kPi * d1 / dn;
+  B.c[0] += pi * d3 / dn;
+  B.c[1] += -pi * d2 / dn;
+  B.c[2] += pi * d1 / dn;
   return B;
 }
 

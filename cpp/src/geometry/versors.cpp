@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/geometry/decompose.hpp"
 #include "cgakin/geometry/entities.hpp"
 
@@ -86,7 +87,7 @@ Multivector dilator(const Eigen::Vector3d& center, double factor) {
   return T * dilator(factor) * T.reverse();
 }
 
-Motor chain(const std::vector<Motor>& motors) noexcept {
+Motor motor_product(const std::vector<Motor>& motors) noexcept {
   Motor M;
   for (const Motor& m : motors) M = M * m;
   return M;
@@ -135,7 +136,7 @@ Motor matrix_to_motor(const Eigen::Matrix4d& T) {
   return rt_to_motor(T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>());
 }
 
-Screw motor_log(const Motor& M) {
+Screw motor_screw(const Motor& M) {
   const LineBivector B = log(M);  // exp(B) = M
   // B = -angle/2 (u I_E + (p x u) einf-part) - translation/2 u einf-part
   const Eigen::Vector3d beta(B.c[2], -B.c[1], B.c[0]);  // = -angle/2 u
@@ -150,7 +151,7 @@ Screw motor_log(const Motor& M) {
     s.point = u.cross(m);
     const Eigen::Vector3d t_axis = d * u;  // the translation along the axis, independent of u's sign
     // the same motion with the least rotation: angle in [0, pi]
-    angle = std::remainder(angle, 2.0 * M_PI);
+    angle = std::remainder(angle, 2.0 * pi);
     if (angle < 0) angle = -angle, u = -u;
     s.angle = angle;
     s.direction = u;

@@ -36,27 +36,18 @@ constexpr std::size_t kMaxSimdDof = 32;
 
 CGAKIN_INLINE vd splat(double x) noexcept { return vd{} + x; }
 
-/// Lane-parallel half_angle_sincos (forward.cpp): s = sin(q/2), c = cos(q/2).
+/// Lane-parallel half_angle_sincos (algebra/half_angle.hpp, the same
+/// reduction and polynomial): s = sin(q/2), c = cos(q/2).
 CGAKIN_INLINE void sincos_half(vd q, vd& s, vd& c) noexcept {
-  constexpr double two_over_pi = 0.63661977236758134308, P1 = 1.57079632673412561417e+00,
-                   P1t = 6.07710050650619224932e-11, round_magic = 6755399441055744.0;  // 1.5 * 2^52
-  const vd x = 0.5 * q;
-  const vd k = (x * two_over_pi + round_magic) - round_magic;  // nearest integer
-  const vd r = (x - k * P1) - k * P1t;
-  const vd r2 = r * r;
-  const vd sr = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000 +
-                r2 * (1.0 / 355687428096000)))))))));
-  const vd cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
-                r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
-                r2 * (1.0 / 20922789888000 + r2 * (-1.0 / 6402373705728000)))))))));
+  const detail::HalfAngleReduced<vd> h = detail::half_angle_reduce(q);
+  const vd k = h.k, sr = h.sin_r, cr = h.cos_r;
   const vi quadrant = __builtin_convertvector(k, vi) & 3;
   const vi odd = (quadrant & 1) != 0;
   const vd sv = odd ? cr : sr, cv = odd ? sr : cr;
   s = (quadrant & 2) != 0 ? -sv : sv;
   c = ((quadrant + 1) & 2) != 0 ? -cv : cv;
   // Beyond the exact range of the reduction: the library functions (rare).
-  const vi big = ~((q <= 2e5) & (q >= -2e5));
+  const vi big = ~((q <= half_angle_exact_limit) & (q >= -half_angle_exact_limit));
   bool any = false;
   for (std::size_t w = 0; w < W; ++w) any |= big[w] != 0;
   if (any)

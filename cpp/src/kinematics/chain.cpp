@@ -89,7 +89,7 @@ Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor
     Joint jt;
     jt.name = s.name;
     jt.type = s.type;
-    jt.axis = s.type == JointType::revolute ? kin::line_through(p, n) : kin::line_at_infinity(n);
+    jt.axis = s.type == JointType::revolute ? kin::line_bivector(p, n) : kin::line_at_infinity(n);
     jt.home_frame = W;
     jt.lower = s.lower;
     jt.upper = s.upper;

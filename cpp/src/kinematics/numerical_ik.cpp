@@ -7,14 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/jacobian.hpp"
 
 namespace cgakin {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// splitmix64: a tiny deterministic generator (seeding std::mt19937 costs more
 /// than a whole IK solve).
@@ -103,7 +102,7 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
       if (attempt == 0)
         ws.q[j] = q0 ? q0[j] : (bounded ? 0.5 * (lo + hi) : 0.0);
       else
-        ws.q[j] = bounded ? lo + (hi - lo) * rng.uniform() : -kPi + 2 * kPi * rng.uniform();
+        ws.q[j] = bounded ? lo + (hi - lo) * rng.uniform() : -pi + 2 * pi * rng.uniform();
     }
     clamp(ws.q);
     ++res.attempts;

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import vision
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -463,7 +463,7 @@ def _meet(arg0: Multivector, arg1: Multivector) -> tuple:
     ...
 def _meet3(arg0: Multivector, arg1: Multivector, arg2: Multivector) -> tuple:
     ...
-def _motor_log(arg0: Multivector) -> tuple[Multivector, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, float, float]:
+def _motor_screw(arg0: Multivector) -> tuple[Multivector, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, float, float]:
     ...
 def allclose(a: Multivector, b: Multivector, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-09, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
     ...
@@ -475,10 +475,6 @@ def blade_index(name: str) -> int:
     ...
 def blade_name(index: typing.SupportsInt | typing.SupportsIndex) -> str:
     ...
-def chain(motors: collections.abc.Sequence[Multivector]) -> Multivector:
-    """
-    M1 M2 ... Mn (eq 58).
-    """
 def circle(center: typing.Any, normal: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """
     IPNS circle z = s ^ pi (eqs 24, 75).
@@ -543,6 +539,10 @@ def motor(line: Multivector, angle: typing.SupportsFloat | typing.SupportsIndex)
 def motor(p: typing.Any, direction: typing.Any, angle: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """
     Motor about the line through p along direction.
+    """
+def motor_product(motors: collections.abc.Sequence[Multivector]) -> Multivector:
+    """
+    M1 M2 ... Mn (eq 58).
     """
 def motor_to_matrix(M: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """

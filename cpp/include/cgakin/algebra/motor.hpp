@@ -16,6 +16,9 @@
 
 #include "cgakin/algebra/generated/motor_kernels.hpp"
 #include "cgakin/algebra/multivector.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(1, algebra);
 
 namespace cgakin {
 

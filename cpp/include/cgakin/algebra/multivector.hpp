@@ -19,6 +19,9 @@
 #include <string>
 
 #include "cgakin/algebra/generated/dense_products.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(1, algebra);
 
 namespace cgakin {
 

@@ -24,6 +24,9 @@
 #include <string>
 
 #include "cgakin/algebra/multivector.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(2, geometry);
 
 namespace cgakin {
 

@@ -29,6 +29,9 @@
 #include <Eigen/Core>
 
 #include "cgakin/algebra/multivector.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(2, geometry);
 
 namespace cgakin {
 

@@ -18,6 +18,9 @@
 
 #include "cgakin/algebra/multivector.hpp"
 #include "cgakin/geometry/decompose.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(2, geometry);
 
 namespace cgakin {
 

@@ -11,6 +11,9 @@
 
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(2, geometry);
 
 namespace cgakin {
 
@@ -52,7 +55,7 @@ namespace cgakin {
 [[nodiscard]] Multivector dilator(const Eigen::Vector3d& center, double factor);
 
 /// The kinematic-chain product M1 M2 ... Mn (eq 58); identity for none.
-[[nodiscard]] Motor chain(const std::vector<Motor>& motors) noexcept;
+[[nodiscard]] Motor motor_product(const std::vector<Motor>& motors) noexcept;
 
 /// The 4x4 homogeneous matrix [R t; 0 1] of a unit rigid motor: x' = R x + t
 /// equals down(M up(x) ~M).  Throws std::domain_error if M is not a unit motor.
@@ -82,6 +85,6 @@ struct Screw {
 /// translation has angle 0, direction along the translation, the axis through
 /// the origin and an infinite pitch; the identity has direction e3.  Throws
 /// std::domain_error if M is not a unit motor.
-[[nodiscard]] Screw motor_log(const Motor& M);
+[[nodiscard]] Screw motor_screw(const Motor& M);
 
 }  // namespace cgakin

@@ -22,7 +22,11 @@
 #include <string>
 #include <vector>
 
+#include "cgakin/algebra/half_angle.hpp"
 #include "cgakin/algebra/motor.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 
@@ -114,12 +118,7 @@ struct JointSegment {
 [[nodiscard]] Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor& tip_offset,
                                         std::string base_name = "base", std::string tip_name = "tip");
 
-/// s[j] = sin(q[j]/2), c[j] = cos(q[j]/2) for j < n: a branch-free polynomial
-/// loop the compiler vectorizes over the joints (Cody-Waite reduction to
-/// [-pi/4, pi/4], Taylor series to degree 17/18, error below 2 ulp; tested
-/// against std::sin / std::cos).  Arguments with |q/2| > 1e5 fall back to the
-/// library functions.
-void half_angle_sincos(const double* q, std::size_t n, double* s, double* c) noexcept;
+// half_angle_sincos: cgakin/algebra/half_angle.hpp.
 
 /// The joint motor from sin/cos of the half angle (see joint_motor).
 [[nodiscard]] inline Motor joint_motor_sc(const LineBivector& L, bool prismatic, double q, double sin_half,

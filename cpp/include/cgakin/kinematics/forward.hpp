@@ -7,6 +7,9 @@
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
 #include "cgakin/kinematics/chain.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 

@@ -21,6 +21,9 @@
 #include <cmath>
 
 #include "cgakin/algebra/motor.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin::kin {
 
@@ -38,7 +41,7 @@ inline void line_direction(const LineBivector& L, double n[3]) noexcept {
 
 /// The IPNS line through point p with direction n (n need not be unit; it is
 /// used as given).  Table I with m = p x n.
-[[nodiscard]] inline LineBivector line_through(const double p[3], const double n[3]) noexcept {
+[[nodiscard]] inline LineBivector line_bivector(const double p[3], const double n[3]) noexcept {
   const double m[3] = {p[1] * n[2] - p[2] * n[1], p[2] * n[0] - p[0] * n[2], p[0] * n[1] - p[1] * n[0]};
   return line_from_plucker(n, m);
 }

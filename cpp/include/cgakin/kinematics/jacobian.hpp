@@ -14,6 +14,9 @@
 #include <cstddef>
 
 #include "cgakin/kinematics/chain.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 

@@ -16,6 +16,9 @@
 #include <vector>
 
 #include "cgakin/kinematics/chain.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 

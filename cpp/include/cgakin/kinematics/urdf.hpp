@@ -12,6 +12,9 @@
 #include <string>
 
 #include "cgakin/kinematics/chain.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 

@@ -21,6 +21,9 @@
 #include <string>
 
 #include "cgakin/vision/stereo_rig.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 

@@ -18,6 +18,9 @@
 #include <opencv2/core.hpp>
 
 #include "cgakin/algebra/multivector.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 

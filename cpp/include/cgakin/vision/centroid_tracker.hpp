@@ -28,6 +28,9 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 

@@ -17,6 +17,9 @@
 #include <vector>
 
 #include "cgakin/vision/stereo_rig.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "cgakin/vision/camera.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 

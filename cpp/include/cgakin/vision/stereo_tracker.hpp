@@ -5,6 +5,9 @@
 
 #include "cgakin/vision/centroid_tracker.hpp"
 #include "cgakin/vision/triangulation.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 

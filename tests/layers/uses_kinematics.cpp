@@ -1,0 +1,7 @@
+// A translation unit that includes a header of the kinematics layer.  CMake compiles
+// it as a source of the kinematics layer (must build) and of the layer below (must
+// stop with the layer check of cgakin/algebra/layer.hpp): the ctest
+// layers.* tests (docs/design.md section 1).
+#include "cgakin/kinematics/chain.hpp"
+
+int cgakin_layer_check_uses_kinematics() { return 0; }
