@@ -232,9 +232,8 @@ static int run(const std::string& dir) {
   // M = T_c R_tilt R_0: R_0 turns the camera axes (x right, y down, z forward) into the arm's
   // (x_cam -> +z, y_cam -> -y, z_cam -> +x: half a turn about (e1 + e3)/sqrt 2), R_tilt turns
   // by -20 degrees about e3, T_c = 1 - 1/2 c einf moves the head to c; x_arm = M x_cam ~M.
-  const double axis0[3] = {std::sqrt(0.5), 0, std::sqrt(0.5)}, e3[3] = {0, 0, 1}, c_head[3] = {-0.15, 0.35, 0.0};
-  const Motor M_ra = kin::translator(c_head) * kin::rotor_axis_angle(e3, -20 * pi / 180) *
-                     kin::rotor_axis_angle(axis0, pi);
+  const Eigen::Vector3d axis0(std::sqrt(0.5), 0, std::sqrt(0.5)), e3(0, 0, 1), c_head(-0.15, 0.35, 0.0);
+  const Motor M_ra = translator(c_head) * kin::rotor_axis_angle(e3, -20 * pi / 180) * kin::rotor_axis_angle(axis0, pi);
   double pt[3];
   apply_point(M_ra, pc, pt);
   const Arm5 arm;  // the paper's proportions (arm5.hpp)

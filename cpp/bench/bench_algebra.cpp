@@ -51,11 +51,11 @@ BENCHMARK(BM_MotorTimesMotor);
 static void BM_MotorOnPoint(benchmark::State& st) {
   std::mt19937_64 g(3);
   Motor m = random_motor(g);
-  double x[3] = {0.1, 0.2, 0.3}, y[3];
+  Eigen::Vector3d x(0.1, 0.2, 0.3), y;
   for (auto _ : st) {
     benchmark::DoNotOptimize(m);
     benchmark::DoNotOptimize(x);
-    apply_point(m, x, y);
+    y = apply_point(m, x);
     benchmark::DoNotOptimize(y);
   }
 }

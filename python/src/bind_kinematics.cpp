@@ -286,19 +286,14 @@ ChainPtr from_lines(const py::list& lines, const py::object& joint_types, const 
         throw std::invalid_argument("lines[" + std::to_string(j) +
                                     "]: expected a Multivector line or (point, direction) of shape (6,), got " + shape_str(a));
       check_finite(a, "line");
-      jt.axis = jt.type == JointType::revolute ? kin::line_bivector(a.data(), a.data() + 3) : kin::line_at_infinity(a.data() + 3);
+      const Eigen::Vector3d p(a.data()[0], a.data()[1], a.data()[2]), d(a.data()[3], a.data()[4], a.data()[5]);
+      jt.axis = jt.type == JointType::revolute ? kin::line_bivector(p, d) : kin::line_at_infinity(d);
     }
     if (jt.type == JointType::revolute) {
       // home frame: at the foot of the perpendicular from the origin, n x m / |n|^2
-      double nv[3];
-      kin::line_direction(jt.axis, nv);
-      const double* m = &jt.axis.c[3];
-      const double nn = nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2];
-      if (nn > 0) {
-        const double f[3] = {(nv[1] * m[2] - nv[2] * m[1]) / nn, (nv[2] * m[0] - nv[0] * m[2]) / nn,
-                             (nv[0] * m[1] - nv[1] * m[0]) / nn};
-        jt.home_frame = kin::translator(f);
-      }
+      const Eigen::Vector3d nv = kin::line_direction(jt.axis), m(jt.axis.c[3], jt.axis.c[4], jt.axis.c[5]);
+      const double nn = nv.squaredNorm();
+      if (nn > 0) jt.home_frame = cgakin::translator(Eigen::Vector3d(nv.cross(m) / nn));
     }
   }
   const Motor home_tip = tip.is_none() ? Motor{} : motor_from_pose(tip, "tip");
@@ -427,7 +422,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         py::array_t<double> J({py::ssize_t(3), n});
         ChainData& data = local_data(ch);
         forward_unchecked(ch, data, q.data());
-        point_jacobian(ch, data, x.data(), J.mutable_data());
+        point_jacobian(ch, data, Eigen::Vector3d(x.data()[0], x.data()[1], x.data()[2]), J.mutable_data());
         return J; }, py::arg("q"), py::arg("x_tip"),
            "Point Jacobian (3,dof) of the point x_tip (tip-frame coordinates): columns x' . L'_j (eq 72-73).")
       .def("tip_motor", [](const Chain& ch, const darray& q) {
@@ -461,7 +456,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
           darray a = to_darray(target, "target");
           if (a.ndim() == 1 && a.shape(0) == 3) {
             check_finite(a, "target");
-            T = kin::translator(a.data());
+            T = cgakin::translator(Eigen::Vector3d(a.data()[0], a.data()[1], a.data()[2]));
           } else {
             T = motor_from_pose(target, "target");
           }

@@ -132,6 +132,10 @@ TEST(TypedKernels, SandwichesEqualGeneric) {
     double yb[3];
     apply_points(m, x, yb, 1);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(yb[i], yref[i], 1e-11);
+    // the Eigen form (the API type) is the same kernel
+    const Eigen::Vector3d ye = apply_point(m, Eigen::Vector3d(x[0], x[1], x[2]));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(ye[i], yref[i], 1e-11);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(down(M * up(Eigen::Vector3d(x[0], x[1], x[2])) * Mr)[i], yref[i], 1e-15);
   }
 }
 

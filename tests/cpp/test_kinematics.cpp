@@ -29,7 +29,7 @@ Chain random_chain(int n, bool with_prismatic) {
     double d[3] = {uniform(), uniform(), uniform() + 0.2}, p[3] = {uniform(), uniform(), uniform()};
     const bool prism = with_prismatic && j % 3 == 1;
     joints[j].type = prism ? JointType::prismatic : JointType::revolute;
-    joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_bivector(p, d);
+    joints[j].axis = prism ? kin::line_at_infinity(test::v3(d)) : kin::line_bivector(test::v3(p), test::v3(d));
     joints[j].name = "j" + std::to_string(j);
   }
   return Chain(joints, test::random_motor());
@@ -101,13 +101,13 @@ TEST(Kinematics, PointJacobianMatchesFiniteDifferences) {
     auto q = random_q(6);
     const double x_tip[3] = {uniform(), uniform(), uniform()};
     std::vector<double> J(18);
-    point_jacobian(c, data, q.data(), 6, x_tip, J.data());
+    point_jacobian(c, data, q.data(), 6, test::v3(x_tip), J.data());
     const double h = 1e-5;
     for (int j = 0; j < 6; ++j) {
-      double xp[3], xm[3];
+      Eigen::Vector3d xp, xm;
       const double qj = q[j];
-      q[j] = qj + h, apply_point(tip_motor(c, q.data(), 6), x_tip, xp);
-      q[j] = qj - h, apply_point(tip_motor(c, q.data(), 6), x_tip, xm);
+      q[j] = qj + h, xp = apply_point(tip_motor(c, q.data(), 6), test::v3(x_tip));
+      q[j] = qj - h, xm = apply_point(tip_motor(c, q.data(), 6), test::v3(x_tip));
       q[j] = qj;
       for (int r = 0; r < 3; ++r) EXPECT_NEAR(J[r * 6 + j], (xp[r] - xm[r]) / (2 * h), 1e-7);
     }
@@ -130,15 +130,14 @@ TEST(Kinematics, ForwardFillsLinesOfEq71AndJointPlacements) {
   std::vector<Motor> oMj(c.dof());
   joint_placements(c, data, oMj.data());
   const double rpy[3] = {0.1, 0.2, 0.3}, xyz[3] = {0.05, 0.02, 0.15};
-  const Motor tip = oMj.back() * kin::motor_from_rpy_xyz(rpy, xyz);
+  const Motor tip = oMj.back() * kin::motor_from_rpy_xyz(test::v3(rpy), test::v3(xyz));
   for (int k = 0; k < 8; ++k) EXPECT_NEAR(tip.c[k], data.tip.c[k], 1e-12);
   // Image of an entity (a sphere) = sphere at the image of its centre, same radius.
   const Multivector s = up(0.1, 0.2, 0.3) - 0.5 * 0.25 * basis::einf;
   const Multivector s2 = transform_entity(data, s);
   const double cx[3] = {0.1, 0.2, 0.3};
-  double cimg[3];
-  apply_point(data.tip, cx, cimg);
-  test::expect_close(s2, up(cimg[0], cimg[1], cimg[2]) - 0.5 * 0.25 * basis::einf, 1e-12);
+  const Eigen::Vector3d cimg = apply_point(data.tip, test::v3(cx));
+  test::expect_close(s2, up(cimg) - 0.5 * 0.25 * basis::einf, 1e-12);
 }
 
 TEST(Kinematics, TwoLinkArmClosedFormDHStandardModifiedAndUrdf) {
@@ -215,8 +214,8 @@ TEST(Kinematics, UrdfPrismaticContinuousAndTipSelection) {
     const double q1 = uniform(-2, 2), q2 = uniform(-0.5, 0.5);
     const double o1r[3] = {0.3, -0.2, 0.5}, o1t[3] = {0.1, 0.2, 0.3}, o2r[3] = {-0.4, 0.7, 0.1}, o2t[3] = {0.25, -0.1, 0.05};
     const double z[3] = {0, 0, 1}, ax[3] = {1.0 / 3, 2.0 / 3, 2.0 / 3}, tq[3] = {q2 * ax[0], q2 * ax[1], q2 * ax[2]};
-    const Motor W2 = kin::motor_from_rpy_xyz(o1r, o1t) * kin::rotor_axis_angle(z, q1) *
-                     kin::motor_from_rpy_xyz(o2r, o2t) * kin::translator(tq);
+    const Motor W2 = kin::motor_from_rpy_xyz(test::v3(o1r), test::v3(o1t)) * kin::rotor_axis_angle(test::v3(z), q1) *
+                     kin::motor_from_rpy_xyz(test::v3(o2r), test::v3(o2t)) * translator(test::v3(tq));
     // link l2 at (q1, q2) is the placement of joint j2
     ChainData data(c);
     const double q[4] = {q1, q2, 0, 0};
@@ -283,10 +282,10 @@ TEST(Kinematics, BadJointVectorsAndAxes) {
   std::vector<Joint> bad(1);
   const double d[3] = {0, 0, 1}, p[3] = {1, 0, 0};
   bad[0].type = JointType::revolute;
-  bad[0].axis = kin::line_at_infinity(d);
+  bad[0].axis = kin::line_at_infinity(test::v3(d));
   expect_invalid([&] { Chain x(bad, Motor{}); }, "line at infinity");
   bad[0].type = JointType::prismatic;
-  bad[0].axis = kin::line_bivector(p, d);
+  bad[0].axis = kin::line_bivector(test::v3(p), test::v3(d));
   expect_invalid([&] { Chain x(bad, Motor{}); }, "prismatic");
   bad[0].type = JointType::revolute;
   bad[0].axis.c[5] += 0.3;  // moment not perpendicular to n: a screw
@@ -324,7 +323,7 @@ TEST(Kinematics, NumericalIkReachesRandomReachablePoses) {
   IkOptions opt;
   opt.position_only = true;
   opt.max_attempts = 3;
-  const IkResult r = solve_ik(c, kin::translator(far), nullptr, 6, opt);
+  const IkResult r = solve_ik(c, translator(test::v3(far)), nullptr, 6, opt);
   EXPECT_FALSE(r.converged);
   EXPECT_GT(r.position_error, 3.0);
   Motor bad;

@@ -25,7 +25,7 @@ Chain random_mixed_chain(int n) {
     double d[3] = {uniform(), uniform(), uniform() + 0.2}, p[3] = {uniform(-2, 2), uniform(-2, 2), uniform(-2, 2)};
     const bool prism = uniform() < -0.33;
     joints[j].type = prism ? JointType::prismatic : JointType::revolute;
-    joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_bivector(p, d);
+    joints[j].axis = prism ? kin::line_at_infinity(test::v3(d)) : kin::line_bivector(test::v3(p), test::v3(d));
     joints[j].name = "j" + std::to_string(j);
   }
   return Chain(joints, test::random_motor());
@@ -101,7 +101,7 @@ TEST(KinematicsBatch, AllPrismaticAndAllRevolute) {
     for (int j = 0; j < 6; ++j) {
       double d[3] = {uniform(), uniform(), uniform() + 0.2}, p[3] = {uniform(), uniform(), uniform()};
       joints[j].type = prism ? JointType::prismatic : JointType::revolute;
-      joints[j].axis = prism ? kin::line_at_infinity(d) : kin::line_bivector(p, d);
+      joints[j].axis = prism ? kin::line_at_infinity(test::v3(d)) : kin::line_bivector(test::v3(p), test::v3(d));
       joints[j].name = "j" + std::to_string(j);
     }
     const Chain c(joints, test::random_motor());

@@ -40,7 +40,7 @@ TEST(KinematicsFrames, RevoluteLineTurnsByPlusQRightHanded) {
     random_unit(n);
     for (int i = 0; i < 3; ++i) p[i] = uniform(-2, 2), x[i] = uniform(-2, 2);
     const double q = uniform(-3, 3);
-    const LineBivector L = line_bivector(p, n);
+    const LineBivector L = line_bivector(test::v3(p), test::v3(n));
     double got[3], rel[3] = {x[0] - p[0], x[1] - p[1], x[2] - p[2]}, want[3];
     apply_point(motor_exp(L, q), x, got);
     rodrigues(n, q, rel, want);
@@ -61,9 +61,9 @@ TEST(KinematicsFrames, LineThroughPointIsTableIForm) {
     for (int i = 0; i < 3; ++i) p[i] = uniform(-2, 2);
     const Multivector nv = n[0] * basis::e1 + n[1] * basis::e2 + n[2] * basis::e3;
     const Multivector IE = basis::e1 * basis::e2 * basis::e3;
-    const Multivector T = translator(p).to_multivector();
+    const Multivector T = translator(test::v3(p)).to_multivector();
     const Multivector want = apply(T, nv * IE);
-    test::expect_close(line_bivector(p, n).to_bivector().to_multivector(), want, 1e-12);
+    test::expect_close(line_bivector(test::v3(p), test::v3(n)).to_bivector().to_multivector(), want, 1e-12);
   }
 }
 
@@ -73,12 +73,12 @@ TEST(KinematicsFrames, PrismaticLineAtInfinityTranslatesByPlusQ) {
     random_unit(d);
     for (int i = 0; i < 3; ++i) x[i] = uniform(-2, 2);
     const double q = uniform(-2, 2);
-    apply_point(motor_exp(line_at_infinity(d), q), x, got);
+    apply_point(motor_exp(line_at_infinity(test::v3(d)), q), x, got);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], x[i] + q * d[i], 1e-13);
   }
   // eq 127: L3 = e1 einf translates along e1.
   const double e1d[3] = {1, 0, 0};
-  test::expect_close(line_at_infinity(e1d).to_bivector().to_multivector(), basis::e1 * basis::einf, 0);
+  test::expect_close(line_at_infinity(test::v3(e1d)).to_bivector().to_multivector(), basis::e1 * basis::einf, 0);
 }
 
 TEST(KinematicsFrames, JointMotorClosedFormEqualsExp) {
@@ -87,8 +87,8 @@ TEST(KinematicsFrames, JointMotorClosedFormEqualsExp) {
     random_unit(n);
     for (int i = 0; i < 3; ++i) p[i] = uniform(-2, 2);
     const double q = uniform(-6, 6);
-    const Motor a = joint_motor(line_bivector(p, n), false, q), b = motor_exp(line_bivector(p, n), q);
-    const Motor c = joint_motor(line_at_infinity(n), true, q), d = motor_exp(line_at_infinity(n), q);
+    const Motor a = joint_motor(line_bivector(test::v3(p), test::v3(n)), false, q), b = motor_exp(line_bivector(test::v3(p), test::v3(n)), q);
+    const Motor c = joint_motor(line_at_infinity(test::v3(n)), true, q), d = motor_exp(line_at_infinity(test::v3(n)), q);
     for (int k = 0; k < 8; ++k) { EXPECT_NEAR(a.c[k], b.c[k], 1e-13); EXPECT_NEAR(c.c[k], d.c[k], 1e-13); }
   }
 }
@@ -128,7 +128,7 @@ TEST(KinematicsFrames, RpyIsZYXFixedAxes) {
   for (int trial = 0; trial < 50; ++trial) {
     const double rpy[3] = {uniform(-3, 3), uniform(-1.5, 1.5), uniform(-3, 3)}, xyz[3] = {uniform(), uniform(), uniform()};
     double T[16];
-    motor_to_matrix(motor_from_rpy_xyz(rpy, xyz), T);
+    motor_to_matrix(motor_from_rpy_xyz(test::v3(rpy), test::v3(xyz)), T);
     const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]), cp = std::cos(rpy[1]), sp = std::sin(rpy[1]),
                  cy = std::cos(rpy[2]), sy = std::sin(rpy[2]);
     // Rz(y) Ry(p) Rx(r), written out (URDF spec).
@@ -147,9 +147,9 @@ TEST(KinematicsFrames, PointVelocityIsLeftContractionEq72) {
   // contraction of up(x) with the line equals n x x + m.
   for (int trial = 0; trial < 100; ++trial) {
     const LineBivector L = test::random_screw();
-    double x[3], v[3];
+    double x[3];
     for (int i = 0; i < 3; ++i) x[i] = uniform(-2, 2);
-    point_velocity(L, x, v);
+    const Eigen::Vector3d v = point_velocity(L, test::v3(x));
     const Multivector c = up(x[0], x[1], x[2]) | L.to_bivector().to_multivector();
     EXPECT_NEAR(c[blade::e1], v[0], 1e-12);
     EXPECT_NEAR(c[blade::e2], v[1], 1e-12);

@@ -28,6 +28,10 @@ inline std::mt19937_64& rng() {
   }
   return g;
 }
+/// The Eigen vector of 3 doubles (test data kept in arrays, so that the random
+/// draws keep their left-to-right order).
+inline Eigen::Vector3d v3(const double* a) { return {a[0], a[1], a[2]}; }
+
 inline double uniform(double lo = -1.0, double hi = 1.0) {
   return std::uniform_real_distribution<double>(lo, hi)(rng());
 }

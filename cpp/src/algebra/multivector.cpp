@@ -217,6 +217,14 @@ Multivector up(double x, double y, double z) {
   return X;
 }
 
+Multivector up(const Eigen::Vector3d& x) { return up(x[0], x[1], x[2]); }
+
+Eigen::Vector3d down(const Multivector& X) {
+  Eigen::Vector3d x;
+  down(X, x.data());
+  return x;
+}
+
 void down(const Multivector& X, double out[3]) {
   const double scale = X.max_abs();
   if ((X.grades(1e-12 * scale) & ~2u) != 0)

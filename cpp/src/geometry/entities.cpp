@@ -61,14 +61,6 @@ Multivector euclidean_vector(const Eigen::Vector3d& x) {
   return v;
 }
 
-Multivector up(const Eigen::Vector3d& x) { return up(x[0], x[1], x[2]); }
-
-Eigen::Vector3d down(const Multivector& X) {
-  Eigen::Vector3d x;
-  down(X, x.data());
-  return x;
-}
-
 Multivector point(const Eigen::Vector3d& x) {
   check_finite(x, "point", "x");
   return up(x);

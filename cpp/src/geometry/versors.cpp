@@ -14,14 +14,6 @@
 namespace cgakin {
 namespace {
 
-/// LineBivector of the unit line through p along unit u (see entities.hpp line()).
-LineBivector line_bivector(const Eigen::Vector3d& p, const Eigen::Vector3d& u) {
-  const Eigen::Vector3d m = p.cross(u);
-  LineBivector L;
-  L.c = {u[2], -u[1], u[0], m[0], m[1], m[2]};
-  return L;
-}
-
 Decomposition expect_line(const Multivector& L, const char* fn) {
   const Decomposition d = decompose(L, Form::ipns);
   if (d.kind != Kind::line) throw std::invalid_argument(std::string(fn) + ": expected a line, got a " + kind_name(d.kind));
@@ -101,7 +93,7 @@ void motor_to_rt(const Motor& M, Eigen::Matrix3d& R, Eigen::Vector3d& t) {
   // rotor part as the unit quaternion (w, -b23, b13, -b12) (motor.hpp apply_point)
   const Eigen::Quaterniond q(M.c[0], -M.c[3], M.c[2], -M.c[1]);
   R = q.toRotationMatrix();
-  motor_translation(M, t.data());
+  t = motor_translation(M);
 }
 
 Eigen::Matrix4d motor_to_matrix(const Motor& M) {

@@ -146,12 +146,10 @@ void scalar_jacobian(const Chain& chain, const double* q, double* J) noexcept {
     J[j] = Lj.c[3], J[n + j] = Lj.c[4], J[2 * n + j] = Lj.c[5];
     J[3 * n + j] = Lj.c[2], J[4 * n + j] = -Lj.c[1], J[5 * n + j] = Lj.c[0];
   });
-  double p[3];
-  motor_translation(tip, p);
+  const Eigen::Vector3d p = motor_translation(tip);
   for (std::size_t j = 0; j < n; ++j) {
     const LineBivector Lj{{J[5 * n + j], -J[4 * n + j], J[3 * n + j], J[j], J[n + j], J[2 * n + j]}};
-    double v[3];
-    point_velocity(Lj, p, v);
+    const Eigen::Vector3d v = point_velocity(Lj, p);
     J[j] = v[0], J[n + j] = v[1], J[2 * n + j] = v[2];
   }
 }

@@ -80,12 +80,12 @@ Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor
   Motor W;
   for (const JointSegment& s : segments) {
     W = W * s.origin;
-    double R[9], p[3];
+    double R[9];
     kin::motor_rotation(W, R);
-    motor_translation(W, p);
-    const double n[3] = {R[0] * s.axis[0] + R[1] * s.axis[1] + R[2] * s.axis[2],
-                         R[3] * s.axis[0] + R[4] * s.axis[1] + R[5] * s.axis[2],
-                         R[6] * s.axis[0] + R[7] * s.axis[1] + R[8] * s.axis[2]};
+    const Eigen::Vector3d p = motor_translation(W);
+    const Eigen::Vector3d n(R[0] * s.axis[0] + R[1] * s.axis[1] + R[2] * s.axis[2],
+                            R[3] * s.axis[0] + R[4] * s.axis[1] + R[5] * s.axis[2],
+                            R[6] * s.axis[0] + R[7] * s.axis[1] + R[8] * s.axis[2]);
     Joint jt;
     jt.name = s.name;
     jt.type = s.type;

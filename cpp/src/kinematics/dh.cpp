@@ -11,18 +11,9 @@ namespace cgakin {
 
 namespace {
 
-Motor rot_z(double a) {
-  static constexpr double z[3] = {0, 0, 1};
-  return kin::rotor_axis_angle(z, a);
-}
-Motor rot_x(double a) {
-  static constexpr double x[3] = {1, 0, 0};
-  return kin::rotor_axis_angle(x, a);
-}
-Motor trans(double x, double y, double z) {
-  const double t[3] = {x, y, z};
-  return kin::translator(t);
-}
+Motor rot_z(double a) { return kin::rotor_axis_angle(Eigen::Vector3d::UnitZ(), a); }
+Motor rot_x(double a) { return kin::rotor_axis_angle(Eigen::Vector3d::UnitX(), a); }
+Motor trans(double x, double y, double z) { return translator(Eigen::Vector3d(x, y, z)); }
 
 }  // namespace
 

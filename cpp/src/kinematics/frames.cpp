@@ -7,11 +7,10 @@
 
 namespace cgakin::kin {
 
-Motor motor_from_rotation_translation(const double R[9], const double t[3]) {
+Motor motor_from_rotation_translation(const double R[9], const Eigen::Vector3d& t) {
   for (int i = 0; i < 9; ++i)
     if (!std::isfinite(R[i])) throw std::invalid_argument("rotation matrix contains NaN or infinity");
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(t[i])) throw std::invalid_argument("translation contains NaN or infinity");
+  if (!t.allFinite()) throw std::invalid_argument("translation contains NaN or infinity");
   // R R^T = 1 and det R = +1, within 1e-6.
   double err = 0.0;
   for (int a = 0; a < 3; ++a)
@@ -51,14 +50,13 @@ Motor motor_from_matrix(const double T[16]) {
   if (std::fabs(T[12]) > 1e-9 || std::fabs(T[13]) > 1e-9 || std::fabs(T[14]) > 1e-9 || std::fabs(T[15] - 1.0) > 1e-9)
     throw std::invalid_argument("expected a homogeneous pose with last row (0, 0, 0, 1)");
   const double R[9] = {T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]};
-  const double t[3] = {T[3], T[7], T[11]};
-  return motor_from_rotation_translation(R, t);
+  return motor_from_rotation_translation(R, Eigen::Vector3d(T[3], T[7], T[11]));
 }
 
-Motor motor_from_rpy_xyz(const double rpy[3], const double xyz[3]) noexcept {
-  static constexpr double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1};
+Motor motor_from_rpy_xyz(const Eigen::Vector3d& rpy, const Eigen::Vector3d& xyz) {
   // Rz(yaw) Ry(pitch) Rx(roll): roll is applied first.
-  return translator(xyz) * rotor_axis_angle(ez, rpy[2]) * rotor_axis_angle(ey, rpy[1]) * rotor_axis_angle(ex, rpy[0]);
+  return translator(xyz) * rotor_axis_angle(Eigen::Vector3d::UnitZ(), rpy[2]) *
+         rotor_axis_angle(Eigen::Vector3d::UnitY(), rpy[1]) * rotor_axis_angle(Eigen::Vector3d::UnitX(), rpy[0]);
 }
 
 }  // namespace cgakin::kin

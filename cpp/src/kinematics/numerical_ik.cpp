@@ -30,10 +30,8 @@ struct SplitMix {
 
 /// Pose error e = [p_T - p; rotation vector of R_T R^T] (world frame).
 void pose_error(const Motor& target, const Motor& M, bool position_only, double e[6]) {
-  double pt[3], p[3];
-  motor_translation(target, pt);
-  motor_translation(M, p);
-  for (int i = 0; i < 3; ++i) e[i] = pt[i] - p[i];
+  const Eigen::Vector3d d = motor_translation(target) - motor_translation(M);
+  for (int i = 0; i < 3; ++i) e[i] = d[i];
   if (position_only) return;
   // Rotor parts as quaternions (w, x, y, z) = (c0, -c3, c2, -c1); q_e = q_T conj(q).
   const double aw = target.c[0], ax = -target.c[3], ay = target.c[2], az = -target.c[1];

@@ -183,16 +183,18 @@ Chain build(const tinyxml2::XMLDocument& doc, const std::string& source, const s
     if (j.type == "floating" || j.type == "planar")
       fail(where, "type '" + j.type + "' is not supported (serial chains of revolute, continuous, prismatic and fixed joints)");
     if (j.has_mimic) fail(where, "mimic joints are not supported on the base-to-tip path");
-    pending = pending * kin::motor_from_rpy_xyz(j.rpy, j.xyz);
+    pending = pending * kin::motor_from_rpy_xyz(Eigen::Vector3d(j.rpy[0], j.rpy[1], j.rpy[2]),
+                                                  Eigen::Vector3d(j.xyz[0], j.xyz[1], j.xyz[2]));
     if (j.type == "fixed") continue;
     JointSegment s;
     s.name = j.name;
     s.type = j.type == "prismatic" ? JointType::prismatic : JointType::revolute;
     s.origin = pending;
     pending = Motor{};
-    const double an = std::sqrt(j.axis[0] * j.axis[0] + j.axis[1] * j.axis[1] + j.axis[2] * j.axis[2]);
+    const Eigen::Vector3d axis(j.axis[0], j.axis[1], j.axis[2]);
+    const double an = axis.norm();
     if (an < 1e-12) fail(where, "axis is zero");
-    for (int i = 0; i < 3; ++i) s.axis[i] = j.axis[i] / an;
+    s.axis = axis / an;
     s.lower = j.lower;
     s.upper = j.upper;
     segs.push_back(std::move(s));

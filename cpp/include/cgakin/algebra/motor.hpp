@@ -12,6 +12,7 @@
 // stated.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 
 #include "cgakin/algebra/generated/motor_kernels.hpp"
@@ -95,15 +96,24 @@ inline constexpr std::array<int, 10> bivector_blades{3, 5, 6, 9, 10, 12, 17, 18,
 }
 
 /// Translation part of a unit rigid motor: the image of the origin, down(M e0 ~M).
+/// Raw-array form (3 doubles), see apply_point.
 inline void motor_translation(const Motor& m, double t[3]) noexcept {
   const double one = 1.0;
   generated::motor_origin_raw(m.c.data(), &one, t);
+}
+/// Translation part of a unit rigid motor (Eigen form, the API type).
+[[nodiscard]] inline Eigen::Vector3d motor_translation(const Motor& m) noexcept {
+  Eigen::Vector3d t;
+  motor_translation(m, t.data());
+  return t;
 }
 
 /// Euclidean image of the point x under a unit rigid motor: down(M up(x) ~M).
 /// Computed as R x ~R + t: the rotor part (c[0..3]) rotates like the unit
 /// quaternion (w, -b23, b13, -b12), and t is motor_translation(m).  Tested
-/// equal to the generic sandwich.
+/// equal to the generic sandwich.  Raw-array form (x, out: 3 doubles each)
+/// for array-based hot paths (the ik layer); Eigen::Vector3d is the API type
+/// (docs/design.md section 2), the form below.
 inline void apply_point(const Motor& m, const double x[3], double out[3]) noexcept {
   const double w = m.c[0], q1 = -m.c[3], q2 = m.c[2], q3 = -m.c[1];
   // x' = x + 2 w (q x x) + 2 q x (q x x)
@@ -115,8 +125,17 @@ inline void apply_point(const Motor& m, const double x[3], double out[3]) noexce
   out[1] = x[1] + 2.0 * (w * c2 + d2) + t[1];
   out[2] = x[2] + 2.0 * (w * c3 + d3) + t[2];
 }
+/// apply_point on an Eigen vector (the API type): the same kernel.
+[[nodiscard]] inline Eigen::Vector3d apply_point(const Motor& m, const Eigen::Vector3d& x) noexcept {
+  Eigen::Vector3d y;
+  apply_point(m, x.data(), y.data());
+  return y;
+}
 
-/// Batch form: out[3i..3i+2] = apply_point(m, x[3i..3i+2]) for i < n (x and out may alias).
+/// Batch form: out[3i..3i+2] = apply_point(m, x[3i..3i+2]) for i < n (x and
+/// out may alias).  Raw row-major (n, 3) buffers on purpose: the batch API
+/// works in place on numpy's (N,3) arrays and on the callers' point buffers
+/// without a copy into Eigen vectors.
 inline void apply_points(const Motor& m, const double* x, double* out, long n) noexcept {
   const double w = m.c[0], q1 = -m.c[3], q2 = m.c[2], q3 = -m.c[1];
   double t[3];

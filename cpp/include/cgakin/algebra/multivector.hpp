@@ -13,6 +13,7 @@
 // Storage is a fixed std::array: no heap, trivially copyable.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -241,10 +242,15 @@ inline constexpr Multivector I = Multivector::blades2(blade::I, 1.0);
 /// Conformal point X = x + 1/2 x^2 einf + e0 (eq 9).  Throws
 /// std::invalid_argument for a non-finite x.
 [[nodiscard]] Multivector up(double x, double y, double z);
+/// The same for an Eigen vector: up(x) (eq 9).
+[[nodiscard]] Multivector up(const Eigen::Vector3d& x);
 /// Euclidean point of a conformal point: x = X_E / (-X . einf), the weight-
 /// normalized Euclidean part.  For a dual sphere (a non-null vector) this is
 /// its centre.  Throws std::domain_error if X is not a vector or its weight
 /// -X . einf is zero (a plane, einf itself).
+[[nodiscard]] Eigen::Vector3d down(const Multivector& X);
+/// Raw-array form of down (3 doubles), for array-based callers; Eigen::Vector3d
+/// is the API type (docs/design.md section 2).
 void down(const Multivector& X, double out[3]);
 
 }  // namespace cgakin

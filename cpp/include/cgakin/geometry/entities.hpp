@@ -35,10 +35,7 @@ CGAKIN_LAYER(2, geometry);
 
 namespace cgakin {
 
-/// Conformal point of a Euclidean vector (eq 9): up(x).
-[[nodiscard]] Multivector up(const Eigen::Vector3d& x);
-/// Euclidean vector of a conformal point (weight-normalized); see cgakin::down.
-[[nodiscard]] Eigen::Vector3d down(const Multivector& X);
+// up(x) and down(X) of Eigen vectors (eq 9) are the algebra's (multivector.hpp).
 /// Euclidean part x1 e1 + x2 e2 + x3 e3 of a vector.
 [[nodiscard]] Multivector euclidean_vector(const Eigen::Vector3d& x);
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "cgakin/algebra/motor.hpp"
@@ -16,6 +17,16 @@
 CGAKIN_LAYER(2, geometry);
 
 namespace cgakin {
+
+/// The IPNS line through p with direction n in motor coordinates (LineBivector:
+/// e12, e13, e23 = n3, -n2, n1; e_i^einf = the Plucker moment p x n), Table I's
+/// L = n I_E - einf m I_E.  n is used as given: a unit n gives a unit line,
+/// whose motor_exp(L, theta) = exp(-theta/2 L) (eq 57) turns by +theta,
+/// right-handed about n (see line() in entities.hpp).
+[[nodiscard]] inline LineBivector line_bivector(const Eigen::Vector3d& p, const Eigen::Vector3d& n) noexcept {
+  const Eigen::Vector3d m = p.cross(n);
+  return LineBivector{{n[2], -n[1], n[0], m[0], m[1], m[2]}};
+}
 
 /// The reflection versor of the IPNS plane pi, normalized to unit normal
 /// (eqs 50-51).  apply(reflection(pi), X) mirrors X in the plane: for a

@@ -17,6 +17,7 @@
 // coordinates to world coordinates.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -104,7 +105,7 @@ struct JointSegment {
   std::string name;
   JointType type = JointType::revolute;
   Motor origin;
-  double axis[3] = {0, 0, 1};
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
 };

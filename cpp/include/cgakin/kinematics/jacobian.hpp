@@ -11,6 +11,7 @@
 // with p the tip position.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 
 #include "cgakin/kinematics/chain.hpp"
@@ -22,11 +23,9 @@ namespace cgakin {
 
 /// Velocity of the world point x under a unit rate of the joint with world
 /// axis line L (the Euclidean part of up(x) . L, eq 72).
-inline void point_velocity(const LineBivector& L, const double x[3], double v[3]) noexcept {
+[[nodiscard]] inline Eigen::Vector3d point_velocity(const LineBivector& L, const Eigen::Vector3d& x) noexcept {
   const double n0 = L.c[2], n1 = -L.c[1], n2 = L.c[0];
-  v[0] = n1 * x[2] - n2 * x[1] + L.c[3];
-  v[1] = n2 * x[0] - n0 * x[2] + L.c[4];
-  v[2] = n0 * x[1] - n1 * x[0] + L.c[5];
+  return {n1 * x[2] - n2 * x[1] + L.c[3], n2 * x[0] - n0 * x[2] + L.c[4], n0 * x[1] - n1 * x[0] + L.c[5]};
 }
 
 /// 6 x dof frame Jacobian (row-major, J[r * dof + j]) from a finished forward().
@@ -37,10 +36,10 @@ void frame_jacobian(const Chain& chain, ChainData& data, const double* q, std::s
 
 /// 3 x dof point Jacobian (row-major) of the point x_tip given in tip-frame
 /// coordinates, from a finished forward(): column j = x' . L'_j (eq 72-73).
-void point_jacobian(const Chain& chain, const ChainData& data, const double x_tip[3], double* J) noexcept;
+void point_jacobian(const Chain& chain, const ChainData& data, const Eigen::Vector3d& x_tip, double* J) noexcept;
 
 /// forward() then point_jacobian(); q and x_tip are checked.
-void point_jacobian(const Chain& chain, ChainData& data, const double* q, std::size_t nq, const double x_tip[3],
-                    double* J);
+void point_jacobian(const Chain& chain, ChainData& data, const double* q, std::size_t nq,
+                    const Eigen::Vector3d& x_tip, double* J);
 
 }  // namespace cgakin
