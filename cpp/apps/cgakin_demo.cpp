@@ -224,8 +224,9 @@ static int run(const std::string& dir) {
   // multivector lines (153), met by triangulate_lines; it must equal the fast path.
   const Multivector L1 = rig.left().ray_line(target_uv[0].x, target_uv[0].y),
                     L2 = rig.right().ray_line(target_uv[1].x, target_uv[1].y);
-  double pc[3], gap_c;
-  triangulate_lines(L1, L2, pc, &gap_c);
+  Eigen::Vector3d pc;
+  double gap_c;
+  triangulate_lines(L1, L2, pc, gap_c);
   const double lines_vs_fast = cv::norm(cv::Vec3d(pc[0], pc[1], pc[2]) - boards[0][kTarget]);
   // The rig's fixed mount, in the arm's frame (y up): the stereo head stands behind the arm at
   // c = (-0.15, 0.35, 0) m and looks along +x pitched 20 degrees down.  As a motor (53-57),
@@ -235,7 +236,7 @@ static int run(const std::string& dir) {
   const Eigen::Vector3d axis0(std::sqrt(0.5), 0, std::sqrt(0.5)), e3(0, 0, 1), c_head(-0.15, 0.35, 0.0);
   const Motor M_ra = translator(c_head) * kin::rotor_axis_angle(e3, -20 * pi / 180) * kin::rotor_axis_angle(axis0, pi);
   double pt[3];
-  apply_point(M_ra, pc, pt);
+  apply_point(M_ra, pc.data(), pt);
   const Arm5 arm;  // the paper's proportions (arm5.hpp)
   std::printf("\n3. Touching a point (section 8.1): the 5-DOF arm, d0 %.3f, h %.2f, d1 %.2f, d2 %.2f, d3 %.2f m\n",
               arm.d0(), arm.h(), arm.d1(), arm.d2(), arm.d3());

@@ -22,7 +22,7 @@ const StereoRig& rig() {
     const cv::Matx33d K(535.9, 0, 342.3, 0, 535.9, 235.6, 0, 0, 1);
     cv::Mat R;
     cv::Rodrigues(cv::Vec3d(0.005, -0.012, 0.003), R);
-    return StereoRig::from_opencv(K, {}, K, {}, cv::Matx33d(R), cv::Vec3d(-0.0836, 0.0004, 0.0012));
+    return StereoRig::from_opencv(K, {}, K, {}, cv::Matx33d(R), Eigen::Vector3d(-0.0836, 0.0004, 0.0012));
   }();
   return r;
 }

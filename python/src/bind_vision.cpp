@@ -63,7 +63,7 @@ cv::Matx<double, R, C> to_matx(const py::handle& obj, const char* what) {
   return m;
 }
 
-cv::Vec3d to_vec3(const py::handle& obj, const char* what) {
+Eigen::Vector3d to_vec3(const py::handle& obj, const char* what) {
   const auto m = to_matx<3, 1>(obj, what);
   return {m(0), m(1), m(2)};
 }
@@ -175,7 +175,7 @@ void wrap_vision(py::module_& parent) {
                        const py::object& size) {
              return Camera(to_matx<3, 3>(K, "K"), to_dist(dist),
                            R.is_none() ? cv::Matx33d::eye() : to_matx<3, 3>(R, "R"),
-                           t.is_none() ? cv::Vec3d(0, 0, 0) : to_vec3(t, "t"), to_size(size, "image_size"));
+                           t.is_none() ? Eigen::Vector3d::Zero().eval() : to_vec3(t, "t"), to_size(size, "image_size"));
            }),
            py::arg("K"), py::arg("dist") = py::none(), py::arg("R") = py::none(), py::arg("t") = py::none(),
            py::arg("image_size") = py::make_tuple(640, 480))
@@ -190,8 +190,8 @@ void wrap_vision(py::module_& parent) {
         return a;
       })
       .def_property_readonly("R", [](const Camera& c) { return from_matx(c.R()); })
-      .def_property_readonly("t", [](const Camera& c) { return from_matx(cv::Matx31d(c.t().val)); })
-      .def_property_readonly("center", [](const Camera& c) { return from_matx(cv::Matx31d(c.center().val)); })
+      .def_property_readonly("t", [](const Camera& c) { return from_matx(cv::Matx31d(c.t().data())); })
+      .def_property_readonly("center", [](const Camera& c) { return from_matx(cv::Matx31d(c.center().data())); })
       .def_property_readonly("P", [](const Camera& c) { return from_matx(c.projection_matrix()); }, "K [R | t]")
       .def_property_readonly("image_size", [](const Camera& c) { return py::make_tuple(c.image_size().width, c.image_size().height); })
       .def("planes", [](const Camera& c) { auto p = c.planes(); return std::vector<Multivector>(p.begin(), p.end()); },
@@ -207,9 +207,9 @@ void wrap_vision(py::module_& parent) {
             return uv;
           }, py::arg("points"), "Pixels of (N,3) world points with distortion, as cv::projectPoints; NaN behind the camera.")
       .def("projection_jacobian", [](const Camera& c, const py::object& x) {
-            const cv::Vec3d v = to_vec3(x, "x");
+            const Eigen::Vector3d v = to_vec3(x, "x");
             py::array_t<double> J({2, 3});
-            c.projection_jacobian(v.val, J.mutable_data());
+            c.projection_jacobian(v, J.mutable_data());
             return J;
           }, py::arg("x"), "d(u,v)/dx (2,3) of the distortion-free camera (eq 107).")
       .def("normalize", [](const Camera& c, const py::object& uv) {
@@ -228,7 +228,7 @@ void wrap_vision(py::module_& parent) {
           }, py::arg("uv"), "Pixels of the ideal pinhole camera K, distortion removed.")
       .def("ray", [](const Camera& c, double u, double v) {
             const Ray r = c.ray(u, v);
-            return py::make_tuple(from_matx(cv::Matx31d(r.origin.val)), from_matx(cv::Matx31d(r.direction.val)));
+            return py::make_tuple(from_matx(cv::Matx31d(r.origin.data())), from_matx(cv::Matx31d(r.direction.data())));
           }, py::arg("u"), py::arg("v"), "(origin, direction) of the back-projected ray.")
       .def("ray_line", &Camera::ray_line, py::arg("u"), py::arg("v"),
            "The ray as the OPNS CGA line up(c) ^ up(c + d) ^ einf (eq 153).")
@@ -286,7 +286,7 @@ void wrap_vision(py::module_& parent) {
       .def_property_readonly("left", &StereoRig::left)
       .def_property_readonly("right", &StereoRig::right)
       .def_property_readonly("R", [](const StereoRig& r) { return from_matx(r.relative_rotation()); })
-      .def_property_readonly("T", [](const StereoRig& r) { return from_matx(cv::Matx31d(r.relative_translation().val)); })
+      .def_property_readonly("T", [](const StereoRig& r) { return from_matx(cv::Matx31d(r.relative_translation().data())); })
       .def_property_readonly("baseline", &StereoRig::baseline)
       .def("with_pose", [](const StereoRig& r, const py::object& R, const py::object& t) {
             return r.with_pose(to_matx<3, 3>(R, "R"), to_vec3(t, "t"));
@@ -376,7 +376,7 @@ void wrap_vision(py::module_& parent) {
       .def_readonly("left", &StereoTrack::left)
       .def_readonly("right", &StereoTrack::right)
       .def_readonly("found", &StereoTrack::found)
-      .def_property_readonly("point", [](const StereoTrack& s) { return from_matx(cv::Matx31d(s.point.val)); })
+      .def_property_readonly("point", [](const StereoTrack& s) { return from_matx(cv::Matx31d(s.point.data())); })
       .def_readonly("gap", &StereoTrack::gap)
       .def_property_readonly("status", [](const StereoTrack& s) { return static_cast<int>(s.status); });
   py::class_<StereoCentroidTracker>(m, "StereoCentroidTracker")

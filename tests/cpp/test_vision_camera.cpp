@@ -19,7 +19,7 @@ std::vector<cv::Point3d> random_points(const Camera& cam, int n) {
   for (int i = 0; i < n; ++i) {
     // In front of the camera: sample in camera coordinates then map to world.
     const cv::Vec3d xc(uniform(-0.6, 0.6), uniform(-0.45, 0.45), 1.0);
-    const cv::Vec3d xw = cam.R().t() * (uniform(0.3, 5.0) * xc - cam.t());
+    const cv::Vec3d xw = cam.R().t() * (uniform(0.3, 5.0) * xc - to_cv(cam.t()));
     p.emplace_back(xw[0], xw[1], xw[2]);
   }
   return p;
@@ -28,14 +28,14 @@ std::vector<cv::Point3d> random_points(const Camera& cam, int n) {
 Camera random_camera(std::vector<double> dist) {
   const cv::Matx33d K(uniform(400, 900), 0, uniform(300, 340), 0, uniform(400, 900), uniform(220, 260), 0, 0, 1);
   return Camera(K, dist, vtest::rodrigues(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)),
-                cv::Vec3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
+                to_eigen(cv::Vec3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))));
 }
 
 std::vector<cv::Point2d> cv_project(const Camera& cam, const std::vector<cv::Point3d>& p) {
   cv::Vec3d rvec;
   cv::Rodrigues(cv::Mat(cam.R()), rvec);
   std::vector<cv::Point2d> uv;
-  cv::projectPoints(p, rvec, cam.t(), cv::Mat(cam.K()), cv::Mat(cam.distortion()), uv);
+  cv::projectPoints(p, rvec, to_cv(cam.t()), cv::Mat(cam.K()), cv::Mat(cam.distortion()), uv);
   return uv;
 }
 
@@ -107,7 +107,7 @@ TEST(VisionCamera, RayIsTheCgaLineThroughCentreAndPoint) {
   const Camera cam = random_camera({-0.27, -0.04, 0.0018, -0.0003, 0.24});
   const auto pts = random_points(cam, 30);
   const auto uv = cv_project(cam, pts);
-  const cv::Vec3d c = cam.center();
+  const cv::Vec3d c = to_cv(cam.center());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Multivector L = cam.ray_line(uv[i].x, uv[i].y);  // eq (153)
     // The world point lies on the line: up(x) ^ L* = 0 (OPNS incidence), to the size of L.
@@ -117,14 +117,15 @@ TEST(VisionCamera, RayIsTheCgaLineThroughCentreAndPoint) {
     // So does the optical centre.
     EXPECT_LT((up(c[0], c[1], c[2]) ^ L).max_abs(), 1e-9 * L.max_abs() * (1 + c.dot(c)));
     // Plücker read-back: d is parallel to x - c and m = c x d.
-    double d[3], m[3];
+    Eigen::Vector3d d, m;
     line_plucker(L, d, m);
     const cv::Vec3d dv(d[0], d[1], d[2]), xc = cv::Vec3d(pts[i].x, pts[i].y, pts[i].z) - c;
     EXPECT_LT(cv::norm(dv.cross(xc)), 1e-8 * cv::norm(dv) * cv::norm(xc));
     const cv::Vec3d mm = c.cross(dv);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(m[k], mm[k], 1e-12 * (1 + cv::norm(mm)));
   }
-  EXPECT_THROW(line_plucker(basis::e1 ^ basis::e2, nullptr, nullptr), std::invalid_argument);
+  Eigen::Vector3d d, m;
+  EXPECT_THROW(line_plucker(basis::e1 ^ basis::e2, d, m), std::invalid_argument);
   EXPECT_THROW((void)cam.ray(std::nan(""), 0), std::invalid_argument);
 }
 
@@ -135,7 +136,7 @@ TEST(VisionCamera, NormalizeUndoesDistortion) {
   std::vector<double> xy(2 * uv.size());
   cam.normalize(&uv[0].x, static_cast<long>(uv.size()), xy.data());
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const cv::Vec3d xc = cam.R() * cv::Vec3d(pts[i].x, pts[i].y, pts[i].z) + cam.t();
+    const cv::Vec3d xc = cam.R() * cv::Vec3d(pts[i].x, pts[i].y, pts[i].z) + to_cv(cam.t());
     EXPECT_NEAR(xy[2 * i], xc[0] / xc[2], 1e-9);
     EXPECT_NEAR(xy[2 * i + 1], xc[1] / xc[2], 1e-9);
   }
@@ -146,7 +147,7 @@ TEST(VisionCamera, VisualJacobianMatchesFiniteDifferences) {
   for (const auto& p : random_points(cam, 20)) {
     const double x[3] = {p.x, p.y, p.z};
     double J[6];
-    cam.projection_jacobian(x, J);
+    cam.projection_jacobian(Eigen::Vector3d(x[0], x[1], x[2]), J);
     for (int k = 0; k < 3; ++k) {
       const double h = 1e-6;
       double xp[3] = {x[0], x[1], x[2]}, xm[3] = {x[0], x[1], x[2]}, up_[2], um[2];
@@ -162,12 +163,12 @@ TEST(VisionCamera, VisualJacobianMatchesFiniteDifferences) {
 
 TEST(VisionCamera, BadParametersAreRejected) {
   const cv::Matx33d I = cv::Matx33d::eye();
-  const cv::Vec3d z(0, 0, 0);
+  const Eigen::Vector3d z(0, 0, 0);
   EXPECT_THROW(Camera(cv::Matx33d(-1, 0, 0, 0, 1, 0, 0, 0, 1), {}, I, z), std::invalid_argument);
   EXPECT_THROW(Camera(I, {0.1, 0.2, 0.3}, I, z), std::invalid_argument);
   EXPECT_THROW(Camera(I, {}, cv::Matx33d(1, 0, 0, 0, 1, 0, 0, 0, 2), z), std::invalid_argument);
   EXPECT_THROW(Camera(I, {}, cv::Matx33d(1, 0, 0, 0, 1, 0, 0, 0, -1), z), std::invalid_argument);
-  EXPECT_THROW(Camera(I, {}, I, cv::Vec3d(std::nan(""), 0, 0)), std::invalid_argument);
+  EXPECT_THROW(Camera(I, {}, I, Eigen::Vector3d(std::nan(""), 0, 0)), std::invalid_argument);
   EXPECT_THROW(Camera(I, {}, I, z, cv::Size(0, 480)), std::invalid_argument);
 }
 

@@ -45,7 +45,7 @@ TEST(VisionIO, ReadsTheStereoCalibSamplePair) {
     fs << "M1" << cv::Mat(rig.left().K()) << "D1" << cv::Mat(rig.left().distortion()).t() << "M2"
        << cv::Mat(rig.right().K()) << "D2" << cv::Mat(rig.right().distortion()).t();
     cv::FileStorage fe(pe, cv::FileStorage::WRITE);
-    fe << "R" << cv::Mat(rig.relative_rotation()) << "T" << cv::Mat(rig.relative_translation()) << "R1"
+    fe << "R" << cv::Mat(rig.relative_rotation()) << "T" << cv::Mat(to_cv(rig.relative_translation())) << "R1"
        << cv::Mat::eye(3, 3, CV_64F);
   }
   expect_same(load_stereo_rig(pi, pe), rig);
@@ -202,7 +202,7 @@ TEST(VisionIO, RosStereoPairFromStereoRectify) {
       EXPECT_EQ(load_camera(pr).distortion(), t.D2);
     }
     // The rig's world placement is not stored: only the relative pose.
-    save_ros_stereo(rig.with_pose(vtest::rodrigues(0.3, -0.2, 0.1), cv::Vec3d(1, 2, 3)), pl, pr);
+    save_ros_stereo(rig.with_pose(vtest::rodrigues(0.3, -0.2, 0.1), Eigen::Vector3d(1, 2, 3)), pl, pr);
     expect_recovers(load_ros_stereo(pl, pr), t);
   }
 }

@@ -11,10 +11,10 @@ namespace {
 
 Scene demo_scene() {
   Scene s;
-  s.boxes.push_back({cv::Vec3d(-0.15, 0.05, 1.2), cv::Vec3d(0.06, 0.04, 0.05), vtest::rodrigues(0.3, 0.5, 0.1)});
-  s.balls.push_back({cv::Vec3d(0.15, -0.05, 1.4), 0.05});
-  s.discs.push_back({cv::Vec3d(0.0, 0.12, 1.1), cv::Vec3d(0.2, -0.3, -1.0), 0.04});
-  s.markers.push_back({cv::Vec3d(0.05, -0.1, 1.0), 4.0});
+  s.boxes.push_back({Eigen::Vector3d(-0.15, 0.05, 1.2), Eigen::Vector3d(0.06, 0.04, 0.05), vtest::rodrigues(0.3, 0.5, 0.1)});
+  s.balls.push_back({Eigen::Vector3d(0.15, -0.05, 1.4), 0.05});
+  s.discs.push_back({Eigen::Vector3d(0.0, 0.12, 1.1), Eigen::Vector3d(0.2, -0.3, -1.0), 0.04});
+  s.markers.push_back({Eigen::Vector3d(0.05, -0.1, 1.0), 4.0});
   return s;
 }
 
@@ -64,7 +64,7 @@ TEST(VisionRenderer, GroundTruthPixelsAreTheCamerasProjections) {
   ASSERT_EQ(f.truth.points.size(), 1u + 8u + 1u + 1u);
   for (std::size_t i = 0; i < f.truth.points.size(); ++i) {
     double uv[2];
-    r.rig().right().project(f.truth.points[i].val, 1, uv);
+    r.rig().right().project(f.truth.points[i].data(), 1, uv);
     EXPECT_NEAR(f.truth.uv_right[i][0], uv[0], 1e-12);
     EXPECT_NEAR(f.truth.uv_right[i][1], uv[1], 1e-12);
   }

@@ -36,7 +36,7 @@ inline StereoRig sample_like_rig(bool distortion) {
     D1 = {-0.266, -0.0386, 0.00178, -0.00028, 0.238};
     D2 = {-0.275, 0.0127, -0.00047, 0.00018, 0.021};
   }
-  return StereoRig::from_opencv(K1, D1, K2, D2, rodrigues(0.005, -0.012, 0.003), cv::Vec3d(-0.0836, 0.0004, 0.0012));
+  return StereoRig::from_opencv(K1, D1, K2, D2, rodrigues(0.005, -0.012, 0.003), Eigen::Vector3d(-0.0836, 0.0004, 0.0012));
 }
 
 inline std::string samples_dir() { return std::string(CGAKIN_SOURCE_DIR) + "/data/opencv-samples"; }

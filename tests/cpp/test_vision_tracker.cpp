@@ -16,7 +16,7 @@ namespace cgakin {
 namespace {
 
 // A marker moving on a circle in front of a textured plane, seen by a sample-like rig.
-cv::Vec3d marker_at(int k) { return {0.25 * std::cos(0.35 * k), 0.15 * std::sin(0.35 * k), 1.5 + 0.1 * std::sin(0.2 * k)}; }
+Eigen::Vector3d marker_at(int k) { return {0.25 * std::cos(0.35 * k), 0.15 * std::sin(0.35 * k), 1.5 + 0.1 * std::sin(0.2 * k)}; }
 
 TEST(VisionTracker, FollowsARenderedMarkerToBelowOnePixel) {
   const StereoRenderer renderer(vtest::sample_like_rig(true));
@@ -43,7 +43,7 @@ TEST(VisionTracker, FollowsARenderedMarkerToBelowOnePixel) {
     ASSERT_TRUE(c.found) << "frame " << k;
     worst = std::max(worst, std::hypot(c.u - f.truth.uv_left[0][0], c.v - f.truth.uv_left[0][1]));
     ASSERT_TRUE(s.found);
-    worst3d = std::max(worst3d, cv::norm(s.point - f.truth.points[0]) / cv::norm(f.truth.points[0]));
+    worst3d = std::max(worst3d, (s.point - f.truth.points[0]).norm() / f.truth.points[0].norm());
     ++checked;
   }
   EXPECT_EQ(checked, 40);

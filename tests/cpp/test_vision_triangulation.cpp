@@ -64,10 +64,10 @@ std::vector<cv::Vec3d> cv_triangulate(const StereoRig& rig, const std::vector<do
 
 TEST(VisionTriangulation, ExactPixelsGiveTheMeetingPoint) {
   for (bool distortion : {false, true}) {
-    const StereoRig rig = vtest::sample_like_rig(distortion).with_pose(vtest::rodrigues(0.2, -0.4, 0.1), {0.1, -0.2, 0.3});
+    const StereoRig rig = vtest::sample_like_rig(distortion).with_pose(vtest::rodrigues(0.2, -0.4, 0.1), Eigen::Vector3d(0.1, -0.2, 0.3));
     // World points in front of the (moved) left camera.
     std::vector<cv::Vec3d> p;
-    for (const auto& x : points_in_view(500)) p.push_back(rig.left().R().t() * (x - rig.left().t()));
+    for (const auto& x : points_in_view(500)) p.push_back(rig.left().R().t() * (x - to_cv(rig.left().t())));
     const auto uvl = project(rig.left(), p), uvr = project(rig.right(), p);
     std::vector<double> xyz(3 * p.size()), gap(p.size());
     std::vector<TriangulationStatus> st(p.size());
@@ -90,8 +90,9 @@ TEST(VisionTriangulation, LineFormEqualsTheFastPath) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Multivector L1 = rig.left().ray_line(uvl[2 * i], uvl[2 * i + 1]);  // (153)
     const Multivector L2 = rig.right().ray_line(uvr[2 * i], uvr[2 * i + 1]);  // (154)
-    double q[3], g;
-    ASSERT_EQ(triangulate_lines(L1, L2, q, &g), TriangulationStatus::ok);
+    Eigen::Vector3d q;
+    double g;
+    ASSERT_EQ(triangulate_lines(L1, L2, q, g), TriangulationStatus::ok);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(q[k], xyz[3 * i + k], 1e-9 * (1 + cv::norm(p[i])));
     EXPECT_NEAR(g, gap[i], 1e-10);
     EXPECT_GT(g, 0.0);
@@ -100,7 +101,7 @@ TEST(VisionTriangulation, LineFormEqualsTheFastPath) {
     const cv::Vec3d x(q[0], q[1], q[2]);
     for (const Camera* cam : {&rig.left(), &rig.right()}) {
       const Ray r = cam == &rig.left() ? rig.left().ray(uvl[2 * i], uvl[2 * i + 1]) : rig.right().ray(uvr[2 * i], uvr[2 * i + 1]);
-      EXPECT_NEAR(cv::norm((x - r.origin).cross(r.direction)) / cv::norm(r.direction), 0.5 * g, 1e-9);
+      EXPECT_NEAR(cv::norm((x - to_cv(r.origin)).cross(to_cv(r.direction))) / cv::norm(to_cv(r.direction)), 0.5 * g, 1e-9);
     }
   }
 }
@@ -136,7 +137,8 @@ TEST(VisionTriangulation, RenderedMarkersWithinOnePercentOfOpenCV) {
   scene.background.base = 20;
   for (int i = 0; i < 40; ++i) {
     const double z = uniform(0.6, 2.0);
-    scene.markers.push_back({cv::Vec3d(uniform(-0.3, 0.3) * z, uniform(-0.25, 0.25) * z, z), 3.0, cv::Scalar::all(250)});
+    scene.markers.push_back(
+        {to_eigen(cv::Vec3d(uniform(-0.3, 0.3) * z, uniform(-0.25, 0.25) * z, z)), 3.0, cv::Scalar::all(250)});
   }
   RenderOptions opt;
   opt.blur_sigma = 0.8;
@@ -170,7 +172,7 @@ TEST(VisionTriangulation, RenderedMarkersWithinOnePercentOfOpenCV) {
     if (a < 0 || b < 0) continue;
     uvl.insert(uvl.end(), {cl[a].x, cl[a].y});
     uvr.insert(uvr.end(), {cr[b].x, cr[b].y});
-    truth.push_back(f.truth.points[i]);
+    truth.push_back(to_cv(f.truth.points[i]));
   }
   ASSERT_GE(truth.size(), 25u) << "too few markers detected";
   std::vector<double> xyz(3 * truth.size()), gap(truth.size());
@@ -191,7 +193,7 @@ TEST(VisionTriangulation, ParallelRaysAreReported) {
   // gives two parallel rays (a point at infinity).  Their distance is the baseline
   // component perpendicular to the ray.
   const cv::Matx33d K(500, 0, 320, 0, 500, 240, 0, 0, 1);
-  const StereoRig rig = StereoRig::from_opencv(K, {}, K, {}, cv::Matx33d::eye(), cv::Vec3d(-0.1, 0, 0));
+  const StereoRig rig = StereoRig::from_opencv(K, {}, K, {}, cv::Matx33d::eye(), Eigen::Vector3d(-0.1, 0, 0));
   const double uv[2] = {400.0, 200.0};
   double xyz[3], gap;
   TriangulationStatus st;
@@ -200,13 +202,14 @@ TEST(VisionTriangulation, ParallelRaysAreReported) {
   EXPECT_TRUE(std::isnan(xyz[0]));
   const cv::Vec3d d(80.0 / 500, -40.0 / 500, 1.0), b(0.1, 0, 0);
   EXPECT_NEAR(gap, cv::norm(b.cross(d)) / cv::norm(d), 1e-12);
-  EXPECT_EQ(triangulate_lines(rig.left().ray_line(400, 200), rig.right().ray_line(400, 200), xyz, &gap),
+  Eigen::Vector3d xyz_lines;
+  EXPECT_EQ(triangulate_lines(rig.left().ray_line(400, 200), rig.right().ray_line(400, 200), xyz_lines, gap),
             TriangulationStatus::parallel);
 }
 
 TEST(VisionTriangulation, PointBehindTheCamerasIsReported) {
   const cv::Matx33d K(500, 0, 320, 0, 500, 240, 0, 0, 1);
-  const StereoRig rig = StereoRig::from_opencv(K, {}, K, {}, cv::Matx33d::eye(), cv::Vec3d(-0.1, 0, 0));
+  const StereoRig rig = StereoRig::from_opencv(K, {}, K, {}, cv::Matx33d::eye(), Eigen::Vector3d(-0.1, 0, 0));
   // Disparity of the wrong sign: the rays meet behind the cameras (a bad match).
   const double l[2] = {300.0, 240.0}, r[2] = {340.0, 240.0};
   double xyz[3], gap;

@@ -165,19 +165,16 @@ LineClosestPoints closest_points(const Eigen::Vector3d& p1, const Eigen::Vector3
   if (!p1.allFinite() || !u1.allFinite() || !p2.allFinite() || !u2.allFinite())
     throw std::invalid_argument("closest_points: input is not finite");
   if (!(u1.norm() > 0) || !(u2.norm() > 0)) throw std::invalid_argument("closest_points: a direction is zero");
-  const Eigen::Vector3d a = u1.normalized(), b = u2.normalized(), w = p1 - p2;
-  const double c = a.dot(b), s2 = 1.0 - c * c;  // sin^2 of the angle between the lines
+  const Eigen::Vector3d a = u1.normalized(), b = u2.normalized();
+  const LineParameters k = closest_point_parameters(p1, a, p2, b);  // sin^2 of the angle < 1e-12: parallel
   LineClosestPoints r;
-  if (s2 < 1e-12) {
+  if (k.parallel) {
     r.parallel = true;
     r.p1 = p1 - p1.dot(a) * a;             // support point of the first line
     r.p2 = p2 + (r.p1 - p2).dot(b) * b;    // its foot on the second
   } else {
-    // minimize |p1 + s a - p2 - t b|^2
-    const double d = a.dot(w), e = b.dot(w);
-    const double s = (c * e - d) / s2, t = (e - c * d) / s2;
-    r.p1 = p1 + s * a;
-    r.p2 = p2 + t * b;
+    r.p1 = p1 + k.s * a;
+    r.p2 = p2 + k.t * b;
   }
   r.distance = (r.p1 - r.p2).norm();
   return r;

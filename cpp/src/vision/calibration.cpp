@@ -84,7 +84,7 @@ StereoCalibration calibrate_stereo(const std::vector<cv::Mat>& left, const std::
   R.convertTo(R64, CV_64F);
   T.convertTo(T64, CV_64F);
   out.rig = StereoRig::from_opencv(cv::Matx33d(K1), vec(D1), cv::Matx33d(K2), vec(D2), cv::Matx33d(R64),
-                                   cv::Vec3d(T64.at<double>(0), T64.at<double>(1), T64.at<double>(2)), size);
+                                   Eigen::Vector3d(T64.at<double>(0), T64.at<double>(1), T64.at<double>(2)), size);
   return out;
 }
 

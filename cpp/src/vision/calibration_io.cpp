@@ -231,7 +231,7 @@ StereoRig load_stereo_rig(const std::string& path, const std::string& extrinsics
     R = read_rotation(fe, "R", extrinsics_path);
     T = read_translation(fe, "T", extrinsics_path);
   }
-  return wrap(path, [&] { return StereoRig::from_opencv(M1, D1, M2, D2, R, T, size); });
+  return wrap(path, [&] { return StereoRig::from_opencv(M1, D1, M2, D2, R, to_eigen(T), size); });
 }
 
 void save_stereo_rig(const StereoRig& rig, const std::string& path) {
@@ -241,7 +241,7 @@ void save_stereo_rig(const StereoRig& rig, const std::string& path) {
   write_vector(fs, "D1", rig.left().distortion());
   fs << "M2" << cv::Mat(rig.right().K());
   write_vector(fs, "D2", rig.right().distortion());
-  fs << "R" << cv::Mat(rig.relative_rotation()) << "T" << cv::Mat(rig.relative_translation());
+  fs << "R" << cv::Mat(rig.relative_rotation()) << "T" << cv::Mat(to_cv(rig.relative_translation()));
   fs << "baseline" << rig.baseline();
 }
 
@@ -250,7 +250,7 @@ Camera load_camera(const std::string& path) {
   const cv::Matx33d K = read_3x3(fs, "camera_matrix", path);
   const std::vector<double> D = read_vector(fs, "distortion_coefficients", path);
   const cv::Size size = read_size(fs);
-  return wrap(path, [&] { return Camera(K, D, cv::Matx33d::eye(), cv::Vec3d(0, 0, 0), size); });
+  return wrap(path, [&] { return Camera(K, D, cv::Matx33d::eye(), Eigen::Vector3d::Zero(), size); });
 }
 
 void save_camera(const Camera& camera, const std::string& path) {
@@ -289,7 +289,7 @@ StereoRig load_ros_stereo(const std::string& left_yaml, const std::string& right
                                 "is this the right camera of a rectified stereo pair?");
   const cv::Matx33d R = r.R_rect.t() * l.R_rect;
   const cv::Vec3d T = r.R_rect.t() * d;
-  return wrap(left_yaml, [&] { return StereoRig::from_opencv(l.K, l.D, r.K, r.D, R, T, l.size); });
+  return wrap(left_yaml, [&] { return StereoRig::from_opencv(l.K, l.D, r.K, r.D, R, to_eigen(T), l.size); });
 }
 
 void save_ros_stereo(const StereoRig& rig, const std::string& left_yaml, const std::string& right_yaml, double alpha,
@@ -300,7 +300,7 @@ void save_ros_stereo(const StereoRig& rig, const std::string& left_yaml, const s
   if (!(rig.baseline() > 0.0) || !std::isfinite(rig.baseline()))
     throw std::invalid_argument("save_ros_stereo: the rig has no baseline (the optical centres coincide)");
   const cv::Matx33d R = rig.relative_rotation();
-  const cv::Vec3d T = rig.relative_translation();
+  const cv::Vec3d T = to_cv(rig.relative_translation());
   cv::Mat R1, R2, P1, P2, Q;
   try {
     cv::stereoRectify(cv::Mat(cl.K()), cv::Mat(cl.distortion(), true), cv::Mat(cr.K()), cv::Mat(cr.distortion(), true),

@@ -30,7 +30,7 @@ std::string mat_str(const cv::Matx33d& M) {
 
 }  // namespace
 
-Camera::Camera(const cv::Matx33d& K, const std::vector<double>& distortion, const cv::Matx33d& R, const cv::Vec3d& t,
+Camera::Camera(const cv::Matx33d& K, const std::vector<double>& distortion, const cv::Matx33d& R, const Eigen::Vector3d& t,
                cv::Size image_size)
     : K_(K), dist_(distortion), R_(R), t_(t), size_(image_size) {
   if (!finite(K) || !(K(0, 0) > 0) || !(K(1, 1) > 0) || K(1, 0) != 0 || K(2, 0) != 0 || K(2, 1) != 0 || K(2, 2) != 1)
@@ -41,7 +41,7 @@ Camera::Camera(const cv::Matx33d& K, const std::vector<double>& distortion, cons
     throw std::invalid_argument("Camera: expected 0, 4, 5 or 8 distortion coefficients, got " + std::to_string(nd));
   for (double v : distortion)
     if (!std::isfinite(v)) throw std::invalid_argument("Camera: distortion coefficients contain NaN or infinity");
-  if (!finite(R) || !std::isfinite(t[0]) || !std::isfinite(t[1]) || !std::isfinite(t[2]))
+  if (!finite(R) || !t.allFinite())
     throw std::invalid_argument("Camera: pose contains NaN or infinity");
   const cv::Matx33d RtR = R.t() * R;
   double err = 0;
@@ -64,7 +64,7 @@ void Camera::update_cache() {
     k8_[i] = dist_[i];
     if (dist_[i] != 0.0) has_dist_ = true;
   }
-  centre_ = -(R_.t() * t_);
+  centre_ = -matx_mul(R_.t(), t_);
 }
 
 Camera Camera::from_projection(const cv::Matx34d& P, cv::Size image_size) {
@@ -94,7 +94,7 @@ Camera Camera::from_projection(const cv::Matx34d& P, cv::Size image_size) {
   Kx = Kx * (1.0 / Kx(2, 2));
   Kx(1, 0) = Kx(2, 0) = Kx(2, 1) = 0.0;
   Kx(2, 2) = 1.0;
-  return Camera(Kx, {}, Rx, -(Rx * C), image_size);
+  return Camera(Kx, {}, Rx, -to_eigen(Rx * C), image_size);
 }
 
 cv::Matx34d Camera::projection_matrix() const noexcept {
@@ -106,7 +106,7 @@ cv::Matx34d Camera::projection_matrix() const noexcept {
   return K_ * Rt;
 }
 
-Camera Camera::with_pose(const cv::Matx33d& R, const cv::Vec3d& t) const { return Camera(K_, dist_, R, t, size_); }
+Camera Camera::with_pose(const cv::Matx33d& R, const Eigen::Vector3d& t) const { return Camera(K_, dist_, R, t, size_); }
 
 std::array<Multivector, 3> Camera::planes() const {
   const cv::Matx34d P = projection_matrix();
@@ -154,7 +154,7 @@ void Camera::project(const double* xyz, long n, double* uv, unsigned char* in_fr
   }
 }
 
-void Camera::projection_jacobian(const double x[3], double J[6]) const {
+void Camera::projection_jacobian(const Eigen::Vector3d& x, double J[6]) const {
   const cv::Matx34d P = projection_matrix();
   double m[3];
   for (int i = 0; i < 3; ++i) m[i] = P(i, 0) * x[0] + P(i, 1) * x[1] + P(i, 2) * x[2] + P(i, 3);  // pi_i . X
@@ -199,18 +199,16 @@ Ray Camera::ray(double u, double v) const {
   normalize(uv, 1, xy);
   Ray r;
   r.origin = centre_;
-  ray_direction_normalized(xy[0], xy[1], r.direction.val);
+  r.direction = ray_direction_normalized(xy[0], xy[1]);
   return r;
 }
 
 Multivector Camera::ray_line(double u, double v) const {
   const Ray r = ray(u, v);
-  const cv::Vec3d& c = r.origin;
-  const cv::Vec3d e = c + r.direction;
-  return up(c[0], c[1], c[2]) ^ up(e[0], e[1], e[2]) ^ basis::einf;  // eq (153), OPNS line (eq 27)
+  return up(r.origin) ^ up(Eigen::Vector3d(r.origin + r.direction)) ^ basis::einf;  // eq (153), OPNS line (eq 27)
 }
 
-void line_plucker(const Multivector& L, double d[3], double m[3]) {
+void line_plucker(const Multivector& L, Eigen::Vector3d& d, Eigen::Vector3d& m) {
   using namespace blade;
   const double scale = L.max_abs();
   if (!(scale > 0) || !L.is_finite()) throw std::invalid_argument("line_plucker: expected a finite non-zero line");

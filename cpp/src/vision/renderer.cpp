@@ -1,7 +1,9 @@
 // StereoRenderer: projected geometry drawn with OpenCV in painter's order.
 #include "cgakin/vision/renderer.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,8 +17,8 @@ constexpr int shift = 4;         // sub-pixel bits of cv::fillConvexPoly / cv::c
 constexpr double one = 1 << shift;
 
 // Ideal (distortion-free) pixel of a world point; returns the camera depth z.
-double ideal_pixel(const Camera& cam, const cv::Vec3d& X, cv::Point2d& uv) {
-  const cv::Vec3d x = cam.R() * X + cam.t();
+double ideal_pixel(const Camera& cam, const Eigen::Vector3d& X, cv::Point2d& uv) {
+  const Eigen::Vector3d x = matx_mul(cam.R(), X) + cam.t();
   if (x[2] > 0) {
     const cv::Matx33d& K = cam.K();
     const double xn = x[0] / x[2], yn = x[1] / x[2];
@@ -27,27 +29,27 @@ double ideal_pixel(const Camera& cam, const cv::Vec3d& X, cv::Point2d& uv) {
 
 struct Polygon {
   double depth;                      // distance from the optical centre, painter's key
-  std::vector<cv::Vec3d> vertices;   // world
+  std::vector<Eigen::Vector3d> vertices;   // world
   cv::Scalar color;
 };
 
-cv::Vec3d unit(const cv::Vec3d& v) {
-  const double n = cv::norm(v);
+Eigen::Vector3d unit(const Eigen::Vector3d& v) {
+  const double n = v.norm();
   if (!(n > 0)) throw std::invalid_argument("StereoRenderer: zero-length direction in the scene");
   return v / n;
 }
 
 // Two unit vectors orthogonal to n (and to each other).
-void basis_of(const cv::Vec3d& n, cv::Vec3d& a, cv::Vec3d& b) {
-  const cv::Vec3d helper = std::abs(n[0]) < 0.9 ? cv::Vec3d(1, 0, 0) : cv::Vec3d(0, 1, 0);
+void basis_of(const Eigen::Vector3d& n, Eigen::Vector3d& a, Eigen::Vector3d& b) {
+  const Eigen::Vector3d helper = std::abs(n[0]) < 0.9 ? Eigen::Vector3d(1, 0, 0) : Eigen::Vector3d(0, 1, 0);
   a = unit(n.cross(helper));
   b = n.cross(a);
 }
 
-std::vector<cv::Vec3d> circle_points(const cv::Vec3d& c, const cv::Vec3d& n, double r, int k = 72) {
-  cv::Vec3d a, b;
+std::vector<Eigen::Vector3d> circle_points(const Eigen::Vector3d& c, const Eigen::Vector3d& n, double r, int k = 72) {
+  Eigen::Vector3d a, b;
   basis_of(unit(n), a, b);
-  std::vector<cv::Vec3d> p;
+  std::vector<Eigen::Vector3d> p;
   p.reserve(k);
   for (int i = 0; i < k; ++i) {
     const double t = 2 * CV_PI * i / k;
@@ -56,12 +58,12 @@ std::vector<cv::Vec3d> circle_points(const cv::Vec3d& c, const cv::Vec3d& n, dou
   return p;
 }
 
-std::array<cv::Vec3d, 8> box_corners(const Box& b) {
-  std::array<cv::Vec3d, 8> c;
+std::array<Eigen::Vector3d, 8> box_corners(const Box& b) {
+  std::array<Eigen::Vector3d, 8> c;
   for (int i = 0; i < 8; ++i) {
-    const cv::Vec3d local((i & 1 ? 1 : -1) * b.half_size[0], (i & 2 ? 1 : -1) * b.half_size[1],
+    const Eigen::Vector3d local((i & 1 ? 1 : -1) * b.half_size[0], (i & 2 ? 1 : -1) * b.half_size[1],
                           (i & 4 ? 1 : -1) * b.half_size[2]);
-    c[i] = b.center + b.rotation * local;
+    c[i] = b.center + matx_mul(b.rotation, local);
   }
   return c;
 }
@@ -116,7 +118,9 @@ cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, cons
   if (bg.enabled) {
     const double n = bg.texture_size;
     bool in_front = true;
-    for (const cv::Vec3d& c : {bg.origin, bg.origin + bg.axis_u, bg.origin + bg.axis_v, bg.origin + bg.axis_u + bg.axis_v}) {
+    const std::array<Eigen::Vector3d, 4> corners = {bg.origin, bg.origin + bg.axis_u, bg.origin + bg.axis_v,
+                                                    bg.origin + bg.axis_u + bg.axis_v};
+    for (const Eigen::Vector3d& c : corners) {
       cv::Point2d uv;
       in_front = in_front && ideal_pixel(cam, c, uv) > near_z;
     }
@@ -132,37 +136,37 @@ cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, cons
     }
   }
   // 2. Faces, silhouettes and discs, far to near.
-  const cv::Vec3d C = cam.center();
-  const cv::Vec3d light = unit(cv::Vec3d(0.3, -0.6, -0.75));
+  const Eigen::Vector3d C = cam.center();
+  const Eigen::Vector3d light = unit(Eigen::Vector3d(0.3, -0.6, -0.75));
   std::vector<Polygon> polys;
   for (const Box& b : scene.boxes) {
     const auto c = box_corners(b);
     // Faces as corner indices, counter-clockwise seen from outside.
     static const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     for (const auto& f : faces) {
-      const cv::Vec3d centre = 0.25 * (c[f[0]] + c[f[1]] + c[f[2]] + c[f[3]]);
-      const cv::Vec3d normal = unit((c[f[1]] - c[f[0]]).cross(c[f[3]] - c[f[0]]));
+      const Eigen::Vector3d centre = 0.25 * (c[f[0]] + c[f[1]] + c[f[2]] + c[f[3]]);
+      const Eigen::Vector3d normal = unit((c[f[1]] - c[f[0]]).cross(c[f[3]] - c[f[0]]));
       if (normal.dot(C - centre) <= 0) continue;  // back face
       const double shade = 0.55 + 0.45 * std::abs(normal.dot(light));
-      polys.push_back({cv::norm(centre - C), {c[f[0]], c[f[1]], c[f[2]], c[f[3]]}, b.color * shade});
+      polys.push_back({(centre - C).norm(), {c[f[0]], c[f[1]], c[f[2]], c[f[3]]}, b.color * shade});
     }
   }
   for (const Ball& s : scene.balls) {
-    const cv::Vec3d to = s.center - C;
-    const double D = cv::norm(to);
+    const Eigen::Vector3d to = s.center - C;
+    const double D = to.norm();
     if (!(D > s.radius)) continue;
-    const cv::Vec3d nrm = to / D;
+    const Eigen::Vector3d nrm = to / D;
     // The silhouette is the circle of tangency seen from C.
     const double r = s.radius * std::sqrt(1 - s.radius * s.radius / (D * D));
     polys.push_back({D - s.radius, circle_points(s.center - (s.radius * s.radius / D) * nrm, nrm, r), s.color});
   }
-  for (const Disc& d : scene.discs) polys.push_back({cv::norm(d.center - C), circle_points(d.center, d.normal, d.radius), d.color});
+  for (const Disc& d : scene.discs) polys.push_back({(d.center - C).norm(), circle_points(d.center, d.normal, d.radius), d.color});
   std::stable_sort(polys.begin(), polys.end(), [](const Polygon& a, const Polygon& b) { return a.depth > b.depth; });
   std::vector<cv::Point> pts;
   for (const Polygon& p : polys) {
     pts.clear();
     bool ok = true;
-    for (const cv::Vec3d& X : p.vertices) {
+    for (const Eigen::Vector3d& X : p.vertices) {
       cv::Point2d uv;
       if (ideal_pixel(cam, X, uv) <= near_z || std::abs(uv.x) > 1e5 || std::abs(uv.y) > 1e5) {
         ok = false;
@@ -215,7 +219,7 @@ StereoFrame StereoRenderer::render(const Scene& scene, const RenderOptions& o) c
     g.kind.push_back(GroundTruth::marker);
   }
   for (const Box& b : scene.boxes)
-    for (const cv::Vec3d& c : box_corners(b)) {
+    for (const Eigen::Vector3d& c : box_corners(b)) {
       g.points.push_back(c);
       g.kind.push_back(GroundTruth::box_corner);
     }
@@ -234,7 +238,7 @@ StereoFrame StereoRenderer::render(const Scene& scene, const RenderOptions& o) c
   g.visible_right.resize(n);
   auto fill = [&](const Camera& cam, std::vector<cv::Vec2d>& uv, std::vector<std::uint8_t>& vis) {
     if (n == 0) return;
-    cam.project(g.points[0].val, static_cast<long>(n), uv[0].val, vis.data());
+    cam.project(g.points[0].data(), static_cast<long>(n), uv[0].val, vis.data());
     const cv::Size s = cam.image_size();
     for (std::size_t i = 0; i < n; ++i)
       vis[i] = vis[i] && uv[i][0] >= -0.5 && uv[i][1] >= -0.5 && uv[i][0] < s.width - 0.5 && uv[i][1] < s.height - 0.5;

@@ -13,7 +13,7 @@ StereoTrack StereoCentroidTracker::update(const cv::Mat& left, const cv::Mat& ri
   triangulate(rig_, uvl, uvr, 1, xyz, &gap, &status);
   out.status = status;
   out.gap = gap;
-  if (status != TriangulationStatus::parallel) out.point = cv::Vec3d(xyz[0], xyz[1], xyz[2]);
+  if (status != TriangulationStatus::parallel) out.point = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
   out.found = status == TriangulationStatus::ok;
   return out;
 }

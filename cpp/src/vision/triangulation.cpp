@@ -1,6 +1,7 @@
 // Triangulation by the midpoint of the common perpendicular of two rays (section 8.1).
 #include "cgakin/vision/triangulation.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,12 +22,11 @@ void triangulate_normalized(const StereoRig& rig, const double* xy_left, const d
                             double* gap, TriangulationStatus* status) noexcept {
   const Camera& L = rig.left();
   const Camera& R = rig.right();
-  const cv::Vec3d c1 = L.center(), c2 = R.center();
+  const Eigen::Vector3d c1 = L.center(), c2 = R.center();
   for (long i = 0; i < n; ++i) {
-    double d1[3], d2[3];
-    L.ray_direction_normalized(xy_left[2 * i], xy_left[2 * i + 1], d1);
-    R.ray_direction_normalized(xy_right[2 * i], xy_right[2 * i + 1], d2);
-    const TriangulationStatus s = midpoint_of_rays(c1.val, d1, c2.val, d2, xyz + 3 * i, gap + i);
+    const Eigen::Vector3d d1 = L.ray_direction_normalized(xy_left[2 * i], xy_left[2 * i + 1]);
+    const Eigen::Vector3d d2 = R.ray_direction_normalized(xy_right[2 * i], xy_right[2 * i + 1]);
+    const TriangulationStatus s = midpoint_of_rays(c1, d1, c2, d2, xyz + 3 * i, gap + i);
     if (status) status[i] = s;
   }
 }
@@ -41,13 +41,14 @@ void triangulate(const StereoRig& rig, const double* uv_left, const double* uv_r
   if (!L.has_distortion() && !R.has_distortion()) {
     // Fused: K^-1 inline, no buffer.
     const cv::Matx33d Ki = L.K().inv(), Kj = R.K().inv();
-    const cv::Vec3d c1 = L.center(), c2 = R.center();
+    const Eigen::Vector3d c1 = L.center(), c2 = R.center();
     for (long i = 0; i < n; ++i) {
       const double ul = uv_left[2 * i], vl = uv_left[2 * i + 1], ur = uv_right[2 * i], vr = uv_right[2 * i + 1];
-      double d1[3], d2[3];
-      L.ray_direction_normalized(Ki(0, 0) * ul + Ki(0, 1) * vl + Ki(0, 2), Ki(1, 1) * vl + Ki(1, 2), d1);
-      R.ray_direction_normalized(Kj(0, 0) * ur + Kj(0, 1) * vr + Kj(0, 2), Kj(1, 1) * vr + Kj(1, 2), d2);
-      const TriangulationStatus s = midpoint_of_rays(c1.val, d1, c2.val, d2, xyz + 3 * i, gap + i);
+      const Eigen::Vector3d d1 =
+          L.ray_direction_normalized(Ki(0, 0) * ul + Ki(0, 1) * vl + Ki(0, 2), Ki(1, 1) * vl + Ki(1, 2));
+      const Eigen::Vector3d d2 =
+          R.ray_direction_normalized(Kj(0, 0) * ur + Kj(0, 1) * vr + Kj(0, 2), Kj(1, 1) * vr + Kj(1, 2));
+      const TriangulationStatus s = midpoint_of_rays(c1, d1, c2, d2, xyz + 3 * i, gap + i);
       if (status) status[i] = s;
     }
     return;
@@ -60,22 +61,17 @@ void triangulate(const StereoRig& rig, const double* uv_left, const double* uv_r
   triangulate_normalized(rig, buf.data(), buf.data() + 2 * n, n, xyz, gap, status);
 }
 
-TriangulationStatus triangulate_lines(const Multivector& L1, const Multivector& L2, double xyz[3], double* gap) {
-  double d1[3], m1[3], d2[3], m2[3];
+TriangulationStatus triangulate_lines(const Multivector& L1, const Multivector& L2, Eigen::Vector3d& xyz, double& gap) {
+  Eigen::Vector3d d1, m1, d2, m2;
   line_plucker(L1, d1, m1);
   line_plucker(L2, d2, m2);
   // The point of each line nearest the origin: p = d x m / |d|^2 (m = c x d).
-  auto foot = [](const double d[3], const double m[3], double p[3]) {
-    const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  auto foot = [](const Eigen::Vector3d& d, const Eigen::Vector3d& m) -> Eigen::Vector3d {
+    const double dd = d.squaredNorm();
     if (!(dd > 0)) throw std::invalid_argument("triangulate_lines: a line has zero direction");
-    p[0] = (d[1] * m[2] - d[2] * m[1]) / dd;
-    p[1] = (d[2] * m[0] - d[0] * m[2]) / dd;
-    p[2] = (d[0] * m[1] - d[1] * m[0]) / dd;
+    return d.cross(m) / dd;
   };
-  double p1[3], p2[3];
-  foot(d1, m1, p1);
-  foot(d2, m2, p2);
-  const TriangulationStatus s = midpoint_of_rays(p1, d1, p2, d2, xyz, gap);
+  const TriangulationStatus s = midpoint_of_rays(foot(d1, m1), d1, foot(d2, m2), d2, xyz.data(), &gap);
   return s == TriangulationStatus::behind ? TriangulationStatus::ok : s;
 }
 

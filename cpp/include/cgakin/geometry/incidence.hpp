@@ -90,6 +90,39 @@ struct LineClosestPoints {
   double distance = 0.0;
   bool parallel = false;  ///< then p1 is the first line's support point and p2 its foot on the second
 };
+/// Where the closest points of the lines p1 + s u1 and p2 + t u2 lie: the
+/// allocation-free typed form of closest_points, for hot loops (the vision
+/// layer's triangulation).  The directions need not be unit: s and t are in
+/// units of u1 and u2.  s and t minimize |p1 + s u1 - p2 - t u2|^2, the 2x2
+/// normal equations
+///   [u1.u1  -u1.u2] [s]   [-u1.w]
+///   [u1.u2  -u2.u2] [t] = [-u2.w],   w = p1 - p2,
+/// with determinant |u1 x u2|^2.  When sin^2 of the angle between the lines is
+/// at most parallel_sin2 they count as parallel: then t = 0 and s is the foot
+/// of p2 on the first line (so the distance is that of p2 from line 1).  No
+/// checks: the directions must be finite and non-zero.
+struct LineParameters {
+  double s = 0.0, t = 0.0;
+  bool parallel = false;
+};
+[[nodiscard]] inline LineParameters closest_point_parameters(const Eigen::Vector3d& p1, const Eigen::Vector3d& u1,
+                                                             const Eigen::Vector3d& p2, const Eigen::Vector3d& u2,
+                                                             double parallel_sin2 = 1e-12) noexcept {
+  const Eigen::Vector3d w = p1 - p2;
+  const double a = u1.dot(u1), b = u1.dot(u2), c = u2.dot(u2), d = u1.dot(w), e = u2.dot(w);
+  const double den = a * c - b * b;  // |u1 x u2|^2
+  LineParameters r;
+  if (!(den > parallel_sin2 * a * c)) {
+    r.parallel = true;
+    r.s = -d / a;
+    return r;
+  }
+  const double inv = 1.0 / den;
+  r.s = (b * e - c * d) * inv;
+  r.t = (a * e - b * d) * inv;
+  return r;
+}
+
 /// For IPNS lines L1, L2.  Parallel lines (|u1 x u2| < 1e-12) are reported as
 /// such, never NaN.  Throws std::invalid_argument if an input is not a line.
 [[nodiscard]] LineClosestPoints closest_points(const Multivector& L1, const Multivector& L2);

@@ -15,6 +15,7 @@
 #include <array>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "cgakin/algebra/multivector.hpp"
@@ -24,12 +25,23 @@ CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 
+// 3-vectors at the API are Eigen::Vector3d (docs/design.md section 2); K, R and
+// pixels keep OpenCV's types (cv::Matx33d, cv::Vec2d), the vision layer's
+// matrices.  These convert at the boundary with OpenCV.
+[[nodiscard]] inline cv::Vec3d to_cv(const Eigen::Vector3d& v) noexcept { return {v[0], v[1], v[2]}; }
+[[nodiscard]] inline Eigen::Vector3d to_eigen(const cv::Vec3d& v) noexcept { return {v[0], v[1], v[2]}; }
+/// M v for an OpenCV 3x3 matrix M.
+[[nodiscard]] inline Eigen::Vector3d matx_mul(const cv::Matx33d& M, const Eigen::Vector3d& v) noexcept {
+  return {M(0, 0) * v[0] + M(0, 1) * v[1] + M(0, 2) * v[2], M(1, 0) * v[0] + M(1, 1) * v[1] + M(1, 2) * v[2],
+          M(2, 0) * v[0] + M(2, 1) * v[1] + M(2, 2) * v[2]};
+}
+
 /// A back-projected ray in Plücker form: the OPNS line
 ///   L* = up(c) ^ up(c + d) ^ einf = (c ^ d) ^ einf + d ^ E          (eq 27, 153)
 /// through the optical centre c with direction d; its moment is m = c x d.
 struct Ray {
-  cv::Vec3d origin;     ///< the optical centre c
-  cv::Vec3d direction;  ///< d, world axes (not normalized: the image of z_cam = 1)
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();     ///< the optical centre c
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ(); ///< d, world axes (not normalized: the image of z_cam = 1)
 };
 
 class Camera {
@@ -40,7 +52,7 @@ class Camera {
   /// Throws std::invalid_argument for a non-finite or singular K (fx, fy <= 0,
   /// K(2,:) != (0,0,1)), a distortion vector of another length, a non-rotation R
   /// (|R^T R - I| > 1e-6 or det R < 0), or non-positive image size.
-  Camera(const cv::Matx33d& K, const std::vector<double>& distortion, const cv::Matx33d& R, const cv::Vec3d& t,
+  Camera(const cv::Matx33d& K, const std::vector<double>& distortion, const cv::Matx33d& R, const Eigen::Vector3d& t,
          cv::Size image_size = cv::Size(640, 480));
   /// From a 3x4 projection matrix P = lambda K [R | t] (no distortion), decomposed by
   /// cv::decomposeProjectionMatrix and normalized so that K(2,2) = 1, fx, fy > 0
@@ -50,15 +62,15 @@ class Camera {
   [[nodiscard]] const cv::Matx33d& K() const noexcept { return K_; }
   [[nodiscard]] const std::vector<double>& distortion() const noexcept { return dist_; }
   [[nodiscard]] const cv::Matx33d& R() const noexcept { return R_; }
-  [[nodiscard]] const cv::Vec3d& t() const noexcept { return t_; }
+  [[nodiscard]] const Eigen::Vector3d& t() const noexcept { return t_; }
   [[nodiscard]] cv::Size image_size() const noexcept { return size_; }
   [[nodiscard]] bool has_distortion() const noexcept { return has_dist_; }
   /// Optical centre c = -R^T t (world).
-  [[nodiscard]] cv::Vec3d center() const noexcept { return centre_; }
+  [[nodiscard]] const Eigen::Vector3d& center() const noexcept { return centre_; }
   /// P = K [R | t].
   [[nodiscard]] cv::Matx34d projection_matrix() const noexcept;
   /// The same camera moved: new pose (R, t).
-  [[nodiscard]] Camera with_pose(const cv::Matx33d& R, const cv::Vec3d& t) const;
+  [[nodiscard]] Camera with_pose(const cv::Matx33d& R, const Eigen::Vector3d& t) const;
 
   /// The camera as three conformal planes (eq 102): row i of P = (a, b, c, w)
   /// becomes the IPNS plane pi_i = a e1 + b e2 + c e3 - w einf, so that for a
@@ -78,7 +90,7 @@ class Camera {
   /// row i is kappa [(pi3.X) n_i - (pi_i.X) n_3] with n_i the normal of pi_i and
   /// kappa = 1/(pi3.X)^2, since pi . dX = n . dx for a point moving along dx.
   /// J is 2x3 row-major.  Throws std::domain_error in the focal plane.
-  void projection_jacobian(const double x[3], double J[6]) const;
+  void projection_jacobian(const Eigen::Vector3d& x, double J[6]) const;
 
   /// Normalized image coordinates (x/z, y/z) of n pixels: distortion removed by
   /// cv::undistortPoints with a TermCriteria (tight termination: 40 iterations or 1e-12), K^-1
@@ -93,10 +105,9 @@ class Camera {
   /// L* = up(c) ^ up(c + d) ^ einf (OPNS, grade 3).
   [[nodiscard]] Multivector ray_line(double u, double v) const;
   /// Direction d of the ray of a normalized coordinate (x_n, y_n): R^T (x_n, y_n, 1).
-  void ray_direction_normalized(double xn, double yn, double d[3]) const noexcept {
-    d[0] = R_(0, 0) * xn + R_(1, 0) * yn + R_(2, 0);
-    d[1] = R_(0, 1) * xn + R_(1, 1) * yn + R_(2, 1);
-    d[2] = R_(0, 2) * xn + R_(1, 2) * yn + R_(2, 2);
+  [[nodiscard]] Eigen::Vector3d ray_direction_normalized(double xn, double yn) const noexcept {
+    return {R_(0, 0) * xn + R_(1, 0) * yn + R_(2, 0), R_(0, 1) * xn + R_(1, 1) * yn + R_(2, 1),
+            R_(0, 2) * xn + R_(1, 2) * yn + R_(2, 2)};
   }
 
  private:
@@ -107,8 +118,8 @@ class Camera {
   std::array<double, 8> k8_{};  // k1 k2 p1 p2 k3 k4 k5 k6, zero-padded
   bool has_dist_ = false;
   cv::Matx33d R_ = cv::Matx33d::eye();
-  cv::Vec3d t_{0, 0, 0};
-  cv::Vec3d centre_{0, 0, 0};
+  Eigen::Vector3d t_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
   cv::Size size_{640, 480};
 };
 
@@ -116,6 +127,6 @@ class Camera {
 /// read off its coefficients (d on e_i ^ E, the bivector c ^ d on e_ij ^ einf).
 /// Throws std::invalid_argument if L is not such a line (other grades, or the
 /// e_ij ^ e+ and e_ij ^ e- parts differ, relative 1e-9).
-void line_plucker(const Multivector& L, double d[3], double m[3]);
+void line_plucker(const Multivector& L, Eigen::Vector3d& d, Eigen::Vector3d& m);
 
 }  // namespace cgakin

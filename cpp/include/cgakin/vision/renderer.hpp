@@ -25,9 +25,9 @@ namespace cgakin {
 
 struct TexturedPlane {
   bool enabled = true;
-  cv::Vec3d origin{-1.5, -1.2, 3.0};  ///< world point of texture pixel (0, 0)
-  cv::Vec3d axis_u{3.0, 0.0, 0.0};    ///< world span of the texture's width
-  cv::Vec3d axis_v{0.0, 2.4, 0.0};    ///< world span of the texture's height
+  Eigen::Vector3d origin{-1.5, -1.2, 3.0};  ///< world point of texture pixel (0, 0)
+  Eigen::Vector3d axis_u{3.0, 0.0, 0.0};    ///< world span of the texture's width
+  Eigen::Vector3d axis_v{0.0, 2.4, 0.0};    ///< world span of the texture's height
   int texture_size = 512;             ///< texture is texture_size x texture_size pixels
   double contrast = 50.0;             ///< grey-level amplitude of the texture
   double base = 110.0;                ///< mean grey level (also the empty background)
@@ -35,24 +35,24 @@ struct TexturedPlane {
 };
 
 struct Box {
-  cv::Vec3d center;
-  cv::Vec3d half_size{0.05, 0.05, 0.05};
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_size{0.05, 0.05, 0.05};
   cv::Matx33d rotation = cv::Matx33d::eye();  ///< box axes in world (columns)
   cv::Scalar color{40, 140, 220};             ///< BGR
 };
 struct Ball {
-  cv::Vec3d center;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 0.05;
   cv::Scalar color{60, 200, 60};
 };
 struct Disc {
-  cv::Vec3d center;
-  cv::Vec3d normal{0, 0, -1};
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal{0, 0, -1};
   double radius = 0.05;
   cv::Scalar color{200, 80, 80};
 };
 struct Marker {
-  cv::Vec3d position;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double radius_px = 4.0;  ///< drawn as a filled image circle of this radius
   cv::Scalar color{255, 255, 255};
 };
@@ -77,7 +77,7 @@ struct RenderOptions {
 /// (-,+,-), (+,+,-), (-,-,+), ...), then ball centres, then disc centres.
 struct GroundTruth {
   enum Kind : std::uint8_t { marker = 0, box_corner = 1, ball_center = 2, disc_center = 3 };
-  std::vector<cv::Vec3d> points;
+  std::vector<Eigen::Vector3d> points;  ///< packed: points[0].data() is an (n, 3) buffer
   std::vector<std::uint8_t> kind;
   std::vector<cv::Vec2d> uv_left, uv_right;
   std::vector<std::uint8_t> visible_left, visible_right;  ///< in front and inside the image

@@ -22,7 +22,7 @@ class StereoRig {
   StereoRig(Camera left, Camera right) : left_(std::move(left)), right_(std::move(right)) {}
   /// OpenCV's stereo parameters; the world frame is the left camera's.
   static StereoRig from_opencv(const cv::Matx33d& M1, const std::vector<double>& D1, const cv::Matx33d& M2,
-                               const std::vector<double>& D2, const cv::Matx33d& R, const cv::Vec3d& T,
+                               const std::vector<double>& D2, const cv::Matx33d& R, const Eigen::Vector3d& T,
                                cv::Size image_size = cv::Size(640, 480));
 
   [[nodiscard]] const Camera& left() const noexcept { return left_; }
@@ -30,14 +30,14 @@ class StereoRig {
   /// R with x_r = R x_l + T.
   [[nodiscard]] cv::Matx33d relative_rotation() const noexcept { return right_.R() * left_.R().t(); }
   /// T with x_r = R x_l + T.
-  [[nodiscard]] cv::Vec3d relative_translation() const noexcept {
-    return right_.t() - relative_rotation() * left_.t();
+  [[nodiscard]] Eigen::Vector3d relative_translation() const noexcept {
+    return right_.t() - matx_mul(relative_rotation(), left_.t());
   }
   /// Distance between the optical centres (|T|).
-  [[nodiscard]] double baseline() const noexcept { return cv::norm(right_.center() - left_.center()); }
+  [[nodiscard]] double baseline() const noexcept { return (right_.center() - left_.center()).norm(); }
   /// The same rig placed so that the left camera has world pose (R_l, t_l)
   /// (x_cam_left = R_l x + t_l); the relative pose is kept.
-  [[nodiscard]] StereoRig with_pose(const cv::Matx33d& R_l, const cv::Vec3d& t_l) const;
+  [[nodiscard]] StereoRig with_pose(const cv::Matx33d& R_l, const Eigen::Vector3d& t_l) const;
 
  private:
   Camera left_, right_;

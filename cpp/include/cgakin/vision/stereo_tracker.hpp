@@ -14,8 +14,7 @@ namespace cgakin {
 struct StereoTrack {
   Centroid left, right;
   bool found = false;  ///< both centroids found and the rays meet in front of both cameras
-  cv::Vec3d point{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
-                  std::numeric_limits<double>::quiet_NaN()};
+  Eigen::Vector3d point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double gap = std::numeric_limits<double>::quiet_NaN();  ///< length of the common perpendicular (m)
   TriangulationStatus status = TriangulationStatus::parallel;
 };

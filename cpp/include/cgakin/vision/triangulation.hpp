@@ -5,11 +5,10 @@
 // The rays are the OPNS lines L* = up(c) ^ up(c + d) ^ einf (eq 27, 153) of
 // the two optical centres c1, c2 and directions d1, d2 (Camera::ray_line
 // builds them with the algebra; line_plucker reads back d and m = c x d).
-// Their closest points c1 + s d1 and c2 + t d2 solve the 2x2 normal equations
-// of |c1 + s d1 - c2 - t d2|^2 ->  min:
-//   [d1.d1  -d1.d2] [s]   [-d1.w]
-//   [d1.d2  -d2.d2] [t] = [-d2.w],   w = c1 - c2,
-// with determinant |d1 x d2|^2 (zero exactly when the lines are parallel).
+// Their closest points c1 + s d1 and c2 + t d2 are the geometry layer's
+// closest points of two lines (closest_point_parameters in incidence.hpp:
+// the 2x2 normal equations of |c1 + s d1 - c2 - t d2|^2 -> min, determinant
+// |d1 x d2|^2, zero exactly when the lines are parallel).
 // The result is the midpoint of the two closest points and the gap is their
 // distance (zero when the lines meet).  The hot path evaluates this closed
 // form on (c, d), which is the same line as L*; triangulate_lines() does it
@@ -21,6 +20,7 @@
 #include <limits>
 #include <vector>
 
+#include "cgakin/geometry/incidence.hpp"
 #include "cgakin/vision/stereo_rig.hpp"
 #include "cgakin/algebra/layer.hpp"
 
@@ -38,35 +38,25 @@ enum class TriangulationStatus : std::uint8_t {
 /// sin^2 of the angle between rays below which they count as parallel.
 inline constexpr double parallel_sin2 = 1e-14;
 
-/// Closest approach of the lines c1 + s d1 and c2 + t d2: writes the midpoint
-/// and returns the status; gap = distance of the closest points.  Allocation-free.
-inline TriangulationStatus midpoint_of_rays(const double c1[3], const double d1[3], const double c2[3],
-                                            const double d2[3], double xyz[3], double* gap) noexcept {
-  const double w0 = c1[0] - c2[0], w1 = c1[1] - c2[1], w2 = c1[2] - c2[2];
-  const double a = d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2];
-  const double b = d1[0] * d2[0] + d1[1] * d2[1] + d1[2] * d2[2];
-  const double c = d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2];
-  const double d = d1[0] * w0 + d1[1] * w1 + d1[2] * w2;
-  const double e = d2[0] * w0 + d2[1] * w1 + d2[2] * w2;
-  const double den = a * c - b * b;  // |d1 x d2|^2
-  if (!(den > parallel_sin2 * a * c)) {
-    // Parallel: the distance of c2 from line 1.
-    const double s0 = -d / a;
-    const double g0 = w0 + s0 * d1[0], g1 = w1 + s0 * d1[1], g2 = w2 + s0 * d1[2];
-    *gap = std::sqrt(g0 * g0 + g1 * g1 + g2 * g2);
+/// Closest approach of the rays c1 + s d1 and c2 + t d2 through the geometry
+/// layer's closest points of two lines (closest_point_parameters,
+/// incidence.hpp): writes the midpoint of the two closest points to xyz and
+/// their distance to gap, and returns the status.  Allocation-free.
+inline TriangulationStatus midpoint_of_rays(const Eigen::Vector3d& c1, const Eigen::Vector3d& d1,
+                                            const Eigen::Vector3d& c2, const Eigen::Vector3d& d2, double* xyz,
+                                            double* gap) noexcept {
+  const LineParameters k = closest_point_parameters(c1, d1, c2, d2, parallel_sin2);
+  const Eigen::Vector3d p = c1 + k.s * d1, q = c2 + k.t * d2;
+  *gap = (p - q).norm();
+  if (k.parallel) {
+    // Parallel: no point; the gap is the distance of c2 from line 1.
     xyz[0] = xyz[1] = xyz[2] = std::numeric_limits<double>::quiet_NaN();
     return TriangulationStatus::parallel;
   }
-  const double inv = 1.0 / den;
-  const double s = (b * e - c * d) * inv, t = (a * e - b * d) * inv;
-  const double p0 = c1[0] + s * d1[0], p1 = c1[1] + s * d1[1], p2 = c1[2] + s * d1[2];
-  const double q0 = c2[0] + t * d2[0], q1 = c2[1] + t * d2[1], q2 = c2[2] + t * d2[2];
-  xyz[0] = 0.5 * (p0 + q0);
-  xyz[1] = 0.5 * (p1 + q1);
-  xyz[2] = 0.5 * (p2 + q2);
-  *gap = std::sqrt((p0 - q0) * (p0 - q0) + (p1 - q1) * (p1 - q1) + (p2 - q2) * (p2 - q2));
+  const Eigen::Vector3d m = 0.5 * (p + q);
+  xyz[0] = m[0], xyz[1] = m[1], xyz[2] = m[2];
   // Directions have z_cam = 1, so s and t are the depths in each camera.
-  return (s > 0 && t > 0) ? TriangulationStatus::ok : TriangulationStatus::behind;
+  return (k.s > 0 && k.t > 0) ? TriangulationStatus::ok : TriangulationStatus::behind;
 }
 
 /// Triangulate n correspondences given in normalized image coordinates
@@ -86,6 +76,6 @@ void triangulate(const StereoRig& rig, const double* uv_left, const double* uv_r
 /// Camera::ray_line): the meeting point or the midpoint of the common
 /// perpendicular, read through line_plucker.  No behind-camera test (a line has
 /// no front): returns ok or parallel.
-TriangulationStatus triangulate_lines(const Multivector& L1, const Multivector& L2, double xyz[3], double* gap);
+TriangulationStatus triangulate_lines(const Multivector& L1, const Multivector& L2, Eigen::Vector3d& xyz, double& gap);
 
 }  // namespace cgakin
