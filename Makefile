@@ -50,7 +50,7 @@ build: deps
 install: build
 	PATH="$(abspath $(VENV))/bin:$$PATH" $(VPY) -m pip install -q --disable-pip-version-check --no-build-isolation .
 
-# OpenCV's real sample images from Debian's opencv-doc package (DESIGN.md section 5).
+# OpenCV's real sample images from Debian's opencv-doc package (docs/design.md section 5).
 data:
 	@bash data/fetch_opencv_samples.sh || { $(SUDO) apt-get update -qq && bash data/fetch_opencv_samples.sh; }
 

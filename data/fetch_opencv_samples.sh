@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fetch OpenCV's sample stereo pairs, calibration files and the pedestrian
 # video from Debian's opencv-doc package into data/opencv-samples/ (git-ignored).
-# DESIGN.md section 5.  Needs no root: `apt-get download` + `dpkg-deb -x`.
+# docs/design.md section 5.  Needs no root: `apt-get download` + `dpkg-deb -x`.
 # Idempotent: does nothing when every file is already there.
 set -euo pipefail
 

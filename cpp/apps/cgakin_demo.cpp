@@ -2,7 +2,7 @@
 //
 //   cgakin_demo [--data DIR]      DIR defaults to <source>/data/opencv-samples
 //
-// On OpenCV's sample stereo chessboards (9x6 inner corners, 25 mm squares, DESIGN.md section 5):
+// On OpenCV's sample stereo chessboards (9x6 inner corners, 25 mm squares, docs/design.md section 5):
 //   1. calibrate the rig on pairs 01-09 and compare with OpenCV's own figures;
 //   2. triangulate the corners of the held-out pairs 11-14 by back-projected lines
 //      L* = up(c) ^ up(c + d) ^ einf (eqs 27, 153) met at the midpoint of their common
@@ -154,7 +154,7 @@ static int run(const std::string& dir) {
   for (const auto& id : kCalibIds) L.push_back(image("left", id)), R.push_back(image("right", id));
   const StereoCalibration calib = calibrate_stereo(L, R, CalibrationOptions{kBoard, kSquare});
   const StereoRig& rig = calib.rig;  // world frame = left camera (x right, y down, z forward)
-  std::printf("1. Stereo calibration on pairs 01-09                cgakin       OpenCV (DESIGN.md 5)\n");
+  std::printf("1. Stereo calibration on pairs 01-09                cgakin       OpenCV (docs/design.md 5)\n");
   std::printf("   pairs with the board in both images             %5zu of %zu", calib.used.size(), kCalibIds.size());
   check(calib.used.size() == kCalibIds.size(), "a calibration pair was rejected");
   std::printf("   stereo RMS reprojection error                   %8.4f px    0.496 px", calib.rms);
@@ -213,7 +213,7 @@ static int run(const std::string& dir) {
   }
   std::printf("   %-4s  %7s  %9s  %12s", "mean", "", mm(mean_ours).c_str(), mm(mean_cv).c_str());
   check(boards.size() == kTestIds.size() && mean_ours <= 1.01 * mean_cv, "worse than cv::triangulatePoints");
-  std::printf("   OpenCV's own pipeline (DESIGN.md 5): 0.123 mm midpoint, 0.124 mm DLT (cv::triangulatePoints)\n");
+  std::printf("   OpenCV's own pipeline (docs/design.md 5): 0.123 mm midpoint, 0.124 mm DLT (cv::triangulatePoints)\n");
   if (boards.empty()) {
     std::printf("\nno held-out board was found: steps 3-4 skipped\n");
     return 1;

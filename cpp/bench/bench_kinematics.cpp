@@ -1,7 +1,7 @@
 // Google Benchmark: forward kinematics, FK + frame Jacobian, and numerical IK
 // of 6- and 7-DOF chains (UR5- and Panda-like URDFs under tests/data and the
 // example-robot-data originals if found).  Compare with Pinocchio's C++
-// figures in DESIGN.md section 6 (FK 0.21 us, frame Jacobian 0.33 us).
+// figures in docs/design.md section 6 (FK 0.21 us, frame Jacobian 0.33 us).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>

@@ -8,7 +8,7 @@ The output is committed.  ``tests/python/test_codegen.py`` regenerates it
 into a temporary folder and checks that nothing changed (the Sophus habit),
 so the tables below are the single source of the kernels.
 
-Conventions (DESIGN.md section 2): blade k of the 32 coefficients is the
+Conventions (docs/design.md section 2): blade k of the 32 coefficients is the
 bitmask k over (e1, e2, e3, e+, e-), factors in ascending order; e_i^2 = 1,
 e+^2 = 1, e-^2 = -1.  e0 = (e- - e+)/2, einf = e- + e+.
 

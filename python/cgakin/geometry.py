@@ -1,6 +1,6 @@
 """cgakin.geometry: the paper's entities, incidence and rigid transformations.
 
-Paper sections 2.2-4 and Table I.  Two forms of every entity (DESIGN.md section 2):
+Paper sections 2.2-4 and Table I.  Two forms of every entity (docs/design.md section 2):
 
 * IPNS, the paper's plain symbols (``sphere``, ``plane``, ``line``, ``circle``,
   ``point_pair``): x lies on X iff ``(x | X) == 0``.  Meets are outer products:

@@ -5,7 +5,7 @@ configuration (eq 57, 127), the home tip pose, limits and names.  Forward
 kinematics is the product of joint motors (eq 58); the Jacobian comes from the
 moved axis lines L'_j (eq 71) as x' . L'_j (eq 72-73).
 
-Shapes (DESIGN.md section 2): q (dof,) or (N,dof); poses (4,4) / (N,4,4);
+Shapes (docs/design.md section 2): q (dof,) or (N,dof); poses (4,4) / (N,4,4);
 Jacobians (6,dof) / (N,6,dof) with rows [linear; angular] in world axes at the
 tip (Pinocchio's LOCAL_WORLD_ALIGNED).
 

@@ -86,7 +86,7 @@ blade names, Multivector(array of 32) from coefficients.
   mv.def(py::init<>())
       .def(py::init([](const py::object& o) { return from_any(o); }), py::arg("value"))
       .def_static("from_array", [](const py::object& o) { return from_any(o); }, py::arg("coefficients"),
-                  "From 32 coefficients in bitmask order (DESIGN.md section 2).")
+                  "From 32 coefficients in bitmask order (docs/design.md section 2).")
       .def_static("blade", [](const std::string& name) { return Multivector::basis_blade(cgakin::blade_index(name)); },
                   py::arg("name"), "The unit blade of the given name, e.g. Multivector.blade('e12').")
       .def("to_array", &coeffs_array, "The 32 coefficients in bitmask order, a new (32,) array.")

@@ -1,6 +1,6 @@
 // Python bindings of the kinematics layer: cgakin.kinematics.Chain, IkResult.
 //
-// Shapes (DESIGN.md section 2): q (dof,) or (N,dof); poses (4,4) / (N,4,4);
+// Shapes (docs/design.md section 2): q (dof,) or (N,dof); poses (4,4) / (N,4,4);
 // Jacobians (6,dof) / (N,6,dof), rows [linear; angular] in world axes at the
 // tip (Pinocchio's LOCAL_WORLD_ALIGNED).  Single calls use a thread_local
 // ChainData and allocate only their result; batch calls release the GIL and
@@ -132,7 +132,7 @@ py::object jac_single(const Chain& c, const py::object& q, const py::object& out
 
 /// A batch result: the caller's preallocated `out` (checked: writeable,
 /// C-contiguous float64 of exactly `shape`) or a new array.  Reusing `out`
-/// saves the page faults of a fresh result (about 0.05 us per 6x7 Jacobian).
+/// saves the page faults of a fresh result (README, Benchmarks: Kinematics).
 py::object batch_result(const py::object& out, std::initializer_list<Py_intptr_t> shape, double*& data) {
   if ((data = out_array(out, shape))) return out;
   std::vector<py::ssize_t> dims(shape.begin(), shape.end());

@@ -1,4 +1,4 @@
-// Shared helpers for checked numpy arrays at the Python boundary (DESIGN.md section 2).
+// Shared helpers for checked numpy arrays at the Python boundary (docs/design.md section 2).
 #pragma once
 
 #include <pybind11/numpy.h>

@@ -1,4 +1,4 @@
-// Tests of the geometry layer against analytic geometry (DESIGN.md section 4).
+// Tests of the geometry layer against analytic geometry (docs/design.md section 4).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -57,6 +57,44 @@ TEST(GeometryConventions, DualOfParameterFormsMatchesPointForms) {
     EXPECT_NEAR((up(on) | s).max_abs(), 0.0, 1e-12);
     EXPECT_NEAR((up(on) ^ to_opns(s)).max_abs(), 0.0, 1e-11);
     EXPECT_NEAR((up(p + 0.7 * u) | line(p, u)).max_abs(), 0.0, 1e-12);
+  }
+}
+
+// Table I prints the plane through a, b, c as pi = n I_E - d einf with
+// n = (a - b) ^ (a - c) and d = (a ^ b ^ c) I_E.  Built literally, that is the
+// plane through -a, -b, -c (the sign of d einf is flipped); n I_E + d einf is
+// the plane through a, b, c, the IPNS form of plane_through (eq 22).
+TEST(GeometryConventions, TableIPlaneNeedsThePlusSign) {
+  const Multivector IE = basis::e1 * basis::e2 * basis::e3;
+  for (int t = 0; t < 20; ++t) {
+    const Vector3d a = rvec(), b = rvec(), c = rvec();
+    const Multivector n = (euclidean_vector(a) - euclidean_vector(b)) ^ (euclidean_vector(a) - euclidean_vector(c));
+    const double d = ((euclidean_vector(a) ^ euclidean_vector(b) ^ euclidean_vector(c)) * IE).scalar();
+    const Multivector printed = n * IE - d * basis::einf, fixed = n * IE + d * basis::einf;
+    const double size = fixed.max_abs() * (1 + a.squaredNorm() + b.squaredNorm() + c.squaredNorm());
+    for (const Vector3d& x : {a, b, c}) {
+      EXPECT_NEAR((up(x) | fixed).scalar(), 0.0, 1e-12 * size);
+      EXPECT_NEAR((up(Vector3d(-x)) | printed).scalar(), 0.0, 1e-12 * size);
+    }
+    if (std::abs(d) > 1e-3 * size) EXPECT_GT(std::abs((up(a) | printed).scalar()), 1e-6 * size);
+    EXPECT_NE(proportional(fixed, to_ipns(plane_through(a, b, c)), 1e-10), 0.0);
+  }
+}
+
+// Table I gives the point pair PP = s ^ L grade 2; s1 ^ s2 ^ s3 and s ^ L are
+// grade 3 (a vector wedged with a bivector), and so is point_pair(a, b).
+TEST(GeometryConventions, PointPairIsGradeThree) {
+  for (int t = 0; t < 20; ++t) {
+    const Vector3d c = rvec(), u = runit();
+    const Multivector s = sphere(c, 1.5), L = line(c + 0.3 * runit(), u);
+    const Multivector pp = s ^ L;
+    EXPECT_GT(pp.grade(3).max_abs(), 0.0);
+    EXPECT_NEAR((pp - pp.grade(3)).max_abs(), 0.0, 1e-15 * pp.max_abs());
+    const Multivector s3 = sphere(rvec(), 1.0) ^ sphere(rvec(), 1.2) ^ sphere(rvec(), 0.9);
+    EXPECT_NEAR((s3 - s3.grade(3)).max_abs(), 0.0, 1e-15 * s3.max_abs());
+    const Multivector P = point_pair(c, c + u);
+    EXPECT_NEAR((P - P.grade(3)).max_abs(), 0.0, 1e-15 * P.max_abs());
+    EXPECT_EQ(decompose(pp).kind, Kind::point_pair);
   }
 }
 

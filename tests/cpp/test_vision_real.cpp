@@ -1,5 +1,5 @@
 // Real images: OpenCV's sample stereo pairs (9x6 inner corners, 25 mm squares).
-// Calibrate on pairs 01-09 (DESIGN.md section 5), triangulate the corners of
+// Calibrate on pairs 01-09 (docs/design.md section 5), triangulate the corners of
 // pairs 11-14 and check the board's geometry (neighbouring-corner spacing
 // against 25 mm, planarity) against OpenCV's own figures and against
 // cv::triangulatePoints on the same corners in the same run.
@@ -81,7 +81,7 @@ TEST(VisionReal, StereoCalibrationMatchesOpenCVFigures) {
   EXPECT_TRUE(c.rejected.empty());
   RecordProperty("stereo_rms_px", std::to_string(c.rms));
   RecordProperty("baseline_mm", std::to_string(1e3 * c.rig.baseline()));
-  // DESIGN.md section 5: RMS 0.496 px, baseline 83.6 mm.
+  // docs/design.md section 5: RMS 0.496 px, baseline 83.6 mm.
   EXPECT_LE(c.rms, 0.4965) << "stereo RMS " << c.rms;
   EXPECT_NEAR(c.rig.baseline(), 0.0836, 0.0005);
   EXPECT_LT(c.rms_left, 0.6);  // sanity: single-camera fits of a sub-pixel quality
@@ -148,7 +148,7 @@ TEST(VisionReal, TriangulatedBoardsHaveTheirTrueSize) {
   const int boards = 1;  // figures are already means over the boards
   RecordProperty("spacing_error_mm", std::to_string(1e3 * ours));
   RecordProperty("spacing_error_dlt_mm", std::to_string(1e3 * theirs));
-  // DESIGN.md section 5: 0.124 mm (DLT) / 0.123 mm (midpoint) with OpenCV.
+  // docs/design.md section 5: 0.124 mm (DLT) / 0.123 mm (midpoint) with OpenCV.
   EXPECT_LE(ours, 0.124e-3) << "mean spacing error " << 1e3 * ours << " mm (DLT here: " << 1e3 * theirs << " mm)";
   EXPECT_LE(ours, 1.01 * theirs);
   EXPECT_LT(flat_ours / boards, 0.5e-3) << "board RMS off-plane " << 1e3 * flat_ours / boards << " mm";

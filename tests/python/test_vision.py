@@ -204,7 +204,7 @@ def sample_calibration():
 def test_real_pairs_calibrate_and_measure_25mm(sample_calibration):
     calib = sample_calibration
     assert calib.used == list(range(9)) and calib.rejected == []
-    assert calib.rms <= 0.4965  # OpenCV's figure on this split: 0.496 px (DESIGN.md section 5)
+    assert calib.rms <= 0.4965  # OpenCV's figure on this split: 0.496 px (docs/design.md section 5)
     assert calib.rig.baseline == pytest.approx(0.0836, abs=5e-4)
     assert calib.per_view_errors.shape == (9, 2)
     errors = []

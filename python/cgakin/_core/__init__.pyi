@@ -42,7 +42,7 @@ class Multivector:
     @staticmethod
     def from_array(coefficients: typing.Any) -> Multivector:
         """
-        From 32 coefficients in bitmask order (DESIGN.md section 2).
+        From 32 coefficients in bitmask order (docs/design.md section 2).
         """
     @typing.overload
     def __add__(self, arg0: Multivector) -> Multivector:

@@ -1,6 +1,6 @@
 // The conformal geometric algebra G(4,1): the Multivector type and its products.
 //
-// Paper: section 2, eqs (1)-(10).  Conventions (DESIGN.md section 2):
+// Paper: section 2, eqs (1)-(10).  Conventions (docs/design.md section 2):
 //   * orthonormal basis e1, e2, e3, e+, e- with e_i^2 = e+^2 = 1, e-^2 = -1 (2)-(4);
 //   * e0 = (e- - e+)/2 and einf = e- + e+ (5)-(6), so e0^2 = einf^2 = 0 and
 //     einf . e0 = -1 (7); E = einf ^ e0 = e+ e- (8); I = e1 e2 e3 e+ e-, I^2 = -1;

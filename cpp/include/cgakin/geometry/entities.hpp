@@ -2,11 +2,11 @@
 //
 // Paper: sections 2.2-2.3, eqs (9), (15), (21)-(28), Table I.
 //
-// Two forms (DESIGN.md section 2):
+// Two forms (docs/design.md section 2):
 //   * IPNS, the inner-product null space: the paper's plain symbols s, pi, z,
 //     L, PP.  A point x lies on X iff x . X = 0 (left contraction).  Spheres and
 //     planes are vectors, circles and lines bivectors, point pairs trivectors
-//     (Table I prints grade 2 for PP = s ^ L; it is grade 3, DESIGN.md section 3).
+//     (Table I prints grade 2 for PP = s ^ L; it is grade 3, docs/paper-errata.md).
 //   * OPNS, the outer-product null space: the paper's starred symbols s*, pi*,
 //     z*, L*, PP*.  x lies on X* iff x ^ X* = 0.  Built by wedging points.
 //
@@ -58,8 +58,10 @@ namespace cgakin {
 /// Plane pi = n + d einf for the unit normal n = normal/|normal|: the points x
 /// with n . x = d (x . pi = n . x - d), so d is the signed distance of the
 /// plane from the origin along n (eq 79: pi0 = e2 + h einf is y = h).  Table
-/// I's "pi = n I_E - d einf" builds n as a bivector and d with the opposite
-/// orientation; this is the same plane.  Throws if normal is zero.
+/// I prints the plane through a, b, c as "pi = n I_E - d einf" with
+/// n = (a - b) ^ (a - c), d = (a ^ b ^ c) I_E; that is the plane through -a,
+/// -b, -c: the plane through a, b, c is n I_E + d einf (docs/paper-errata.md,
+/// tested in TableIPlaneNeedsThePlusSign).  Throws if normal is zero.
 [[nodiscard]] Multivector plane(const Eigen::Vector3d& normal, double distance);
 /// The plane through the point p with normal n (unit-normalized).
 [[nodiscard]] Multivector plane_at(const Eigen::Vector3d& p, const Eigen::Vector3d& normal);

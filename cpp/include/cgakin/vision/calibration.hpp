@@ -1,6 +1,6 @@
 // Stereo calibration from chessboard pairs: cv::findChessboardCorners +
 // cv::cornerSubPix + cv::calibrateCamera (each camera) + cv::stereoCalibrate
-// with CALIB_FIX_INTRINSIC (DESIGN.md section 5: OpenCV's own figures on the
+// with CALIB_FIX_INTRINSIC (docs/design.md section 5: OpenCV's own figures on the
 // sample pairs are RMS 0.496 px and a baseline of 83.6 mm for pairs 01-09).
 #pragma once
 

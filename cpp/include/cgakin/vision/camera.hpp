@@ -1,7 +1,7 @@
 // A calibrated pinhole camera seen as three conformal planes (paper section 7,
 // eqs 102-104) and the back-projected ray of a pixel as a CGA line (eqs 153-154).
 //
-// Conventions (OpenCV's, DESIGN.md section 2):
+// Conventions (OpenCV's, docs/design.md section 2):
 //   * pose (R, t) maps world to camera: x_cam = R x_world + t; the optical
 //     centre is c = -R^T t;  the camera looks along its +z axis;
 //   * pixels (u, v): origin at the centre of the top-left pixel, u right, v down;

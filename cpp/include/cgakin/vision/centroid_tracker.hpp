@@ -5,7 +5,10 @@
 // no drift accumulates and each frame costs one add and one subtract per
 // pixel).  Each new frame I_a is differenced against the background of the
 // frames before it, and the target is the intensity-weighted centroid of the
-// difference.  Two departures from the printed equations (DESIGN.md section 3):
+// difference.  Departures from the printed equations (docs/paper-errata.md):
+//   * (150) prints the recursion I_b(t) = (I_b(t-1) N + I_a) / (N + 1), a running
+//     average whose weights never forget; the text defines I_b as the average of
+//     the last N images, which is what is kept;
 //   * (149) prints I_k = I_a - I_b x N; the intent, and what is computed, is
 //     I_k = |I_a - I_b|, the difference to the running mean;
 //   * (151)-(152) print x_o with the y moment and y_o with the x moment; here

@@ -34,7 +34,7 @@ struct ChessboardCorners {
 /// corners, e.g. (9, 6): cv::findChessboardCorners (adaptive threshold +
 /// normalize) then cv::cornerSubPix with half-window `subpix_window` (30
 /// iterations or 0.01 px).  The default 11 is the setting of OpenCV's
-/// stereo_calib sample (it reproduces OpenCV's figures, DESIGN.md section 5);
+/// stereo_calib sample (it reproduces OpenCV's figures, docs/design.md section 5);
 /// on boards whose squares are ~25 px, 7 fits a square better and measures
 /// the board more accurately.  Throws std::invalid_argument for an empty
 /// image, another type, a pattern smaller than 2x2 or subpix_window < 1.
