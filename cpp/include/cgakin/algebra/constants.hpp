@@ -1,9 +1,10 @@
-// The constants every layer shares.
+// The constants every layer shares.  Header-only and free of the algebra, so
+// its level is numeric's (0): every layer may include it, numeric too.
 #pragma once
 
 #include "cgakin/algebra/layer.hpp"
 
-CGAKIN_LAYER(1, algebra);
+CGAKIN_LAYER(0, numeric);
 
 namespace cgakin {
 

@@ -41,7 +41,7 @@ namespace cgakin {
 /// through the optical centre c with direction d; its moment is m = c x d.
 struct Ray {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();     ///< the optical centre c
-  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ(); ///< d, world axes (not normalized: the image of z_cam = 1)
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< d, world axes (not normalized: the image of z_cam = 1)
 };
 
 class Camera {
