@@ -69,12 +69,15 @@ inline void motor_rotation(const Motor& M, double R[9]) noexcept {
 /// equal to apply(Motor, Bivector).
 [[nodiscard]] inline LineBivector transform_line(const double R[9], const Eigen::Vector3d& t,
                                                  const LineBivector& L) noexcept {
-  const Eigen::Vector3d n = line_direction(L), m(L.c[3], L.c[4], L.c[5]);
-  const Eigen::Vector3d n2(R[0] * n[0] + R[1] * n[1] + R[2] * n[2], R[3] * n[0] + R[4] * n[1] + R[5] * n[2],
-                           R[6] * n[0] + R[7] * n[1] + R[8] * n[2]);
-  const Eigen::Vector3d m2 = Eigen::Vector3d(R[0] * m[0] + R[1] * m[1] + R[2] * m[2], R[3] * m[0] + R[4] * m[1] + R[5] * m[2],
-                                             R[6] * m[0] + R[7] * m[1] + R[8] * m[2]) + t.cross(n2);
-  return line_from_plucker(n2, m2);
+  // Scalar arithmetic on purpose: this is the inner loop of forward() (eq 71).
+  const double n[3] = {L.c[2], -L.c[1], L.c[0]};
+  const double* m = &L.c[3];
+  const double n2[3] = {R[0] * n[0] + R[1] * n[1] + R[2] * n[2], R[3] * n[0] + R[4] * n[1] + R[5] * n[2],
+                        R[6] * n[0] + R[7] * n[1] + R[8] * n[2]};
+  const double m2[3] = {R[0] * m[0] + R[1] * m[1] + R[2] * m[2] + t[1] * n2[2] - t[2] * n2[1],
+                        R[3] * m[0] + R[4] * m[1] + R[5] * m[2] + t[2] * n2[0] - t[0] * n2[2],
+                        R[6] * m[0] + R[7] * m[1] + R[8] * m[2] + t[0] * n2[1] - t[1] * n2[0]};
+  return LineBivector{{n2[2], -n2[1], n2[0], m2[0], m2[1], m2[2]}};
 }
 
 [[nodiscard]] inline LineBivector transform_line(const Motor& M, const LineBivector& L) noexcept {
