@@ -2,7 +2,7 @@
 //
 //   cgakin_demo [--data DIR]      DIR defaults to <source>/data/opencv-samples
 //
-// On OpenCV's sample stereo chessboards (9x6 inner corners, 25 mm squares, DESIGN.md section 5):
+// On OpenCV's sample stereo chessboards (9x6 inner corners, 25 mm squares, docs/design.md section 5):
 //   1. calibrate the rig on pairs 01-09 and compare with OpenCV's own figures;
 //   2. triangulate the corners of the held-out pairs 11-14 by back-projected lines
 //      L* = up(c) ^ up(c + d) ^ einf (eqs 27, 153) met at the midpoint of their common
@@ -24,6 +24,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/kinematics/frames.hpp"
 #include "cgakin/vision/calibration.hpp"
@@ -37,7 +38,6 @@ namespace {
 
 const cv::Size kBoard(9, 6);  // inner corners (columns, rows)
 constexpr double kSquare = 0.025;
-constexpr double kPi = 3.14159265358979323846;
 const std::vector<std::string> kCalibIds = {"01", "02", "03", "04", "05", "06", "07", "08", "09"};
 const std::vector<std::string> kTestIds = {"11", "12", "13", "14"};
 
@@ -114,7 +114,7 @@ double print_branches(const Arm5& arm, const Arm5Result& r, const double pt[3], 
     const double err = std::hypot(pose[3] - pt[0], pose[7] - pt[1], pose[11] - pt[2]);
     worst = std::max(worst, err);
     std::printf("     %-17s", arm5_label(r.branch[k]).c_str());
-    for (double q : r.q[k]) std::printf(" %7.2f", q * 180 / kPi);
+    for (double q : r.q[k]) std::printf(" %7.2f", q * 180 / pi);
     std::printf("  %-6s  %.1e m", r.within_limits[k] ? "inside" : "out", err);
     if (lt) {  // the gripper's z axis is the tool direction l_t (from p2 towards p_t)
       const cv::Vec3d z(pose[2], pose[6], pose[10]), l(lt[0], lt[1], lt[2]);
@@ -153,7 +153,7 @@ static int run(const std::string& dir) {
   for (const auto& id : kCalibIds) L.push_back(image("left", id)), R.push_back(image("right", id));
   const StereoCalibration calib = calibrate_stereo(L, R, CalibrationOptions{kBoard, kSquare});
   const StereoRig& rig = calib.rig;  // world frame = left camera (x right, y down, z forward)
-  std::printf("1. Stereo calibration on pairs 01-09                cgakin       OpenCV (DESIGN.md 5)\n");
+  std::printf("1. Stereo calibration on pairs 01-09                cgakin       OpenCV (docs/design.md 5)\n");
   std::printf("   pairs with the board in both images             %5zu of %zu", calib.used.size(), kCalibIds.size());
   check(calib.used.size() == kCalibIds.size(), "a calibration pair was rejected");
   std::printf("   stereo RMS reprojection error                   %8.4f px    0.496 px", calib.rms);
@@ -212,7 +212,7 @@ static int run(const std::string& dir) {
   }
   std::printf("   %-4s  %7s  %9s  %12s", "mean", "", mm(mean_ours).c_str(), mm(mean_cv).c_str());
   check(boards.size() == kTestIds.size() && mean_ours <= 1.01 * mean_cv, "worse than cv::triangulatePoints");
-  std::printf("   OpenCV's own pipeline (DESIGN.md 5): 0.123 mm midpoint, 0.124 mm DLT (cv::triangulatePoints)\n");
+  std::printf("   OpenCV's own pipeline (docs/design.md 5): 0.123 mm midpoint, 0.124 mm DLT (cv::triangulatePoints)\n");
   if (boards.empty()) {
     std::printf("\nno held-out board was found: steps 3-4 skipped\n");
     return 1;
@@ -223,19 +223,19 @@ static int run(const std::string& dir) {
   // multivector lines (153), met by triangulate_lines; it must equal the fast path.
   const Multivector L1 = rig.left().ray_line(target_uv[0].x, target_uv[0].y),
                     L2 = rig.right().ray_line(target_uv[1].x, target_uv[1].y);
-  double pc[3], gap_c;
-  triangulate_lines(L1, L2, pc, &gap_c);
+  Eigen::Vector3d pc;
+  double gap_c;
+  triangulate_lines(L1, L2, pc, gap_c);
   const double lines_vs_fast = cv::norm(cv::Vec3d(pc[0], pc[1], pc[2]) - boards[0][kTarget]);
   // The rig's fixed mount, in the arm's frame (y up): the stereo head stands behind the arm at
   // c = (-0.15, 0.35, 0) m and looks along +x pitched 20 degrees down.  As a motor (53-57),
   // M = T_c R_tilt R_0: R_0 turns the camera axes (x right, y down, z forward) into the arm's
   // (x_cam -> +z, y_cam -> -y, z_cam -> +x: half a turn about (e1 + e3)/sqrt 2), R_tilt turns
   // by -20 degrees about e3, T_c = 1 - 1/2 c einf moves the head to c; x_arm = M x_cam ~M.
-  const double axis0[3] = {std::sqrt(0.5), 0, std::sqrt(0.5)}, e3[3] = {0, 0, 1}, c_head[3] = {-0.15, 0.35, 0.0};
-  const Motor M_ra = kin::translator(c_head) * kin::rotor_axis_angle(e3, -20 * kPi / 180) *
-                     kin::rotor_axis_angle(axis0, kPi);
+  const Eigen::Vector3d axis0(std::sqrt(0.5), 0, std::sqrt(0.5)), e3(0, 0, 1), c_head(-0.15, 0.35, 0.0);
+  const Motor M_ra = translator(c_head) * kin::rotor_axis_angle(e3, -20 * pi / 180) * kin::rotor_axis_angle(axis0, pi);
   double pt[3];
-  apply_point(M_ra, pc, pt);
+  apply_point(M_ra, pc.data(), pt);
   const Arm5 arm;  // the paper's proportions (arm5.hpp)
   std::printf("\n3. Touching a point (section 8.1): the 5-DOF arm, d0 %.3f, h %.2f, d1 %.2f, d2 %.2f, d3 %.2f m\n",
               arm.d0(), arm.h(), arm.d1(), arm.d2(), arm.d3());

@@ -63,13 +63,10 @@ BENCHMARK(BM_Control_Step2);
 
 Chain chain3() {
   std::vector<Joint> j(3);
-  const double p0[3] = {0, 0, 0}, p1[3] = {0, 0.3, 0}, p2[3] = {0.2, 0.3, 0.1};
-  const double a0[3] = {0, 1, 0}, a1[3] = {1, 0, 0}, a2[3] = {0, 0, 1};
-  j[0].axis = kin::line_through(p0, a0);
-  j[1].axis = kin::line_through(p1, a1);
-  j[2].axis = kin::line_through(p2, a2);
-  const double t[3] = {0.3, 0.35, 0.1};
-  return Chain(j, kin::translator(t));
+  j[0].axis = kin::line_bivector(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0));
+  j[1].axis = kin::line_bivector(Eigen::Vector3d(0, 0.3, 0), Eigen::Vector3d(1, 0, 0));
+  j[2].axis = kin::line_bivector(Eigen::Vector3d(0.2, 0.3, 0.1), Eigen::Vector3d(0, 0, 1));
+  return Chain(j, translator(Eigen::Vector3d(0.3, 0.35, 0.1)));
 }
 
 // The kernel of (113): 2 x 3 from the moved lines and the camera rows (eye-to-hand).
@@ -78,7 +75,7 @@ void BM_VisualJacobian_2x3(benchmark::State& st) {
   ChainData data(chain);
   const double q[3] = {0.2, -0.3, 0.4};
   forward(chain, data, q, 3);
-  const Camera cam(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), cv::Vec3d(-0.3, -0.3, 1.5));
+  const Camera cam(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), Eigen::Vector3d(-0.3, -0.3, 1.5));
   double P[12];
   projection_rows(cam, P);
   double x[3];
@@ -96,7 +93,7 @@ BENCHMARK(BM_VisualJacobian_2x3);
 void BM_VisualJacobian_2x3_WithForward(benchmark::State& st) {
   const Chain chain = chain3();
   ChainData data(chain);
-  const Camera cam(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), cv::Vec3d(-0.3, -0.3, 1.5));
+  const Camera cam(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), Eigen::Vector3d(-0.3, -0.3, 1.5));
   double P[12];
   projection_rows(cam, P);
   std::mt19937_64 g(3);

@@ -1,6 +1,6 @@
 // Python bindings of the kinematics layer: cgakin.kinematics.Chain, IkResult.
 //
-// Shapes (DESIGN.md section 2): q (dof,) or (N,dof); poses (4,4) / (N,4,4);
+// Shapes (docs/design.md section 2): q (dof,) or (N,dof); poses (4,4) / (N,4,4);
 // Jacobians (6,dof) / (N,6,dof), rows [linear; angular] in world axes at the
 // tip (Pinocchio's LOCAL_WORLD_ALIGNED).  Single calls use a thread_local
 // ChainData and allocate only their result; batch calls release the GIL and
@@ -132,7 +132,7 @@ py::object jac_single(const Chain& c, const py::object& q, const py::object& out
 
 /// A batch result: the caller's preallocated `out` (checked: writeable,
 /// C-contiguous float64 of exactly `shape`) or a new array.  Reusing `out`
-/// saves the page faults of a fresh result (about 0.05 us per 6x7 Jacobian).
+/// saves the page faults of a fresh result (README, Benchmarks: Kinematics).
 py::object batch_result(const py::object& out, std::initializer_list<Py_intptr_t> shape, double*& data) {
   if ((data = out_array(out, shape))) return out;
   std::vector<py::ssize_t> dims(shape.begin(), shape.end());
@@ -282,7 +282,8 @@ ChainPtr from_lines(const py::list& lines, const py::object& joint_types, const 
         throw std::invalid_argument("lines[" + std::to_string(j) +
                                     "]: expected a Multivector line or (point, direction) of shape (6,), got " + shape_str(a));
       check_finite(a, "line");
-      axes[j] = types[j] == JointType::revolute ? kin::line_through(a.data(), a.data() + 3) : kin::line_at_infinity(a.data() + 3);
+      const Eigen::Vector3d p(a.data()[0], a.data()[1], a.data()[2]), d(a.data()[3], a.data()[4], a.data()[5]);
+      axes[j] = types[j] == JointType::revolute ? kin::line_bivector(p, d) : kin::line_at_infinity(d);
     }
   }
   std::vector<std::string> nm;
@@ -414,7 +415,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         py::array_t<double> J({py::ssize_t(3), n});
         ChainData& data = local_data(ch);
         forward_unchecked(ch, data, q.data());
-        point_jacobian(ch, data, x.data(), J.mutable_data());
+        point_jacobian(ch, data, Eigen::Vector3d(x.data()[0], x.data()[1], x.data()[2]), J.mutable_data());
         return J; }, py::arg("q"), py::arg("x_tip"),
            "Point Jacobian (3,dof) of the point x_tip (tip-frame coordinates): columns x' . L'_j (eq 72-73).")
       .def("tip_motor", [](const Chain& ch, const darray& q) {
@@ -448,7 +449,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
           darray a = to_darray(target, "target");
           if (a.ndim() == 1 && a.shape(0) == 3) {
             check_finite(a, "target");
-            T = kin::translator(a.data());
+            T = cgakin::translator(Eigen::Vector3d(a.data()[0], a.data()[1], a.data()[2]));
           } else {
             T = motor_from_pose(target, "target");
           }

@@ -53,7 +53,7 @@ TEST(ControlIbvs, FeatureJacobianEqualsTheVisualJacobianAtTheTrueDepth) {
         const Camera& c = k ? rig.right() : rig.left();
         double uv[2];
         c.project(x.data(), 1, uv);
-        const cv::Vec3d xc = c.R() * cv::Vec3d(x[0], x[1], x[2]) + c.t();
+        const Eigen::Vector3d xc = matx_mul(c.R(), x) + c.t();
         double LJ[4];
         ctl.feature_jacobian(q, k, uv, xc[2], LJ);
         const double mx = J.block<2, 2>(2 * k, 0).cwiseAbs().maxCoeff();
@@ -119,7 +119,7 @@ TEST(ControlIbvs, ConvergesOnPerfectMeasurements) {
       double uvl[2], uvr[2];
       rig.left().project(x.data(), 1, uvl);
       rig.right().project(x.data(), 1, uvr);
-      const cv::Vec3d xc = rig.left().R() * cv::Vec3d(x[0], x[1], x[2]) + rig.left().t();
+      const Eigen::Vector3d xc = matx_mul(rig.left().R(), x) + rig.left().t();
       const double depth[2] = {xc[2], xc[2]};
       // desired: the point on the optical axis at this depth
       const Eigen::Vector3d f = head.fixation_point(q, xc[2]);

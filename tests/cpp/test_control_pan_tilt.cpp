@@ -44,12 +44,12 @@ TEST(ControlHead, ChainAndRigFollowThePanTilt) {
       for (int r = 0; r < 3; ++r) EXPECT_NEAR(T[4 * r + 3], o[r], 1e-14 * s);
       // The rig: both cameras looking along z, centres at -+b/2 along x, x_r = x_l + (-b, 0, 0).
       const StereoRig rig = head.rig(q);
-      const cv::Vec3d cl = rig.left().center(), cr = rig.right().center();
+      const Eigen::Vector3d cl = rig.left().center(), cr = rig.right().center();
       EXPECT_LT((Eigen::Vector3d(cl[0], cl[1], cl[2]) - (o - 0.06 * s * R.col(0))).norm(), 1e-13 * s);
       EXPECT_LT((Eigen::Vector3d(cr[0], cr[1], cr[2]) - (o + 0.06 * s * R.col(0))).norm(), 1e-13 * s);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(rig.left().R()(r, c), R(c, r), 1e-14);
-      const cv::Vec3d T_rel = rig.relative_translation();
+      const Eigen::Vector3d T_rel = rig.relative_translation();
       EXPECT_NEAR(T_rel[0], -0.12 * s, 1e-13 * s);
       EXPECT_NEAR(T_rel[1], 0, 1e-13 * s);
       EXPECT_NEAR(T_rel[2], 0, 1e-13 * s);

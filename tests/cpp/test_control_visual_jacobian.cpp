@@ -35,7 +35,7 @@ Camera random_camera(const Eigen::Vector3d& centre, const Eigen::Vector3d& look)
   const Eigen::Vector3d y = z.cross(x);
   cv::Matx33d R;
   for (int c = 0; c < 3; ++c) R(0, c) = x[c], R(1, c) = y[c], R(2, c) = z[c];
-  const cv::Vec3d t = -(R * cv::Vec3d(centre[0], centre[1], centre[2]));
+  const Eigen::Vector3d t = -matx_mul(R, centre);
   const cv::Matx33d K(uniform(400, 900), uniform(-2, 2), uniform(300, 340), 0, uniform(400, 900), uniform(220, 260), 0, 0, 1);
   return Camera(K, {}, R, t);
 }
@@ -48,21 +48,20 @@ Chain random_chain(int n, double s, bool prismatic) {
     joints[j].name = "j" + std::to_string(j);
     if (prismatic && j == n - 1) {
       joints[j].type = JointType::prismatic;
-      joints[j].axis = kin::line_at_infinity(d.data());
+      joints[j].axis = kin::line_at_infinity(d);
     } else {
-      joints[j].axis = kin::line_through(p.data(), d.data());
+      joints[j].axis = kin::line_bivector(p, d);
     }
   }
-  const double t[3] = {uniform(-s, s), uniform(-s, s), uniform(-s, s)};
-  return Chain(joints, kin::translator(t) * kin::rotor_axis_angle(rand3().normalized().data(), uniform(-3, 3)));
+  const Eigen::Vector3d t(uniform(-s, s), uniform(-s, s), uniform(-s, s));
+  return Chain(joints, translator(t) * kin::rotor_axis_angle(rand3().normalized(), uniform(-3, 3)));
 }
 
 Eigen::Vector2d pixel(const cv::Matx33d& K, const Eigen::Vector3d& xc) {
   return {(K(0, 0) * xc[0] + K(0, 1) * xc[1]) / xc[2] + K(0, 2), K(1, 1) * xc[1] / xc[2] + K(1, 2)};
 }
 Eigen::Vector3d to_camera(const Camera& c, const Eigen::Vector3d& x) {
-  const cv::Vec3d v = c.R() * cv::Vec3d(x[0], x[1], x[2]) + c.t();
-  return {v[0], v[1], v[2]};
+  return matx_mul(c.R(), x) + c.t();
 }
 Eigen::Vector3d tip_point(const Chain& chain, const std::vector<double>& q, const Eigen::Vector3d& x_tip) {
   double T[16];
@@ -168,7 +167,7 @@ TEST(ControlVisualJacobian, EyeInHandMatchesFiniteDifferences) {
     Eigen::Matrix3d Rt;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) Rt(r, c) = T[4 * r + c];
-    const cv::Vec3d crel = rel.center();
+    const Eigen::Vector3d crel = rel.center();
     const Eigen::Vector3d cw = Rt * Eigen::Vector3d(crel[0], crel[1], crel[2]) + tip;
     const cv::Matx33d Rr = rel.R();
     const Eigen::Vector3d zt(Rr(2, 0), Rr(2, 1), Rr(2, 2));
@@ -254,7 +253,7 @@ TEST(ControlVisualJacobian, HeadEqualsInteractionMatrixTimesCameraTwist) {
     const double s = it % 2 ? 1.0 : 1000.0;
     const PanTilt pt(0.3 * s, 0.05 * s);
     const Camera K = Camera(cv::Matx33d(uniform(500, 800), uniform(-1, 1), 320, 0, uniform(500, 800), 240, 0, 0, 1), {},
-                            cv::Matx33d::eye(), cv::Vec3d(0, 0, 0));
+                            cv::Matx33d::eye(), Eigen::Vector3d(0, 0, 0));
     const StereoHead head(pt, 0.12 * s, K);
     const double q[2] = {uniform(-3, 3), uniform(-1.4, 1.4)};
     double T[16];
@@ -304,7 +303,7 @@ TEST(ControlVisualJacobian, HeadMatchesFiniteDifferencesOfTheRig) {
 
 TEST(ControlVisualJacobian, BadInput) {
   const Camera cam;  // identity: the focal plane is z = 0
-  const LineBivector L = kin::line_through(Eigen::Vector3d(0, 0, 0).data(), Eigen::Vector3d(0, 1, 0).data());
+  const LineBivector L = kin::line_bivector(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0));
   double J[2];
   EXPECT_THROW(visual_jacobian(cam, &L, 1, Eigen::Vector3d(1, 0, 0), VisualCase::eye_to_hand, J), std::domain_error);
   EXPECT_THROW(visual_jacobian(cam, &L, 1, Eigen::Vector3d(NAN, 0, 1), VisualCase::eye_to_hand, J),

@@ -127,9 +127,8 @@ TEST(IkPanTilt, DegenerateAndBadTargets) {
 
 // ---------------------------------------------------------------- joint lines
 TEST(IkJointLines, JointLineRotatesRightHanded) {
-  // the ik layer's joint lines are kinematics' Table I lines (kin::line_through, unit direction)
-  const double p[3] = {1, 2, 3}, d[3] = {0, 0, 1};
-  const Motor M = motor_exp(kin::line_through(p, d), kPi / 2);
+  // the ik layer's joint lines are kinematics' Table I lines (kin::line_bivector, unit direction)
+  const Motor M = motor_exp(kin::line_bivector(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0, 0, 1)), kPi / 2);
   const double x[3] = {2, 2, 3};  // p + e1 goes to p + e2
   double y[3];
   apply_point(M, x, y);

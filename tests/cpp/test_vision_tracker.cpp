@@ -18,7 +18,7 @@ namespace cgakin {
 namespace {
 
 // A marker moving on a circle in front of a textured plane, seen by a sample-like rig.
-cv::Vec3d marker_at(int k) { return {0.25 * std::cos(0.35 * k), 0.15 * std::sin(0.35 * k), 1.5 + 0.1 * std::sin(0.2 * k)}; }
+Eigen::Vector3d marker_at(int k) { return {0.25 * std::cos(0.35 * k), 0.15 * std::sin(0.35 * k), 1.5 + 0.1 * std::sin(0.2 * k)}; }
 
 TEST(VisionTracker, FollowsARenderedMarkerToBelowOnePixel) {
   // Both weightings; the marker moves ~0.1 m a frame, so the running mean
@@ -48,7 +48,7 @@ TEST(VisionTracker, FollowsARenderedMarkerToBelowOnePixel) {
       ASSERT_TRUE(c.found) << "frame " << k;
       worst = std::max(worst, std::hypot(c.u - f.truth.uv_left[0][0], c.v - f.truth.uv_left[0][1]));
       ASSERT_TRUE(s.found);
-      worst3d = std::max(worst3d, cv::norm(s.point - f.truth.points[0]) / cv::norm(f.truth.points[0]));
+      worst3d = std::max(worst3d, (s.point - f.truth.points[0]).norm() / f.truth.points[0].norm());
       ++checked;
     }
     const char* name = w == CentroidWeighting::mask ? "mask" : "difference";
@@ -225,10 +225,10 @@ TEST(VisionTracker, MaskAndDifferenceWeightsOfAnUnevenBlobAreExact) {
 // the true projection of the ball's centre.
 struct BallScene {
   StereoRenderer renderer{StereoRig(Camera(cv::Matx33d(500, 0, 319.5, 0, 500, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(),
-                                           cv::Vec3d(0.06, 0, 0), cv::Size(640, 480)),
+                                           Eigen::Vector3d(0.06, 0, 0), cv::Size(640, 480)),
                                     Camera(cv::Matx33d(500, 0, 319.5, 0, 500, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(),
-                                           cv::Vec3d(-0.06, 0, 0), cv::Size(640, 480)))};
-  Scene scene(const cv::Vec3d* ball, bool checker) const {
+                                           Eigen::Vector3d(-0.06, 0, 0), cv::Size(640, 480)))};
+  Scene scene(const Eigen::Vector3d* ball, bool checker) const {
     Scene s;
     s.background.origin = {-3, -2.4, 2.0};
     s.background.axis_u = {6, 0, 0};
@@ -262,7 +262,7 @@ BallFrames ball_frames(bool checker) {
   }
   cv::RNG rng(7);
   for (int i = 0; i < 20; ++i) {
-    const cv::Vec3d p(rng.uniform(-0.25, 0.25), rng.uniform(-0.2, 0.2), rng.uniform(0.8, 1.2));
+    const Eigen::Vector3d p(rng.uniform(-0.25, 0.25), rng.uniform(-0.2, 0.2), rng.uniform(0.8, 1.2));
     o.seed = 100 + 2 * i;
     const StereoFrame f = bs.renderer.render(bs.scene(&p, checker), o);
     out.frames.push_back(f.left);
@@ -318,7 +318,7 @@ TEST(VisionTracker, LevelBackgroundTracksAStillBallFromAMovingCamera) {
   // every move as in section 9.5, never sees the ball (the first frame after a
   // reset is background); the level background finds it in every frame.
   BallScene bs;
-  const cv::Vec3d p(0.05, -0.03, 1.0);
+  const Eigen::Vector3d p(0.05, -0.03, 1.0);
   const Scene scene = bs.scene(&p, true);
   CentroidTracker level(10, 25.0, 300.0, CentroidWeighting::mask, CentroidBackground::level, 170.0);
   CentroidTracker mean(10, 25.0, 300.0);
@@ -329,7 +329,7 @@ TEST(VisionTracker, LevelBackgroundTracksAStillBallFromAMovingCamera) {
   for (int k = 0; k < 12; ++k) {
     const double a = 0.02 * k;  // pan about the vertical axis through the rig's centre
     const cv::Matx33d R(std::cos(a), 0, -std::sin(a), 0, 1, 0, std::sin(a), 0, std::cos(a));
-    const StereoRig rig = bs.renderer.rig().with_pose(R, cv::Vec3d(0.06, 0, 0));
+    const StereoRig rig = bs.renderer.rig().with_pose(R, Eigen::Vector3d(0.06, 0, 0));
     o.seed = 10 + 2 * k;
     const StereoFrame f = StereoRenderer(rig).render(scene, o);
     mean.reset();

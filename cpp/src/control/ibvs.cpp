@@ -47,8 +47,9 @@ void IbvsController::feature_jacobian(const double q[2], int camera, const doubl
   // Camera twist of each joint, in the camera frame (R_cw = R_wc^T).
   double twist[6][2];
   for (int j = 0; j < 2; ++j) {
-    double n[3], v[3];
-    kin::line_direction(lines[j], n);
+    const Eigen::Vector3d nv = kin::line_direction(lines[j]);
+    const double n[3] = {nv[0], nv[1], nv[2]};
+    double v[3];
     const double* m = &lines[j].c[3];
     v[0] = n[1] * c[2] - n[2] * c[1] + m[0];
     v[1] = n[2] * c[0] - n[0] * c[2] + m[1];

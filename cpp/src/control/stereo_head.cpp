@@ -23,25 +23,9 @@ void check_finite(const double* v, int n, const char* what) {
 }  // namespace
 
 Chain pan_tilt_chain(const PanTilt& head) {
-  // The joint lines of PanTilt (pan: the y axis; tilt: through p1 along +x) and
-  // the home camera frame of PanTilt::fk(0) as the home tip motor.
-  const auto& L = head.joint_lines();
-  const double p1[3] = {0.0, head.h(), 0.0};
-  std::vector<Joint> joints(2);
-  joints[0].name = "pan";
-  joints[0].axis = L[0];
-  joints[1].name = "tilt";
-  joints[1].axis = L[1];
-  joints[1].home_frame = kin::translator(p1);
-  for (int j = 0; j < 2; ++j) {
-    joints[j].type = JointType::revolute;
-    joints[j].lower = head.lower()[j];
-    joints[j].upper = head.upper()[j];
-  }
-  const double q0[2] = {0.0, 0.0};
-  double T[16];
-  head.fk(q0, T);
-  return Chain(std::move(joints), kin::motor_from_matrix(T), "base", "head_camera");
+  // The ik layer's own chain of the head (PanTilt::chain(): pan, tilt, the home
+  // camera frame of PanTilt::fk(0) as the tip).
+  return head.chain();
 }
 
 Chain fixation_chain(const Chain& head_chain, const Eigen::Vector3d& optical_axis) {
@@ -49,22 +33,21 @@ Chain fixation_chain(const Chain& head_chain, const Eigen::Vector3d& optical_axi
   Joint depth;
   depth.name = "depth";
   depth.type = JointType::prismatic;
-  const double d[3] = {optical_axis[0], optical_axis[1], optical_axis[2]};
-  depth.axis = kin::line_at_infinity(d);  // L3 = e3 ^ einf at home (127)
+  depth.axis = kin::line_at_infinity(optical_axis);  // L3 = e3 ^ einf at home (127)
   depth.home_frame = head_chain.home_tip();
   joints.push_back(depth);
   return Chain(std::move(joints), head_chain.home_tip(), head_chain.base_name(), "fixation_point");
 }
 
 Camera StereoHead::default_camera() {
-  return Camera(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), cv::Vec3d(0, 0, 0),
+  return Camera(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), Eigen::Vector3d(0, 0, 0),
                 cv::Size(640, 480));
 }
 
 StereoHead::StereoHead(PanTilt pan_tilt, double baseline, const Camera& camera)
     : pan_tilt_(pan_tilt),
       baseline_(baseline),
-      camera_(camera.with_pose(cv::Matx33d::eye(), cv::Vec3d(0, 0, 0))),
+      camera_(camera.with_pose(cv::Matx33d::eye(), Eigen::Vector3d(0, 0, 0))),
       chain_(pan_tilt_chain(pan_tilt_)),
       fixation_(cgakin::fixation_chain(chain_, Eigen::Vector3d(0, 0, 1))),
       p2_(0.0, pan_tilt.h() + pan_tilt.d2(), 0.0) {
@@ -97,7 +80,8 @@ StereoRig StereoHead::rig(const double q[2]) const {
     for (int c = 0; c < 3; ++c) Rcw(r, c) = Rwc(c, r);
   const Eigen::Vector3d x = Rwc.col(0);
   const Eigen::Vector3d cl = o - 0.5 * baseline_ * x, cr = o + 0.5 * baseline_ * x;
-  const cv::Vec3d tl = -(Rcw * cv::Vec3d(cl[0], cl[1], cl[2])), tr = -(Rcw * cv::Vec3d(cr[0], cr[1], cr[2]));
+  const Eigen::Matrix3d Rcw_e = Rwc.transpose();
+  const Eigen::Vector3d tl = -(Rcw_e * cl), tr = -(Rcw_e * cr);
   return StereoRig(camera_.with_pose(Rcw, tl), camera_.with_pose(Rcw, tr));
 }
 
@@ -142,11 +126,7 @@ void StereoHead::fixation_jacobian(const double q[3], Eigen::Vector3d& xp, Eigen
   double t[3];
   motor_translation(tip, t);  // x'_p (128)
   xp = Eigen::Vector3d(t[0], t[1], t[2]);
-  for (int j = 0; j < 3; ++j) {
-    double v[3];
-    point_velocity(lines[j], t, v);  // j_i = x'_p . L'_i
-    J(0, j) = v[0], J(1, j) = v[1], J(2, j) = v[2];
-  }
+  for (int j = 0; j < 3; ++j) J.col(j) = point_velocity(lines[j], xp);  // j_i = x'_p . L'_i
 }
 
 }  // namespace cgakin

@@ -55,9 +55,9 @@ bool visual_jacobian(const double P[12], const LineBivector* lines, std::size_t 
   const double k = (c == VisualCase::eye_to_hand ? 1.0 : -1.0) / (m3 * m3);
   const double wx0 = k * (m3 * P[0] - m1 * P[8]), wx1 = k * (m3 * P[1] - m1 * P[9]), wx2 = k * (m3 * P[2] - m1 * P[10]);
   const double wy0 = k * (m3 * P[4] - m2 * P[8]), wy1 = k * (m3 * P[5] - m2 * P[9]), wy2 = k * (m3 * P[6] - m2 * P[10]);
+  const Eigen::Vector3d xv(x[0], x[1], x[2]);
   for (std::size_t j = 0; j < n; ++j) {
-    double v[3];
-    point_velocity(lines[j], x, v);  // X . L'_j (72)
+    const Eigen::Vector3d v = point_velocity(lines[j], xv);  // X . L'_j (72)
     J[j] = wx0 * v[0] + wx1 * v[1] + wx2 * v[2];
     J[n + j] = wy0 * v[0] + wy1 * v[1] + wy2 * v[2];
   }
@@ -97,7 +97,7 @@ Camera camera_on_tip(const Camera& camera, const Motor& tip) {
   motor_translation(tip, tt);
   const cv::Matx33d R_t(Rt);
   const cv::Matx33d R = camera.R() * R_t.t();
-  const cv::Vec3d t = camera.t() - R * cv::Vec3d(tt[0], tt[1], tt[2]);
+  const Eigen::Vector3d t = camera.t() - matx_mul(R, Eigen::Vector3d(tt[0], tt[1], tt[2]));
   return camera.with_pose(R, t);
 }
 

@@ -7,19 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/geometry/decompose.hpp"
 #include "cgakin/geometry/entities.hpp"
 
 namespace cgakin {
 namespace {
-
-/// LineBivector of the unit line through p along unit u (see entities.hpp line()).
-LineBivector line_bivector(const Eigen::Vector3d& p, const Eigen::Vector3d& u) {
-  const Eigen::Vector3d m = p.cross(u);
-  LineBivector L;
-  L.c = {u[2], -u[1], u[0], m[0], m[1], m[2]};
-  return L;
-}
 
 Decomposition expect_line(const Multivector& L, const char* fn) {
   const Decomposition d = decompose(L, Form::ipns);
@@ -86,7 +79,7 @@ Multivector dilator(const Eigen::Vector3d& center, double factor) {
   return T * dilator(factor) * T.reverse();
 }
 
-Motor chain(const std::vector<Motor>& motors) noexcept {
+Motor motor_product(const std::vector<Motor>& motors) noexcept {
   Motor M;
   for (const Motor& m : motors) M = M * m;
   return M;
@@ -100,7 +93,7 @@ void motor_to_rt(const Motor& M, Eigen::Matrix3d& R, Eigen::Vector3d& t) {
   // rotor part as the unit quaternion (w, -b23, b13, -b12) (motor.hpp apply_point)
   const Eigen::Quaterniond q(M.c[0], -M.c[3], M.c[2], -M.c[1]);
   R = q.toRotationMatrix();
-  motor_translation(M, t.data());
+  t = motor_translation(M);
 }
 
 Eigen::Matrix4d motor_to_matrix(const Motor& M) {
@@ -135,7 +128,7 @@ Motor matrix_to_motor(const Eigen::Matrix4d& T) {
   return rt_to_motor(T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>());
 }
 
-Screw motor_log(const Motor& M) {
+Screw motor_screw(const Motor& M) {
   const LineBivector B = log(M);  // exp(B) = M
   // B = -angle/2 (u I_E + (p x u) einf-part) - translation/2 u einf-part
   const Eigen::Vector3d beta(B.c[2], -B.c[1], B.c[0]);  // = -angle/2 u
@@ -150,7 +143,7 @@ Screw motor_log(const Motor& M) {
     s.point = u.cross(m);
     const Eigen::Vector3d t_axis = d * u;  // the translation along the axis, independent of u's sign
     // the same motion with the least rotation: angle in [0, pi]
-    angle = std::remainder(angle, 2.0 * M_PI);
+    angle = std::remainder(angle, 2.0 * pi);
     if (angle < 0) angle = -angle, u = -u;
     s.angle = angle;
     s.direction = u;

@@ -50,15 +50,15 @@ Arm5::Arm5(double d0, double h, double d1, double d2, double d3, std::array<doub
   r0_ = std::sqrt(std::max(0.0, d0 * d0 - h * h));
   // Joint lines at home (kinematics' Table I lines, unit directions): L1 through the
   // origin along +y, L2 / L3 / L5 along -z through p0 / p1 / p2, L4 along +y through p1.
-  const double o[3] = {0, 0, 0}, p0[3] = {r0_, h, 0}, p1[3] = {r0_, h + d1, 0}, p2[3] = {r0_, h + d1 + d2, 0};
-  const double ey[3] = {0, 1, 0}, mz[3] = {0, 0, -1};
-  lines_ = {kin::line_through(o, ey), kin::line_through(p0, mz), kin::line_through(p1, mz), kin::line_through(p1, ey),
-            kin::line_through(p2, mz)};
+  const Eigen::Vector3d o(0, 0, 0), p0(r0_, h, 0), p1(r0_, h + d1, 0), p2(r0_, h + d1 + d2, 0);
+  const Eigen::Vector3d ey(0, 1, 0), mz(0, 0, -1);
+  lines_ = {kin::line_bivector(o, ey), kin::line_bivector(p0, mz), kin::line_bivector(p1, mz), kin::line_bivector(p1, ey),
+            kin::line_bivector(p2, mz)};
   tool_home_ = {r0_, h + d1 + d2 + d3, 0};
   // Home gripper frame: x = e1 (gripper-plane normal), y = -e3 (wrist axis), z = e2 (l_t);
   // the rotation's columns are x, y, z (row-major below).
   const double R[9] = {1, 0, 0, 0, 0, 1, 0, -1, 0};
-  home_ = kin::motor_from_rotation_translation(R, tool_home_.data());
+  home_ = kin::motor_from_rotation_translation(R, Eigen::Vector3d(tool_home_[0], tool_home_[1], tool_home_[2]));
   chain_ = std::make_shared<const Chain>(chain_from_lines(
       {lines_.begin(), lines_.end()}, home_, std::vector<JointType>(5, JointType::revolute),
       {"base", "shoulder", "elbow", "roll", "wrist"}, {lower_.begin(), lower_.end()}, {upper_.begin(), upper_.end()},

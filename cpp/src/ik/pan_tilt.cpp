@@ -43,12 +43,12 @@ PanTilt::PanTilt(double h, double d2, std::array<double, 2> lower, std::array<do
   for (int i = 0; i < 2; ++i)
     if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i])
       throw std::invalid_argument("PanTilt: joint " + std::to_string(i + 1) + " limits must be finite with lower <= upper");
-  const double o[3] = {0, 0, 0}, p1[3] = {0, h, 0}, ey[3] = {0, 1, 0}, ex[3] = {1, 0, 0};
-  lines_ = {kin::line_through(o, ey), kin::line_through(p1, ex)};
+  const Eigen::Vector3d o(0, 0, 0), p1(0, h, 0), ey(0, 1, 0), ex(1, 0, 0);
+  lines_ = {kin::line_bivector(o, ey), kin::line_bivector(p1, ex)};
   // Home camera frame at p2 = p1 + d2 e2: x = -e1 (right), y = -e2 (down), z = e3 (optical
   // axis); the rotation's columns are x, y, z (row-major below).
-  const double R[9] = {-1, 0, 0, 0, -1, 0, 0, 0, 1}, o2[3] = {0, h + d2, 0};
-  home_ = kin::motor_from_rotation_translation(R, o2);
+  const double R[9] = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
+  home_ = kin::motor_from_rotation_translation(R, Eigen::Vector3d(0, h + d2, 0));
   chain_ = std::make_shared<const Chain>(chain_from_lines({lines_[0], lines_[1]}, home_,
                                                           {JointType::revolute, JointType::revolute}, {"pan", "tilt"},
                                                           {lower_[0], lower_[1]}, {upper_[0], upper_[1]}, "base", "camera"));

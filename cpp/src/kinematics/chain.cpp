@@ -96,15 +96,9 @@ Chain chain_from_lines(const std::vector<LineBivector>& lines, const Motor& home
     if (!upper.empty()) jt.upper = upper[j];
     if (jt.type == JointType::revolute) {
       // home frame: at the foot of the perpendicular from the origin, n x m / |n|^2
-      double nv[3];
-      kin::line_direction(jt.axis, nv);
-      const double* m = &jt.axis.c[3];
-      const double nn = nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2];
-      if (nn > 0) {
-        const double f[3] = {(nv[1] * m[2] - nv[2] * m[1]) / nn, (nv[2] * m[0] - nv[0] * m[2]) / nn,
-                             (nv[0] * m[1] - nv[1] * m[0]) / nn};
-        jt.home_frame = kin::translator(f);
-      }
+      const Eigen::Vector3d nv = kin::line_direction(jt.axis), m(jt.axis.c[3], jt.axis.c[4], jt.axis.c[5]);
+      const double nn = nv.squaredNorm();
+      if (nn > 0) jt.home_frame = cgakin::translator(Eigen::Vector3d(nv.cross(m) / nn));
     }
   }
   return Chain(std::move(joints), home_tip, std::move(base_name), std::move(tip_name));
@@ -117,16 +111,16 @@ Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor
   Motor W;
   for (const JointSegment& s : segments) {
     W = W * s.origin;
-    double R[9], p[3];
+    double R[9];
     kin::motor_rotation(W, R);
-    motor_translation(W, p);
-    const double n[3] = {R[0] * s.axis[0] + R[1] * s.axis[1] + R[2] * s.axis[2],
-                         R[3] * s.axis[0] + R[4] * s.axis[1] + R[5] * s.axis[2],
-                         R[6] * s.axis[0] + R[7] * s.axis[1] + R[8] * s.axis[2]};
+    const Eigen::Vector3d p = motor_translation(W);
+    const Eigen::Vector3d n(R[0] * s.axis[0] + R[1] * s.axis[1] + R[2] * s.axis[2],
+                            R[3] * s.axis[0] + R[4] * s.axis[1] + R[5] * s.axis[2],
+                            R[6] * s.axis[0] + R[7] * s.axis[1] + R[8] * s.axis[2]);
     Joint jt;
     jt.name = s.name;
     jt.type = s.type;
-    jt.axis = s.type == JointType::revolute ? kin::line_through(p, n) : kin::line_at_infinity(n);
+    jt.axis = s.type == JointType::revolute ? kin::line_bivector(p, n) : kin::line_at_infinity(n);
     jt.home_frame = W;
     jt.lower = s.lower;
     jt.upper = s.upper;

@@ -7,14 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "cgakin/algebra/constants.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/jacobian.hpp"
 
 namespace cgakin {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// splitmix64: a tiny deterministic generator (seeding std::mt19937 costs more
 /// than a whole IK solve).
@@ -31,10 +30,8 @@ struct SplitMix {
 
 /// Pose error e = [p_T - p; rotation vector of R_T R^T] (world frame).
 void pose_error(const Motor& target, const Motor& M, bool position_only, double e[6]) {
-  double pt[3], p[3];
-  motor_translation(target, pt);
-  motor_translation(M, p);
-  for (int i = 0; i < 3; ++i) e[i] = pt[i] - p[i];
+  const Eigen::Vector3d d = motor_translation(target) - motor_translation(M);
+  for (int i = 0; i < 3; ++i) e[i] = d[i];
   if (position_only) return;
   // Rotor parts as quaternions (w, x, y, z) = (c0, -c3, c2, -c1); q_e = q_T conj(q).
   const double aw = target.c[0], ax = -target.c[3], ay = target.c[2], az = -target.c[1];
@@ -103,7 +100,7 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
       if (attempt == 0)
         ws.q[j] = q0 ? q0[j] : (bounded ? 0.5 * (lo + hi) : 0.0);
       else
-        ws.q[j] = bounded ? lo + (hi - lo) * rng.uniform() : -kPi + 2 * kPi * rng.uniform();
+        ws.q[j] = bounded ? lo + (hi - lo) * rng.uniform() : -pi + 2 * pi * rng.uniform();
     }
     clamp(ws.q);
     ++res.attempts;

@@ -1,6 +1,6 @@
 // The conformal geometric algebra G(4,1): the Multivector type and its products.
 //
-// Paper: section 2, eqs (1)-(10).  Conventions (DESIGN.md section 2):
+// Paper: section 2, eqs (1)-(10).  Conventions (docs/design.md section 2):
 //   * orthonormal basis e1, e2, e3, e+, e- with e_i^2 = e+^2 = 1, e-^2 = -1 (2)-(4);
 //   * e0 = (e- - e+)/2 and einf = e- + e+ (5)-(6), so e0^2 = einf^2 = 0 and
 //     einf . e0 = -1 (7); E = einf ^ e0 = e+ e- (8); I = e1 e2 e3 e+ e-, I^2 = -1;
@@ -13,12 +13,16 @@
 // Storage is a fixed std::array: no heap, trivially copyable.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
 #include "cgakin/algebra/generated/dense_products.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(1, algebra);
 
 namespace cgakin {
 
@@ -238,10 +242,15 @@ inline constexpr Multivector I = Multivector::blades2(blade::I, 1.0);
 /// Conformal point X = x + 1/2 x^2 einf + e0 (eq 9).  Throws
 /// std::invalid_argument for a non-finite x.
 [[nodiscard]] Multivector up(double x, double y, double z);
+/// The same for an Eigen vector: up(x) (eq 9).
+[[nodiscard]] Multivector up(const Eigen::Vector3d& x);
 /// Euclidean point of a conformal point: x = X_E / (-X . einf), the weight-
 /// normalized Euclidean part.  For a dual sphere (a non-null vector) this is
 /// its centre.  Throws std::domain_error if X is not a vector or its weight
 /// -X . einf is zero (a plane, einf itself).
+[[nodiscard]] Eigen::Vector3d down(const Multivector& X);
+/// Raw-array form of down (3 doubles), for array-based callers; Eigen::Vector3d
+/// is the API type (docs/design.md section 2).
 void down(const Multivector& X, double out[3]);
 
 }  // namespace cgakin

@@ -7,12 +7,26 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/algebra/multivector.hpp"
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(2, geometry);
 
 namespace cgakin {
+
+/// The IPNS line through p with direction n in motor coordinates (LineBivector:
+/// e12, e13, e23 = n3, -n2, n1; e_i^einf = the Plucker moment p x n), Table I's
+/// L = n I_E - einf m I_E.  n is used as given: a unit n gives a unit line,
+/// whose motor_exp(L, theta) = exp(-theta/2 L) (eq 57) turns by +theta,
+/// right-handed about n (see line() in entities.hpp).
+[[nodiscard]] inline LineBivector line_bivector(const Eigen::Vector3d& p, const Eigen::Vector3d& n) noexcept {
+  const Eigen::Vector3d m = p.cross(n);
+  return LineBivector{{n[2], -n[1], n[0], m[0], m[1], m[2]}};
+}
 
 /// The reflection versor of the IPNS plane pi, normalized to unit normal
 /// (eqs 50-51).  apply(reflection(pi), X) mirrors X in the plane: for a
@@ -52,7 +66,7 @@ namespace cgakin {
 [[nodiscard]] Multivector dilator(const Eigen::Vector3d& center, double factor);
 
 /// The kinematic-chain product M1 M2 ... Mn (eq 58); identity for none.
-[[nodiscard]] Motor chain(const std::vector<Motor>& motors) noexcept;
+[[nodiscard]] Motor motor_product(const std::vector<Motor>& motors) noexcept;
 
 /// The 4x4 homogeneous matrix [R t; 0 1] of a unit rigid motor: x' = R x + t
 /// equals down(M up(x) ~M).  Throws std::domain_error if M is not a unit motor.
@@ -82,6 +96,6 @@ struct Screw {
 /// translation has angle 0, direction along the translation, the axis through
 /// the origin and an infinite pitch; the identity has direction e3.  Throws
 /// std::domain_error if M is not a unit motor.
-[[nodiscard]] Screw motor_log(const Motor& M);
+[[nodiscard]] Screw motor_screw(const Motor& M);
 
 }  // namespace cgakin

@@ -4,7 +4,10 @@
 // as a ring buffer of the N frames and their running per-pixel sum, so that
 // no drift accumulates and each frame costs one add and one subtract per
 // pixel).  Each new frame I_a is differenced against the background of the
-// frames before it.  Two departures from the printed equations (DESIGN.md section 3):
+// frames before it.  Departures from the printed equations (docs/paper-errata.md):
+//   * (150) prints the recursion I_b(t) = (I_b(t-1) N + I_a) / (N + 1), a running
+//     average whose weights never forget; the text defines I_b as the average of
+//     the last N images, which is what is kept;
 //   * (149) prints I_k = I_a - I_b x N; the intent, and what is computed, is
 //     I_k = |I_a - I_b|, the difference to the running mean;
 //   * (151)-(152) print x_o with the y moment and y_o with the x moment; here
@@ -48,6 +51,9 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include "cgakin/algebra/layer.hpp"
+
+CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 
