@@ -40,3 +40,4 @@ from .geometry import *  # noqa: E402,F401,F403
 from .kinematics import *  # noqa: E402,F401,F403
 from .vision import *  # noqa: E402,F401,F403
 from .ik import *  # noqa: E402,F401,F403
+from . import manipulation  # noqa: E402,F401

@@ -8,3 +8,4 @@ void wrap_kinematics(pybind11::module_& m);
 void wrap_ik(pybind11::module_& m);
 void wrap_vision(pybind11::module_& m);
 void wrap_control(pybind11::module_& m);
+void wrap_manipulation(pybind11::module_& m);

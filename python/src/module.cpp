@@ -9,4 +9,5 @@ PYBIND11_MODULE(_core, m) {
   wrap_ik(m);
   wrap_vision(m);
   wrap_control(m);
+  wrap_manipulation(m);
 }

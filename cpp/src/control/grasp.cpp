@@ -44,8 +44,9 @@ CircleFrame circle_frame(const Multivector& zin, Form form) {
   const Eigen::Vector3d bw = b * iw;
   const double alpha = delta * delta - f.normal.dot(bw);  // 1/2 (c^2 - rho^2)
   // The einf-part must be (n.c) c - alpha n: otherwise z is no s ^ pi (e.g. a sum of blades).
+  // Tolerances relative to the sizes involved: the einf-part carries 1/2 (c^2 - rho^2).
   const double size = 1.0 + f.center.squaredNorm();
-  if ((bw - (delta * f.center - alpha * f.normal)).norm() > 1e-8 * size ||
+  if ((bw - (delta * f.center - alpha * f.normal)).norm() > 1e-8 * (size + bw.norm()) ||
       std::abs(f.normal.dot(cxn)) > 1e-8 * std::sqrt(size))
     throw std::invalid_argument("circle_frame: the bivector is not a circle s ^ pi");
   const double r2 = f.center.squaredNorm() - 2.0 * alpha;

@@ -7,7 +7,8 @@ import numpy
 import numpy.typing
 import typing
 from . import vision
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+from . import manipulation
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain', 'circle', 'circle_r2', 'circle_through', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
