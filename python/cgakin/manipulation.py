@@ -33,7 +33,7 @@ __all__ = [
     "CircleFrame", "GraspingCircle", "GripperCircle", "ErrorMotor", "ErrorMotorConstruction",
     "GraspStep", "GraspRun", "GraspController", "TaskPath", "TouchTask", "WeldTask", "SphereTask",
     "circle_frame", "oriented_circle", "grasping_circle", "gripper_circle", "error_motor",
-    "error_motor_construction", "touch_point", "weld_path", "sphere_path",
+    "error_motor_construction", "touch_point", "weld_path", "sphere_path", "triangulate_targets",
 ]
 
 
@@ -252,6 +252,27 @@ class GraspController:
         unreachable, or max_steps; GIL released."""
         status, steps, q = self._core.run(z_t, np.asarray(q0, float), float(rho), int(max_steps))
         return GraspRun(status, [_step(s) for s in steps], q)
+
+
+def triangulate_targets(rig, uv_left, uv_right, rig_to_arm=None):
+    """Points seen in both images -> targets in the arm's frame (section 8.1).
+
+    ``uv_left``, ``uv_right`` (N,2) pixels of the same points; the back-projected rays
+    are met by :meth:`cgakin.vision.StereoRig.triangulate` (the midpoint of their common
+    perpendicular), then mapped by ``rig_to_arm`` (4,4), the pose of the rig's world frame
+    in the arm's frame (default: the same frame).  Returns ``(points (N,3), gap (N,),
+    status (N,))``; status 0 ok, 1 parallel rays (points NaN), 2 behind a camera.
+    """
+    res = rig.triangulate(np.asarray(uv_left, float), np.asarray(uv_right, float))
+    X = np.asarray(res.points, float)
+    if rig_to_arm is not None:
+        T = np.asarray(rig_to_arm, dtype=float)
+        if T.shape != (4, 4):
+            raise ValueError(f"rig_to_arm: expected shape (4,4), got {T.shape}")
+        if not np.all(np.isfinite(T)) or not np.allclose(T[3], [0, 0, 0, 1]):
+            raise ValueError("rig_to_arm: expected a finite homogeneous pose with last row (0, 0, 0, 1)")
+        X = X @ T[:3, :3].T + T[:3, 3]
+    return X, np.asarray(res.gap), np.asarray(res.status)
 
 
 @dataclass

@@ -175,11 +175,8 @@ GraspGains gains_from(const py::dict& kw) {
   return g;
 }
 
-}  // namespace
-
-void wrap_manipulation(py::module_& parent) {
-  py::module_ m = parent.def_submodule("manipulation", "Manipulation by geometry (section 8) and grasping by circles (section 10).");
-
+// Section 10: circles, the error motor and the controller.
+void wrap_grasp(py::module_& m) {
   m.def("circle_frame", [](const Multivector& z, const std::string& form) { return frame_dict(circle_frame(z, form_of(form))); },
         py::arg("z"), py::arg("form") = "ipns", "Centre, unit axis and radius of a real circle (closed form).");
   m.def("oriented_circle", [](const py::object& c, const py::object& n, double r) {
@@ -242,7 +239,10 @@ void wrap_manipulation(py::module_& parent) {
              for (const auto& s : r.steps) steps.append(step_dict(s));
              return py::make_tuple(grasp_status_name(r.status), steps, arr5(r.q)); },
            py::arg("z_t"), py::arg("q0"), py::arg("rho"), py::arg("max_steps") = 60);
+}
 
+// Section 8: the tasks.
+void wrap_tasks(py::module_& m) {
   m.def("touch_point", [](const Arm5& arm, const py::object& p, const py::object& q, int steps) {
           const TouchTask t = touch_point(arm, vec3(p, "p_t"), joints(q, "q_current"), steps);
           py::dict d;
@@ -278,4 +278,12 @@ void wrap_manipulation(py::module_& parent) {
           d["D_gamma"] = t.D_gamma; d["D_d"] = t.D_d; d["S_1"] = t.S_1; d["S_2"] = t.S_2; d["path"] = path_dict(t.path);
           return d; },
         py::arg("arm"), py::arg("points"), py::arg("gamma"), py::arg("angles"), py::arg("q_current"));
+}
+
+}  // namespace
+
+void wrap_manipulation(py::module_& parent) {
+  py::module_ m = parent.def_submodule("manipulation", "Manipulation by geometry (section 8) and grasping by circles (section 10).");
+  wrap_grasp(m);
+  wrap_tasks(m);
 }

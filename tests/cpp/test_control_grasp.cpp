@@ -233,6 +233,8 @@ TEST(ControlGrasp, ErrorMotorDegenerateAxes) {
   EXPECT_THROW((void)error_motor(line(ch, n), oriented_circle(ct, n, 0.1)), std::invalid_argument);
   EXPECT_THROW((void)error_motor(circle_r2(ch, n, -0.01), oriented_circle(ct, n, 0.1)), std::invalid_argument);
   EXPECT_THROW((void)circle_frame(sphere(ch, 0.1)), std::invalid_argument);
+  // A sum of two circles is a bivector but no blade s ^ pi.
+  EXPECT_THROW((void)circle_frame(oriented_circle(ch, n, 0.1) + oriented_circle(ct, V(1, 0, 0), 0.2)), std::invalid_argument);
 }
 
 // A grasp target in the arm's workspace: a box standing on y = -0.05 s, grasped from above.

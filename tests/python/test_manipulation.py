@@ -293,3 +293,31 @@ def test_touch_point(s):
     assert far.reach == "unreachable" and far.chosen == -1 and len(far.path) == 0
     with pytest.raises(ValueError, match=r"\(3,\)"):
         mp.touch_point(arm, [0.1, 0.2], q0)
+
+
+def test_touch_a_triangulated_point():
+    # Two cameras looking down -z at the arm's workspace; a point projected into both and
+    # triangulated back (in a rig frame shifted from the arm's) is the target to touch.
+    from cgakin import vision
+
+    K = np.array([[500.0, 0, 320], [0, 500.0, 240], [0, 0, 1]])
+    R = np.diag([1.0, -1.0, -1.0])                   # camera x = x, y = -y, z = -z of the world
+
+    def cam(c):
+        return vision.Camera(K, None, R, -R @ np.asarray(c, float))
+
+    rig = vision.StereoRig(cam([0.2, 0.15, 0.7]), cam([0.28, 0.15, 0.7]))
+    p_arm = np.array([[0.25, 0.1, 0.05], [0.2, 0.05, -0.05]])
+    shift = np.eye(4)
+    shift[:3, 3] = [0.01, -0.02, 0.03]                 # rig frame -> arm frame
+    p_rig = p_arm - shift[:3, 3]
+    uvl, uvr = rig.left.project(p_rig), rig.right.project(p_rig)
+    X, gap, status = mp.triangulate_targets(rig, uvl, uvr, rig_to_arm=shift)
+    np.testing.assert_array_equal(status, 0)
+    np.testing.assert_allclose(X, p_arm, atol=1e-9)
+    arm = Arm5()
+    t = mp.touch_point(arm, X[0], np.zeros(5))
+    assert t.chosen >= 0
+    assert np.linalg.norm(arm.fk(t.q_goal)[:3, 3] - p_arm[0]) < 1e-8
+    with pytest.raises(ValueError, match=r"\(4,4\)"):
+        mp.triangulate_targets(rig, uvl, uvr, rig_to_arm=np.eye(3))
