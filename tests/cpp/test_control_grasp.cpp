@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "cgakin/control/error_motor.hpp"
@@ -299,6 +301,41 @@ TEST_P(ControlGraspScale, ClosedLoopConvergesFromRandomStartsWithinStepBound) {
   }
   EXPECT_EQ(converged, 24);
   RecordProperty("max_steps", max_steps);
+}
+
+TEST(ControlGrasp, ClosedLoopWithNoisyMarkersSettlesAtTheNoiseLevel) {
+  // The gripper markers p_h, a, b as a stereo rig would see them: Gaussian noise of
+  // sigma = 20 um per coordinate.  12 starts, 60 steps each.  Truth: the gripper circle of
+  // the arm's actual fk (no noise) against the grasping circle.  Over the last 20 steps
+  // the centre error stays below 3 sigma sqrt(3) and the axis error below 3 sigma sqrt(6) / rho
+  // (measured worst: 1.2 sigma sqrt(3) and 1.3 sigma sqrt(6) / rho).
+  const Arm5 arm;
+  const GraspController ctl(arm);
+  const double rho = 0.03, sigma = 2e-5;
+  std::normal_distribution<double> noise(0.0, sigma);
+  auto& g = cgakin::test::rng();
+  for (int it = 0; it < 12; ++it) {
+    const GraspingCircle target = box_target(1.0, V(uniform(0.18, 0.28), uniform(-0.08, 0.02), uniform(-0.1, 0.1)));
+    std::array<double, 5> q{uniform(-1, 1), uniform(-0.2, 0.8), uniform(0.3, 1.8), uniform(-1, 1), uniform(-1, 1)};
+    double worst_d = 0, worst_a = 0;
+    for (int k = 0; k < 60; ++k) {
+      double T[16];
+      arm.fk(q.data(), T);
+      const V p(T[3], T[7], T[11]), x(T[0], T[4], T[8]), y(T[1], T[5], T[9]), z(T[2], T[6], T[10]);
+      const V n1(noise(g), noise(g), noise(g)), n2(noise(g), noise(g), noise(g)), n3(noise(g), noise(g), noise(g));
+      const GripperCircle seen = gripper_circle(p + n1, p + rho * x + n2, p + rho * y + n3, rho);
+      const GraspStep st = ctl.step(seen.z_h, target.z_t, q);
+      ASSERT_NE(st.status, GraspStatus::unreachable) << "start " << it << " step " << k;
+      q = st.q;
+      if (k >= 40) {
+        arm.fk(q.data(), T);
+        worst_d = std::max(worst_d, (V(T[3], T[7], T[11]) - target.target.center).norm());
+        worst_a = std::max(worst_a, std::acos(std::clamp(V(T[2], T[6], T[10]).dot(target.target.normal), -1.0, 1.0)));
+      }
+    }
+    EXPECT_LT(worst_d, 3 * sigma * std::sqrt(3.0)) << "start " << it;
+    EXPECT_LT(worst_a, 3 * sigma * std::sqrt(6.0) / rho) << "start " << it;
+  }
 }
 
 TEST(ControlGrasp, ControllerRejectsBadGainsAndReportsUnreachable) {

@@ -24,6 +24,20 @@ inline void arm5_ik_position(const Arm5& arm, const Eigen::Vector3d& p_t, Arm5Re
   arm.ik_position(p, out);
 }
 
+inline Reach arm5_reachability(const Arm5& arm, const Eigen::Vector3d& p_t, ReachReason* reason) {
+  const double p[3] = {p_t[0], p_t[1], p_t[2]};
+  return arm.reachability(p, reason);
+}
+
+/// The joint points p0, p1, p2, p_t at q.
+inline std::array<Eigen::Vector3d, 4> arm5_joint_points(const Arm5& arm, const Q5& q) {
+  double p[4][3];
+  arm.joint_points(q.data(), p[0], p[1], p[2], p[3]);
+  std::array<Eigen::Vector3d, 4> out;
+  for (int i = 0; i < 4; ++i) out[i] = {p[i][0], p[i][1], p[i][2]};
+  return out;
+}
+
 inline Eigen::Matrix4d arm5_fk(const Arm5& arm, const Q5& q) {
   double T[16];
   arm.fk(q.data(), T);

@@ -90,8 +90,7 @@ TouchTask touch_point(const Arm5& arm, const Eigen::Vector3d& p_t, const Q5& q_c
   require_finite(q_current, "touch_point");
   if (steps < 1) throw std::invalid_argument("touch_point: steps must be >= 1, got " + std::to_string(steps));
   TouchTask t;
-  const double pt[3] = {p_t[0], p_t[1], p_t[2]};
-  t.reach = arm.reachability(pt, &t.reason);  // S_t against S_e (section 8.1)
+  t.reach = detail::arm5_reachability(arm, p_t, &t.reason);  // S_t against S_e (section 8.1)
   detail::arm5_ik_position(arm, p_t, t.branches);
   t.chosen = detail::nearest_branch(t.branches, q_current);
   t.S_t = sphere(p_t, arm.d3());
@@ -101,18 +100,16 @@ TouchTask touch_point(const Arm5& arm, const Eigen::Vector3d& p_t, const Q5& q_c
     for (int i = 0; i < 5; ++i) t.q_goal[i] = t.branches.q[t.chosen][i];
     shoulder_q = t.q_goal;
   }
-  double p0[3], p1[3], p2[3], ptt[3];
-  arm.joint_points(shoulder_q.data(), p0, p1, p2, ptt);
-  t.S_e = sphere(Eigen::Vector3d(p0[0], p0[1], p0[2]), arm.d1() + arm.d2());
+  t.S_e = sphere(detail::arm5_joint_points(arm, shoulder_q)[0], arm.d1() + arm.d2());
   if (t.chosen < 0) return t;
   TaskPath& P = t.path;
   for (int k = 0; k <= steps; ++k) {
     Q5 q;
     const double s = static_cast<double>(k) / steps;
     for (int i = 0; i < 5; ++i) q[i] = (1.0 - s) * q_current[i] + s * t.q_goal[i];
-    arm.joint_points(q.data(), p0, p1, p2, ptt);
-    P.p_t.emplace_back(ptt[0], ptt[1], ptt[2]);
-    P.p_2.emplace_back(p2[0], p2[1], p2[2]);
+    const auto jp = detail::arm5_joint_points(arm, q);
+    P.p_t.push_back(jp[3]);
+    P.p_2.push_back(jp[2]);
     P.q.push_back(q);
     P.branch.push_back(t.branches.branch[t.chosen]);
     P.reach.push_back(t.reach);
