@@ -172,7 +172,9 @@ class GraspStep:
     """One control step: ``status`` ("moving", "converged", "unreachable"), the ``error``
     before it, the increments ``delta_theta`` (170) and ``delta_d`` (171), ``halvings``,
     the new gripper circle ``z_h_next`` (172) and its frame ``next``, the reached ``pose``
-    (4,4) and joints ``q`` (5,) of the nearest branch (``branch`` label), and the errors
+    (4,4) and joints ``q`` (5,) of the nearest branch (``branch`` label), the largest joint
+    motion ``joint_step``, ``reconfiguration`` (a jump above ``max_joint_step`` that halving
+    the step did not remove: another branch was forced), and the errors
     ``distance_after``, ``angle_after`` of z_h_next against z_t."""
 
     status: str
@@ -185,6 +187,8 @@ class GraspStep:
     pose: np.ndarray
     q: np.ndarray
     branch: str
+    joint_step: float
+    reconfiguration: bool
     distance_after: float
     angle_after: float
 
@@ -221,12 +225,14 @@ class GraspController:
     max_rotation_step) about l_r and Delta d = min(translation_gain d,
     max_translation_step_rel (d1+d2+d3)) along l_T, and solves the arm for the new circle
     (tool point = its centre, tool direction = its axis), taking the branch within the
-    limits nearest to the current joints; unreachable steps are halved up to
-    ``max_halvings`` times.  Defaults: gains 0.5 (the error halves each step, monotonically),
+    limits nearest to the current joints; unreachable steps, and steps that would move a joint
+    by more than ``max_joint_step`` (0.5 rad), are halved up to ``max_halvings`` times.  Defaults: gains 0.5 (the error halves each step, monotonically),
     caps 0.25 rad and 0.1 (d1+d2+d3), convergence at 1e-6 (d1+d2+d3) and 1e-6 rad; from any
-    start within 2 (d1+d2+d3) and pi it needs at most 39 steps.  Keyword arguments override
+    start within 2 (d1+d2+d3) and pi it needs at most 39 steps when no step is shortened
+    (shortened steps add to it; the tests bound the loop by 60 steps).  Keyword arguments override
     the gains (``rotation_gain``, ``translation_gain``, ``max_rotation_step``,
-    ``max_translation_step_rel``, ``tol_distance_rel``, ``tol_angle``, ``max_halvings``).
+    ``max_translation_step_rel``, ``tol_distance_rel``, ``tol_angle``, ``max_halvings``,
+    ``max_joint_step``).
     """
 
     def __init__(self, arm, **gains):
@@ -278,13 +284,16 @@ def triangulate_targets(rig, uv_left, uv_right, rig_to_arm=None):
 @dataclass
 class TaskPath:
     """Waypoints: tool points ``p_t`` (N,3), wrist points ``p_2`` (N,3) (the tool line runs
-    p_2 -> p_t), joints ``q`` (N,5) (NaN where unreachable), ``reachable`` (N,), the Arm5
-    verdict ``reach`` and ``branch`` label of each, ``unreachable_stretches`` [(first, last)]."""
+    p_2 -> p_t), joints ``q`` (N,5) (NaN where unreachable), ``reachable`` (N,),
+    ``joint_step`` (N,) the largest joint motion from the previous reachable waypoint (a large
+    one is a reconfiguration), the Arm5 verdict ``reach`` and ``branch`` label of each,
+    ``unreachable_stretches`` [(first, last)]."""
 
     p_t: np.ndarray
     p_2: np.ndarray
     q: np.ndarray
     reachable: np.ndarray
+    joint_step: np.ndarray
     reach: list
     branch: list
     unreachable_stretches: list

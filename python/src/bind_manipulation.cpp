@@ -113,6 +113,8 @@ py::dict step_dict(const GraspStep& s) {
   d["pose"] = mat4(s.pose);
   d["q"] = arr5(s.q);
   d["branch"] = arm5_label(s.branch);
+  d["joint_step"] = s.joint_step;
+  d["reconfiguration"] = s.reconfiguration;
   d["distance_after"] = s.distance_after;
   d["angle_after"] = s.angle_after;
   return d;
@@ -122,11 +124,13 @@ py::dict path_dict(const TaskPath& P) {
   const py::ssize_t n = P.size();
   py::array_t<double> pt({n, py::ssize_t(3)}), p2({n, py::ssize_t(3)}), q({n, py::ssize_t(5)});
   py::array_t<bool> ok(n);
+  py::array_t<double> jstep(n);
   py::list reach, labels, stretches;
   for (py::ssize_t k = 0; k < n; ++k) {
     for (int i = 0; i < 3; ++i) pt.mutable_at(k, i) = P.p_t[k][i], p2.mutable_at(k, i) = P.p_2[k][i];
     for (int i = 0; i < 5; ++i) q.mutable_at(k, i) = P.q[k][i];
     ok.mutable_at(k) = P.reachable[k] != 0;
+    jstep.mutable_at(k) = P.joint_step[k];
     reach.append(reach_name(P.reach[k]));
     labels.append(P.reachable[k] ? py::object(py::str(arm5_label(P.branch[k]))) : py::object(py::none()));
   }
@@ -136,6 +140,7 @@ py::dict path_dict(const TaskPath& P) {
   d["p_2"] = p2;
   d["q"] = q;
   d["reachable"] = ok;
+  d["joint_step"] = jstep;
   d["reach"] = reach;
   d["branch"] = labels;
   d["unreachable_stretches"] = stretches;
@@ -170,6 +175,7 @@ GraspGains gains_from(const py::dict& kw) {
     else if (k == "tol_distance_rel") g.tol_distance_rel = py::cast<double>(v);
     else if (k == "tol_angle") g.tol_angle = py::cast<double>(v);
     else if (k == "max_halvings") g.max_halvings = py::cast<int>(v);
+    else if (k == "max_joint_step") g.max_joint_step = py::cast<double>(v);
     else throw std::invalid_argument("GraspController: unknown gain '" + k + "'");
   }
   return g;
@@ -220,6 +226,7 @@ void wrap_grasp(py::module_& m) {
         d["rotation_gain"] = g.rotation_gain; d["translation_gain"] = g.translation_gain;
         d["max_rotation_step"] = g.max_rotation_step; d["max_translation_step_rel"] = g.max_translation_step_rel;
         d["tol_distance_rel"] = g.tol_distance_rel; d["tol_angle"] = g.tol_angle; d["max_halvings"] = g.max_halvings;
+        d["max_joint_step"] = g.max_joint_step;
         return d; })
       .def("step", [](const GraspController& c, const Multivector& zh, const Multivector& zt, const py::object& q) {
              return step_dict(c.step(zh, zt, joints(q, "q_current"))); },

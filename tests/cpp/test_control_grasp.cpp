@@ -270,8 +270,9 @@ TEST_P(ControlGraspScale, ControlStepIsTheIncrementalMotorAndIkHitsIt) {
 }
 
 TEST_P(ControlGraspScale, ClosedLoopConvergesFromRandomStartsWithinStepBound) {
-  // N = 24 random starts (seeded by the test name).  Bound: 39 steps (grasp_controller.hpp);
-  // never diverges: the distance and the angle never grow from one step to the next.
+  // N = 24 random starts (seeded by the test name).  Bound: 60 steps (grasp_controller.hpp:
+  // 39 without shortened steps); never diverges: the distance and the angle never grow from
+  // one step to the next.  Every joint jump above max_joint_step is flagged a reconfiguration.
   const double s = GetParam();
   const Arm5 arm = arm_at(s);
   const GraspController ctl(arm);
@@ -287,7 +288,14 @@ TEST_P(ControlGraspScale, ClosedLoopConvergesFromRandomStartsWithinStepBound) {
     ASSERT_EQ(run.status, GraspStatus::converged) << "start " << it << " after " << run.steps.size() << " steps";
     ++converged;
     max_steps = std::max<int>(max_steps, static_cast<int>(run.steps.size()) - 1);
-    EXPECT_LE(static_cast<int>(run.steps.size()) - 1, 39);
+    EXPECT_LE(static_cast<int>(run.steps.size()) - 1, 60);
+    std::array<double, 5> prev = q0;
+    for (const GraspStep& st : run.steps) {
+      double jump = 0;
+      for (int i = 0; i < 5; ++i) jump = std::max(jump, std::abs(st.q[i] - prev[i]));
+      if (jump > ctl.gains().max_joint_step) EXPECT_TRUE(st.reconfiguration);
+      prev = st.q;
+    }
     for (std::size_t k = 1; k < run.steps.size(); ++k) {
       EXPECT_LE(run.steps[k].error.distance, run.steps[k - 1].error.distance + tol_len(s));
       EXPECT_LE(run.steps[k].error.angle, run.steps[k - 1].error.angle + 1e-12);

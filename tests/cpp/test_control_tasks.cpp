@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "cgakin/control/tasks.hpp"
@@ -47,8 +48,15 @@ double shoulder_circle_distance(const Arm5& arm, const V& p2) {
   return std::hypot(rho - arm.r0(), p2.y() - arm.h());
 }
 
-void expect_waypoints_hit(const Arm5& arm, const TaskPath& P, double s) {
+void expect_waypoints_hit(const Arm5& arm, const TaskPath& P, double s, const Q& q_current) {
+  Q prev = q_current;
   for (int k = 0; k < P.size(); ++k) {
+    if (P.reachable[k]) {  // joint_step: the largest joint motion from the previous reachable waypoint
+      double jump = 0;
+      for (int i = 0; i < 5; ++i) jump = std::max(jump, std::abs(P.q[k][i] - prev[i]));
+      EXPECT_NEAR(P.joint_step[k], jump, 1e-15) << "waypoint " << k;
+      prev = P.q[k];
+    }
     if (!P.reachable[k]) {
       EXPECT_TRUE(std::isnan(P.q[k][0]));
       continue;
@@ -105,6 +113,9 @@ TEST_P(ControlTasksScale, TouchPointNearestBranchAndInterpolatedPath) {
       EXPECT_NEAR(t.path.q[5][i], 0.5 * (q0[i] + t.q_goal[i]), 1e-15);
     }
     EXPECT_LT((t.path.p_t.back() - p).norm(), 1e-9 * s);
+    double jump = 0;
+    for (int i = 0; i < 5; ++i) jump = std::max(jump, std::abs(t.q_goal[i] - q0[i]) / 10);
+    EXPECT_NEAR(t.path.joint_step[3], jump, 1e-15);
     EXPECT_LT((t.path.p_t.front() - fk(arm, q0).p).norm(), 1e-9 * s);
     EXPECT_LT((decompose(t.S_t).center - p).norm(), 1e-9 * s);
     EXPECT_NEAR(decompose(t.S_e).radius, arm.d1() + arm.d2(), 1e-9 * s);
@@ -165,7 +176,7 @@ TEST_P(ControlTasksScale, WeldPathLiesOnTheTrueIntersectionLine) {
     // The lines of the construction: l, l', l'' by decompose (the geometry layer).
     EXPECT_LT((decompose(w.l1).location - (decompose(w.l).location + o.gamma * up)).cross(u).norm(), tol_len(s));
     EXPECT_LT((decompose(w.l2).location - (decompose(w.l).location + (o.gamma + arm.d3()) * up)).cross(u).norm(), tol_len(s));
-    expect_waypoints_hit(arm, w.path, s);
+    expect_waypoints_hit(arm, w.path, s, q0);
     expect_stretches_match(w.path);
     int reached = 0;
     for (char r : w.path.reachable) reached += r;
@@ -183,13 +194,14 @@ TEST_P(ControlTasksScale, WeldPathReportsUnreachableStretches) {
   o.from = V(0.25, 0, -0.6) * s;  // far beyond the reach at both ends
   o.to = V(0.25, 0, 0.6) * s;
   o.steps = 24;
-  const WeldTask w = weld_path(arm, table, wall, o, {0.0, 0.3, 1.0, 0.0, 0.8});
+  const Q q0{0.0, 0.3, 1.0, 0.0, 0.8};
+  const WeldTask w = weld_path(arm, table, wall, o, q0);
   EXPECT_EQ(w.status, TaskStatus::partly_unreachable);
   expect_stretches_match(w.path);
   ASSERT_GE(w.path.unreachable_stretches.size(), 2u);
   EXPECT_EQ(w.path.unreachable_stretches.front().first, 0);
   EXPECT_EQ(w.path.unreachable_stretches.back().second, 24);
-  expect_waypoints_hit(arm, w.path, s);
+  expect_waypoints_hit(arm, w.path, s, q0);
   for (int k = 0; k < w.path.size(); ++k) {
     // Independent workspace test of the wrist point: beyond d1 + d2 of every shoulder point
     // it is unreachable.
@@ -198,6 +210,43 @@ TEST_P(ControlTasksScale, WeldPathReportsUnreachableStretches) {
       EXPECT_FALSE(w.path.reachable[k]) << k;
       EXPECT_EQ(w.path.reach[k], Reach::unreachable) << k;
     }
+  }
+}
+
+// The joint path is the branch sequence of least total squared joint motion: against a
+// brute-force search over every sequence of the branches Arm5 itself returns.
+TEST(ControlTasks, JointPathIsTheLeastMotionBranchSequence) {
+  const Arm5 arm;
+  const Q q0{0.0, 0.3, 1.0, 0.0, 0.8};
+  const std::array<V, 4> X{V(0.27, 0.05, 0), V(0.22, 0.1, 0), V(0.22, 0.05, 0.05), V(0.17, 0.05, 0)};
+  for (double az0 : {0.0, 2.0, 4.0}) {
+    std::vector<std::array<double, 2>> angles;
+    for (int k = 0; k < 4; ++k) angles.push_back({az0 + 0.35 * k, 0.6});
+    const SphereTask t = sphere_path(arm, X, 0.02, angles, q0);
+    ASSERT_EQ(t.status, TaskStatus::ok);
+    std::vector<std::vector<Q>> cand(4);
+    for (int k = 0; k < 4; ++k) {
+      const V d = t.path.p_t[k] - t.path.p_2[k];
+      const double p[3] = {t.path.p_t[k][0], t.path.p_t[k][1], t.path.p_t[k][2]}, l[3] = {d[0], d[1], d[2]};
+      Arm5Result r;
+      arm.ik_direction(p, l, r, false);
+      for (int b = 0; b < r.count; ++b)
+        if (r.within_limits[b]) cand[k].push_back({r.q[b][0], r.q[b][1], r.q[b][2], r.q[b][3], r.q[b][4]});
+      ASSERT_FALSE(cand[k].empty());
+    }
+    auto d2 = [](const Q& a, const Q& b) {
+      double s = 0;
+      for (int i = 0; i < 5; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+      return s;
+    };
+    double best = std::numeric_limits<double>::infinity();
+    for (const Q& a : cand[0])
+      for (const Q& b : cand[1])
+        for (const Q& c : cand[2])
+          for (const Q& e : cand[3]) best = std::min(best, d2(q0, a) + d2(a, b) + d2(b, c) + d2(c, e));
+    double got = d2(q0, t.path.q[0]);
+    for (int k = 1; k < 4; ++k) got += d2(t.path.q[k - 1], t.path.q[k]);
+    EXPECT_NEAR(got, best, 1e-12 * (1 + best)) << "azimuth " << az0;
   }
 }
 
@@ -288,7 +337,7 @@ TEST_P(ControlTasksScale, SpherePathKeepsTheSetDistance) {
       EXPECT_NEAR((t.path.p_t[k] - c).normalized().dot(V::UnitY()), std::cos(polar), 1e-10 + 1e-15 * s * s);  // elevation
     }
     EXPECT_LT((t.path.p_t[13] - (c + (rho + gamma) * V::UnitY())).norm(), 1e-9 * s);  // polar 0: the upper point
-    expect_waypoints_hit(arm, t.path, s);
+    expect_waypoints_hit(arm, t.path, s, q0);
     expect_stretches_match(t.path);
     int reached = 0;
     for (char r : t.path.reachable) reached += r;

@@ -150,7 +150,8 @@ def box_target(s, c):
 
 @pytest.mark.parametrize("s", SCALES)
 def test_grasp_loop_converges_from_random_starts(s, rng):
-    # N = 20 starts, fixed seed; bound 39 steps (see GraspController); never diverges.
+    # N = 20 starts, fixed seed; bound 60 steps (39 without shortened steps, see
+    # GraspController); never diverges; joint jumps above max_joint_step are flagged.
     arm = arm_at(s)
     ctl = mp.GraspController(arm)
     L = arm.d1 + arm.d2 + arm.d3
@@ -159,7 +160,10 @@ def test_grasp_loop_converges_from_random_starts(s, rng):
         q0 = np.array([rng.uniform(-1, 1), rng.uniform(-0.2, 0.8), rng.uniform(0.3, 1.8), rng.uniform(-1, 1), rng.uniform(-1, 1)])
         run = ctl.run(g.z_t, q0, 0.03 * s)
         assert run.status == "converged"
-        assert len(run.steps) - 1 <= 39
+        assert len(run.steps) - 1 <= 60
+        qs = np.array([q0] + [st_.q for st_ in run.steps])
+        jumps = np.abs(np.diff(qs, axis=0)).max(axis=1)
+        assert all(st_.reconfiguration for st_, j in zip(run.steps, jumps) if j > 0.5)
         assert np.all(np.diff(run.distances) <= 1e-12 * s) and np.all(np.diff(run.angles) <= 1e-12)
         T = arm.fk(run.q)     # independent of the controller: the tool reaches the circle
         assert np.linalg.norm(T[:3, 3] - g.target.center) <= 1.0001e-6 * L

@@ -21,6 +21,22 @@ const char* grasp_status_name(GraspStatus s) noexcept {
 
 namespace {
 
+// (170) R = exp(-1/2 dtheta l_r), l_r through c_h along n_h x n_t; (171) T = translator(dd u),
+// u the direction of l_T (printed: 1 + 1/2 dd l_t einf); (172) z_h' = T R z_h ~R ~T.
+Multivector incremental_circle(const ErrorMotor& e, const Bivector& z_h, double dtheta, double dd) {
+  Motor R = Motor::identity();
+  if (dtheta > 0) {
+    const Eigen::Vector3d m = e.center_h.cross(e.rotation_direction);
+    LineBivector L;
+    L.c = {e.rotation_direction[2], -e.rotation_direction[1], e.rotation_direction[0], m[0], m[1], m[2]};
+    R = motor_exp(L, dtheta);
+  }
+  const Eigen::Vector3d t = dd * e.translation_direction;
+  Motor T;
+  T.c = {1, 0, 0, 0, -0.5 * t[0], -0.5 * t[1], -0.5 * t[2], 0};
+  return apply(T * R, z_h).to_multivector();
+}
+
 void require_positive(double v, const char* what) {
   if (!(v > 0) || !std::isfinite(v))
     throw std::invalid_argument(std::string("GraspController: ") + what + " must be finite and > 0, got " +
@@ -37,6 +53,7 @@ GraspController::GraspController(const Arm5& arm, GraspGains gains) : arm_(arm),
   require_positive(gains.max_translation_step_rel, "max_translation_step_rel");
   require_positive(gains.tol_distance_rel, "tol_distance_rel");
   require_positive(gains.tol_angle, "tol_angle");
+  require_positive(gains.max_joint_step, "max_joint_step");
   if (gains.max_halvings < 0) throw std::invalid_argument("GraspController: max_halvings must be >= 0");
   const double length = arm.d1() + arm.d2() + arm.d3();
   tol_distance_ = gains.tol_distance_rel * length;
@@ -66,23 +83,14 @@ GraspStep GraspController::step(const Multivector& z_h, const Multivector& z_t, 
   if (e.centers_coincide) dd = 0.0;
   const Bivector zb = Bivector::from_multivector(z_h);
   Arm5Result r;
+  bool found = false;
   for (int h = 0; h <= gains_.max_halvings; ++h, dtheta *= 0.5, dd *= 0.5) {
-    // (170) R = exp(-1/2 dtheta l_r), l_r through c_h along n_h x n_t; (171) T by dd along l_T.
-    Motor R = Motor::identity();
-    if (dtheta > 0) {
-      const Eigen::Vector3d m = e.center_h.cross(e.rotation_direction);
-      LineBivector L;
-      L.c = {e.rotation_direction[2], -e.rotation_direction[1], e.rotation_direction[0], m[0], m[1], m[2]};
-      R = motor_exp(L, dtheta);
-    }
-    const Eigen::Vector3d t = dd * e.translation_direction;
-    Motor T;
-    T.c = {1, 0, 0, 0, -0.5 * t[0], -0.5 * t[1], -0.5 * t[2], 0};
-    const Multivector z_next = apply(T * R, zb).to_multivector();  // (172) z_h' = T R z_h ~R ~T
+    const Multivector z_next = incremental_circle(e, zb, dtheta, dd);  // (170)-(172)
     const CircleFrame fn = circle_frame(z_next);
     detail::arm5_ik_tool_line(arm_, fn.center, fn.normal, r);
     const int k = detail::nearest_branch(r, q_current);
     if (k < 0) continue;
+    found = true;
     s.status = GraspStatus::moving;
     s.delta_theta = dtheta;
     s.delta_d = dd;
@@ -91,13 +99,21 @@ GraspStep GraspController::step(const Multivector& z_h, const Multivector& z_t, 
     s.next = fn;
     for (int i = 0; i < 5; ++i) s.q[i] = r.q[k][i];
     s.branch = r.branch[k];
-    s.pose = detail::arm5_fk(arm_, s.q);
-    s.distance_after = (ft.center - fn.center).norm();
-    s.angle_after = std::atan2(fn.normal.cross(ft.normal).norm(), fn.normal.dot(ft.normal));
+    s.joint_step = 0.0;
+    for (int i = 0; i < 5; ++i) s.joint_step = std::max(s.joint_step, std::abs(s.q[i] - q_current[i]));
+    // A joint jump larger than max_joint_step (near the wrist singularity theta_5 = 0, or a
+    // branch leaving the limits) shortens the step; if it persists it is a reconfiguration.
+    if (s.joint_step <= gains_.max_joint_step) break;
+  }
+  if (!found) {
+    s.status = GraspStatus::unreachable;
+    s.halvings = gains_.max_halvings;
     return s;
   }
-  s.status = GraspStatus::unreachable;
-  s.halvings = gains_.max_halvings;
+  s.reconfiguration = s.joint_step > gains_.max_joint_step;
+  s.pose = detail::arm5_fk(arm_, s.q);
+  s.distance_after = (ft.center - s.next.center).norm();
+  s.angle_after = std::atan2(s.next.normal.cross(ft.normal).norm(), s.next.normal.dot(ft.normal));
   return s;
 }
 

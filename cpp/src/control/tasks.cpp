@@ -1,7 +1,9 @@
 // Manipulation tasks of section 8; see tasks.hpp.
 #include "cgakin/control/tasks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -51,33 +53,65 @@ Multivector unit_plane(const Multivector& pi_opns) {
   return pi * (1.0 / Eigen::Vector3d(pi[1], pi[2], pi[4]).norm());
 }
 
-// The joints of each waypoint: the branch within the limits nearest to the previous
-// reachable waypoint (tasks.hpp), the unreachable stretches, and the task status.
+// The joints of each waypoint (tasks.hpp): among the branches within the limits, the
+// sequence with the least total squared joint motion, from q_current through every
+// reachable waypoint (dynamic programming over <= Arm5Result::max_solutions branches per
+// waypoint; unreachable waypoints are skipped, the chain goes on from the last reachable
+// one).  Greedy nearest-branch choices can walk into a joint limit and force an unwinding
+// later; the whole-path choice avoids that where a smoother sequence exists.
 TaskStatus follow_tool_lines(const Arm5& arm, TaskPath& path, const Q5& q_current) {
   const int n = path.size();
   path.q.assign(n, detail::nan_q());
   path.branch.assign(n, 0u);
   path.reach.assign(n, Reach::unreachable);
   path.reachable.assign(n, 0);
+  path.joint_step.assign(n, 0.0);
   path.unreachable_stretches.clear();
-  Q5 ref = q_current;
+  struct Node { Q5 q; unsigned branch; double cost; int from; };
+  std::vector<std::vector<Node>> layers(n);
+  const std::vector<Node> start{{q_current, 0u, 0.0, -1}};
+  const std::vector<Node>* prev = &start;
   Arm5Result r;
-  int reached = 0;
   for (int k = 0; k < n; ++k) {
     detail::arm5_ik_tool_line(arm, path.p_t[k], path.p_t[k] - path.p_2[k], r);
     path.reach[k] = r.reach;
-    const int b = detail::nearest_branch(r, ref);
-    if (b >= 0) {
-      for (int i = 0; i < 5; ++i) path.q[k][i] = r.q[b][i];
-      path.branch[k] = r.branch[b];
+    for (int b = 0; b < r.count; ++b) {
+      if (!r.within_limits[b]) continue;
+      Node nd{{}, r.branch[b], std::numeric_limits<double>::infinity(), -1};
+      for (int i = 0; i < 5; ++i) nd.q[i] = r.q[b][i];
+      for (int j = 0; j < static_cast<int>(prev->size()); ++j) {
+        const double c = (*prev)[j].cost + detail::joint_distance2((*prev)[j].q, nd.q);
+        if (c < nd.cost) nd.cost = c, nd.from = j;
+      }
+      layers[k].push_back(nd);
+    }
+    if (!layers[k].empty()) {
       path.reachable[k] = 1;
-      ref = path.q[k];
-      ++reached;
+      prev = &layers[k];
     } else if (k > 0 && !path.reachable[k - 1]) {
       path.unreachable_stretches.back().second = k;
     } else {
       path.unreachable_stretches.emplace_back(k, k);
     }
+  }
+  // Backtrack from the cheapest end node through the reachable layers.
+  int reached = 0, j = -1;
+  for (int k = n - 1; k >= 0; --k) {
+    if (!path.reachable[k]) continue;
+    const std::vector<Node>& L = layers[k];
+    if (j < 0)
+      for (int b = 0; b < static_cast<int>(L.size()); ++b)
+        if (j < 0 || L[b].cost < L[j].cost) j = b;
+    path.q[k] = L[j].q;
+    path.branch[k] = L[j].branch;
+    j = L[j].from;
+    ++reached;
+  }
+  Q5 ref = q_current;
+  for (int k = 0; k < n; ++k) {
+    if (!path.reachable[k]) continue;
+    for (int i = 0; i < 5; ++i) path.joint_step[k] = std::max(path.joint_step[k], std::abs(path.q[k][i] - ref[i]));
+    ref = path.q[k];
   }
   if (reached == n) return TaskStatus::ok;
   return reached == 0 ? TaskStatus::unreachable : TaskStatus::partly_unreachable;
@@ -114,6 +148,9 @@ TouchTask touch_point(const Arm5& arm, const Eigen::Vector3d& p_t, const Q5& q_c
     P.branch.push_back(t.branches.branch[t.chosen]);
     P.reach.push_back(t.reach);
     P.reachable.push_back(1);  // a straight joint path between configurations within the box limits
+    double step = 0;
+    for (int i = 0; i < 5; ++i) step = std::max(step, std::abs(t.q_goal[i] - q_current[i]) / steps);
+    P.joint_step.push_back(k == 0 ? 0.0 : step);
   }
   return t;
 }

@@ -13,7 +13,11 @@
 //      the circle; the roll about it is free, the circle does not see it), solved by
 //      Arm5::ik_direction; the branch within the limits nearest to q is taken.
 //      If no branch within the limits reaches z_h', the increments are halved (up to
-//      max_halvings times) before the step reports `unreachable`.
+//      max_halvings times) before the step reports `unreachable`.  They are halved too
+//      while the nearest branch moves a joint by more than max_joint_step (near the wrist
+//      singularity theta_5 = 0 the roll theta_4 swings fast; a branch that leaves the
+//      limits forces another branch); a jump that persists at the shortest step is taken
+//      and flagged as a `reconfiguration`.
 // Printed (171) T = 1 + 1/2 Delta d l_t einf multiplies by the line l_t (a bivector)
 // and has the sign that moves by -Delta d: the translator by the direction u of l_T
 // is used (docs/errata/manipulation.md).
@@ -24,10 +28,12 @@
 // 0.25 rad and 0.1 (d1 + d2 + d3) per step keep the motion between two images small
 // (the gripper stays in view, and the nearest IK branch stays on the same branch).
 // Convergence: |c_t - c_h| <= tol_distance_rel (d1 + d2 + d3) and theta <= tol_angle
-// (defaults 1e-6 of the arm's length and 1e-6 rad).  From a distance D and an angle
-// Theta the step count is at most max(ceil(D / cap_d), ceil(Theta / cap_theta))
-// + log2(max(cap_d / tol_d, cap_theta / tol_theta)) + 1 (linear while capped, then
-// halving): D <= 2 (d1 + d2 + d3) and Theta <= pi give 20 + 18 + 1 = 39 steps.
+// (defaults 1e-6 of the arm's length and 1e-6 rad).  Without shortened steps, from a
+// distance D and an angle Theta the step count is at most max(ceil(D / cap_d),
+// ceil(Theta / cap_theta)) + log2(max(cap_d / tol_d, cap_theta / tol_theta)) + 1 (linear
+// while capped, then halving): D <= 2 (d1 + d2 + d3) and Theta <= pi give 20 + 18 + 1 = 39.
+// Steps shortened for reach or for max_joint_step add to it; the tests bound the whole
+// loop by 60 steps (grasp targets in front of the arm, random starts).
 #pragma once
 
 #include <Eigen/Core>
@@ -51,6 +57,7 @@ struct GraspGains {
   double tol_distance_rel = 1e-6;         ///< converged: |c_t - c_h| <= this (d1 + d2 + d3)
   double tol_angle = 1e-6;                ///< converged: theta <= this (rad)
   int max_halvings = 6;                   ///< step shortening when z_h' is out of reach
+  double max_joint_step = 0.5;            ///< rad: a larger joint jump shortens the step too
 };
 
 /// What a step did.
@@ -73,6 +80,8 @@ struct GraspStep {
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();  ///< fk(q): the gripper pose reached
   std::array<double, 5> q{};       ///< the joint angles (the nearest branch; = q_current if not moving)
   unsigned branch = 0;             ///< its Arm5 branch bits
+  double joint_step = 0.0;         ///< max_i |q_i - q_current_i|
+  bool reconfiguration = false;    ///< joint_step > max_joint_step even for the shortest step
   double distance_after = 0.0;     ///< |c_t - c_h'|
   double angle_after = 0.0;        ///< angle between n_h' and n_t
 };

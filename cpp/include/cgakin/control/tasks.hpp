@@ -11,8 +11,11 @@
 // status, not an exception.  World frame y up (the paper's arm).
 //
 // Joint paths.  At each waypoint Arm5::ik_direction with the tool line from p_2 to
-// p_t gives every branch; the branch within the limits nearest (Euclidean joint
-// distance) to the previous reachable waypoint's joints (the first: q_current) is taken.
+// p_t gives every branch; among the branches within the limits the sequence with the
+// least total squared joint motion from q_current through the reachable waypoints is
+// taken (dynamic programming over the branches; a greedy nearest-branch choice can run
+// into a joint limit and force an unwinding later).  TaskPath::joint_step shows the
+// reconfigurations that remain.
 //
 // Departures from the printed equations (docs/errata/manipulation.md):
 //   (8.2) T1 = 1 + gamma e2 einf moves by -2 gamma e2, T2 = 1 + d3 e2 einf by -2 d3 e2:
@@ -56,6 +59,11 @@ struct TaskPath {
   std::vector<unsigned> branch;            ///< Arm5 branch bits of q
   std::vector<Reach> reach;                ///< Arm5's verdict of each waypoint
   std::vector<char> reachable;             ///< a branch within the limits exists
+  /// max_i |q_i - q_prev_i| from the previous reachable waypoint (the first: from
+  /// q_current); 0 where unreachable.  A large value is a reconfiguration (another branch,
+  /// or a joint unwinding at its limit): the straight joint motion between these two
+  /// waypoints does not follow the Cartesian path.
+  std::vector<double> joint_step;
   std::vector<std::pair<int, int>> unreachable_stretches;  ///< [first, last] index ranges
   [[nodiscard]] int size() const noexcept { return static_cast<int>(p_t.size()); }
 };
