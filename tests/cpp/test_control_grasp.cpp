@@ -311,6 +311,24 @@ TEST_P(ControlGraspScale, ClosedLoopConvergesFromRandomStartsWithinStepBound) {
   RecordProperty("max_steps", max_steps);
 }
 
+TEST(ControlGrasp, ClosedLoopFromAntiparallelAxesConverges) {
+  // At home the tool points straight up (+e2); the grasping circle's axis points down:
+  // theta = pi, (167) degenerate, the axis chosen normal to n_h and the translation.
+  const Arm5 arm;
+  const GraspController ctl(arm);
+  const GraspingCircle g = box_target(1.0, V(0.24, -0.05, 0.05));
+  for (const std::array<double, 5>& q0 : {std::array<double, 5>{0, 0, 0, 0, 0}, std::array<double, 5>{0.3, 0, 0, 0, 0}}) {
+    const GripperCircle zh = ctl.gripper_circle_at(q0, 0.03);
+    ASSERT_EQ(error_motor(zh.z_h, g.z_t).axes, AxisRelation::antiparallel);
+    const GraspRun run = ctl.run(g.z_t, q0, 0.03, 60);
+    EXPECT_EQ(run.status, GraspStatus::converged);
+    double T[16];
+    arm.fk(run.q.data(), T);
+    EXPECT_LT((V(T[3], T[7], T[11]) - g.target.center).norm(), 1.0001e-6 * (arm.d1() + arm.d2() + arm.d3()));
+    EXPECT_LT((V(T[2], T[6], T[10]) - g.target.normal).norm(), 1.0001e-6);
+  }
+}
+
 TEST(ControlGrasp, ClosedLoopWithNoisyMarkersSettlesAtTheNoiseLevel) {
   // The gripper markers p_h, a, b as a stereo rig would see them: Gaussian noise of
   // sigma = 20 um per coordinate.  12 starts, 60 steps each.  Truth: the gripper circle of
@@ -357,17 +375,28 @@ TEST(ControlGrasp, ControllerRejectsBadGainsAndReportsUnreachable) {
   const GraspController ctl(arm);
   const std::array<double, 5> q0{0.3, 0.2, 0.9, 0.1, 0.6};
   const GripperCircle zh = ctl.gripper_circle_at(q0, 0.03);
-  // A target 2 m away: every halved step stays out of reach ... 
+  // A target 2 m away: the loop moves to the edge of the workspace (shortened steps), then
+  // reports unreachable without moving, never converged.
   const Multivector far = oriented_circle(V(2.0, 0.0, 0.0), V(0, -1, 0), 0.03);
-  const GraspStep st = ctl.step(zh.z_h, far, q0);
-  if (st.status == GraspStatus::moving) {
-    EXPECT_LT(st.distance_after, st.error.distance);  // a reachable shortened step is fine
-  } else {
-    EXPECT_EQ(st.status, GraspStatus::unreachable);
-    EXPECT_EQ(st.q, q0);
-  }
-  // ... and a run towards it never claims convergence.
-  EXPECT_NE(ctl.run(far, q0, 0.03, 60).status, GraspStatus::converged);
+  const GraspRun run = ctl.run(far, q0, 0.03, 60);
+  ASSERT_EQ(run.status, GraspStatus::unreachable);
+  const GraspStep& last = run.steps.back();
+  EXPECT_EQ(last.status, GraspStatus::unreachable);
+  const std::array<double, 5> before = run.steps.size() > 1 ? run.steps[run.steps.size() - 2].q : q0;
+  EXPECT_EQ(last.q, before);  // no motion on an unreachable step
+  // Independent check that the next commanded circle is out of reach: even the shortest step
+  // (halved max_halvings times) has no IK branch within the limits.
+  const ErrorMotor e = last.error;
+  const double dd = std::min(0.5 * e.distance, ctl.max_translation_step()) / 64.0;
+  const double dth = std::min(0.5 * e.angle, 0.25) / 64.0;
+  const V c = e.center_h + dd * e.translation_direction;
+  const V n = e.angle > 0 ? V(rodrigues(e.rotation_direction, dth) * e.axis_h) : e.axis_h;
+  const double p[3] = {c[0], c[1], c[2]}, l[3] = {n[0], n[1], n[2]};
+  Arm5Result r;
+  arm.ik_direction(p, l, r, false);
+  int within = 0;
+  for (int k = 0; k < r.count; ++k) within += r.within_limits[k];
+  EXPECT_EQ(within, 0);
   // Already there: converged, no motion.
   const GraspStep done = ctl.step(zh.z_h, zh.z_h, q0);
   EXPECT_EQ(done.status, GraspStatus::converged);
