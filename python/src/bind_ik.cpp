@@ -288,6 +288,29 @@ void wrap_arm5(py::module_& m) {
         d["P_n1"] = E.P_n1; d["pi_3*"] = E.pi_3s; d["l_1*"] = E.l_1s; d["l_2*"] = E.l_2s; d["l_3*"] = E.l_3s;
         return d;
       }, py::arg("position"), py::arg("direction"), py::arg("branch"))
+      .def("reachability_batch", [](const Arm5& arm, const py::object& po) {
+        darray P = checked(po, "positions");
+        if (P.ndim() != 2 || P.shape(1) != 3) throw std::invalid_argument("positions: expected shape (N,3), got " + shape_str(P));
+        const py::ssize_t n = P.shape(0);
+        py::array_t<int> reach(n), reason(n);
+        const double* pp = P.data();
+        int *rp = reach.mutable_data(), *wp = reason.mutable_data();
+        {
+          py::gil_scoped_release release;
+          for (py::ssize_t i = 0; i < n; ++i) {
+            ReachReason why;
+            rp[i] = static_cast<int>(arm.reachability(Eigen::Vector3d(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]), &why));
+            wp[i] = static_cast<int>(why);
+          }
+        }
+        return py::make_tuple(reach, reason);
+      }, py::arg("positions"), "Section 8.1 verdicts of N positions (N,3), GIL released: (reach codes, reason codes).")
+      .def(py::pickle([](const Arm5& a) { return py::make_tuple(a.d0(), a.h(), a.d1(), a.d2(), a.d3(), a.lower(), a.upper()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 7) throw std::invalid_argument("Arm5Core pickle state: expected 7 entries");
+                        return Arm5(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>(),
+                                    t[4].cast<double>(), t[5].cast<std::array<double, 5>>(), t[6].cast<std::array<double, 5>>());
+                      }))
       .def("ik_batch", &arm_batch, py::arg("poses"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7,
            "IK of N poses (N,4,4) in the 8 fixed slots of a pose target, GIL released: a dict of arrays.");
 }
@@ -319,6 +342,12 @@ void wrap_pan_tilt(py::module_& m) {
         d["S_1"] = E.S_1; d["S_2"] = E.S_2; d["pi_1"] = E.pi_1; d["P_p2"] = E.P_p2; d["l_2*"] = E.l_2s; d["pi_2*"] = E.pi_2s;
         return d;
       }, py::arg("target"), py::arg("branch"))
+      .def(py::pickle([](const PanTilt& a) { return py::make_tuple(a.h(), a.d2(), a.lower(), a.upper()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 4) throw std::invalid_argument("PanTiltCore pickle state: expected 4 entries");
+                        return PanTilt(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<std::array<double, 2>>(),
+                                       t[3].cast<std::array<double, 2>>());
+                      }))
       .def("ik_batch", &head_batch, py::arg("targets"),
            "IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.");
 }

@@ -313,6 +313,45 @@ ChainPtr from_dh(const py::object& table, const std::string& convention, const p
   return std::make_shared<Chain>(chain_from_dh(rows, conv));
 }
 
+// Pickle state of a Chain (for multiprocessing / Dask workers): every joint as
+// (name, type, axis line (6,), home frame motor (8,), lower, upper), the home tip motor
+// (8,), base and tip names -- the arguments of Chain's constructor, which re-validates them.
+py::tuple chain_state(const Chain& ch) {
+  py::list joints;
+  for (const auto& j : ch.joints()) {
+    py::tuple axis(6), frame(8);
+    for (int i = 0; i < 6; ++i) axis[i] = j.axis.c[i];
+    for (int i = 0; i < 8; ++i) frame[i] = j.home_frame.c[i];
+    joints.append(py::make_tuple(j.name, std::string(to_string(j.type)), axis, frame, j.lower, j.upper));
+  }
+  py::tuple tip(8);
+  for (int i = 0; i < 8; ++i) tip[i] = ch.home_tip().c[i];
+  return py::make_tuple(joints, tip, ch.base_name(), ch.tip_name());
+}
+
+ChainPtr chain_from_state(const py::tuple& t) {
+  if (t.size() != 4) throw std::invalid_argument("Chain pickle state: expected 4 entries, got " + std::to_string(t.size()));
+  std::vector<Joint> joints;
+  for (const auto& item : py::cast<py::list>(t[0])) {
+    const auto j = py::cast<py::tuple>(item);
+    Joint jt;
+    jt.name = py::cast<std::string>(j[0]);
+    jt.type = py::cast<std::string>(j[1]) == "prismatic" ? JointType::prismatic : JointType::revolute;
+    const auto axis = py::cast<std::vector<double>>(j[2]), frame = py::cast<std::vector<double>>(j[3]);
+    if (axis.size() != 6 || frame.size() != 8) throw std::invalid_argument("Chain pickle state: bad joint entry");
+    std::copy(axis.begin(), axis.end(), jt.axis.c.begin());
+    std::copy(frame.begin(), frame.end(), jt.home_frame.c.begin());
+    jt.lower = py::cast<double>(j[4]);
+    jt.upper = py::cast<double>(j[5]);
+    joints.push_back(std::move(jt));
+  }
+  const auto tip = py::cast<std::vector<double>>(t[1]);
+  if (tip.size() != 8) throw std::invalid_argument("Chain pickle state: bad home tip motor");
+  Motor M;
+  std::copy(tip.begin(), tip.end(), M.c.begin());
+  return std::make_shared<Chain>(std::move(joints), M, py::cast<std::string>(t[2]), py::cast<std::string>(t[3]));
+}
+
 }  // namespace
 
 void wrap_kinematics(py::module_& m) {
@@ -477,6 +516,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
 Numerical IK (damped least squares on the line Jacobian, joint limits, random restarts).
 target: pose (4,4); with position_only=True also a point (3,).  Returns an IkResult with
 q, residual, converged, iterations.)doc")
+      .def(py::pickle(&chain_state, &chain_from_state))
       .def("__repr__", [](const Chain& ch) {
         return "Chain(dof=" + std::to_string(ch.dof()) + ", base='" + ch.base_name() + "', tip='" + ch.tip_name() + "')"; });
 }

@@ -290,7 +290,11 @@ class Chain:
         """
         As from_urdf, from the XML text.
         """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def fk(self, q: typing.Any, out: typing.Any = None) -> typing.Any:
         """
@@ -374,7 +378,11 @@ class Arm5Core:
     """
     Compiled core of cgakin.ik.Arm5 (use that class).
     """
+    def __getstate__(self) -> tuple[float, float, float, float, float, typing.Annotated[list[float], "FixedSize(5)"], typing.Annotated[list[float], "FixedSize(5)"]]:
+        ...
     def __init__(self, d0: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex, d1: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, d3: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any = None, upper: typing.Any = None) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def chain(self) -> Chain:
         """
@@ -414,6 +422,10 @@ class Arm5Core:
         """
     def reachability(self, position: typing.Any) -> tuple[str, str]:
         ...
+    def reachability_batch(self, positions: typing.Any) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32]]:
+        """
+        Section 8.1 verdicts of N positions (N,3), GIL released: (reach codes, reason codes).
+        """
     @property
     def d0(self) -> float:
         ...
@@ -442,7 +454,11 @@ class PanTiltCore:
     """
     Compiled core of cgakin.ik.PanTilt (use that class).
     """
+    def __getstate__(self) -> tuple[float, float, typing.Annotated[list[float], "FixedSize(2)"], typing.Annotated[list[float], "FixedSize(2)"]]:
+        ...
     def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, d2: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any = None, upper: typing.Any = None) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def chain(self) -> Chain:
         """
