@@ -357,7 +357,8 @@ def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None
     need = estimate_bytes(nvox, 1 if client is not None else workers)
     limit = int(max_bytes) if max_bytes is not None else _available_bytes() // 2
     if need > limit:
-        raise ValueError(f"capability map too large: {shape[0]}x{shape[1]}x{shape[2]} = {(f"{nvox:,}" if nvox < 10**9 else f"{nvox:.3g}")} voxels need about "
+        count = f"{nvox:,}" if nvox < 10**9 else f"{nvox:.3g}"
+        raise ValueError(f"capability map too large: {shape[0]}x{shape[1]}x{shape[2]} = {count} voxels need about "
                          f"{_size(need)} ({_BYTES_PER_VOXEL} B per voxel plus the IK calls in flight), more than "
                          f"max_bytes = {_size(limit)}; use a coarser voxel or smaller bounds")
     if np.ndim(directions) == 0:
