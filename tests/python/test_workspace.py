@@ -190,8 +190,7 @@ def test_local_map_does_not_depend_on_blocks_or_threads(arm_map):
 
 
 def test_dask_local_cluster_gives_the_local_map_bit_for_bit(arm_map):
-    distributed = pytest.importorskip  # noqa: F841 - dask is required: import errors must fail
-    from distributed import Client, LocalCluster
+    from distributed import Client, LocalCluster  # dask[distributed] is required here: missing, the test fails
 
     chain = Chain.from_dh([[0, np.pi / 2, 0, 0], [0.4, 0, 0, 0], [0.25, 0, 0, 0]])
     local_chain = capability_map(chain, [(-0.7, -0.7, -0.7), (0.7, 0.7, 0.7)], 0.2, progress=False)
@@ -224,6 +223,27 @@ def test_save_and_load(tmp_path, arm_map):
     meta = load_map(chain_path).robot
     assert meta["type"] == "Chain" and meta["joint_names"] == ["base", "shoulder", "elbow", "roll", "wrist"]
     assert len(meta["home_lines"]) == 5 and len(meta["home_lines"][0]) == 32
+
+
+def test_save_and_load_zarr(tmp_path, arm_map):
+    """zarr when it is installed (the venv has it); without it a clear ValueError."""
+    try:
+        import zarr  # noqa: F401
+    except ImportError:
+        with pytest.raises(ValueError, match="pip install zarr"):
+            arm_map.save(str(tmp_path / "arm.zarr"))
+        return
+    back = load_map(arm_map.save(str(tmp_path / "arm.zarr")))
+    np.testing.assert_array_equal(back.index, arm_map.index)
+    np.testing.assert_array_equal(back.verdict, arm_map.verdict)
+    assert back.robot == arm_map.robot and back.version == arm_map.version
+
+
+def test_progress_bar_can_be_turned_off(capsys):
+    capability_map(Arm5(), BOX, 0.1, 10, progress=True)
+    assert "capability map" in capsys.readouterr().err
+    capability_map(Arm5(), BOX, 0.1, 10, progress=False)
+    assert capsys.readouterr().err == ""
 
 
 def test_fibonacci_directions_cover_the_sphere_evenly():
@@ -268,3 +288,20 @@ def test_bad_input_is_a_clear_value_error():
         capability_map(arm, BOX, 0.1, 0, progress=False)
     with pytest.raises(ValueError, match="rolls"):
         capability_map(arm, BOX, 0.1, 4, rolls=0, progress=False)
+
+
+def test_capability_experiment_writes_its_figures(tmp_path):
+    import json
+
+    from cgakin.experiments.__main__ import main
+
+    assert main(["capability", "--out", str(tmp_path), "--voxel", "0.05", "--directions", "20", "--samples", "50000",
+                 "--no-progress"]) == 0
+    for name in ("slice.png", "shell.png", "fk_compare.png", "map.npz", "results.json"):
+        assert (tmp_path / name).stat().st_size > 1000
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert res["monte_carlo"]["fk_reached_interior_with_zero_index"] == 0
+    assert res["monte_carlo"]["nearest_fk_sample_to_unreachable_core_in_voxels"] > 0.5
+    m = load_map(str(tmp_path / "map.npz"))
+    assert m.axes[2][m.shape[2] // 2] == pytest.approx(0.0, abs=1e-12)  # the slice is the arm plane
+    assert sum(res["verdict_counts"].values()) == res["voxels"] == m.index.size
