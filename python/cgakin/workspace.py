@@ -45,7 +45,7 @@ __all__ = ["CapabilityMap", "capability_map", "fibonacci_directions", "load_map"
 _BYTES_PER_VOXEL = 8 + 4 + 1
 #: working bytes per IK problem in flight (poses, slot solutions, flags of ik_batch)
 _BYTES_PER_PROBLEM = 16 * 8 + 8 * 5 * 8 + 2 * 8 + 3 * 4 + 8
-#: IK problems per ik_batch call inside a block (bounds the working memory)
+#: IK problems in flight per worker thread (bounds the working memory)
 _CALL_PROBLEMS = 1 << 15
 _VERDICTS = ("unreachable", "tangent", "circle", "sphere", "singular_base_axis")
 
@@ -278,6 +278,16 @@ def _solve_block(robot, kind, spec, start, stop):
 
 
 def _block_arm5(arm, c, spec):
+    """Arm5: the compiled kernel Arm5Core.capability (GIL released) -- per voxel centre the
+    section 8.1 verdict and the count of tool frames whose tool line ik_pose reaches within
+    the limits: the answers of Arm5.ik_batch(poses, match_plane=False), without the
+    (n*D,4,4) poses and (n*D,8,5) solutions (see _block_arm5_by_ik_batch, its test twin)."""
+    reached, verdict, codes = arm._core.capability(c, spec["frames"], spec["prune"])
+    return reached, verdict, codes, 0
+
+
+def _block_arm5_by_ik_batch(arm, c, spec):
+    """The same block through the public Arm5.ik_batch (slower: the test's reference)."""
     n = len(c)
     verdict, _ = arm._core.reachability_batch(c)
     verdict = verdict.astype(np.int8)
@@ -287,19 +297,14 @@ def _block_arm5(arm, c, spec):
     D = len(F)
     live = np.flatnonzero(verdict != 0) if spec["prune"] else np.arange(n)
     codes[5] = (n - len(live)) * D
-    per_call = max(1, _CALL_PROBLEMS // D)
-    poses = np.zeros((min(per_call, max(1, len(live))), D, 4, 4))
-    poses[:, :, :3, :3] = F
-    poses[:, :, 3, 3] = 1.0
-    for a in range(0, len(live), per_call):
-        idx = live[a:a + per_call]
-        m = len(idx)
-        P = poses[:m]
-        P[:, :, :3, 3] = c[idx][:, None, :]
-        d = arm._core.ik_batch(P.reshape(m * D, 4, 4), False, 1e-7)
-        ok = (d["valid"] & d["within_limits"]).any(axis=1).reshape(m, D)
-        reached[idx] = ok.sum(axis=1)
-        codes[:5] += np.bincount(d["reach_code"], minlength=5)[:5]
+    for i in live:
+        P = np.zeros((D, 4, 4))
+        P[:, :3, :3] = F
+        P[:, :3, 3] = c[i]
+        P[:, 3, 3] = 1.0
+        b = arm.ik_batch(P, match_plane=False)
+        reached[i] = np.count_nonzero((b.valid & b.within_limits).any(axis=1))
+        codes[:5] += np.bincount(b.reach_code, minlength=5)[:5]
     return reached, verdict, codes, 0
 
 
@@ -456,8 +461,8 @@ def _run_dask(robot, kind, spec, blocks, problems, progress, client, workers):
         from distributed import as_completed
     except ImportError as exc:
         raise ValueError("client=: the Dask backend needs dask[distributed]: pip install 'cgakin[dask]'") from exc
-    robot_f = client.scatter(robot, broadcast=True)  # pickled once to every worker
-    spec_f = client.scatter(spec, broadcast=True)
+    robot_f = client.scatter(robot, broadcast=True, hash=False)  # pickled once to every worker; a key of its own
+    spec_f = client.scatter(spec, broadcast=True, hash=False)
     futures = [client.submit(_solve_block, robot_f, kind, spec_f, a, b, pure=False) for a, b in blocks]
     bar = _bar(sum(b - a for a, b in blocks) * problems, progress)
     where = {f.key: i for i, f in enumerate(futures)}

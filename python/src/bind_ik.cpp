@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -162,6 +163,57 @@ py::dict head_batch(const PanTilt& head, const py::object& po) {
   return B.dict({"front", "back"});
 }
 
+// The capability-map kernel of cgakin.workspace: for each position (M,3) the number of tool
+// frames (D,3,3) (z column = the tool direction l_t) whose tool line ik_pose(match_plane =
+// false) reaches with some branch within the limits -- the same answers as ik_batch of the
+// M*D poses, without building them or their (M*D,8,5) solutions.  With prune, positions
+// whose section 8.1 verdict is unreachable skip the IK (no direction reaches them).
+// Returns (reached (M,) int32, verdict (M,) int8, IK verdict counts (6,) int64: the five
+// reach codes and, last, the problems pruned).
+py::tuple arm_capability(const Arm5& arm, const py::object& po, const py::object& fo, bool prune) {
+  darray P = checked(po, "positions");
+  darray F = checked(fo, "frames");
+  if (P.ndim() != 2 || P.shape(1) != 3) throw std::invalid_argument("positions: expected shape (M,3), got " + shape_str(P));
+  if (F.ndim() != 3 || F.shape(1) != 3 || F.shape(2) != 3 || F.shape(0) < 1)
+    throw std::invalid_argument("frames: expected shape (D,3,3) with D >= 1, got " + shape_str(F));
+  const py::ssize_t m = P.shape(0), D = F.shape(0);
+  py::array_t<int> reached(m);
+  py::array_t<signed char> verdict(m);
+  py::array_t<long long> codes(6);
+  const double *pp = P.data(), *fp = F.data();
+  int* rp = reached.mutable_data();
+  signed char* vp = verdict.mutable_data();
+  long long* cp = codes.mutable_data();
+  {
+    py::gil_scoped_release release;
+    std::fill(cp, cp + 6, 0LL);
+    Arm5Result r;
+    double T[16] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+    for (py::ssize_t i = 0; i < m; ++i) {
+      const Eigen::Vector3d p(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]);
+      const Reach v = arm.reachability(p);
+      vp[i] = static_cast<signed char>(v);
+      rp[i] = 0;
+      if (prune && v == Reach::unreachable) {
+        cp[5] += D;
+        continue;
+      }
+      for (py::ssize_t k = 0; k < D; ++k) {
+        const double* R = fp + 9 * k;
+        for (int a = 0; a < 3; ++a) {
+          T[4 * a] = R[3 * a], T[4 * a + 1] = R[3 * a + 1], T[4 * a + 2] = R[3 * a + 2], T[4 * a + 3] = p[a];
+        }
+        arm.ik_pose(T, r, false, 1e-7);
+        bool ok = false;
+        for (int b = 0; b < r.count && !ok; ++b) ok = r.within_limits[b];
+        rp[i] += ok;
+        ++cp[static_cast<int>(r.reach)];
+      }
+    }
+  }
+  return py::make_tuple(reached, verdict, codes);
+}
+
 template <class Model, int Dof>
 py::object fk_any(const Model& model, const py::object& qo) {
   darray q = checked(qo, "q");
@@ -305,6 +357,9 @@ void wrap_arm5(py::module_& m) {
         }
         return py::make_tuple(reach, reason);
       }, py::arg("positions"), "Section 8.1 verdicts of N positions (N,3), GIL released: (reach codes, reason codes).")
+      .def("capability", &arm_capability, py::arg("positions"), py::arg("frames"), py::arg("prune") = true,
+           "Capability-map kernel, GIL released: (reached (M,), verdict (M,), IK verdict counts (6,)) of the tool\n"
+           "frames (D,3,3) at the positions (M,3) (see cgakin.workspace).")
       .def(py::pickle([](const Arm5& a) { return py::make_tuple(a.d0(), a.h(), a.d1(), a.d2(), a.d3(), a.lower(), a.upper()); },
                       [](const py::tuple& t) {
                         if (t.size() != 7) throw std::invalid_argument("Arm5Core pickle state: expected 7 entries");

@@ -182,6 +182,21 @@ def test_pan_tilt_map():
     assert np.count_nonzero(m.index[far] == 1) > 0.95 * np.count_nonzero(far)
 
 
+def test_the_kernel_answers_as_ik_batch():
+    """The compiled block kernel gives, voxel by voxel, the counts of the public Arm5.ik_batch
+    on the poses (tool z = the direction, match_plane=False)."""
+    from cgakin import workspace as ws
+
+    arm = Arm5()
+    m = capability_map(arm, BOX, 0.13, 30, progress=False, prune=False)
+    spec = dict(frames=ws._frames(m.directions, 1), prune=False)
+    ref = ws._block_arm5_by_ik_batch(arm, m.centres(), spec)
+    np.testing.assert_array_equal(ref[0].reshape(m.shape), m.reached)
+    np.testing.assert_array_equal(ref[1].reshape(m.shape), m.verdict)
+    assert {k: int(ref[2][i]) for i, k in enumerate(m.verdict_names)} == {k: m.ik_counts[k] for k in m.verdict_names}
+    assert m.ik_counts["pruned"] == 0 and np.count_nonzero(m.reached) > 50
+
+
 def test_local_map_does_not_depend_on_blocks_or_threads(arm_map):
     other = capability_map(Arm5(), BOX, VOXEL, 60, progress=False, block_voxels=333, workers=3)
     np.testing.assert_array_equal(other.index, arm_map.index)
