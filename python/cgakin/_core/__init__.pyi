@@ -384,6 +384,11 @@ class Arm5Core:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
+    def capability(self, positions: typing.Any, frames: typing.Any, prune: bool = True) -> tuple:
+        """
+        Capability-map kernel, GIL released: (reached (M,), verdict (M,), IK verdict counts (6,)) of the tool
+        frames (D,3,3) at the positions (M,3) (see cgakin.workspace).
+        """
     def chain(self) -> Chain:
         """
         The arm as a kinematics Chain (same fk, line Jacobian of eqs 71-73).
