@@ -46,6 +46,22 @@ def timed(repeat=3, **kw):
     return best, m
 
 
+def numerical_rate(cores):
+    """A numerical map (Chain.ik, pose mode) of a UR5 from its DH table: problems per second."""
+    from cgakin import Chain
+
+    ur5 = [[0, np.pi / 2, 0.089159, 0], [-0.425, 0, 0, 0], [-0.39225, 0, 0, 0],
+           [0, np.pi / 2, 0.10915, 0], [0, -np.pi / 2, 0.09465, 0], [0, 0, 0.0823, 0]]
+    chain = Chain.from_dh(ur5, lower=-2 * np.pi * np.ones(6), upper=2 * np.pi * np.ones(6))
+    t = time.perf_counter()
+    m = capability_map(chain, [(-1, -1, -0.2), (1, 1, 0.8)], 0.25, 20, rolls=2, progress=False, workers=cores)
+    dt = time.perf_counter() - t
+    n = m.index.size * m.problems_per_voxel
+    print(f"\nnumerical map, UR5 (Chain.ik, max_attempts 8): {m.index.size} voxels x 20 directions x 2 rolls = "
+          f"{n} problems in {dt:.1f} s on {cores} threads: {n / dt:.3g} / s "
+          f"({m.verdict_counts['converged'] / n:.0%} converged)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--side", type=int, default=40, help="voxels per side of the rate maps (default 40)")
@@ -72,6 +88,7 @@ def main():
         start = time.perf_counter() - t
         td, md = timed(voxel=v, directions=100, client=client)
         td2 = td
+        nblocks = -(-md.index.size // max(1, (1 << 20) // 100))
     assert md.index.tobytes() == mc.index.tobytes(), "Dask map differs from the local map"
     rows.append(("Dask LocalCluster, 2 workers x 1 thread", min(td, td2), n))
     print(f"\nmap: {m1.shape[0]}x{m1.shape[1]}x{m1.shape[2]} voxels x 100 directions = {n:.3g} IK problems "
@@ -84,8 +101,9 @@ def main():
     print(f"| local, {cores} threads, prune=True: only the {solved:.3g} problems at position-reachable voxels | "
           f"{tp:.2f} | {solved / tp:.3g} | {solved / tp / cores:.3g} |")
     print(f"\nDask: cluster start {start:.2f} s (not in the times above); overhead at this size "
-          f"{min(td, td2) - tc:+.2f} s against the local {cores} threads ({(min(td, td2) / tc - 1) * 100:+.0f} %)")
-    per_core = n / t1
+          f"{min(td, td2) - tc:+.2f} s against the local {cores} threads ({(min(td, td2) / tc - 1) * 100:+.0f} %), "
+          f"{nblocks} blocks: {(td - tc) / nblocks * 1e3:+.0f} ms per block of 2^20 problems")
+    block_overhead = max(0.0, (td - tc) / nblocks)
     if args.skip_big:
         return
     vb = _grid(args.big)
@@ -111,11 +129,17 @@ def main():
         tq, mq = timed(repeat=2, voxel=vb, directions=100, workers=cores, prune=True)
         assert mq.index.tobytes() == mb.index.tobytes(), "prune changed the map"
         print(f"same map with prune=True (the default): {tq:.1f} s")
-    print(f"\nby the measured per-core rate ({per_core:.3g} IK/s), 10^8 problems take:\n")
+    numerical_rate(cores)
+    per_core = 1e8 / (tq * cores)  # map problems (10^8, prune=True: the default) per core-second, measured
+    print(f"\nby the measured per-core rate of the 10^8 map ({per_core:.3g} map problems / s / core, prune=True) "
+          f"plus the Dask overhead per block ({block_overhead * 1e3:.0f} ms / block of 2^20 problems, spread "
+          f"over the cores):\n")
     print("| machines | 2 cores each | 32 cores each |")
     print("|---:|---:|---:|")
     for N in (1, 10, 100, 1000):
-        print(f"| {N} | {1e8 / (per_core * 2 * N):.3g} s | {1e8 / (per_core * 32 * N):.3g} s |")
+        t2 = (1e8 / per_core + 1e8 / (1 << 20) * block_overhead) / (2 * N)
+        t32 = (1e8 / per_core + 1e8 / (1 << 20) * block_overhead) / (32 * N)
+        print(f"| {N} | {t2:.3g} s | {t32:.3g} s |")
 
 
 if __name__ == "__main__":
