@@ -331,6 +331,29 @@ def _block_chain(chain, c, spec, start):
 
 # ----------------------------------------------------------------------------- the driver
 
+def _directions(directions) -> np.ndarray:
+    if np.ndim(directions) == 0:
+        return fibonacci_directions(directions)
+    dirs = np.asarray(directions, dtype=float)
+    if dirs.ndim != 2 or dirs.shape[1] != 3 or len(dirs) == 0 or not np.all(np.isfinite(dirs)):
+        raise ValueError(f"directions: expected a count or finite unit vectors (D,3), got shape {dirs.shape}")
+    nrm = np.linalg.norm(dirs, axis=1)
+    if np.any(nrm <= 0):
+        raise ValueError("directions: a zero vector has no direction")
+    return dirs / nrm[:, None]
+
+
+def _summary(kind, verdict, codes, converged, nvox, problems):
+    """(verdict_counts, ik_counts) of the gathered blocks."""
+    if kind == "chain":
+        return {"converged": converged, "not_converged": nvox * problems - converged}, {}
+    vc = {name: int(np.count_nonzero(verdict == k)) for k, name in enumerate(_VERDICTS)}
+    ik_counts = {name: int(codes[k]) for k, name in enumerate(_VERDICTS)}
+    if kind == "arm5":
+        ik_counts["pruned"] = int(codes[5])
+    return vc, ik_counts
+
+
 def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None, progress=True, prune=True,
                    block_voxels=None, workers=None, ik_options=None, seed=0, max_bytes=None) -> CapabilityMap:
     """The capability map of `robot` over the box `bounds` = [(xmin, ymin, zmin), (xmax,
@@ -366,27 +389,19 @@ def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None
         raise ValueError(f"capability map too large: {shape[0]}x{shape[1]}x{shape[2]} = {count} voxels need about "
                          f"{_size(need)} ({_BYTES_PER_VOXEL} B per voxel plus the IK calls in flight), more than "
                          f"max_bytes = {_size(limit)}; use a coarser voxel or smaller bounds")
-    if np.ndim(directions) == 0:
-        dirs = fibonacci_directions(directions)
-    else:
-        dirs = np.asarray(directions, dtype=float)
-        if dirs.ndim != 2 or dirs.shape[1] != 3 or len(dirs) == 0 or not np.all(np.isfinite(dirs)):
-            raise ValueError(f"directions: expected a count or finite unit vectors (D,3), got shape {dirs.shape}")
-        nrm = np.linalg.norm(dirs, axis=1)
-        if np.any(nrm <= 0):
-            raise ValueError("directions: a zero vector has no direction")
-        dirs = dirs / nrm[:, None]
+    dirs = _directions(directions)
     rolls = int(rolls)
     if rolls < 1:
         raise ValueError(f"rolls: expected >= 1, got {rolls}")
     if kind == "arm5":
-        mode, method, rolls = "tool line", "closed-form", 1
+        mode, method = "tool line", "closed-form"
     elif kind == "pantilt":
-        mode, method, rolls = "fixation", "closed-form", 1
+        mode, method = "fixation", "closed-form"
     else:
         mode, method = ("pose" if robot.dof >= 6 else "position"), "numerical"
-        if mode == "position":
-            rolls = 1
+    if rolls > 1 and mode != "pose":
+        raise ValueError(f"rolls = {rolls}: a roll about the tool direction needs pose targets (a Chain with dof >= 6); "
+                         f"this robot's targets are a {mode}")
     frames = _frames(dirs, rolls if mode == "pose" else 1)
     problems = 1 if mode in ("position", "fixation") else len(frames)
     opt = dict(max_iterations=50, max_attempts=8)
@@ -408,14 +423,7 @@ def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None
     codes = np.sum([r[2] for r in results], axis=0)
     converged = int(sum(int(r[3]) for r in results))
     index = reached / float(problems)
-    if kind == "chain":
-        vc = {"converged": converged, "not_converged": nvox * problems - converged}
-        ik_counts = {}
-    else:
-        vc = {name: int(np.count_nonzero(verdict == k)) for k, name in enumerate(_VERDICTS)}
-        ik_counts = {name: int(codes[k]) for k, name in enumerate(_VERDICTS)}
-        if kind == "arm5":
-            ik_counts["pruned"] = int(codes[5])
+    vc, ik_counts = _summary(kind, verdict, codes, converged, nvox, problems)
     return CapabilityMap(origin, v, shape, dirs, rolls, index, reached, verdict, vc, ik_counts, method, mode,
                          _robot_params(robot, kind), __version__)
 

@@ -303,6 +303,8 @@ def test_bad_input_is_a_clear_value_error():
         capability_map(arm, BOX, 0.1, 0, progress=False)
     with pytest.raises(ValueError, match="rolls"):
         capability_map(arm, BOX, 0.1, 4, rolls=0, progress=False)
+    with pytest.raises(ValueError, match="rolls = 3: .* pose targets"):
+        capability_map(arm, BOX, 0.1, 4, rolls=3, progress=False)
 
 
 def test_capability_experiment_writes_its_figures(tmp_path):
