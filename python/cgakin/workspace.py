@@ -433,7 +433,10 @@ def _bar(total, progress):
         from tqdm.auto import tqdm
     except ImportError:  # pragma: no cover - tqdm is in the extras
         if progress:
-            raise ValueError("progress=True needs tqdm: pip install 'cgakin[dask]' or tqdm (or progress=False)")
+            import warnings
+
+            warnings.warn("capability_map: no progress bar without tqdm (pip install tqdm, or progress=False)",
+                          stacklevel=3)
         return None
     return tqdm(total=total, unit="IK", unit_scale=True, disable=not progress, desc="capability map")
 
