@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -162,6 +163,57 @@ py::dict head_batch(const PanTilt& head, const py::object& po) {
   return B.dict({"front", "back"});
 }
 
+// The capability-map kernel of cgakin.workspace: for each position (M,3) the number of tool
+// frames (D,3,3) (z column = the tool direction l_t) whose tool line ik_pose(match_plane =
+// false) reaches with some branch within the limits -- the same answers as ik_batch of the
+// M*D poses, without building them or their (M*D,8,5) solutions.  With prune, positions
+// whose section 8.1 verdict is unreachable skip the IK (no direction reaches them).
+// Returns (reached (M,) int32, verdict (M,) int8, IK verdict counts (6,) int64: the five
+// reach codes and, last, the problems pruned).
+py::tuple arm_capability(const Arm5& arm, const py::object& po, const py::object& fo, bool prune) {
+  darray P = checked(po, "positions");
+  darray F = checked(fo, "frames");
+  if (P.ndim() != 2 || P.shape(1) != 3) throw std::invalid_argument("positions: expected shape (M,3), got " + shape_str(P));
+  if (F.ndim() != 3 || F.shape(1) != 3 || F.shape(2) != 3 || F.shape(0) < 1)
+    throw std::invalid_argument("frames: expected shape (D,3,3) with D >= 1, got " + shape_str(F));
+  const py::ssize_t m = P.shape(0), D = F.shape(0);
+  py::array_t<int> reached(m);
+  py::array_t<signed char> verdict(m);
+  py::array_t<long long> codes(6);
+  const double *pp = P.data(), *fp = F.data();
+  int* rp = reached.mutable_data();
+  signed char* vp = verdict.mutable_data();
+  long long* cp = codes.mutable_data();
+  {
+    py::gil_scoped_release release;
+    std::fill(cp, cp + 6, 0LL);
+    Arm5Result r;
+    double T[16] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+    for (py::ssize_t i = 0; i < m; ++i) {
+      const Eigen::Vector3d p(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]);
+      const Reach v = arm.reachability(p);
+      vp[i] = static_cast<signed char>(v);
+      rp[i] = 0;
+      if (prune && v == Reach::unreachable) {
+        cp[5] += D;
+        continue;
+      }
+      for (py::ssize_t k = 0; k < D; ++k) {
+        const double* R = fp + 9 * k;
+        for (int a = 0; a < 3; ++a) {
+          T[4 * a] = R[3 * a], T[4 * a + 1] = R[3 * a + 1], T[4 * a + 2] = R[3 * a + 2], T[4 * a + 3] = p[a];
+        }
+        arm.ik_pose(T, r, false, 1e-7);
+        bool ok = false;
+        for (int b = 0; b < r.count && !ok; ++b) ok = r.within_limits[b];
+        rp[i] += ok;
+        ++cp[static_cast<int>(r.reach)];
+      }
+    }
+  }
+  return py::make_tuple(reached, verdict, codes);
+}
+
 template <class Model, int Dof>
 py::object fk_any(const Model& model, const py::object& qo) {
   darray q = checked(qo, "q");
@@ -288,6 +340,32 @@ void wrap_arm5(py::module_& m) {
         d["P_n1"] = E.P_n1; d["pi_3*"] = E.pi_3s; d["l_1*"] = E.l_1s; d["l_2*"] = E.l_2s; d["l_3*"] = E.l_3s;
         return d;
       }, py::arg("position"), py::arg("direction"), py::arg("branch"))
+      .def("reachability_batch", [](const Arm5& arm, const py::object& po) {
+        darray P = checked(po, "positions");
+        if (P.ndim() != 2 || P.shape(1) != 3) throw std::invalid_argument("positions: expected shape (N,3), got " + shape_str(P));
+        const py::ssize_t n = P.shape(0);
+        py::array_t<int> reach(n), reason(n);
+        const double* pp = P.data();
+        int *rp = reach.mutable_data(), *wp = reason.mutable_data();
+        {
+          py::gil_scoped_release release;
+          for (py::ssize_t i = 0; i < n; ++i) {
+            ReachReason why;
+            rp[i] = static_cast<int>(arm.reachability(Eigen::Vector3d(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]), &why));
+            wp[i] = static_cast<int>(why);
+          }
+        }
+        return py::make_tuple(reach, reason);
+      }, py::arg("positions"), "Section 8.1 verdicts of N positions (N,3), GIL released: (reach codes, reason codes).")
+      .def("capability", &arm_capability, py::arg("positions"), py::arg("frames"), py::arg("prune") = true,
+           "Capability-map kernel, GIL released: (reached (M,), verdict (M,), IK verdict counts (6,)) of the tool\n"
+           "frames (D,3,3) at the positions (M,3) (see cgakin.workspace).")
+      .def(py::pickle([](const Arm5& a) { return py::make_tuple(a.d0(), a.h(), a.d1(), a.d2(), a.d3(), a.lower(), a.upper()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 7) throw std::invalid_argument("Arm5Core pickle state: expected 7 entries");
+                        return Arm5(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>(),
+                                    t[4].cast<double>(), t[5].cast<std::array<double, 5>>(), t[6].cast<std::array<double, 5>>());
+                      }))
       .def("ik_batch", &arm_batch, py::arg("poses"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7,
            "IK of N poses (N,4,4) in the 8 fixed slots of a pose target, GIL released: a dict of arrays.");
 }
@@ -319,6 +397,12 @@ void wrap_pan_tilt(py::module_& m) {
         d["S_1"] = E.S_1; d["S_2"] = E.S_2; d["pi_1"] = E.pi_1; d["P_p2"] = E.P_p2; d["l_2*"] = E.l_2s; d["pi_2*"] = E.pi_2s;
         return d;
       }, py::arg("target"), py::arg("branch"))
+      .def(py::pickle([](const PanTilt& a) { return py::make_tuple(a.h(), a.d2(), a.lower(), a.upper()); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 4) throw std::invalid_argument("PanTiltCore pickle state: expected 4 entries");
+                        return PanTilt(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<std::array<double, 2>>(),
+                                       t[3].cast<std::array<double, 2>>());
+                      }))
       .def("ik_batch", &head_batch, py::arg("targets"),
            "IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.");
 }
