@@ -134,10 +134,17 @@ if(CGAKIN_BUILD_TESTS)
   # check's message as a source of the layer below X.  The tests build these
   # targets (excluded from `all`) one at a time in this build tree.
   set(_levels numeric 0 algebra 1 geometry 2 kinematics 3 ik 4 vision 5 control 6)
-  foreach(_pair "algebra;numeric" "geometry;algebra" "kinematics;geometry" "vision;ik")
+  # Each pair "<upper>;<lower>": a source of <upper> including an <upper> header
+  # builds, a source of <lower> including it stops (control;ik: an ik source
+  # reaching two layers up).
+  foreach(_pair "algebra;numeric" "geometry;algebra" "kinematics;geometry" "ik;kinematics"
+                "vision;ik" "control;vision" "control;ik")
     list(GET _pair 0 _upper)
     list(GET _pair 1 _lower)
     foreach(_src ${_upper} ${_lower})
+      if(TEST layers.${_src}_source_includes_${_upper}_header)
+        continue()
+      endif()
       list(FIND _levels ${_src} _i)
       math(EXPR _i "${_i} + 1")
       list(GET _levels ${_i} _level)

@@ -14,7 +14,7 @@
 * :class:`FixationLoop` -- one closed-loop iteration in C++: track two frames,
   triangulate, step (section 9.5).
 
-Departures from the printed equations (docs/errata/control.md): (108)/(111)
+Departures from the printed equations (docs/paper-errata.md): (108)/(111)
 have the sign of m1 mdot3 - m3 mdot1, the negative of (107); (113) as printed
 is the eye-in-hand form (the eye-to-hand form has the opposite sign); the error
 (132) is e = x'_p - x_t (the printed (x'_p ^ x_t) . e_inf is x_t - x'_p); the

@@ -18,7 +18,7 @@ Grasping (section 10): :func:`grasping_circle` (155-158), :func:`gripper_circle`
 Circles are IPNS bivectors (the paper's plain symbols) of unit weight, oriented:
 the grasping circle's axis points from the top corner x4 towards the base, the
 gripper circle's axis is the tool direction.  The corrections to the printed
-equations are listed in ``docs/errata/manipulation.md`` and at the C++ code.
+equations are listed in ``docs/paper-errata.md`` and at the C++ code.
 Points are (3,) arrays, point sets (k,3), joints (5,); wrong shapes raise ValueError.
 """
 from __future__ import annotations

@@ -72,7 +72,7 @@ void parallel_ranges(py::ssize_t N, F f) {
 
 // The single-call fast path talks to numpy's C API through pybind11's npy_api
 // (as pybind11 itself does): the per-call cost of array_t conversion and
-// construction would otherwise exceed the kinematics itself (~0.1 us).
+// construction would otherwise exceed the kinematics itself (README, Python benchmarks).
 PyObject* double_descr() {
   static PyObject* d = py::detail::npy_api::get().PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);
   return d;

@@ -93,7 +93,7 @@ TEST(ControlWedge, PseudoInverseEqualsEigen) {
 TEST(ControlWedge, Eq147SecondEqualityHasTheWrongSign) {
   // (147) prints J^+ = (j2 . (j2^j1) ; j1 . (j1^j2)) / |j1^j2|^2 = (j2 . (j2^j1)^-1 ; j1 . (j1^j2)^-1).
   // With the Multivector inverse the printed second form is -J^+; (j1^j2)^-1 in row 1 and
-  // (j2^j1)^-1 in row 2 give J^+ (docs/errata/control.md, (147)).
+  // (j2^j1)^-1 in row 2 give J^+ (docs/paper-errata.md, (147)).
   for (int it = 0; it < 50; ++it) {
     const Eigen::Vector3d j1 = rand3(), j2 = rand3();
     Eigen::Matrix<double, 3, 2> J;

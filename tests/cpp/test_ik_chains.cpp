@@ -2,7 +2,7 @@
 // Truths: the model's own fk, i.e. its joint motors by motor_exp of each line on its home
 // frame (fk_motor(q) * home_frame(), a different code path from the Chain's blocked
 // half-angle joint motors; fk itself is checked against Rodrigues rotations in
-// test_ik_arm5.cpp), and central finite differences of fk for the Chain's frame Jacobian
+// test_ik_arm5_pose.cpp), and central finite differences of fk for the Chain's frame Jacobian
 // (linear rows: the tip position; angular rows: the axial vector of dR R^T).
 #include <gtest/gtest.h>
 

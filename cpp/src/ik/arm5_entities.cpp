@@ -38,14 +38,14 @@ Arm5Entities Arm5::entities(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt
   if (pi1_star.max_abs() <= ik_tol::entity_flat_rel * (d0_ + d1_ + d2_))
     throw std::domain_error("Arm5::entities: p2 on the base axis, pi_1 undefined");
   // (82) prints z_0 ^ pi_1 with the OPNS pi_1* of (81); the meet of IPNS entities
-  // is the outer product, so pi_1 is first turned into its IPNS vector (docs/errata/ik.md).
+  // is the outer product, so pi_1 is first turned into its IPNS vector (docs/paper-errata.md).
   E.pi_1 = to_ipns(pi1_star);
   E.P_p0 = E.z_0 ^ E.pi_1;
   if (!pair_points(E.P_p0, a, b)) throw std::domain_error("Arm5::entities: P_p0 imaginary");
   const bool a_front = a[0] * E.p2[0] + a[2] * E.p2[2] >= b[0] * E.p2[0] + b[2] * E.p2[2];
   const bool want_front = !(bits & arm5_branch::back);
   E.p0 = (a_front == want_front) ? a : b;
-  // Step 3 (83)-(85); (83) prints p1 as the centre of S_1, which is p0 (docs/errata/ik.md).
+  // Step 3 (83)-(85); (83) prints p1 as the centre of S_1, which is p0 (docs/paper-errata.md).
   E.S_1 = sphere(E.p0, d1_);
   E.S_2 = sphere(E.p2, d2_);
   E.P_n1 = E.S_1 ^ E.S_2 ^ E.pi_1;

@@ -1,6 +1,6 @@
 // The 5-DOF case (96-101): position p_t and gripper plane pi_t, the tool direction in
 // pi_t free.  See Arm5::ik_position_plane in cgakin/ik/arm5.hpp; the departure from the
-// printed pi_j construction (99-101) is in docs/errata/ik.md.  This file: the branch
+// printed pi_j construction (99-101) is in docs/paper-errata.md.  This file: the branch
 // residuals, the dispatch, and the root path through the trigonometric polynomial F;
 // the near-axis and sampled fallbacks are in arm5_plane_fallbacks.cpp.
 #include "arm5_detail.hpp"

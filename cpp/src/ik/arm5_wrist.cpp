@@ -12,7 +12,7 @@
 //           wrist axis w = normal of pi_3;
 //   step 5  signed angles (91-95): every arccos(a.b) becomes atan2(|a x b| signed, a.b),
 //           the sign taken about the joint's own axis, so that fk(ik(x)) = x
-//           (docs/errata/ik.md, "(91)-(95)").
+//           (docs/paper-errata.md, "(91)-(95)").
 #include "arm5_detail.hpp"
 #include "cgakin/geometry/typed_meets.hpp"
 

@@ -51,31 +51,90 @@ struct Workspace {
   std::vector<double> J, q, q_try, dq;
 };
 
-}  // namespace
-
-IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std::size_t nq, const IkOptions& opt) {
+void check_ik_input(const Motor& target, const IkOptions& opt) {
   for (double v : target.c)
     if (!std::isfinite(v)) throw std::invalid_argument("IK target contains NaN or infinity");
-  {
-    const Motor p = target * target.reverse();
-    double err = std::fabs(p.c[0] - 1.0);
-    for (int i = 1; i < 8; ++i) err = std::fmax(err, std::fabs(p.c[i]));
-    if (err > 1e-6) throw std::invalid_argument("IK target is not a unit rigid motor (|M ~M - 1| = " + std::to_string(err) + ")");
-  }
+  const Motor p = target * target.reverse();
+  double err = std::fabs(p.c[0] - 1.0);
+  for (int i = 1; i < 8; ++i) err = std::fmax(err, std::fabs(p.c[i]));
+  if (err > 1e-6) throw std::invalid_argument("IK target is not a unit rigid motor (|M ~M - 1| = " + std::to_string(err) + ")");
   if (opt.max_iterations < 1 || opt.max_attempts < 1)
     throw std::invalid_argument("IK options: max_iterations and max_attempts must be >= 1");
   if (!(opt.tol_position > 0) || !(opt.tol_orientation > 0) || !(opt.damping > 0))
     throw std::invalid_argument("IK options: tolerances and damping must be > 0");
+}
+
+void clamp_to_limits(const Chain& chain, std::vector<double>& q) {
+  const auto& joints = chain.joints();
+  for (std::size_t j = 0; j < q.size(); ++j) q[j] = std::fmin(std::fmax(q[j], joints[j].lower), joints[j].upper);
+}
+
+/// Start of attempt `attempt`: q0 (or the middle of the limits) first, then
+/// uniform random configurations within the limits.
+void start_configuration(const Chain& chain, int attempt, const double* q0, SplitMix& rng, std::vector<double>& q) {
+  const auto& joints = chain.joints();
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const double lo = joints[j].lower, hi = joints[j].upper;
+    const bool bounded = std::isfinite(lo) && std::isfinite(hi);
+    if (attempt == 0)
+      q[j] = q0 ? q0[j] : (bounded ? 0.5 * (lo + hi) : 0.0);
+    else
+      q[j] = bounded ? lo + (hi - lo) * rng.uniform() : -pi + 2 * pi * rng.uniform();
+  }
+  clamp_to_limits(chain, q);
+}
+
+/// The damped least-squares step ws.dq = J^T (J J^T + lambda 1)^-1 e on the first
+/// `rows` rows of the frame Jacobian ws.J (fixed-size solve, no allocation).
+/// Joints pinned at a limit with the step pushing outward leave the problem
+/// (their columns are zeroed and the step re-solved), so the free joints take
+/// up the motion instead of a clipped, useless step.
+void damped_step(const Chain& chain, Workspace& ws, const double e[6], int rows, double lambda) {
+  const std::size_t n = chain.dof();
+  const auto& joints = chain.joints();
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::Matrix<double, 6, 6> A;
+    Eigen::Matrix<double, 6, 1> y;
+    A.setZero();
+    for (int a = 0; a < rows; ++a)
+      for (int b = 0; b <= a; ++b) {
+        double s = 0;
+        const double* Ja = &ws.J[a * n];
+        const double* Jb = &ws.J[b * n];
+        for (std::size_t j = 0; j < n; ++j) s += Ja[j] * Jb[j];
+        A(a, b) = A(b, a) = s;
+      }
+    for (int a = 0; a < rows; ++a) A(a, a) += lambda, y(a) = e[a];
+    if (rows == 3) {
+      Eigen::Matrix3d A3 = A.topLeftCorner<3, 3>();
+      y.head<3>() = A3.llt().solve(y.head<3>()).eval();
+    } else {
+      y = A.llt().solve(y).eval();
+    }
+    bool pinned = false;
+    for (std::size_t j = 0; j < n; ++j) {
+      double s = 0;
+      for (int a = 0; a < rows; ++a) s += ws.J[a * n + j] * y(a);
+      ws.dq[j] = s;
+      if (pass == 0 && ((ws.q[j] <= joints[j].lower && s < 0) || (ws.q[j] >= joints[j].upper && s > 0))) {
+        for (int a = 0; a < 6; ++a) ws.J[a * n + j] = 0.0;
+        pinned = true;
+      }
+    }
+    if (!pinned) break;
+  }
+}
+
+}  // namespace
+
+IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std::size_t nq, const IkOptions& opt) {
+  check_ik_input(target, opt);
   const std::size_t n = chain.dof();
   if (q0) chain.check_q(q0, nq);
 
   thread_local Workspace ws;
   ws.data.resize(chain);
   ws.J.resize(6 * n), ws.q.resize(n), ws.q_try.resize(n), ws.dq.resize(n);
-  const auto& joints = chain.joints();
-  auto clamp = [&](std::vector<double>& q) {
-    for (std::size_t j = 0; j < n; ++j) q[j] = std::fmin(std::fmax(q[j], joints[j].lower), joints[j].upper);
-  };
   const int rows = opt.position_only ? 3 : 6;
   auto error_norm2 = [&](const double e[6]) {
     double s = 0;
@@ -94,15 +153,7 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
   double best = INFINITY;
   std::vector<double> best_q(n);
   for (int attempt = 0; attempt < opt.max_attempts; ++attempt) {
-    for (std::size_t j = 0; j < n; ++j) {
-      const double lo = joints[j].lower, hi = joints[j].upper;
-      const bool bounded = std::isfinite(lo) && std::isfinite(hi);
-      if (attempt == 0)
-        ws.q[j] = q0 ? q0[j] : (bounded ? 0.5 * (lo + hi) : 0.0);
-      else
-        ws.q[j] = bounded ? lo + (hi - lo) * rng.uniform() : -pi + 2 * pi * rng.uniform();
-    }
-    clamp(ws.q);
+    start_configuration(chain, attempt, q0, rng, ws.q);
     ++res.attempts;
     forward_unchecked(chain, ws.data, ws.q.data());
     double e[6];
@@ -112,48 +163,14 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
     for (int it = 0; it < opt.max_iterations && !done(e) && lambda < 1e8; ++it) {
       ++res.iterations;
       frame_jacobian(chain, ws.data, ws.J.data());
-      // Joints pinned at a limit with the step pushing outward leave the
-      // problem (their columns are zeroed and the step re-solved), so the
-      // free joints take up the motion instead of a clipped, useless step.
-      for (int pass = 0; pass < 2; ++pass) {
-        // (J J^T + lambda 1) y = e on the first `rows` rows: fixed-size, no allocation.
-        Eigen::Matrix<double, 6, 6> A;
-        Eigen::Matrix<double, 6, 1> y;
-        A.setZero();
-        for (int a = 0; a < rows; ++a)
-          for (int b = 0; b <= a; ++b) {
-            double s = 0;
-            const double* Ja = &ws.J[a * n];
-            const double* Jb = &ws.J[b * n];
-            for (std::size_t j = 0; j < n; ++j) s += Ja[j] * Jb[j];
-            A(a, b) = A(b, a) = s;
-          }
-        for (int a = 0; a < rows; ++a) A(a, a) += lambda, y(a) = e[a];
-        if (rows == 3) {
-          Eigen::Matrix3d A3 = A.topLeftCorner<3, 3>();
-          y.head<3>() = A3.llt().solve(y.head<3>()).eval();
-        } else {
-          y = A.llt().solve(y).eval();
-        }
-        bool pinned = false;
-        for (std::size_t j = 0; j < n; ++j) {
-          double s = 0;
-          for (int a = 0; a < rows; ++a) s += ws.J[a * n + j] * y(a);
-          ws.dq[j] = s;
-          if (pass == 0 && ((ws.q[j] <= joints[j].lower && s < 0) || (ws.q[j] >= joints[j].upper && s > 0))) {
-            for (int a = 0; a < 6; ++a) ws.J[a * n + j] = 0.0;
-            pinned = true;
-          }
-        }
-        if (!pinned) break;
-      }
+      damped_step(chain, ws, e, rows, lambda);
       for (std::size_t j = 0; j < n; ++j) ws.q_try[j] = ws.q[j] + ws.dq[j];
-      clamp(ws.q_try);
+      clamp_to_limits(chain, ws.q_try);
       Motor M = tip_motor_unchecked(chain, ws.q_try.data());
       double e_try[6];
       pose_error(target, M, opt.position_only, e_try);
       const double E_try = error_norm2(e_try);
-      if (E_try < E) {
+      if (E_try < E) {  // accept and relax the damping, else damp harder
         ws.q.swap(ws.q_try);
         forward_unchecked(chain, ws.data, ws.q.data());
         for (int i = 0; i < 6; ++i) e[i] = e_try[i];

@@ -109,33 +109,32 @@ StereoRenderer::StereoRenderer(StereoRig rig) : rig_(std::move(rig)) {
   map_right_ = distortion_map(rig_.right());
 }
 
-cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, const Scene& scene,
-                                    const RenderOptions& o, std::uint64_t seed) const {
-  const cv::Size size = cam.image_size();
-  const TexturedPlane& bg = scene.background;
-  cv::Mat img(size, CV_8UC3, cv::Scalar::all(bg.base));
-  // 1. The background plane: a homography of its texture, H = P [u/n v/n o].
-  if (bg.enabled) {
-    const double n = bg.texture_size;
-    bool in_front = true;
-    const std::array<Eigen::Vector3d, 4> corners = {bg.origin, bg.origin + bg.axis_u, bg.origin + bg.axis_v,
-                                                    bg.origin + bg.axis_u + bg.axis_v};
-    for (const Eigen::Vector3d& c : corners) {
-      cv::Point2d uv;
-      in_front = in_front && ideal_pixel(cam, c, uv) > near_z;
-    }
-    if (in_front) {
-      const cv::Matx34d P = cam.projection_matrix();
-      cv::Matx43d A(bg.axis_u[0] / n, bg.axis_v[0] / n, bg.origin[0], bg.axis_u[1] / n, bg.axis_v[1] / n,
-                    bg.origin[1], bg.axis_u[2] / n, bg.axis_v[2] / n, bg.origin[2], 0, 0, 1);
-      const cv::Matx33d H = P * A;
-      cv::Mat tex, tex3;
-      tex = plane_texture(bg);
-      cv::cvtColor(tex, tex3, cv::COLOR_GRAY2BGR);
-      cv::warpPerspective(tex3, img, cv::Mat(H), size, cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
-    }
+namespace {
+
+// 1. The background plane: a homography of its texture, H = P [u/n v/n o].
+void draw_background(const Camera& cam, const TexturedPlane& bg, cv::Mat& img) {
+  if (!bg.enabled) return;
+  const double n = bg.texture_size;
+  bool in_front = true;
+  const std::array<Eigen::Vector3d, 4> corners = {bg.origin, bg.origin + bg.axis_u, bg.origin + bg.axis_v,
+                                                  bg.origin + bg.axis_u + bg.axis_v};
+  for (const Eigen::Vector3d& c : corners) {
+    cv::Point2d uv;
+    in_front = in_front && ideal_pixel(cam, c, uv) > near_z;
   }
-  // 2. Faces, silhouettes and discs, far to near.
+  if (!in_front) return;
+  const cv::Matx34d P = cam.projection_matrix();
+  cv::Matx43d A(bg.axis_u[0] / n, bg.axis_v[0] / n, bg.origin[0], bg.axis_u[1] / n, bg.axis_v[1] / n,
+                bg.origin[1], bg.axis_u[2] / n, bg.axis_v[2] / n, bg.origin[2], 0, 0, 1);
+  const cv::Matx33d H = P * A;
+  cv::Mat tex, tex3;
+  tex = plane_texture(bg);
+  cv::cvtColor(tex, tex3, cv::COLOR_GRAY2BGR);
+  cv::warpPerspective(tex3, img, cv::Mat(H), cv::Size(img.cols, img.rows), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+}
+
+// 2a. The front faces of the boxes, the silhouettes of the balls and the discs, far to near.
+std::vector<Polygon> scene_polygons(const Camera& cam, const Scene& scene) {
   const Eigen::Vector3d C = cam.center();
   const Eigen::Vector3d light = unit(Eigen::Vector3d(0.3, -0.6, -0.75));
   std::vector<Polygon> polys;
@@ -162,6 +161,11 @@ cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, cons
   }
   for (const Disc& d : scene.discs) polys.push_back({(d.center - C).norm(), circle_points(d.center, d.normal, d.radius), d.color});
   std::stable_sort(polys.begin(), polys.end(), [](const Polygon& a, const Polygon& b) { return a.depth > b.depth; });
+  return polys;
+}
+
+// 2b, 3. The polygons in painter's order, then the markers on top.
+void paint(const Camera& cam, const std::vector<Polygon>& polys, const std::vector<Marker>& markers, cv::Mat& img) {
   std::vector<cv::Point> pts;
   for (const Polygon& p : polys) {
     pts.clear();
@@ -176,17 +180,19 @@ cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, cons
     }
     if (ok) cv::fillConvexPoly(img, pts, p.color, cv::LINE_AA, shift);
   }
-  // 3. Markers on top.
-  for (const Marker& m : scene.markers) {
+  for (const Marker& m : markers) {
     cv::Point2d uv;
     if (ideal_pixel(cam, m.position, uv) <= near_z || std::abs(uv.x) > 1e5 || std::abs(uv.y) > 1e5) continue;
     cv::circle(img, cv::Point(cvRound(uv.x * one), cvRound(uv.y * one)), cvRound(m.radius_px * one), m.color,
                cv::FILLED, cv::LINE_AA, shift);
   }
-  // 4. Lens distortion, blur, noise.
+}
+
+// 4. Lens distortion, grey conversion, blur, noise.
+void finish_image(const cv::Mat& dmap, double background, const RenderOptions& o, std::uint64_t seed, cv::Mat& img) {
   if (!dmap.empty()) {
     cv::Mat d;
-    cv::remap(img, d, dmap, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(bg.base));
+    cv::remap(img, d, dmap, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(background));
     img = d;
   }
   if (!o.color) {
@@ -204,6 +210,17 @@ cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, cons
     f += noise;
     f.convertTo(img, CV_8U);  // rounds and saturates
   }
+}
+
+}  // namespace
+
+cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, const Scene& scene,
+                                    const RenderOptions& o, std::uint64_t seed) const {
+  const TexturedPlane& bg = scene.background;
+  cv::Mat img(cam.image_size(), CV_8UC3, cv::Scalar::all(bg.base));
+  draw_background(cam, bg, img);
+  paint(cam, scene_polygons(cam, scene), scene.markers, img);
+  finish_image(dmap, bg.base, o, seed, img);
   return img;
 }
 

@@ -8,7 +8,7 @@ matrix is its own inverse).  Nothing else in this package converts camera frames
 
 Intrinsics.  MuJoCo 3.x/4.x cameras take ``resolution``, ``sensorsize`` and
 ``focalpixel`` / ``principalpixel`` (the latter an OFFSET of the principal point),
-which give exact pinhole intrinsics instead of a vertical ``fovy``.  Measured on
+which give exact pinhole intrinsics instead of a vertical ``fovy``.  Established on
 rendered images (tests/python/test_mujoco_cameras.py, the sphere-centroid test):
 with image coordinates whose origin is the top-left CORNER of the image, x right,
 y down, MuJoCo's principal point is (W/2 - ox, H/2 - oy) for ``principalpixel =

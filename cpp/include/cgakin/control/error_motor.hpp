@@ -13,7 +13,7 @@
 // The motor M = T R with R = exp(-theta/2 l_r) about l_r and T the translator by
 // c_t - c_h takes z_h onto z_t (centre and axis; the radii are not changed).
 //
-// Departures (docs/errata/manipulation.md):
+// Departures (docs/paper-errata.md):
 //   (165)-(166) need the plain (IPNS) circle: z* ^ einf is the carrier plane, not the axis.
 //   (167) is zero when n_h and n_t are parallel or antiparallel: then there is no plane
 //         pi_th and no axis l_r.  Parallel: no rotation (AxisRelation::parallel).
@@ -26,6 +26,9 @@
 // error_motor() computes all of it in closed form from circle_frame (grasp.hpp);
 // error_motor_construction() builds the paper's blades for plotting and checking.
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
 
 #include <Eigen/Core>
 

@@ -11,6 +11,9 @@
 // may replace the trackers.
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
+
 #include <opencv2/core.hpp>
 
 #include "cgakin/control/pan_tilt_controller.hpp"

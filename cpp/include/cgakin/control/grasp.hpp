@@ -10,7 +10,7 @@
 //   * the grasping circle's axis points from the top point x4 towards the base
 //     plane, the direction in which a gripper coming from above points its tool.
 //
-// Departures from the printed equations (docs/errata/manipulation.md):
+// Departures from the printed equations (docs/paper-errata.md):
 //   (157) T = 1 + 1/4 (pi_b . x4) pi_b einf moves the circle by -h/2 n (h = the
 //         signed height of x4 over pi_b): away from x4.  Used:
 //         T = 1 - 1/4 (pi_b . x4) pi_b einf = translator(+h/2 n), pi_b of unit normal.
@@ -18,6 +18,9 @@
 //         is zero (S_h lies in the span of p_h and einf).  Used: z_h = S_h ^ to_ipns(pi_h*).
 //   (159) the text's "centre p_t" is p_h.
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
 
 #include <Eigen/Core>
 

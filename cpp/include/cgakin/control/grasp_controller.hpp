@@ -20,7 +20,7 @@
 //      and flagged as a `reconfiguration`.
 // Printed (171) T = 1 + 1/2 Delta d l_t einf multiplies by the line l_t (a bivector)
 // and has the sign that moves by -Delta d: the translator by the direction u of l_T
-// is used (docs/errata/manipulation.md).
+// is used (docs/paper-errata.md).
 //
 // Gains (the paper gives none).  rotation_gain = translation_gain = 0.5: with exact
 // kinematics the error halves each step, monotonically (no overshoot for a gain <= 1),
@@ -35,6 +35,9 @@
 // Steps shortened for reach or for max_joint_step add to it; the tests bound the whole
 // loop by 60 steps (grasp targets in front of the arm, random starts).
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
 
 #include <Eigen/Core>
 #include <array>

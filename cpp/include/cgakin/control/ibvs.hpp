@@ -16,6 +16,9 @@
 // Pixels are those of the distortion-free camera (undistorted).
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
+
 #include <array>
 #include <limits>
 

@@ -11,7 +11,7 @@
 // normalized points (X ^ Y) . e_inf = X (Y . e_inf) - Y (X . e_inf) = Y - X):
 // with V = -k e that drives the head away from the target.  The error used is
 // e = e_inf . (x'_p ^ x_t) = x'_p - x_t (its Euclidean part), see
-// docs/errata/control.md, (132).
+// docs/paper-errata.md, (132).
 //
 // U = J^-1 V by Cramer's rule in wedges (137): u_i = (j1 ^ .. V .. ^ j3) / (j1 ^ j2 ^ j3).
 // The 2-DOF head (no depth joint: q = (pan, tilt)) uses the pseudo-inverse
@@ -42,6 +42,9 @@
 // `no_target`.  step() is a pure function of (state, measurement, dt): const,
 // allocation-free, thread-safe.
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
 
 #include <array>
 #include <cmath>

@@ -23,6 +23,9 @@
 //        the columns j_i (134-136) computed by fixation_jacobian().
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
+
 #include <Eigen/Core>
 
 #include "cgakin/ik/pan_tilt.hpp"

@@ -17,7 +17,7 @@
 // into a joint limit and force an unwinding later).  TaskPath::joint_step shows the
 // reconfigurations that remain.
 //
-// Departures from the printed equations (docs/errata/manipulation.md):
+// Departures from the printed equations (docs/paper-errata.md):
 //   (8.2) T1 = 1 + gamma e2 einf moves by -2 gamma e2, T2 = 1 + d3 e2 einf by -2 d3 e2:
 //         the 1/2 is missing and the sign flipped.  Used: translator(gamma e2), translator(d3 e2).
 //   (8.2) T_L = 1 - Delta_L l einf multiplies by the line l, not its direction: it is not
@@ -26,6 +26,9 @@
 //         Used: the dilator about the sphere's own centre (versors.hpp dilator(c, factor)).
 //   (119)-(120) the E belongs inside the exponential (as in versors.hpp).
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
 
 #include <Eigen/Core>
 #include <array>

@@ -6,7 +6,7 @@
 // (104).  Its lines are L_x = pi1 ^ pi3 and L_y = pi2 ^ pi3 (109-110).
 //
 // Image velocity of a point X moving with Xdot past a fixed camera, (106)-(107)
-// and (108)/(111) with the sign corrected (docs/errata/control.md, (108)):
+// and (108)/(111) with the sign corrected (docs/paper-errata.md, (108)):
 //   sdot_x = kappa (m3 mdot1 - m1 mdot3) = -kappa (X . L_x) . Xdot
 //          =  kappa (X . (pi3 ^ pi1)) . Xdot,       kappa = 1 / m3^2,
 // because X . (pi1 ^ pi3) = (X . pi1) pi3 - (X . pi3) pi1 = m1 pi3 - m3 pi1.
@@ -21,7 +21,7 @@
 // with L'_x the camera's line at the current configuration.  The printed (113)
 // is the eye-in-hand form: the camera moving with qdot sees the fixed point as a
 // point moving with -qdot past a fixed camera, which cancels the sign of (108).
-// Same for the y row with L_y.  (docs/errata/control.md, (113).)
+// Same for the y row with L_y.  (docs/paper-errata.md, (113).)
 //
 // The fast kernels evaluate these contractions in Euclidean coordinates: with
 // pi_i = n_i - w_i einf (no e0 part), X . L_x = m1 pi3 - m3 pi1 has no e0 part,
@@ -33,6 +33,9 @@
 // The camera is the paper's linear camera: distortion is ignored (use
 // undistorted pixels with a distorting lens).
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
 
 #include <array>
 #include <cstddef>

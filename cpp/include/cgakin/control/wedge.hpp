@@ -16,6 +16,9 @@
 //   a | (a ^ b) = (a . a) b - (a . b) a                              (145-146)
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(6, control);
+
 #include <Eigen/Core>
 
 namespace cgakin {
@@ -65,7 +68,7 @@ struct Bivector3 {
 }
 
 /// The Moore-Penrose pseudo-inverse of J = [j1 j2] applied to V in wedges
-/// (eq 148, with (147) corrected, docs/errata/control.md):
+/// (eq 148, with (147) corrected, docs/paper-errata.md):
 ///   U = (j1 ^ j2)^-1 . (V ^ j2, j1 ^ V)   i.e.
 ///   u1 = ((j1 ^ j2) . (V ^ j2)) / |j1 ^ j2|^2,  u2 = ((j1 ^ j2) . (j1 ^ V)) / |j1 ^ j2|^2.
 /// |j1 ^ j2| must be non-zero (the caller checks it).

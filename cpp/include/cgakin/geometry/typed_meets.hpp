@@ -12,12 +12,15 @@
 //                                     centred in pi, in pi's own 2-D coordinates
 // and each is tested against meet()/decompose() of the geometry layer
 // (tests/cpp/test_geometry_typed_meets.cpp).  Inline on purpose: the IK calls
-// them a few times per solve (about 20 ns each through a call was measurable).
+// them a few times per solve, and a call each showed in bench_ik.
 //
 // Real / tangent / empty follow the sign of the squared half chord h^2 of the
 // pair, with an absolute tolerance `h2_tol` in squared length units given by
 // the caller (a tangent within it is reported as one point, h = 0).
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(2, geometry);
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -60,8 +60,11 @@
 // verdicts), arm5_wrist.cpp (steps 2-5 from a wrist point), arm5_targets.cpp (pose,
 // tool-line and position entry points), arm5_plane*.cpp (position + gripper plane,
 // 96-101), arm5_entities.cpp (the entities with the generic algebra); tolerances in
-// cgakin/ik/tolerances.hpp; departures from printed equations in docs/errata/ik.md.
+// cgakin/ik/tolerances.hpp; departures from printed equations in docs/paper-errata.md.
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(4, ik);
 
 #include <Eigen/Core>
 #include <array>
@@ -227,7 +230,7 @@ class Arm5 {
   /// The 5-DOF case (96-101): position p_t and gripper plane pi_t (normal n), the tool
   /// direction l_t in pi_t left free.  p2 runs over z_t = S_t ^ pi_t (97); a branch
   /// solves the target where its wrist axis lies in pi_t (the paper's condition that
-  /// l_2 meets j_z, 98).  Departure from the printed construction (docs/errata/ik.md):
+  /// l_2 meets j_z, 98).  Departure from the printed construction (docs/paper-errata.md):
   /// the paper's pi_j (99-101) picks the points of z_t nearest and farthest from l_y,
   /// which is exact only when n lies in the arm plane; here the condition itself is
   /// solved, completely:

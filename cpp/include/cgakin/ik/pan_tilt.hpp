@@ -22,6 +22,9 @@
 // points of P_p2 = S_1 ^ pi_1 ^ S_2 (116), the tangent points from p_t.
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(4, ik);
+
 #include <Eigen/Core>
 #include <array>
 #include <cmath>

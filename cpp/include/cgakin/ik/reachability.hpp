@@ -14,6 +14,9 @@
 //                       representative theta_1 = 0 (never a sample of the family).
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(4, ik);
+
 namespace cgakin {
 
 /// The reachability verdict of section 8.1 (plus the base-axis singularity).

@@ -6,6 +6,9 @@
 // dimensionless residuals (sines of angles, normalized conditions).
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(4, ik);
+
 namespace cgakin::ik_tol {
 
 // ---------------------------------------------------------------- inputs

@@ -1,13 +1,19 @@
 // Angles for the closed-form IK hot paths: a fast atan2, its branch-free batch
 // form, and wrapping to (-pi, pi].  The numeric module sits below the ik layer
-// and uses only the standard library (docs/design.md section 1).
+// and uses only the standard library and the shared constants (docs/design.md
+// section 1).
 #pragma once
+
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(0, numeric);
 
 #include <cmath>
 
+#include "cgakin/algebra/constants.hpp"
+
 namespace cgakin::numeric {
 
-inline constexpr double pi = 3.14159265358979323846;
+using ::cgakin::pi;  // the one pi of the library (cgakin/algebra/constants.hpp)
 inline constexpr double two_pi = 2.0 * pi;
 
 namespace detail {

@@ -25,6 +25,9 @@
 // candidate, or inside a leaf window.
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(0, numeric);
+
 #include <array>
 
 namespace cgakin::numeric {

@@ -2,6 +2,9 @@
 // tests/python/test_codegen.py regenerates this file and fails on any change.
 #pragma once
 
+#include "cgakin/algebra/layer.hpp"
+CGAKIN_LAYER(1, algebra);
+
 #ifndef CGAKIN_RESTRICT
 #  if defined(__GNUC__) || defined(__clang__)
 #    define CGAKIN_RESTRICT __restrict__
