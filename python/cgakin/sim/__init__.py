@@ -7,6 +7,9 @@
 * target paths :class:`StaticPoint`, :class:`Circle`, :class:`FigureEight`.
 * :class:`ClosedLoop` -- render, track, triangulate, control, move
   (:mod:`cgakin.sim.loop`), recording a :class:`History`;
+* :class:`GraspSim` -- the arm, its gripper markers and a box seen by the head on
+  the StereoRenderer; :class:`GraspLoop` -- the grasp loop of section 10 on images
+  (:mod:`cgakin.sim.grasp_loop`);
   :mod:`cgakin.sim.scenarios` -- the scenarios and the numbers of a run.
 """
 from . import scenarios
@@ -14,6 +17,8 @@ from .base import Simulator
 from .loop import TRACKER_LEVEL, TRACKER_PAPER, ClosedLoop, History, Measurement
 from .paths import Circle, FigureEight, StaticPoint, TargetPath
 from .renderer_sim import RendererSim
+from .grasp_sim import GraspSim  # noqa: E402  (after RendererSim, its base)
+from .grasp_loop import GraspLoop, GraspLoopStep  # noqa: E402
 
 __all__ = ["Simulator", "RendererSim", "TargetPath", "StaticPoint", "Circle", "FigureEight", "ClosedLoop", "History",
-           "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "scenarios"]
+           "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "scenarios", "GraspSim", "GraspLoop", "GraspLoopStep"]

@@ -74,6 +74,11 @@ class SceneConfig:
     tessellation: tuple = (24, 12)  # slices, stacks of rendered spheres, capsules, cylinders
     head_actuation: mjcf.Actuation = mjcf.HEAD_ACTUATION
     arm_actuation: mjcf.Actuation = mjcf.ARM_ACTUATION
+    # bright marker balls on the gripper for the grasp loop: (k,3) centres in the tool frame
+    # of Arm5.fk (cgakin.sim.grasp_sim.MARKERS_IN_TOOL), or None (the pan-tilt scenes: the
+    # ball must stay the brightest thing in the images)
+    gripper_markers: Optional[np.ndarray] = None
+    marker_radius: float = 0.006
 
 
 @dataclass
@@ -173,9 +178,12 @@ def build_xml(cfg: SceneConfig):
     head_info.cameras = mjcf.head_cameras(head_tool, cfg.camera, cfg.baseline, "head_")
     arm_info = None
     if cfg.arm is not None:
-        arm_info = mjcf.add_chain(world, actuators, cfg.arm.chain(), "arm_", cfg.world_from_arm,
-                                  mjcf.arm5_link_geoms(cfg.arm), mjcf.arm5_tool_geoms(cfg.arm),
-                                  cfg.arm_actuation, tool_name="gripper")[1]
+        arm_tool, arm_info = mjcf.add_chain(world, actuators, cfg.arm.chain(), "arm_", cfg.world_from_arm,
+                                            mjcf.arm5_link_geoms(cfg.arm), mjcf.arm5_tool_geoms(cfg.arm),
+                                            cfg.arm_actuation, tool_name="gripper")
+        for k, c in enumerate(() if cfg.gripper_markers is None else np.asarray(cfg.gripper_markers, float)):
+            element(arm_tool, "geom", name=f"marker{k}", type="sphere", pos=c, size=[cfg.marker_radius],
+                material="target", contype="0", conaffinity="0")
         T = check_pose(cfg.world_from_arm, "world_from_arm")
         bx, by, bz = cfg.box_in_arm
         local = np.array([bx, cfg.box_half if by is None else by, bz])
