@@ -19,6 +19,7 @@ from .paths import Circle, FigureEight, StaticPoint, TargetPath
 from .renderer_sim import RendererSim
 from .grasp_sim import GraspSim  # noqa: E402  (after RendererSim, its base)
 from .grasp_loop import GraspLoop, GraspLoopStep  # noqa: E402
+from .task_scene import Observation, TaskScene  # noqa: E402
 
 __all__ = ["Simulator", "RendererSim", "TargetPath", "StaticPoint", "Circle", "FigureEight", "ClosedLoop", "History",
-           "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "scenarios", "GraspSim", "GraspLoop", "GraspLoopStep"]
+           "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "scenarios", "GraspSim", "GraspLoop", "GraspLoopStep", "TaskScene", "Observation"]

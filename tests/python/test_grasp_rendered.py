@@ -1,0 +1,154 @@
+"""The grasp loop of section 10 on images rendered by the StereoRenderer (issue 11).
+
+Truths: the simulator's ground truth -- the box's true corners (so the true grasping
+circle, built by numpy: the circumcentre of the base corners, lifted halfway to the top
+along the base normal) and the true gripper pose (Arm5.fk at the simulator's joints) --
+against the loop, which sees only the images.  The markers' rendered centroids against
+the projections of the Arm5.fk-carried markers.
+
+Bounds: from 6 random starts (fixed seeds) the loop converges (two consecutive steps
+with the measured circles within 1.5 mm and 0.02 rad) within 30 steps; the TRUE errors
+then are <= 4 mm (centre distance) and <= 0.04 rad (axis angle: the three base corners
+are 5 cm apart, a 0.1 mm triangulation error tilts their plane by ~0.01 rad, and the
+silhouette corners' sub-pixel bias adds a few hundredths), and never diverge: the true
+distance never rises more than 5 mm above its start and ends below 5 % of it.
+"""
+import numpy as np
+import pytest
+
+from cgakin import vision
+from cgakin.control import StereoHead
+from cgakin.sim import GraspLoop, GraspSim
+from cgakin.sim.grasp_loop import grasp_corner_indices, marker_centroids, measure
+from cgakin.sim.grasp_sim import MARKERS_IN_TOOL, box_corners, yaw_pose
+
+Q_HEAD = [-0.19, 0.37]
+Q_START = np.array([0.3, 0.6, 1.2, 0.0, 0.8])
+MAX_STEPS = 30
+TOL_TRUE_DISTANCE, TOL_TRUE_ANGLE = 4e-3, 0.04
+
+
+def make_sim():
+    return GraspSim(StereoHead())  # 640 x 480, f = 600 px
+
+
+def make_loop(sim, prior_error=(0.003, -0.002, 0.03)):
+    dx, dz, dyaw = prior_error  # a coarse object model, not the truth
+    return GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, sim.box_pose @ yaw_pose((dx, 0, dz), dyaw))
+
+
+def true_grasping_circle(C, idx):
+    """Centre and axis by numpy: circumcentre of x1..x3, normal towards the base, lifted by h/2."""
+    x1, x2, x3, x4 = C[idx]
+    a, b = x2 - x1, x3 - x1
+    n = np.cross(a, b)
+    n /= np.linalg.norm(n)
+    M = np.array([a, b, n])
+    cc = x1 + np.linalg.solve(M, [a @ a / 2, b @ b / 2, 0.0])
+    h = (x4 - x1) @ n
+    n_axis = -np.sign(h) * n  # from the top corner towards the base
+    return cc + 0.5 * h * n, n_axis
+
+
+def test_markers_move_with_arm5_fk():
+    sim = make_sim()
+    rng = np.random.default_rng(1)
+    worst = 0.0
+    for _ in range(4):
+        q = Q_START + rng.uniform(-0.3, 0.3, 5)
+        sim.reset(q_head=Q_HEAD, q_arm=q)
+        G = sim.world_from_arm @ sim.arm.fk(q)  # independent: the arm's FK, not the sim's markers()
+        M = MARKERS_IN_TOOL @ G[:3, :3].T + G[:3, 3]
+        left, right = sim.render()
+        for img, cam in ((left, sim.rig().left), (right, sim.rig().right)):
+            p = cam.project(M)
+            uv, ok = marker_centroids(img, p, 5.0, 200.0)
+            assert ok.all()
+            worst = max(worst, np.linalg.norm(uv - p, axis=1).max())
+    assert worst < 0.5  # a shaded ball: its weighted centroid sits up to ~0.4 px off its centre's projection
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_grasp_loop_converges_on_rendered_images(seed):
+    sim = make_sim()
+    rng = np.random.default_rng(seed)
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START + rng.uniform(-0.25, 0.25, 5))
+    loop = make_loop(sim)
+    steps = loop.run(MAX_STEPS)
+    assert steps[-1].status == "converged", [s.status for s in steps]
+    assert len(steps) <= MAX_STEPS
+    assert all(s.status in ("moving", "converged") for s in steps)
+    tr = sim.truth()
+    T = np.linalg.inv(sim.world_from_arm)
+    C = tr["box_corners"] @ T[:3, :3].T + T[:3, 3]
+    c, n = true_grasping_circle(C, loop._corner_idx)
+    G = sim.arm.fk(sim.q_arm)
+    assert np.linalg.norm(G[:3, 3] - c) <= TOL_TRUE_DISTANCE
+    assert np.arccos(np.clip(G[:3, 2] @ n, -1, 1)) <= TOL_TRUE_ANGLE
+    d = np.array([s.true_distance for s in steps])
+    assert d.max() <= d[0] + 5e-3 and d[-1] <= 0.05 * d[0]
+
+
+def test_corner_indices_are_x1_x2_x3_on_the_base_and_x4_above_x2():
+    T = yaw_pose((0.1, 0.025, 0.8), 0.6)
+    C = box_corners(T, 0.025)
+    idx = grasp_corner_indices(T, 0.025, np.array([0.05, 0.35, 0.0]))
+    x1, x2, x3, x4 = C[idx]
+    np.testing.assert_allclose([x1[1], x2[1], x3[1], x4[1]], [0, 0, 0, 0.05], atol=1e-15)
+    np.testing.assert_allclose([np.linalg.norm(x2 - x1), np.linalg.norm(x3 - x1)], [0.05, 0.05], atol=1e-15)
+    np.testing.assert_allclose(x4 - x2, [0, 0.05, 0], atol=1e-15)
+    base = C[[i for i in range(8) if C[i][1] < 0.01]]
+    assert np.linalg.norm(x1 - [0.05, 0.35, 0.0]) == pytest.approx(np.linalg.norm(base - [0.05, 0.35, 0], axis=1).min())
+
+
+class _OneEyeBlind:
+    """The simulator with the right image replaced by a flat grey one (an occluded camera)."""
+
+    def __init__(self, sim):
+        self.sim = sim
+
+    def __getattr__(self, name):
+        return getattr(self.sim, name)
+
+    def render(self):
+        left, right = self.sim.render()
+        return left, np.full_like(right, 150)
+
+
+def test_corners_not_found_in_one_image_is_a_verdict():
+    sim = make_sim()
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START)
+    loop = make_loop(_OneEyeBlind(sim))
+    step = loop.iterate()
+    assert step.status == "lost"
+    missing = step.measurement.missing
+    assert {("x1", "right"), ("x2", "right"), ("x3", "right"), ("x4", "right")} <= set(missing)
+    assert not any(img == "left" for _, img in missing)
+    np.testing.assert_array_equal(sim.q_arm, Q_START)  # the arm is held
+    steps = loop.run(5)
+    assert len(steps) == 1 and steps[0].status == "lost"
+    # the measurement alone: same verdict, NaN points rather than a guess
+    rig = sim.rig()
+    left, right = sim.render()
+    idx = grasp_corner_indices(sim.box_pose, sim.box_half, rig.left.center)
+    G = sim.world_from_arm @ sim.arm.fk(Q_START)
+    m = measure(left, np.zeros_like(right), rig, np.linalg.inv(sim.world_from_arm), sim.box_pose, sim.box_half, idx,
+                MARKERS_IN_TOOL @ G[:3, :3].T + G[:3, 3])
+    assert m.status == "lost" and not m.corners_found and np.all(np.isnan(m.x))
+    assert ("marker0", "right") in m.missing
+
+
+def test_detected_corners_are_the_true_corners():
+    """Each of x1..x4 found within 1 px of the projection of the true corner (both images): the
+    Harris response of a convex silhouette corner peaks 0.6-0.9 px inside it (measured here)."""
+    sim = make_sim()
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START)
+    rig = sim.rig()
+    left, right = sim.render()
+    idx = grasp_corner_indices(sim.box_pose, sim.box_half, rig.left.center)
+    X = box_corners(sim.truth()["box"], sim.box_half)[idx]
+    for img, cam in ((left, rig.left), (right, rig.right)):
+        det = vision.detect_corners(img, max_corners=300, quality=0.01, min_distance=3)
+        p = cam.project(X)
+        d = np.linalg.norm(det[None] - p[:, None], axis=2).min(axis=1)
+        assert d.max() < 1.0, d
