@@ -7,7 +7,8 @@ and a JSON file of its measured numbers into DIR and prints DIR.
 Experiments register themselves with :func:`experiment`; each is a module
 with ``add_arguments(parser)`` and ``run(args, sim_factory) -> dict``, where
 ``sim_factory(head, rate_limit=None, seed=0)`` builds the chosen backend.
-Today: ``pantilt`` (section 9.5-9.6, Figs. 24-26).  The simulator is chosen
+Today: ``pantilt`` (section 9.5-9.6, Figs. 24-26), ``touch``, ``weld``, ``sphere``
+(section 8, Figs. 16, 18, 21) and ``grasp`` (section 10, Figs. 30-31).  The simulator is chosen
 by ``--sim``: ``renderer`` (:class:`cgakin.sim.RendererSim`); ``mujoco``
 is reserved for the MuJoCo backend (``cgakin.sim_mujoco``).
 """
@@ -29,6 +30,10 @@ def experiment(name: str, module: str) -> None:
 
 
 experiment("pantilt", "cgakin.experiments.pantilt")
+experiment("touch", "cgakin.experiments.touch")
+experiment("weld", "cgakin.experiments.weld")
+experiment("sphere", "cgakin.experiments.sphere")
+experiment("grasp", "cgakin.experiments.grasp")
 
 
 def make_simulator(kind: str, head, *, rate_limit=None, seed: int = 0):

@@ -170,7 +170,8 @@ class GraspLoopStep:
     q: np.ndarray
     z_t: object = None
     z_h: object = None
-    object_held: bool = False  # the corners were not all found: the last full measurement was used
+    object_held: bool = False  # corners hidden or crowded by the gripper: the object's estimate was used
+    left: np.ndarray = None  # the left image, when the loop keeps them (keep_images)
 
 
 @dataclass
@@ -180,10 +181,12 @@ class GraspLoop:
 
     world_from_arm (4,4) the arm's base in the head frame; box_half (m) and box_prior (4,4)
     the object model; rho (m) the circles' radius; dt (s) the control period; the
-    controller's gains in ``gains`` (defaults: :attr:`DEFAULT_GAINS`).  hold_object: when the
-    gripper hides a corner of the (still) object, use the object's last full measurement
-    (``object_held``); before any full measurement, and whenever a marker is not found, the
-    step is "lost" and the arm is held."""
+    controller's gains in ``gains`` (defaults: :attr:`DEFAULT_GAINS`).  hold_object: the
+    object is still, so its estimate is the mean of its clean measurements (all four corners
+    found, no gripper marker within clear_px of a corner in either image); a step whose
+    corners are hidden or crowded by the gripper uses that mean (``object_held``).  Before
+    any clean measurement, and whenever a marker is not found, the step is "lost" and the
+    arm is held."""
 
     sim: object
     arm: object
@@ -195,6 +198,8 @@ class GraspLoop:
     gate_px: float = 6.0
     gains: dict = field(default_factory=dict)
     hold_object: bool = True
+    keep_images: bool = False
+    clear_px: float = 15.0
 
     #: vision-level tolerances: 1.5 mm and 0.02 rad on the measured circles (the tests bound
     #: the truth separately); gains 0.5 as the geometric loop, the step capped at 4 cm
@@ -206,6 +211,17 @@ class GraspLoop:
         self.controller = mp.GraspController(self.arm, **g)
         self.T_arm_head = np.linalg.inv(np.asarray(self.world_from_arm, float))
         self._corner_idx = None
+        self._x_sum, self._x_n = None, 0
+
+    def _clear_of_gripper(self, rig, marker_pred):
+        """No marker predicted within clear_px of a corner's prior projection (both images):
+        a corner next to the gripper may be hidden or pulled by it."""
+        Xc = box_corners(self.box_prior, self.box_half)[self._corner_idx]
+        for cam in (rig.left, rig.right):
+            d = np.linalg.norm(cam.project(Xc)[:, None] - cam.project(marker_pred)[None], axis=2)
+            if d.min() < self.clear_px:
+                return False
+        return True
 
     def _truth_errors(self, tr):
         """Centre distance and axis angle of the true gripper circle against the true grasping
@@ -230,13 +246,18 @@ class GraspLoop:
                        marker_pred, gate_px=self.gate_px)
         td, ta = self._truth_errors(sim.truth())
         x, held = meas.x, False
-        if meas.corners_found:
-            self._x_last = x
-        elif self.hold_object and getattr(self, "_x_last", None) is not None:
-            x, held = self._x_last, True  # the object is still: keep its last measurement
+        clean = meas.corners_found and self._clear_of_gripper(rig, marker_pred)
+        if clean:  # the object is still: average its clean measurements
+            self._x_sum = x + (self._x_sum if self._x_n else 0.0)
+            self._x_n += 1
+        if self.hold_object and self._x_n:
+            x, held = self._x_sum / self._x_n, not clean
+        elif not clean:
+            x = np.full((4, 3), np.nan)
         if not meas.markers_found or not np.all(np.isfinite(x)):
             sim.step(np.zeros(2), self.dt, arm_rates=np.zeros(5))
-            return GraspLoopStep("lost", meas, None, np.nan, np.nan, td, ta, q, object_held=held)
+            return GraspLoopStep("lost", meas, None, np.nan, np.nan, td, ta, q, object_held=held,
+                                 left=left if self.keep_images else None)
         z_t = mp.grasping_circle(x).z_t
         G = meas.gripper
         p, x, y = G[:3, 3], G[:3, 0], G[:3, 1]
@@ -246,7 +267,8 @@ class GraspLoop:
         if s.status == "moving":
             rates = (s.q - q) / self.dt  # reach the new joints in one period
         sim.step(np.zeros(2), self.dt, arm_rates=rates)
-        return GraspLoopStep(s.status, meas, s, s.error.distance, s.error.angle, td, ta, q, z_t, z_h, held)
+        return GraspLoopStep(s.status, meas, s, s.error.distance, s.error.angle, td, ta, q, z_t, z_h, held,
+                             left if self.keep_images else None)
 
     def run(self, max_steps=40, settle=2) -> list:
         """Iterate until `settle` consecutive "converged" steps, an "unreachable" or "lost"
