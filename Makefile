@@ -74,6 +74,8 @@ demo: build install data
 	$(VPY) -m cgakin.experiments pantilt
 	MUJOCO_GL=egl $(VPY) -m cgakin.experiments pantilt --sim mujoco --dt 0.02 --scenarios static,circle,figure8_noisy \
 	  --out build/experiments/pantilt_mujoco
+	for e in touch weld sphere grasp; do $(VPY) -m cgakin.experiments $$e; done
+	MUJOCO_GL=egl $(VPY) -m cgakin.experiments grasp --sim mujoco --out build/experiments/grasp_mujoco
 
 bench: build install data
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2

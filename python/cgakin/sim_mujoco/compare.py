@@ -5,7 +5,11 @@ law, ``PanTiltController``) on the scenarios of :mod:`cgakin.sim.scenarios` with
 the same head, gain, rate bound and control period, once on the project's
 renderer (:class:`cgakin.sim.RendererSim`) and once on MuJoCo
 (:class:`MujocoSim`: its images, its servo dynamics), and prints a Markdown table:
-steps to fixate within 1 px, final and RMS pixel errors, peak joint rates.
+steps to fixate within 1 px, final and RMS pixel errors, peak joint rates.  ``--loop
+grasp`` (or ``both``) runs the grasp loop of :class:`cgakin.sim.GraspLoop` from the same
+random arm starts on both backends (:class:`cgakin.sim.GraspSim`, and
+:func:`cgakin.sim_mujoco.grasp.grasp_sim`) and prints steps to converge and the final
+measured and true errors.
 """
 from __future__ import annotations
 
@@ -49,13 +53,48 @@ def run(scenarios, scale=0.5, gain=8.0, max_rate=2.0, dt=0.02, starts=((0.0, 0.0
     return rows
 
 
+def run_grasp(starts=5, seed=0, max_steps=30, dt=0.1):
+    """Rows (backend, summary dicts per start) of the grasp loop on both backends."""
+    from ..experiments.grasp import run_starts, summary
+
+    rows = []
+    for backend in ("renderer", "mujoco"):
+        runs, sim, _ = run_starts(backend, starts, max_steps, dt, seed, keep_first=False)
+        rows.append((backend, [summary(q0, st, sec) for q0, st, sec, _ in runs]))
+        if hasattr(sim, "close"):
+            sim.close()
+    return rows
+
+
+def print_grasp(rows, dt):
+    print(f"grasp loop: 640x480, dt {dt} s, converged = measured circles within 1.5 mm and 0.02 rad twice\n")
+    print("| backend | starts converged | steps to converge (median, max) | final true distance (mm, max) "
+          "| final true angle (rad, max) | final measured distance (mm, max) | time per step (s) |")
+    print("|---|---|---|---|---|---|---|")
+    for backend, ss in rows:
+        conv = [s for s in ss if s["status"] == "converged"]
+        n = [s["steps_to_converge"] for s in conv]
+        print(f"| {backend} | {len(conv)}/{len(ss)} | {np.median(n) if n else '-'}, {max(n) if n else '-'} "
+              f"| {max(s['final_true_distance_m'] for s in ss) * 1e3:.2f} "
+              f"| {max(s['final_true_angle_rad'] for s in ss):.3f} "
+              f"| {max(s['final_distance_m'] for s in ss) * 1e3:.2f} "
+              f"| {np.mean([s['seconds_per_step'] for s in ss]):.2f} |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", default="static,circle,figure8")
     ap.add_argument("--scale", type=float, default=0.5, help="image size relative to 640x480 (default 0.5)")
     ap.add_argument("--dt", type=float, default=0.02, help="control period, s (default 0.02: 50 Hz)")
     ap.add_argument("--gain", type=float, default=8.0)
+    ap.add_argument("--loop", choices=("pantilt", "grasp", "both"), default="pantilt")
+    ap.add_argument("--starts", type=int, default=5, help="grasp: random arm starts (default 5)")
     args = ap.parse_args(argv)
+    if args.loop in ("grasp", "both"):
+        print_grasp(run_grasp(args.starts), 0.1)
+        if args.loop == "grasp":
+            return
+        print()
     starts = ((0.0, 0.0), (0.25, 0.12), (-0.2, -0.15))
     rows = run(args.scenarios.split(","), scale=args.scale, gain=args.gain, dt=args.dt, starts=starts)
     print(f"gain {args.gain} 1/s, dt {args.dt} s, images {int(640 * args.scale)}x{int(480 * args.scale)}\n")
