@@ -152,3 +152,19 @@ def test_detected_corners_are_the_true_corners():
         p = cam.project(X)
         d = np.linalg.norm(det[None] - p[:, None], axis=2).min(axis=1)
         assert d.max() < 1.0, d
+
+
+def test_grasp_experiment_writes_figures_and_numbers(tmp_path):
+    import json
+
+    from cgakin.experiments.__main__ import main
+
+    out = tmp_path / "grasp"
+    assert main(["grasp", "--out", str(out), "--starts", "1"]) == 0
+    for f in ("grasp_3d.png", "grasp_errors.png", "grasp_frames.png"):
+        assert (out / f).stat().st_size > 10_000
+    r = json.loads((out / "results.json").read_text())
+    run = r["runs"][0]
+    assert run["status"] == "converged" and run["steps"] <= MAX_STEPS
+    assert run["final_true_distance_m"] <= TOL_TRUE_DISTANCE and run["final_true_angle_rad"] <= TOL_TRUE_ANGLE
+    assert main(["grasp", "--out", str(out), "--starts", "0"]) == 2

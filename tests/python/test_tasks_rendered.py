@@ -119,3 +119,22 @@ def test_a_point_not_found_in_one_image_is_reported():
     assert obs.found.tolist() == [True, False]
     assert obs.missing == [(1, "right")]
     assert np.all(np.isnan(obs.points[1])) and np.all(np.isfinite(obs.points[0]))
+
+
+@pytest.mark.parametrize("name", ["touch", "weld", "sphere"])
+def test_task_experiments_write_figures_and_numbers(tmp_path, name):
+    import json
+
+    from cgakin.experiments.__main__ import main
+
+    out = tmp_path / name
+    assert main([name, "--out", str(out)]) == 0
+    assert (out / f"{name}.png").stat().st_size > 10_000
+    r = json.loads((out / "results.json").read_text())
+    assert r["experiment"] == name and r["path"]["reachable"] == r["path"]["waypoints"]
+    assert r["path"]["fk_error_max_m"] <= 1e-9
+    bound = {"touch": "final_tool_error_vs_truth_m", "weld": "path_distance_from_true_line_max_m",
+             "sphere": "path_distance_error_vs_true_sphere_max_m"}[name]
+    assert r[bound] <= 2e-3
+    # the task points are rendered by our renderer only: a clear refusal, not a crash
+    assert main([name, "--out", str(out), "--sim", "mujoco"]) == 2
