@@ -15,7 +15,6 @@ import math
 
 import numpy as np
 
-
 from ..sim.grasp_loop import GraspLoop
 from ..sim.grasp_sim import MARKERS_IN_TOOL, yaw_pose
 from .backend import MujocoSim
