@@ -24,6 +24,13 @@ The contract every backend keeps:
   ``uv_left``, ``uv_right`` (2,) its true projections (NaN when behind a
   camera), ``visible`` (2,) bool (in front of and inside each image), plus
   ``q_head`` and ``t``.
+
+Backends with the arm (:class:`cgakin.sim.GraspSim`, ``cgakin.sim_mujoco.MujocoSim``)
+add, keeping the calls above unchanged: ``reset(q_head=None, t=0.0, *, q_arm=None)``;
+``q_arm`` (5,) rad; ``step(head_rates, dt, *, arm_rates=None)`` (the arm's joint rates
+(5,), rad/s, bounded by the backend's joints); and in ``truth()``: ``q_arm``, ``gripper``
+(4,4) the gripper frame of ``Arm5.fk``, ``box`` (4,4) and ``box_corners`` (8,3), all in
+the head frame.  :class:`cgakin.sim.GraspLoop` uses only these.
 """
 from __future__ import annotations
 
