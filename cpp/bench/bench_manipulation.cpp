@@ -108,7 +108,8 @@ BENCHMARK(BM_WeldPath21);
 // The scene of cgakin.sim.GraspSim: the head at (pan, tilt) = (-0.19, 0.37) watching a dark
 // box (half size 25 mm, turned 0.6 rad) and the gripper's three marker balls, 640 x 480,
 // rendered ONCE; each iteration does what the loop does with a frame: Shi-Tomasi corners in
-// both images, the detected corner nearest each prior corner's projection, the markers'
+// both images (in the window 20 px about the prior corners' projections), the detected
+// corner nearest each prior corner's projection, the markers'
 // windowed centroids about their predicted pixels, triangulation of the 7 points, the
 // gripper pose by Kabsch, the grasping and gripper circles, the error motor, the control
 // step and Arm5's IK.
@@ -178,6 +179,18 @@ GraspImages make_grasp_images() {
   return g;
 }
 
+// The bounding box of k predicted pixels grown by margin px, inside the image (as
+// cgakin.sim.grasp_loop.measure: the corners are searched near the prior only).
+cv::Rect corner_window(const double* pred, int k, double margin, cv::Size size) {
+  double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
+  for (int i = 0; i < k; ++i) {
+    u0 = std::min(u0, pred[2 * i]), u1 = std::max(u1, pred[2 * i]);
+    v0 = std::min(v0, pred[2 * i + 1]), v1 = std::max(v1, pred[2 * i + 1]);
+  }
+  const cv::Rect r(cv::Point(int(u0 - margin), int(v0 - margin)), cv::Point(int(u1 + margin) + 1, int(v1 + margin) + 1));
+  return r & cv::Rect(cv::Point(0, 0), size);
+}
+
 // The detected corner nearest each predicted pixel (no gate: the bench scene has them all).
 void nearest_corners(const std::vector<cv::Point2d>& det, const double* pred, int k, double* uv) {
   for (int i = 0; i < k; ++i) {
@@ -214,12 +227,15 @@ void BM_GraspLoopIteration_Images640(benchmark::State& st) {
   TriangulationStatus status[7];
   double fails = 0;
   for (auto _ : st) {
-    const std::vector<cv::Point2d> dl = detect_corners(g.left, co), dr = detect_corners(g.right, co);
-    g.rig.left().project(g.corners[0].data(), 1, prior);  // the prior's corners, one by one (V is not packed)
-    for (int i = 1; i < 4; ++i) g.rig.left().project(g.corners[i].data(), 1, prior + 2 * i);
-    nearest_corners(dl, prior, 4, uvl);
-    for (int i = 0; i < 4; ++i) g.rig.right().project(g.corners[i].data(), 1, prior + 2 * i);
-    nearest_corners(dr, prior, 4, uvr);
+    for (int side = 0; side < 2; ++side) {  // corners in the window about the prior's projections
+      const Camera& cam = side == 0 ? g.rig.left() : g.rig.right();
+      for (int i = 0; i < 4; ++i) cam.project(g.corners[i].data(), 1, prior + 2 * i);  // V is not packed
+      const cv::Mat& img = side == 0 ? g.left : g.right;
+      const cv::Rect roi = corner_window(prior, 4, 20.0, img.size());
+      std::vector<cv::Point2d> det = detect_corners(img(roi), co);
+      for (cv::Point2d& p : det) p += cv::Point2d(roi.x, roi.y);
+      nearest_corners(det, prior, 4, side == 0 ? uvl : uvr);
+    }
     const Eigen::Matrix4d G = g.head_from_arm * arm_fk(g.arm, g.q);  // the encoders' prediction
     for (int side = 0; side < 2; ++side) {
       const Camera& cam = side == 0 ? g.rig.left() : g.rig.right();

@@ -131,17 +131,34 @@ def _triangulated(rig, uv, T, names, missing):
     return np.full_like(X, np.nan) if len(bad) else X
 
 
+def _corners_near(img, pred, roi_px, max_corners):
+    """Shi-Tomasi corners in the bounding box of the predicted pixels grown by roi_px (the
+    search window of a tracker: a twentieth of the image here), in image pixels."""
+    H, W = img.shape
+    p = pred[np.all(np.isfinite(pred), axis=1)]
+    if not len(p):
+        return np.zeros((0, 2))
+    u0, v0 = np.maximum(np.floor(p.min(0) - roi_px).astype(int), 0)
+    u1, v1 = np.minimum(np.ceil(p.max(0) + roi_px).astype(int) + 1, [W, H])
+    if u1 - u0 < 8 or v1 - v0 < 8:
+        return np.zeros((0, 2))
+    det = vision.detect_corners(np.ascontiguousarray(img[v0:v1, u0:u1]), max_corners=max_corners, quality=0.01,
+                                min_distance=3)
+    return np.asarray(det, float).reshape(-1, 2) + [u0, v0]
+
+
 def measure(left, right, rig, T_head_arm_inv, T_box_prior, half, corner_idx, marker_pred, *, gate_px=6.0,
-            window_px=5.0, level=200.0, max_corners=300) -> GraspMeasurement:
-    """Corners near the prior's projections and markers near the predicted ones (head frame,
-    (3,3)), in both images; triangulated and mapped to the arm's frame by T_head_arm_inv
-    (the arm's base from the head frame, (4,4))."""
+            window_px=5.0, level=200.0, max_corners=300, roi_px=20.0) -> GraspMeasurement:
+    """Corners near the prior's projections (searched within roi_px of them) and markers near
+    the predicted ones (head frame, (3,3)), in both images; triangulated and mapped to the
+    arm's frame by T_head_arm_inv (the arm's base from the head frame, (4,4))."""
     Xc = box_corners(T_box_prior, half)[corner_idx]
     names_m = tuple(f"marker{i}" for i in range(3))
     missing, uvc, uvm = [], [], []
     for name, img, cam in (("left", left, rig.left), ("right", right, rig.right)):
-        det = vision.detect_corners(img, max_corners=max_corners, quality=0.01, min_distance=3)
-        uv, ok = find_features(det, cam.project(Xc), gate_px)
+        pc = cam.project(Xc)
+        det = _corners_near(img, pc, roi_px, max_corners)
+        uv, ok = find_features(det, pc, gate_px)
         missing += [(GRASP_CORNERS[i], name) for i in np.flatnonzero(~ok)]
         um, okm = marker_centroids(img, cam.project(np.asarray(marker_pred, float)), window_px, level)
         missing += [(names_m[i], name) for i in np.flatnonzero(~okm)]
