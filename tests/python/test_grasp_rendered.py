@@ -6,7 +6,7 @@ along the base normal) and the true gripper pose (Arm5.fk at the simulator's joi
 against the loop, which sees only the images.  The markers' rendered centroids against
 the projections of the Arm5.fk-carried markers.
 
-Bounds: from 6 random starts (fixed seeds) the loop converges (two consecutive steps
+Bounds: from 6 random starts (fixed seeds; 2 more with every length in millimetres) the loop converges (two consecutive steps
 with the measured circles within 1.5 mm and 0.02 rad) within 30 steps; the TRUE errors
 then are <= 4 mm (centre distance) and <= 0.04 rad (axis angle: the three base corners
 are 5 cm apart, a 0.1 mm triangulation error tilts their plane by ~0.01 rad, and the
@@ -168,3 +168,27 @@ def test_grasp_experiment_writes_figures_and_numbers(tmp_path):
     assert run["status"] == "converged" and run["steps"] <= MAX_STEPS
     assert run["final_true_distance_m"] <= TOL_TRUE_DISTANCE and run["final_true_angle_rad"] <= TOL_TRUE_ANGLE
     assert main(["grasp", "--out", str(out), "--starts", "0"]) == 2
+
+
+@pytest.mark.parametrize("seed", range(2))
+def test_grasp_loop_converges_in_millimetres(seed):
+    """The same scene and loop with every length in mm (head, arm, box, markers, radius rho):
+    the same bounds, scaled."""
+    from cgakin import Arm5
+    from cgakin.ik import PanTilt
+
+    s = 1000.0
+    head = StereoHead(PanTilt(0.30 * s, 0.05 * s), 0.12 * s, StereoHead().camera)
+    sim = GraspSim(head, arm=Arm5(0.125 * s, 0.10 * s, 0.20 * s, 0.15 * s, 0.08 * s),
+                   world_from_arm=yaw_pose((-0.40 * s, 0.0, 0.90 * s)), box_half=0.025 * s,
+                   box_in_arm=(0.24 * s, -0.08 * s), marker_radius=0.006 * s, units=s)
+    rng = np.random.default_rng(seed)
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START + rng.uniform(-0.25, 0.25, 5))
+    prior = sim.box_pose @ yaw_pose((3.0, 0, -2.0), 0.03)
+    loop = GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, prior, rho=0.03 * s,
+                     markers_in_tool=sim.markers_in_tool)
+    steps = loop.run(MAX_STEPS)
+    assert steps[-1].status == "converged", [s_.status for s_ in steps]
+    assert steps[-1].true_distance <= TOL_TRUE_DISTANCE * s and steps[-1].true_angle <= TOL_TRUE_ANGLE
+    d = np.array([s_.true_distance for s_ in steps])
+    assert d.max() <= d[0] + 5e-3 * s and d[-1] <= 0.05 * d[0]

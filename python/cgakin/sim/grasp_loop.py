@@ -148,7 +148,7 @@ def _corners_near(img, pred, roi_px, max_corners):
 
 
 def measure(left, right, rig, T_head_arm_inv, T_box_prior, half, corner_idx, marker_pred, *, gate_px=6.0,
-            window_px=5.0, level=200.0, max_corners=300, roi_px=20.0) -> GraspMeasurement:
+            window_px=5.0, level=200.0, max_corners=300, roi_px=20.0, markers_in_tool=None) -> GraspMeasurement:
     """Corners near the prior's projections (searched within roi_px of them) and markers near
     the predicted ones (head frame, (3,3)), in both images; triangulated and mapped to the
     arm's frame by T_head_arm_inv (the arm's base from the head frame, (4,4))."""
@@ -166,7 +166,8 @@ def measure(left, right, rig, T_head_arm_inv, T_box_prior, half, corner_idx, mar
         uvm.append(um)
     x = _triangulated(rig, uvc, T_head_arm_inv, GRASP_CORNERS, missing)
     m = _triangulated(rig, uvm, T_head_arm_inv, names_m, missing)
-    G = fit_rigid(MARKERS_IN_TOOL, m) if np.all(np.isfinite(m)) else np.full((4, 4), np.nan)
+    layout = MARKERS_IN_TOOL if markers_in_tool is None else markers_in_tool
+    G = fit_rigid(layout, m) if np.all(np.isfinite(m)) else np.full((4, 4), np.nan)
     return GraspMeasurement("lost" if missing else "ok", missing, x, m, G, tuple(uvc), tuple(uvm))
 
 
@@ -217,6 +218,7 @@ class GraspLoop:
     hold_object: bool = True
     keep_images: bool = False
     clear_px: float = 15.0
+    markers_in_tool: np.ndarray = None  # the marker layout (3,3) in the tool frame; default MARKERS_IN_TOOL
 
     #: vision-level tolerances: 1.5 mm and 0.02 rad on the measured circles (the tests bound
     #: the truth separately); gains 0.5 as the geometric loop, the step capped at 4 cm
@@ -229,6 +231,8 @@ class GraspLoop:
         self.T_arm_head = np.linalg.inv(np.asarray(self.world_from_arm, float))
         self._corner_idx = None
         self._x_sum, self._x_n = None, 0
+        if self.markers_in_tool is None:
+            self.markers_in_tool = MARKERS_IN_TOOL
 
     def _clear_of_gripper(self, rig, marker_pred):
         """No marker predicted within clear_px of a corner's prior projection (both images):
@@ -257,10 +261,10 @@ class GraspLoop:
             self._corner_idx = grasp_corner_indices(self.box_prior, self.box_half, rig.left.center)
         q = np.asarray(sim.q_arm, float)
         G_pred = self.world_from_arm @ self.arm.fk(q)  # where the encoders say the markers are
-        marker_pred = MARKERS_IN_TOOL @ G_pred[:3, :3].T + G_pred[:3, 3]
+        marker_pred = self.markers_in_tool @ G_pred[:3, :3].T + G_pred[:3, 3]
         left, right = sim.render()
         meas = measure(left, right, rig, self.T_arm_head, self.box_prior, self.box_half, self._corner_idx,
-                       marker_pred, gate_px=self.gate_px)
+                       marker_pred, gate_px=self.gate_px, markers_in_tool=self.markers_in_tool)
         td, ta = self._truth_errors(sim.truth())
         x, held = meas.x, False
         clean = meas.corners_found and self._clear_of_gripper(rig, marker_pred)

@@ -53,15 +53,22 @@ class GraspSim(RendererSim):
     ``Arm5()``); world_from_arm (4,4): the arm's base in the head frame; box_half (m) and
     box_in_arm (x, z) the box's centre on the floor in the arm's frame, box_yaw (rad) its
     turn about the vertical; marker_radius (m), marker_grey; arm_rate_limit (rad/s, scalar
-    or (5,)); q_arm (5,) the arm's start (default home).  The rest as :class:`RendererSim`
+    or (5,)); q_arm (5,) the arm's start (default home); units: model units per metre (1000
+    for a scene in millimetres): scales the marker layout ``markers_in_tool`` and the floor
+    (the other lengths are given in the model's units).  The rest as :class:`RendererSim`
     (blur_sigma, noise_sigma, seed, rate_limit, joint_limits of the head).
     """
 
     def __init__(self, head=None, *, arm=None, world_from_arm=None, box_half=0.025, box_in_arm=(0.24, -0.08),
-                 box_yaw=0.6, marker_radius=0.006, marker_grey=250.0, arm_rate_limit=2.0, q_arm=None, **kw):
+                 box_yaw=0.6, marker_radius=0.006, marker_grey=250.0, arm_rate_limit=2.0, q_arm=None, units=1.0,
+                 **kw):
         from ..ik import Arm5
 
         self.arm = arm if arm is not None else Arm5()
+        if not (units > 0 and math.isfinite(units)):
+            raise ValueError(f"units: expected model units per metre > 0, got {units}")
+        self.units = float(units)
+        self.markers_in_tool = MARKERS_IN_TOOL * self.units
         T = yaw_pose((-0.40, 0.0, 0.90)) if world_from_arm is None else np.asarray(world_from_arm, float)
         if T.shape != (4, 4) or not np.all(np.isfinite(T)) or not np.allclose(T[3], [0, 0, 0, 1]):
             raise ValueError(f"world_from_arm: expected a finite (4,4) pose, got {world_from_arm!r}")
@@ -119,12 +126,13 @@ class GraspSim(RendererSim):
     def markers(self) -> np.ndarray:
         """The gripper markers (3,3) in the head frame, carried by Arm5.fk."""
         G = self.gripper_pose()
-        return MARKERS_IN_TOOL @ G[:3, :3].T + G[:3, 3]
+        return self.markers_in_tool @ G[:3, :3].T + G[:3, 3]
 
     def _wall_scene(self):
         s = vision.Scene()
         # the floor: a light, faintly textured plane y = 0 in front of the head
-        s.set_background(True, origin=(-2.0, 0.0, 0.2), axis_u=(4.0, 0.0, 0.0), axis_v=(0.0, 0.0, 3.0),
+        u = self.units
+        s.set_background(True, origin=(-2.0 * u, 0.0, 0.2 * u), axis_u=(4.0 * u, 0.0, 0.0), axis_v=(0.0, 0.0, 3.0 * u),
                          contrast=12.0, base=150.0, seed=3)
         return s
 
