@@ -19,7 +19,8 @@ endif()
 option(CGAKIN_BUILD_PYTHON "Build the Python extension cgakin._core" ON)
 option(CGAKIN_BUILD_TESTS "Build the GoogleTest suite" ${_cgakin_dev})
 option(CGAKIN_BUILD_BENCH "Build the Google Benchmark programs" ${_cgakin_dev})
-option(CGAKIN_BUILD_APPS "Build the command-line demo" ${_cgakin_dev})
+option(CGAKIN_BUILD_APPS "Build the programs of cpp/apps (tests of the command-line tool)" ${_cgakin_dev})
+option(CGAKIN_BUILD_CLI "Build the command-line tool cgakin (cpp/apps/cli)" ON)
 # Tune for the building machine (AVX2/FMA where present): the dense 32x32
 # product runs about 2x faster.  Builders of redistributable wheels turn it off:
 #   pip wheel . -Ccmake.define.CGAKIN_NATIVE=OFF
@@ -42,7 +43,7 @@ find_package(tinyxml2 REQUIRED CONFIG)
 # `cgakin` (cgakin::cgakin) is the umbrella over all layers.
 add_library(cgakin_options INTERFACE)
 target_include_directories(cgakin_options INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(cgakin_options INTERFACE Eigen3::Eigen)
 if(CGAKIN_NATIVE)
   include(CheckCXXCompilerFlag)
@@ -90,9 +91,26 @@ target_link_libraries(cgakin INTERFACE cgakin_control cgakin_vision cgakin_ik cg
   cgakin_kinematics cgakin_geometry cgakin_algebra)
 
 # ---------------------------------------------------------------- python
+# A wheel build needs pybind11; a plain CMake build makes the extension when it finds
+# pybind11 (e.g. -Dpybind11_DIR=$(python -m pybind11 --cmakedir)) and says so when not.
 if(CGAKIN_BUILD_PYTHON)
-  find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
-  find_package(pybind11 CONFIG REQUIRED)
+  if(DEFINED SKBUILD)
+    find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+    find_package(pybind11 CONFIG REQUIRED)
+  else()
+    find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+    if(Python_FOUND)
+      find_package(pybind11 CONFIG)
+    endif()
+    if(NOT pybind11_FOUND)
+      message(STATUS "cgakin: pybind11 (or Python's headers) not found: SKIPPING the Python extension "
+                     "cgakin._core; the C++ library, tests and the cgakin tool are built.  To build it, pass "
+                     "-Dpybind11_DIR=$(python3 -m pybind11 --cmakedir) or -DCGAKIN_BUILD_PYTHON=OFF to silence this.")
+      set(CGAKIN_BUILD_PYTHON OFF)
+    endif()
+  endif()
+endif()
+if(CGAKIN_BUILD_PYTHON)
   file(GLOB CGAKIN_BIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/src/*.cpp)
   pybind11_add_module(_core MODULE ${CGAKIN_BIND_SOURCES})
   target_link_libraries(_core PRIVATE cgakin)
@@ -171,6 +189,10 @@ endif()
 # ---------------------------------------------------------------- apps
 if(CGAKIN_BUILD_APPS)
   file(GLOB CGAKIN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/apps/*.cpp)
+  if(CGAKIN_BUILD_CLI AND CGAKIN_BUILD_TESTS)
+    # `cgakin demo` checks its own results (exit code 1 on a failed check).
+    add_test(NAME app.cgakin_demo COMMAND cgakin_cli demo)
+  endif()
   foreach(src ${CGAKIN_APP_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
@@ -181,4 +203,61 @@ if(CGAKIN_BUILD_APPS)
       add_test(NAME app.${name} COMMAND ${name})
     endif()
   endforeach()
+endif()
+
+# ---------------------------------------------------------------- command-line tool
+# `cgakin` (target cgakin_cli: the name cgakin is the library umbrella), one source per
+# subcommand in cpp/apps/cli.  The demo's default data folder is this source tree's
+# data/opencv-samples (or --data DIR, or $CGAKIN_DATA).
+if(CGAKIN_BUILD_CLI)
+  file(GLOB CGAKIN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/apps/cli/*.cpp)
+  add_executable(cgakin_cli ${CGAKIN_CLI_SOURCES})
+  set_target_properties(cgakin_cli PROPERTIES OUTPUT_NAME cgakin)
+  target_link_libraries(cgakin_cli PRIVATE cgakin)
+  target_compile_definitions(cgakin_cli PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  if(DEFINED SKBUILD)
+    # pip install . puts the tool into the environment's bin/ beside the module.
+    install(TARGETS cgakin_cli DESTINATION ${SKBUILD_SCRIPTS_DIR})
+  endif()
+endif()
+
+# ---------------------------------------------------------------- install / export
+# cmake --install <build> [--prefix P]: the layer libraries, the headers, the tool, the
+# committed calibration, and <P>/lib/cmake/cgakin/cgakinConfig.cmake with the targets
+# cgakin::cgakin (umbrella) and cgakin::<layer>.  The static layers carry their link
+# dependencies, so the config finds Eigen3, the OpenCV modules and tinyxml2 again.
+if(NOT DEFINED SKBUILD)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(_cgakin_layers numeric algebra geometry kinematics ik vision control)
+  set_target_properties(cgakin_options PROPERTIES EXPORT_NAME options)
+  foreach(_l ${_cgakin_layers})
+    set_target_properties(cgakin_${_l} PROPERTIES EXPORT_NAME ${_l})
+    list(APPEND _cgakin_export cgakin_${_l})
+  endforeach()
+  install(TARGETS cgakin_options ${_cgakin_export} cgakin EXPORT cgakinTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY cpp/include/cgakin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(CGAKIN_BUILD_CLI)
+    install(TARGETS cgakin_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+  install(FILES data/stereo_opencv_samples.yml data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/cgakin)
+  set(_cgakin_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/cgakin)
+  install(EXPORT cgakinTargets NAMESPACE cgakin:: DESTINATION ${_cgakin_cmakedir})
+  set(CGAKIN_OPENCV_COMPONENTS core imgproc calib3d features2d imgcodecs videoio video)
+  configure_package_config_file(cmake/cgakinConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cgakinConfig.cmake
+                                INSTALL_DESTINATION ${_cgakin_cmakedir})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cgakinConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cgakinConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cgakinConfigVersion.cmake
+                cmake/FindOpenCVModules.cmake DESTINATION ${_cgakin_cmakedir})
+  if(CGAKIN_BUILD_TESTS)
+    # Install into a scratch prefix, then configure, build and run tests/consumer against it.
+    add_test(NAME install.find_package_consumer
+             COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_CURRENT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}
+                     -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                     -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/consumer/run.cmake)
+    set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "consumer: ok")
+  endif()
 endif()

@@ -18,7 +18,7 @@ APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libt
 # Headless OpenGL for MuJoCo's renderer (MUJOCO_GL=egl): Mesa's EGL and its software driver.
 APT_PKGS += libegl1 libegl-mesa0 libgl1-mesa-dri
 
-.PHONY: test demo deps apt venv build install data ctest pytest bench stubs clean
+.PHONY: test demo deps apt venv build install data ctest pytest bench stubs clean docs test-install
 
 deps: apt venv
 
@@ -48,7 +48,10 @@ build: deps
 	  -DCMAKE_MAKE_PROGRAM="$$(readlink -f $(VENV)/bin/ninja)" > /dev/null
 	$(VPY) -m cmake --build $(BUILD) -j $(JOBS)
 
-# The Python package, built by scikit-build-core exactly as `pip install .` does.
+# The Python package and the `cgakin` tool, built by scikit-build-core exactly as
+# `pip install .` does (its own build in build/{wheel_tag}).  `make test` and `make demo`
+# do not need it: they use the package laid out in the one build tree, $(BUILD)/python
+# (the extension + links to python/cgakin) and $(BUILD)/cgakin, so the C++ compiles once.
 install: build
 	PATH="$(abspath $(VENV))/bin:$$PATH" $(VPY) -m pip install -q --disable-pip-version-check --no-build-isolation .
 
@@ -59,21 +62,34 @@ data:
 ctest: build data
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-pytest: install data
-	$(VPY) -m pytest -q tests/python
+# The build tree's package and tool, first on the paths.
+INTREE := PYTHONPATH="$(abspath $(BUILD))/python" PATH="$(abspath $(BUILD)):$$PATH"
 
-test: build install data
+pytest: build data
+	$(INTREE) $(VPY) -m pytest -q tests/python
+
+test: build data
 	@status=0; \
 	( cd $(BUILD) && ctest --output-on-failure -j $(JOBS) ) || status=1; \
-	$(VPY) -m pytest -q tests/python || status=1; \
+	$(INTREE) $(VPY) -m pytest -q tests/python || status=1; \
 	exit $$status
 
-demo: build install data
-	$(BUILD)/cgakin_demo
-	$(VPY) -m cgakin.tour
-	$(VPY) -m cgakin.experiments pantilt
-	MUJOCO_GL=egl $(VPY) -m cgakin.experiments pantilt --sim mujoco --dt 0.02 --scenarios static,circle,figure8_noisy \
+# `pip install .` into a fresh virtual env, then run its `cgakin` (slow: a second,
+# separate build of the wheel; .ci/run calls it after `make test`).
+test-install: build data
+	$(INTREE) $(VPY) -m pytest -q -m install tests/python/test_cli_install.py
+
+demo: build data
+	$(BUILD)/cgakin demo
+	$(INTREE) $(VPY) -m cgakin.tour
+	$(INTREE) $(VPY) -m cgakin.experiments pantilt
+	MUJOCO_GL=egl $(INTREE) $(VPY) -m cgakin.experiments pantilt --sim mujoco --dt 0.02 --scenarios static,circle,figure8_noisy \
 	  --out build/experiments/pantilt_mujoco
+
+# The HTML API reference (Sphinx) from the compiled module's docstrings and the stubs:
+# build/docs/html/index.html.
+docs: build
+	$(INTREE) $(VPY) docs/api/build.py $(BUILD) build/docs
 
 bench: build install data
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2

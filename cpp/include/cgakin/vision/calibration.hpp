@@ -14,7 +14,7 @@ CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 
-struct CalibrationOptions {
+struct CalibrationOptions {  ///< settings of calibrate_stereo
   cv::Size board{9, 6};           ///< inner corners (columns, rows)
   double square = 0.025;          ///< square side in metres
   int camera_flags = 0;           ///< cv::calibrateCamera flags (0: k1 k2 p1 p2 k3)
@@ -22,7 +22,7 @@ struct CalibrationOptions {
   int subpix_window = 11;         ///< cornerSubPix half-window (see find_chessboard)
 };
 
-struct StereoCalibration {
+struct StereoCalibration {  ///< the result of calibrate_stereo
   StereoRig rig;                  ///< world frame = left camera
   double rms = 0;                 ///< stereoCalibrate RMS reprojection error (px, both images)
   double rms_left = 0, rms_right = 0;  ///< calibrateCamera RMS of each camera (px)

@@ -44,7 +44,7 @@ struct Ray {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< d, world axes (not normalized: the image of z_cam = 1)
 };
 
-class Camera {
+class Camera {  ///< a calibrated pinhole camera with OpenCV distortion, x_cam = R x + t
  public:
   /// Identity camera: K = I, no distortion, at the origin looking along +z.
   Camera() = default;
@@ -59,7 +59,7 @@ class Camera {
   /// and det R = +1.  Throws std::invalid_argument if the left 3x3 block is singular.
   static Camera from_projection(const cv::Matx34d& P, cv::Size image_size = cv::Size(640, 480));
 
-  [[nodiscard]] const cv::Matx33d& K() const noexcept { return K_; }
+  [[nodiscard]] const cv::Matx33d& K() const noexcept { return K_; }  ///< intrinsic matrix (px)
   [[nodiscard]] const std::vector<double>& distortion() const noexcept { return dist_; }
   [[nodiscard]] const cv::Matx33d& R() const noexcept { return R_; }
   [[nodiscard]] const Eigen::Vector3d& t() const noexcept { return t_; }

@@ -71,7 +71,7 @@ struct Centroid {
   long pixels = 0;     ///< number of pixels above threshold
 };
 
-class CentroidTracker {
+class CentroidTracker {  ///< background-subtracted centroid of one camera (section 9.5, eqs 149-152)
  public:
   /// n: frames in the running mean (1..255); threshold: grey levels (>= 0);
   /// min_mass: the mass below which there is no target (>= 0); weighting of
@@ -92,7 +92,7 @@ class CentroidTracker {
   /// No-op for the `level` background.
   void reset() noexcept;
 
-  [[nodiscard]] int n() const noexcept { return n_; }
+  [[nodiscard]] int n() const noexcept { return n_; }  ///< the constructor's settings, in its order
   [[nodiscard]] double threshold() const noexcept { return threshold_; }
   [[nodiscard]] double min_mass() const noexcept { return min_mass_; }
   [[nodiscard]] CentroidWeighting weighting() const noexcept { return weighting_; }

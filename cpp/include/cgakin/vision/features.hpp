@@ -12,7 +12,7 @@ CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 
-struct CornerOptions {
+struct CornerOptions {  ///< settings of detect_corners
   int max_corners = 100;         ///< at most this many (strongest first)
   double quality = 0.01;         ///< relative to the strongest corner's response
   double min_distance = 10.0;    ///< pixels between corners
@@ -25,7 +25,7 @@ struct CornerOptions {
 /// Throws std::invalid_argument for an empty image or another type.
 [[nodiscard]] std::vector<cv::Point2d> detect_corners(const cv::Mat& image, const CornerOptions& options = {});
 
-struct ChessboardCorners {
+struct ChessboardCorners {  ///< the result of find_chessboard
   bool found = false;               ///< false: no board of that size in the image (not an error)
   std::vector<cv::Point2d> corners; ///< rows x cols inner corners, row-major as OpenCV orders them
 };

@@ -23,7 +23,7 @@ CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 
-struct TexturedPlane {
+struct TexturedPlane {  ///< the background: a random-texture rectangle drawn by cv::warpPerspective
   bool enabled = true;
   Eigen::Vector3d origin{-1.5, -1.2, 3.0};  ///< world point of texture pixel (0, 0)
   Eigen::Vector3d axis_u{3.0, 0.0, 0.0};    ///< world span of the texture's width
@@ -34,30 +34,30 @@ struct TexturedPlane {
   std::uint64_t seed = 1;             ///< texture seed (keep it fixed over a sequence)
 };
 
-struct Box {
+struct Box {  ///< a box of one colour (flat-shaded faces), any orientation
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d half_size{0.05, 0.05, 0.05};
   cv::Matx33d rotation = cv::Matx33d::eye();  ///< box axes in world (columns)
   cv::Scalar color{40, 140, 220};             ///< BGR
 };
-struct Ball {
+struct Ball {  ///< a sphere of one colour
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 0.05;
   cv::Scalar color{60, 200, 60};
 };
-struct Disc {
+struct Disc {  ///< a flat disc of one colour with the given normal
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal{0, 0, -1};
   double radius = 0.05;
   cv::Scalar color{200, 80, 80};
 };
-struct Marker {
+struct Marker {  ///< a point target drawn as a filled image circle
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double radius_px = 4.0;  ///< drawn as a filled image circle of this radius
   cv::Scalar color{255, 255, 255};
 };
 
-struct Scene {
+struct Scene {  ///< what the renderer draws: planes, boxes, balls, discs and markers
   TexturedPlane background;
   std::vector<Box> boxes;
   std::vector<Ball> balls;
@@ -65,7 +65,7 @@ struct Scene {
   std::vector<Marker> markers;
 };
 
-struct RenderOptions {
+struct RenderOptions {  ///< colour, blur and noise of the rendered images
   bool color = false;        ///< CV_8UC3 BGR images, else CV_8UC1 grey
   double blur_sigma = 0.0;   ///< Gaussian blur (px), 0 = none
   double noise_sigma = 0.0;  ///< additive Gaussian noise (grey levels), 0 = none
@@ -83,12 +83,12 @@ struct GroundTruth {
   std::vector<std::uint8_t> visible_left, visible_right;  ///< in front and inside the image
 };
 
-struct StereoFrame {
+struct StereoFrame {  ///< one rendered pair of images with its ground truth
   cv::Mat left, right;
   GroundTruth truth;
 };
 
-class StereoRenderer {
+class StereoRenderer {  ///< renders a Scene into both cameras of a StereoRig
  public:
   /// Precomputes the distortion maps of both cameras (if any).
   explicit StereoRenderer(StereoRig rig);

@@ -15,7 +15,7 @@ CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 
-class StereoRig {
+class StereoRig {  ///< two calibrated cameras, x_r = R x_l + T; world frame = the left camera by default
  public:
   StereoRig() = default;
   /// From two cameras with world poses.
@@ -25,8 +25,8 @@ class StereoRig {
                                const std::vector<double>& D2, const cv::Matx33d& R, const Eigen::Vector3d& T,
                                cv::Size image_size = cv::Size(640, 480));
 
-  [[nodiscard]] const Camera& left() const noexcept { return left_; }
-  [[nodiscard]] const Camera& right() const noexcept { return right_; }
+  [[nodiscard]] const Camera& left() const noexcept { return left_; }  ///< the left camera
+  [[nodiscard]] const Camera& right() const noexcept { return right_; }  ///< the right camera
   /// R with x_r = R x_l + T.
   [[nodiscard]] cv::Matx33d relative_rotation() const noexcept { return right_.R() * left_.R().t(); }
   /// T with x_r = R x_l + T.

@@ -11,7 +11,7 @@ CGAKIN_LAYER(5, vision);
 
 namespace cgakin {
 
-struct StereoTrack {
+struct StereoTrack {  ///< the centroids of one stereo frame and their triangulated point
   Centroid left, right;
   bool found = false;  ///< both centroids found and the rays meet in front of both cameras
   Eigen::Vector3d point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -19,7 +19,7 @@ struct StereoTrack {
   TriangulationStatus status = TriangulationStatus::parallel;
 };
 
-class StereoCentroidTracker {
+class StereoCentroidTracker {  ///< a CentroidTracker per camera, the centroids triangulated
  public:
   /// The two trackers take the same options (see CentroidTracker).
   explicit StereoCentroidTracker(StereoRig rig, int n = 10, double threshold = 20.0, double min_mass = 2000.0,

@@ -1,9 +1,10 @@
-// cgakin_demo: the paper's pipeline on real images (Bayro-Corrochano & Zamora-Esquivel 2007).
+// cgakin demo [--data DIR]   (also `cgakin` with no arguments)
 //
-//   cgakin_demo [--data DIR]      DIR defaults to <source>/data/opencv-samples
-//
-// On OpenCV's sample stereo chessboards (9x6 inner corners, 25 mm squares, docs/design.md section 5):
-//   1. calibrate the rig on pairs 01-09 and compare with OpenCV's own figures;
+// The paper's pipeline on real images (Bayro-Corrochano & Zamora-Esquivel 2007), on
+// OpenCV's sample stereo chessboards (9x6 inner corners, 25 mm squares, docs/design.md
+// section 5).  DIR: --data, else $CGAKIN_DATA, else <source>/data/opencv-samples.
+//   1. calibrate the rig on pairs 01-09, compare with OpenCV's own figures and with the
+//      committed calibration data/stereo_opencv_samples.yml (--committed FILE; data/README.md);
 //   2. triangulate the corners of the held-out pairs 11-14 by back-projected lines
 //      L* = up(c) ^ up(c + d) ^ einf (eqs 27, 153) met at the midpoint of their common
 //      perpendicular (section 8.1, eq 154), and measure the boards against their true size;
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <string>
@@ -30,10 +32,13 @@
 #include "cgakin/vision/calibration.hpp"
 #include "cgakin/vision/centroid_tracker.hpp"
 #include "cgakin/vision/features.hpp"
+#include "cgakin/vision/calibration_io.hpp"
 #include "cgakin/vision/triangulation.hpp"
+#include "cli.hpp"
 
 using namespace cgakin;
 
+namespace cli {
 namespace {
 
 const cv::Size kBoard(9, 6);  // inner corners (columns, rows)
@@ -127,30 +132,34 @@ double print_branches(const Arm5& arm, const Arm5Result& r, const double pt[3], 
   return worst;
 }
 
-}  // namespace
 
-// The demo on the data in `dir`; returns the exit code.
-static int run(const std::string& dir) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> need;
-  for (const auto& ids : {kCalibIds, kTestIds})
-    for (const auto& id : ids) need.insert(need.end(), {"left" + id + ".jpg", "right" + id + ".jpg"});
-  need.push_back("vtest.avi");
-  for (const auto& f : need)
-    if (!std::ifstream(dir + "/" + f)) {
-      std::fprintf(stderr,
-                   "cgakin_demo: the OpenCV sample data is missing (%s/%s).\n"
-                   "Fetch it with `bash data/fetch_opencv_samples.sh` (or run `make demo`), or pass --data DIR.\n",
-                   dir.c_str(), f.c_str());
-      return 2;
-    }
-  auto image = [&](const char* side, const std::string& id) { return read_image(dir + "/" + side + id + ".jpg"); };
-  std::printf("cgakin demo: the paper's pipeline on OpenCV's stereo chessboards (9x6 corners, 25 mm)\n");
-  std::printf("data: %s\n\n", dir.c_str());
+// The held-out boards and the pixels of the IK target corner (corner 22 of pair 11).
+struct Boards {
+  std::vector<std::vector<cv::Vec3d>> boards;
+  std::vector<cv::Point2d> target_uv = std::vector<cv::Point2d>(2);
+};
 
+cv::Mat image(const std::string& dir, const char* side, const std::string& id) {
+  return read_image(dir + "/" + side + id + ".jpg");
+}
+
+// The committed calibration (data/stereo_opencv_samples.yml) must agree with the fresh one.
+void compare_committed(const std::string& path, const StereoRig& rig) {
+  if (!std::ifstream(path)) {
+    std::printf("   committed calibration %s not found: comparison skipped\n", path.c_str());
+    return;
+  }
+  const StereoRig saved = load_stereo_rig(path);
+  const double dT = (saved.relative_translation() - rig.relative_translation()).norm();
+  const double dK = cv::norm(cv::Mat(saved.left().K()) - cv::Mat(rig.left().K()), cv::NORM_INF);
+  std::printf("   committed data/stereo_opencv_samples.yml: |dT| %.1e m, max |dK| %.1e px", dT, dK);
+  check(dT <= 1e-6 && dK <= 1e-3, "the committed calibration differs: regenerate it (data/README.md)");
+}
+
+StereoRig step_calibrate(const std::string& dir, const std::string& committed) {
   // ---- 1. Calibration: calibrateCamera per camera, stereoCalibrate with CALIB_FIX_INTRINSIC.
   std::vector<cv::Mat> L, R;
-  for (const auto& id : kCalibIds) L.push_back(image("left", id)), R.push_back(image("right", id));
+  for (const auto& id : kCalibIds) L.push_back(image(dir, "left", id)), R.push_back(image(dir, "right", id));
   const StereoCalibration calib = calibrate_stereo(L, R, CalibrationOptions{kBoard, kSquare});
   const StereoRig& rig = calib.rig;  // world frame = left camera (x right, y down, z forward)
   std::printf("1. Stereo calibration on pairs 01-09                cgakin       OpenCV (docs/design.md 5)\n");
@@ -160,7 +169,12 @@ static int run(const std::string& dir) {
   check(calib.rms <= 0.4965, "RMS worse than OpenCV's 0.496 px");
   std::printf("   baseline |T|                                    %8.2f mm    83.6 mm ", 1e3 * rig.baseline());
   check(std::abs(rig.baseline() - 0.0836) <= 0.0005, "baseline off OpenCV's by more than 0.5 mm");
+  compare_committed(committed, rig);
+  return rig;
+}
 
+Boards step_triangulate(const std::string& dir, const StereoRig& rig) {
+  Boards out;
   // ---- 2. Triangulation by lines on the held-out pairs: each pixel's ray is the line
   //      L* = up(c) ^ up(c + d) ^ einf (153); the two rays meet, or miss by the common
   //      perpendicular whose midpoint is the point (154).
@@ -175,13 +189,11 @@ static int run(const std::string& dir) {
     std::snprintf(buf, sizeof buf, "%.*f mm", decimals, 1e3 * metres);
     return std::string(buf);
   };
-  std::vector<std::vector<cv::Vec3d>> boards;
-  std::vector<cv::Point2d> target_uv(2);  // pixels of the IK target corner in pair 11
   const int kTarget = 2 * kBoard.width + 4;  // corner 22: row 2, column 4, next to the board centre
   double mean_ours = 0, mean_cv = 0;
   for (const auto& id : kTestIds) {
-    const ChessboardCorners a = find_chessboard(image("left", id), kBoard),
-                            b = find_chessboard(image("right", id), kBoard);
+    const ChessboardCorners a = find_chessboard(image(dir, "left", id), kBoard),
+                            b = find_chessboard(image(dir, "right", id), kBoard);
     if (!a.found || !b.found) {
       std::printf("   %-4s  %7s", id.c_str(), "0");
       check(false, "board not found in both images");
@@ -207,17 +219,20 @@ static int run(const std::string& dir) {
                 mm(flat).c_str(), mm(cv::norm(centre), 0).c_str());
     check(in_front && err < 0.2e-3 && flat < 0.5e-3 && mean_gap < 2e-3,
           "spacing >= 0.2 mm, planarity >= 0.5 mm, gap >= 2 mm or a point behind a camera");
-    if (boards.empty()) target_uv = {a.corners[kTarget], b.corners[kTarget]};
-    boards.push_back(X);
+    if (out.boards.empty()) out.target_uv = {a.corners[kTarget], b.corners[kTarget]};
+    out.boards.push_back(X);
   }
   std::printf("   %-4s  %7s  %9s  %12s", "mean", "", mm(mean_ours).c_str(), mm(mean_cv).c_str());
-  check(boards.size() == kTestIds.size() && mean_ours <= 1.01 * mean_cv, "worse than cv::triangulatePoints");
+  check(out.boards.size() == kTestIds.size() && mean_ours <= 1.01 * mean_cv, "worse than cv::triangulatePoints");
   std::printf("   OpenCV's own pipeline (docs/design.md 5): 0.123 mm midpoint, 0.124 mm DLT (cv::triangulatePoints)\n");
-  if (boards.empty()) {
-    std::printf("\nno held-out board was found: steps 3-4 skipped\n");
-    return 1;
-  }
+  return out;
+}
 
+
+void step_touch(const StereoRig& rig, const Boards& b) {
+  const int kTarget = 2 * kBoard.width + 4;
+  const auto& target_uv = b.target_uv;
+  const auto& boards = b.boards;
   // ---- 3. Touching a point (section 8.1) with the paper's 5-DOF arm.
   // The target: corner 22 of pair 11, once more with the generic algebra: both rays as
   // multivector lines (153), met by triangulate_lines; it must equal the fast path.
@@ -275,6 +290,9 @@ static int run(const std::string& dir) {
   check(r.reach != Reach::unreachable && r.count > 0 && worst_b <= 1e-9 && angle_b <= 1e-9,
         "a branch misses the target by > 1e-9 m or its tool axis l_t by > 1e-9 rad");
 
+}
+
+void step_track(const std::string& dir) {
   // ---- 4. Centroid tracker on the pedestrian video (section 9.5).
   std::printf("\n4. Centroid tracker (section 9.5, eqs 149-152) on the first 100 frames of vtest.avi\n");
   cv::VideoCapture video(dir + "/vtest.avi");
@@ -293,27 +311,42 @@ static int run(const std::string& dir) {
               last.v, last.pixels, last.mass);
   check(frames == 100 && targets >= 90, "fewer than 90 of 100 frames had a target");
 
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("\n%d of %d checks passed in %.1f s\n", g_checks - g_failed, g_checks, secs);
-  return g_failed ? 1 : 0;
 }
 
-int main(int argc, char** argv) {
-  std::string dir = std::string(CGAKIN_SOURCE_DIR) + "/data/opencv-samples";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--data" && i + 1 < argc) {
-      dir = argv[++i];
-    } else {
-      const bool help = a == "-h" || a == "--help";
-      std::fprintf(help ? stdout : stderr, "usage: %s [--data DIR]   (default DIR: %s)\n", argv[0], dir.c_str());
-      return help ? 0 : 2;
-    }
-  }
-  try {
-    return run(dir);
-  } catch (const std::exception& e) {  // e.g. an unreadable image: say so, no stack trace
-    std::fprintf(stderr, "cgakin_demo: error: %s\n", e.what());
-    return 1;
-  }
+std::string data_dir(const Args& args) {
+  if (args.has("data")) return args.str("data");
+  if (const char* env = std::getenv("CGAKIN_DATA")) return env;
+  return std::string(CGAKIN_SOURCE_DIR) + "/data/opencv-samples";
 }
+
+}  // namespace
+
+int cmd_demo(int argc, char** argv, int first) {
+  const Args args = parse_args("demo", argc, argv, first, {{"data", 1}, {"committed", 1}});
+  const std::string dir = data_dir(args);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::string> need;
+  for (const auto& ids : {kCalibIds, kTestIds})
+    for (const auto& id : ids) need.insert(need.end(), {"left" + id + ".jpg", "right" + id + ".jpg"});
+  need.push_back("vtest.avi");
+  for (const auto& f : need)
+    if (!std::ifstream(dir + "/" + f))
+      throw BadInput("the OpenCV sample data is missing (" + dir + "/" + f +
+                     "): fetch it with `bash data/fetch_opencv_samples.sh` (or `make data`), or pass --data DIR");
+  std::printf("cgakin demo: the paper's pipeline on OpenCV's stereo chessboards (9x6 corners, 25 mm)\n");
+  std::printf("data: %s\n\n", dir.c_str());
+  const StereoRig rig = step_calibrate(
+      dir, args.str("committed", std::string(CGAKIN_SOURCE_DIR) + "/data/stereo_opencv_samples.yml"));
+  const Boards boards = step_triangulate(dir, rig);
+  if (boards.boards.empty()) {
+    std::printf("\nno held-out board was found: steps 3-4 skipped\n");
+    return kFailed;
+  }
+  step_touch(rig, boards);
+  step_track(dir);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("\n%d of %d checks passed in %.1f s\n", g_checks - g_failed, g_checks, secs);
+  return g_failed ? kFailed : kOk;
+}
+
+}  // namespace cli
