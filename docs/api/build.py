@@ -41,8 +41,13 @@ def header_comments(folder):
     return out
 
 
+# The top level re-exports every layer: its page shows only the algebra's names.
+ALGEBRA = "Multivector, up, down, exp, log_motor, apply, allclose, scalar, blade_name, blade_index"
+
+
 def layer_page(page, module, stub, headers, title):
-    text = [title, "=" * len(title), "", f".. automodule:: {module}", "   :members:", "   :imported-members:", ""]
+    members = f"   :members: {ALGEBRA}" if module == "cgakin" else "   :members:"
+    text = [title, "=" * len(title), "", f".. automodule:: {module}", members, "   :imported-members:", ""]
     if stub and (ROOT / "python" / "cgakin" / "_core" / stub).exists():
         text += ["Type stubs of the compiled module", "-" * 33, "",
                  f".. literalinclude:: stubs/{stub}", "   :language: python", ""]

@@ -14,8 +14,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 LIST = ROOT / "docs" / "api" / "undocumented.txt"
-MODULES = ["cgakin", "cgakin.geometry", "cgakin.kinematics", "cgakin.ik", "cgakin.vision", "cgakin.control",
-           "cgakin.manipulation", "cgakin.sim", "cgakin.experiments"]
+# Layer modules first: a name re-exported by the top level is reported once, where it lives.
+MODULES = ["cgakin.geometry", "cgakin.kinematics", "cgakin.ik", "cgakin.vision", "cgakin.control",
+           "cgakin.manipulation", "cgakin.sim", "cgakin.experiments", "cgakin"]
 CORE = ["cgakin._core", "cgakin._core.vision", "cgakin._core.control", "cgakin._core.manipulation"]
 
 # pybind11 writes the signature(s) as the docstring of an undocumented function.
@@ -37,15 +38,16 @@ def public_names(mod):
 
 
 def python_missing():
-    missing = set()
+    missing, seen = set(), set()
     for name in MODULES + CORE:
         mod = importlib.import_module(name)
         if not has_doc(mod):
             missing.add(f"py {name}")
         for n in public_names(mod):
             obj = getattr(mod, n)
-            if not (inspect.isclass(obj) or callable(obj)):
-                continue  # constants (e1, OK, ...) are documented by their module
+            if not (inspect.isclass(obj) or callable(obj)) or id(obj) in seen:
+                continue  # constants (e1, OK, ...) are documented by their module; re-exports once
+            seen.add(id(obj))
             owner = getattr(obj, "__module__", name) or name
             if owner.startswith("cgakin") and not has_doc(obj):
                 missing.add(f"py {name}.{n}")
