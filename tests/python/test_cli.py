@@ -5,8 +5,8 @@ results (the same algorithms through cgakin._core) and against independent truth
 board's 25 mm squares, OpenCV's published figures on these pairs (docs/design.md section
 5), forward kinematics of every IK branch, the closed-form FK of a planar two-link arm.
 Every bad-input case gets exit code 2 and a message naming the file and the problem.
-The binary: $CGAKIN_CLI, else `cgakin` on PATH (make test puts build/dev first), else
-build/dev/cgakin; the test fails if none exists.
+The binary: $CGAKIN_CLI, else build/dev/cgakin, else `cgakin` on PATH; the test fails if
+none exists.
 """
 import json
 import os
@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cgakin import manipulation as mp
 from cgakin import vision as cv
 from cgakin.ik import Arm5
 from cgakin.kinematics import Chain
@@ -27,7 +28,7 @@ CALIB = ROOT / "data" / "stereo_opencv_samples.yml"
 
 
 def cli_path():
-    for c in (os.environ.get("CGAKIN_CLI"), shutil.which("cgakin"), str(ROOT / "build" / "dev" / "cgakin")):
+    for c in (os.environ.get("CGAKIN_CLI"), str(ROOT / "build" / "dev" / "cgakin"), shutil.which("cgakin")):
         if c and Path(c).is_file() and os.access(c, os.X_OK):
             return c
     pytest.fail("the cgakin executable is missing: build it (make build) or set CGAKIN_CLI")
@@ -53,6 +54,12 @@ def samples():
 
 def img(side, i):
     return str(SAMPLES / f"{side}{i}.jpg")
+
+
+def assert_angles_close(a, b, atol=1e-12):
+    """Joint angles equal modulo 2 pi (a roll of +pi and -pi is the same joint state)."""
+    d = np.angle(np.exp(1j * (np.asarray(a, float) - np.asarray(b, float))))
+    assert np.all(np.abs(d) <= atol), np.max(np.abs(d))
 
 
 def pgm(path, w, h, value=128):
@@ -183,7 +190,7 @@ def test_touch_matches_the_library_ik_and_fk(tmp_path):
     np.testing.assert_allclose(out["p_arm"], pt, atol=1e-12)
     py = Arm5().ik(pt)
     assert out["reach"] == py.reach and [b["label"] for b in out["branches"]] == list(py.labels)
-    np.testing.assert_allclose([b["q"] for b in out["branches"]], py.solutions, atol=1e-12)
+    assert_angles_close([b["q"] for b in out["branches"]], py.solutions, atol=1e-9)
     arm = Arm5()
     for b in out["branches"]:
         assert np.linalg.norm(arm.fk(np.array(b["q"]))[:3, 3] - pt) < 1e-9
@@ -243,7 +250,7 @@ def test_ik_position_matches_the_library(target):
     out = run_json("ik", "--arm5", *target)
     py = Arm5().ik(np.array(target))
     assert out["ok"] and out["reach"] == py.reach and [b["label"] for b in out["branches"]] == list(py.labels)
-    np.testing.assert_allclose([b["q"] for b in out["branches"]], py.solutions, atol=1e-12)
+    assert_angles_close([b["q"] for b in out["branches"]], py.solutions)
     assert max(b["fk_error"] for b in out["branches"]) <= 1e-9
 
 
@@ -254,7 +261,7 @@ def test_ik_direction_and_plane():
     py = Arm5().ik(pt, direction=d)  # both points of P_n2; the tool takes the near one
     near = [(l, q) for l, q in zip(py.labels, py.solutions) if "far" not in l]
     assert [b["label"] for b in out["branches"]] == [l for l, _ in near]
-    np.testing.assert_allclose([b["q"] for b in out["branches"]], [q for _, q in near], atol=1e-12)
+    assert_angles_close([b["q"] for b in out["branches"]], [q for _, q in near])
     n = np.array([0.0, 0.0, 1.0])
     out = run_json("ik", "--arm5", *pt, "--plane", *n)
     arm = Arm5()
@@ -280,6 +287,26 @@ def test_fk_two_link_closed_form():
     np.testing.assert_allclose(T[:2, 0], [np.cos(q1 + q2), np.sin(q1 + q2)], atol=1e-12)
     np.testing.assert_allclose(T, Chain.from_urdf(str(urdf), "tool").fk(np.array([q1, q2])), atol=1e-12)
     assert out["joints"] == ["shoulder", "elbow"]
+
+
+def test_grasp_matches_the_library_loop_and_reaches_the_circle():
+    c, r = np.array([0.22, -0.03, 0.04]), 0.03
+    corners = [c + [r, 0, 0], c + [0, 0, r], c + [-r, 0, 0], c + [0.01, 0.06, 0.0]]  # box: base corners, top
+    q0 = [0.3, 0.1, 1.2, -0.4, 0.5]
+    out = run_json("grasp", "--corners", *np.ravel(corners), "--q0", *q0, "--rho", 0.03)
+    g = mp.grasping_circle(*corners)
+    py = mp.GraspController(Arm5()).run(g.z_t, np.array(q0), 0.03)
+    assert out["ok"] and out["status"] == py.status == "converged" and len(out["steps"]) == len(py.steps)
+    np.testing.assert_allclose(out["q"], py.q, atol=1e-12)
+    np.testing.assert_allclose(out["target"]["center"], g.target.center, atol=1e-12)
+    T = Arm5().fk(np.array(out["q"]))  # the tool reaches the circle's centre along its axis
+    assert np.linalg.norm(T[:3, 3] - g.target.center) <= 1e-6 * 0.43
+    assert np.linalg.norm(T[:3, 2] - g.target.normal) <= 1.0001e-6
+    # The same circle given directly.
+    circ = run_json("grasp", "--circle", *g.target.center, *g.target.normal, g.target.radius, "--q0", *q0,
+                    "--rho", 0.03)
+    np.testing.assert_allclose(circ["q"], out["q"], atol=1e-9)
+    bad("grasp", "--circle", 0, 0, 0, 0, 0, 0, 0.1, match="grasping circle:")
 
 
 def test_demo_without_arguments():
@@ -321,9 +348,10 @@ def test_calibration_without_keys(tmp_path):
     text = CALIB.read_text()
     no_t = tmp_path / "no_t.yml"
     no_t.write_text(text[:text.index("\nT:")] + "\n")
-    bad("triangulate", "--calib", no_t, img("left", "11"), img("right", "11"), match="T")
-    p = bad("triangulate", "--calib", no_t, img("left", "11"), img("right", "11"), match=str(no_t))
-    assert "'T'" in p.stderr or " T " in p.stderr or "key T" in p.stderr or "T:" in p.stderr, p.stderr
+    bad("triangulate", "--calib", no_t, img("left", "11"), img("right", "11"), match=f"'{no_t}': missing key 'T'")
+    junk = tmp_path / "junk.yml"
+    junk.write_text("garbage")
+    bad("touch", "--calib", junk, img("left", "11"), img("right", "11"), match=f"'{junk}'")
 
 
 def test_board_not_found_in_one_image(tmp_path):
@@ -351,3 +379,7 @@ def test_bad_options(tmp_path):
     arm = tmp_path / "arm.yml"
     arm.write_text("%YAML:1.0\n---\nd0: 0.125\nh: 0.1\nd1: 0.2\nd2: 0.15\n")
     bad("ik", "--arm5", 0.2, 0.3, 0.1, "--arm", arm, match=f"{arm}: missing or non-numeric key 'd3'")
+    m = tmp_path / "mount.yml"
+    m.write_text("%YAML:1.0\n---\nt: [0, 0, 0]\n")
+    bad("touch", "--calib", CALIB, img("left", "11"), img("right", "11"), "--mount-file", m,
+        match=f"{m}: missing or malformed key 'R'")

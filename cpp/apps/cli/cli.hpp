@@ -138,6 +138,7 @@ int cmd_touch(int argc, char** argv, int first);
 int cmd_track(int argc, char** argv, int first);
 int cmd_ik(int argc, char** argv, int first);
 int cmd_fk(int argc, char** argv, int first);
+int cmd_grasp(int argc, char** argv, int first);
 int cmd_demo(int argc, char** argv, int first);
 
 }  // namespace cli

@@ -26,6 +26,7 @@ const char* kUsage =
     "  track     VIDEO|'GLOB' [--n 10] [--threshold 20] [--min-mass 2000] [--max-frames N] [--annotate DIR]\n"
     "  ik        --arm5 X Y Z [--direction DX DY DZ] [--plane NX NY NZ] [--arm params.yml]\n"
     "  fk        --urdf FILE [--tip LINK] [--base LINK] Q1 Q2 ...\n"
+    "  grasp     --corners X1 Y1 Z1 .. X4 Y4 Z4 | --circle CX CY CZ NX NY NZ R [--q0 Q1..Q5] [--rho 0.02]\n"
     "  demo      [--data DIR]   the paper's pipeline on OpenCV's sample pairs\n"
     "\n"
     "exit codes: 0 ok, 1 the result failed its own check, 2 bad input\n";
@@ -38,6 +39,7 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
   if (cmd == "track") return cmd_track(argc, argv, 2);
   if (cmd == "ik") return cmd_ik(argc, argv, 2);
   if (cmd == "fk") return cmd_fk(argc, argv, 2);
+  if (cmd == "grasp") return cmd_grasp(argc, argv, 2);
   if (cmd == "demo") return cmd_demo(argc, argv, 2);
   throw BadInput("unknown command '" + cmd + "' (see `cgakin --help`)");
 }

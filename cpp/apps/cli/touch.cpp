@@ -32,17 +32,40 @@ cgakin::Motor default_mount() {
          kin::rotor_axis_angle(axis0, cgakin::pi);
 }
 
+// Key `key` of `fs` as n numbers: an OpenCV matrix or a plain sequence.
+std::vector<double> read_numbers(const cv::FileStorage& fs, const std::string& path, const char* key, size_t n,
+                                 const char* what) {
+  const cv::FileNode node = fs[key];
+  std::vector<double> out;
+  try {
+    if (node.isSeq()) {
+      node >> out;
+    } else if (!node.empty()) {
+      cv::Mat m;
+      node >> m;
+      m.convertTo(m, CV_64F);
+      out.assign(m.begin<double>(), m.end<double>());
+    }
+  } catch (const cv::Exception&) {
+    out.clear();
+  }
+  if (out.size() != n) throw BadInput(path + ": missing or malformed key '" + key + "' (" + what + ")");
+  return out;
+}
+
 cgakin::Motor mount_from_file(const std::string& path) {
   require_file(path, "camera-to-arm file");
-  cv::FileStorage fs(path, cv::FileStorage::READ);
-  if (!fs.isOpened()) throw BadInput(path + ": not a readable OpenCV YAML/XML file");
-  cv::Mat R, t;
-  fs["R"] >> R, fs["t"] >> t;
-  if (R.empty() || R.rows != 3 || R.cols != 3) throw BadInput(path + ": missing key 'R' (a 3x3 rotation, x_arm = R x_cam + t)");
-  if (t.empty() || t.total() != 3) throw BadInput(path + ": missing key 't' (3 numbers, metres)");
-  R.convertTo(R, CV_64F), t.convertTo(t, CV_64F);
+  cv::FileStorage fs;
   try {
-    return kin::motor_from_rotation_translation(R.ptr<double>(), Eigen::Vector3d(t.ptr<double>()));
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw BadInput(path + ": not a readable OpenCV YAML/XML file (" + e.msg + ")");
+  }
+  if (!fs.isOpened()) throw BadInput(path + ": not a readable OpenCV YAML/XML file");
+  const std::vector<double> R = read_numbers(fs, path, "R", 9, "a 3x3 rotation, x_arm = R x_cam + t");
+  const std::vector<double> t = read_numbers(fs, path, "t", 3, "3 numbers, metres");
+  try {
+    return kin::motor_from_rotation_translation(R.data(), Eigen::Vector3d(t[0], t[1], t[2]));
   } catch (const std::invalid_argument& e) {
     throw BadInput(path + ": " + e.what());
   }
