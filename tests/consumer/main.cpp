@@ -28,7 +28,7 @@ int main() {
   ChainData data(chain);
   const double q[2] = {pi / 2, 0};
   forward(chain, data, q, 2);
-  failed += (kin::motor_translation(data.tip) - Eigen::Vector3d(0, 1, 0)).norm() > 1e-12;
+  failed += (motor_translation(data.tip) - Eigen::Vector3d(0, 1, 0)).norm() > 1e-12;
   // The 5-DOF arm touches a reachable point on every branch.
   const Arm5 arm;
   Arm5Result r;

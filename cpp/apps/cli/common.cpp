@@ -104,7 +104,10 @@ Json& Json::value(double v) {
     out_ += "null";
   } else {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
+    for (int digits = 15; digits <= 17; ++digits) {  // the shortest form that reads back exactly
+      std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+      if (std::strtod(buf, nullptr) == v) break;
+    }
     out_ += buf;
   }
   return *this;
