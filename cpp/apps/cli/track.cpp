@@ -77,6 +77,11 @@ int cmd_track(int argc, char** argv, int first) {
     }
     if (!dir.empty()) {
       if (c.found) cv::drawMarker(frame, cv::Point2d(c.u, c.v), cv::Scalar(0, 0, 255), cv::MARKER_CROSS, 25, 2);
+      const std::string caption = "frame " + std::to_string(count) +
+                                  (c.found ? ": red +, centroid of the moving pixels (151-152)" : ": no target");
+      cv::rectangle(frame, cv::Rect(0, 0, frame.cols, 28), cv::Scalar(0, 0, 0), cv::FILLED);  // legible caption
+      cv::putText(frame, caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(255, 255, 255), 1,
+                  cv::LINE_AA);
       char name[32];
       std::snprintf(name, sizeof name, "track_%05d.png", count);
       write_png(dir, name, frame);

@@ -131,6 +131,7 @@ std::vector<std::string> annotate_pair(const std::string& dir, const Args& args,
       cv::putText(img, "target", uv[highlight] + cv::Point2d(14, -14), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                   cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
     }
+    cv::rectangle(img, cv::Rect(0, 0, img.cols, 26), cv::Scalar(0, 0, 0), cv::FILLED);  // legible legend
     cv::putText(img, "green o: detected corner   red +: reprojected 3D point", cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.45,
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
     const std::string& path = args.pos[side];
