@@ -256,6 +256,7 @@ class GraspLoop:
         return d, a
 
     def iterate(self) -> GraspLoopStep:
+        """One pass of the loop (section 10): render, detect and triangulate, step, move the arm."""
         sim, rig = self.sim, self.sim.rig()
         if self._corner_idx is None:
             self._corner_idx = grasp_corner_indices(self.box_prior, self.box_half, rig.left.center)

@@ -61,6 +61,7 @@ class TaskScene:
         self._renderer = vision.StereoRenderer(self.rig)
 
     def to_head(self, points_arm) -> np.ndarray:
+        """Points (N,3) of the arm's frame in the head's (world) frame."""
         P = np.asarray(points_arm, float).reshape(-1, 3)
         T = self.world_from_arm
         return P @ T[:3, :3].T + T[:3, 3]
