@@ -350,9 +350,11 @@ Construct with Chain.from_urdf, Chain.from_dh or Chain.from_lines.
         return std::make_shared<Chain>(chain_from_urdf_file(path, tip, base)); },
         py::arg("path"), py::arg("tip") = "", py::arg("base") = "", R"doc(
 Load the chain from base to tip of a URDF file (revolute, continuous, prismatic, fixed).
-tip defaults to the last link of the longest chain, base to the root link.
+tip defaults to the last link of the longest chain, base to the root link.  A mimic joint
+(<mimic joint multiplier offset>) follows its master, q = multiplier * q_master + offset:
+dof counts only the independent variables (joint_names), n_axes every moving joint.
 ValueError for a missing or malformed file, a loop, no path from base to tip, or an
-unsupported joint (floating, planar, mimic) on the path.)doc")
+unsupported joint (floating, planar) on the path.)doc")
       .def_static("from_urdf_string", [](const std::string& xml, const std::string& tip, const std::string& base) {
         return std::make_shared<Chain>(chain_from_urdf_string(xml, tip, base)); },
         py::arg("xml"), py::arg("tip") = "", py::arg("base") = "", "As from_urdf, from the XML text.")
@@ -369,15 +371,21 @@ holding (a_{i-1}, alpha_{i-1}, d_i, theta_i).  joint_types: e.g. "RRP" or
 From the joint axes at q = 0 in the base frame: each a Multivector line bivector
 (span of e12, e13, e23, e_i^einf; Table I) or 6 numbers (point, direction) -- for a
 prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip frame.)doc")
-      .def_property_readonly("dof", &Chain::dof)
+      .def_property_readonly("dof", &Chain::dof, "Number of independent joint variables (the length of q).")
+      .def_property_readonly("n_axes", &Chain::n_axes, "Number of moving joints, mimic joints included.")
       .def_property_readonly("joint_names", [](const Chain& ch) {
         std::vector<std::string> v;
-        for (const auto& j : ch.joints()) v.push_back(j.name);
-        return v; })
+        for (const auto& j : ch.variables()) v.push_back(j.name);
+        return v; }, "Names of the dof variables of q.")
       .def_property_readonly("joint_types", [](const Chain& ch) {
         std::vector<std::string> v;
-        for (const auto& j : ch.joints()) v.emplace_back(to_string(j.type));
+        for (const auto& j : ch.variables()) v.emplace_back(to_string(j.type));
         return v; })
+      .def_property_readonly("mimic", [](const Chain& ch) {
+        py::list v;
+        for (std::size_t j = 0; j < ch.n_axes(); ++j)
+          v.append(py::make_tuple(ch.joints()[j].name, ch.source(j), ch.multiplier(j), ch.offset(j)));
+        return v; }, "Per moving joint (name, variable index, multiplier, offset): q_axis = multiplier * q[index] + offset.")
       .def_property_readonly("lower", [](const Chain& ch) {
         py::array_t<double> a(static_cast<py::ssize_t>(ch.dof()));
         for (std::size_t j = 0; j < ch.dof(); ++j) a.mutable_data()[j] = ch.joint(j).lower;
@@ -390,8 +398,8 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
       .def_property_readonly("tip", &Chain::tip_name)
       .def_property_readonly("home_lines", [](const Chain& ch) {
         std::vector<Multivector> v;
-        for (std::size_t j = 0; j < ch.dof(); ++j) v.push_back(line_mv(ch.axes()[j]));
-        return v; }, "Joint axis lines L_j at q = 0 (Multivector bivectors).")
+        for (std::size_t j = 0; j < ch.n_axes(); ++j) v.push_back(line_mv(ch.axes()[j]));
+        return v; }, "Axis lines L_j of the n_axes moving joints at q = 0 (Multivector bivectors).")
       .def_property_readonly("home_pose", [](const Chain& ch) { return motor_matrix(ch.home_tip()); })
       .def("fk", &fk_single, py::arg("q"), py::arg("out") = py::none(),
            "Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.")
@@ -426,16 +434,16 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         ChainData& data = local_data(ch);
         forward_unchecked(ch, data, q.data());
         std::vector<Multivector> v;
-        for (std::size_t j = 0; j < ch.dof(); ++j) v.push_back(line_mv(data.lines[j]));
+        for (std::size_t j = 0; j < ch.n_axes(); ++j) v.push_back(line_mv(data.lines[j]));
         return v; }, py::arg("q"), "The moved axis lines L'_j (eq 71) at q, as Multivectors.")
       .def("joint_poses", [](const Chain& ch, const darray& q) {
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         ChainData& data = local_data(ch);
         forward_unchecked(ch, data, q.data());
-        std::vector<Motor> oMj(ch.dof());
+        std::vector<Motor> oMj(ch.n_axes());
         joint_placements(ch, data, oMj.data());
-        py::array_t<double> T({static_cast<py::ssize_t>(ch.dof()), py::ssize_t(4), py::ssize_t(4)});
-        for (std::size_t j = 0; j < ch.dof(); ++j) kin::motor_to_matrix(oMj[j], T.mutable_data() + 16 * j);
+        py::array_t<double> T({static_cast<py::ssize_t>(ch.n_axes()), py::ssize_t(4), py::ssize_t(4)});
+        for (std::size_t j = 0; j < ch.n_axes(); ++j) kin::motor_to_matrix(oMj[j], T.mutable_data() + 16 * j);
         return T; }, py::arg("q"), "World pose (dof,4,4) of every joint frame at q (joint motion included).")
       .def("transform", [](const Chain& ch, const darray& q, const Multivector& X) {
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));

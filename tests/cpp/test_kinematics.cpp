@@ -257,8 +257,14 @@ TEST(Kinematics, UrdfErrorsAreClear) {
   expect_invalid([&] { (void)chain_from_urdf_string(head2 + joint("j1", "planar", "a", "b") + "</robot>"); },
                  "'planar' is not supported");
   expect_invalid([&] {
-    (void)chain_from_urdf_string(head + joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "c", "<mimic joint='j1'/>") + "</robot>");
-  }, "mimic");
+    (void)chain_from_urdf_string(head + joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "c", "<mimic joint='j9'/>") + "</robot>");
+  }, "mimics joint 'j9', which the URDF does not declare");
+  expect_invalid([&] {
+    (void)chain_from_urdf_string(head + joint("j1", "revolute", "a", "b") + joint("j2", "prismatic", "b", "c", "<mimic joint='j1'/>") + "</robot>");
+  }, "of another type");
+  expect_invalid([&] {
+    (void)chain_from_urdf_string(head + joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "c", "<mimic joint='j1' multiplier='inf'/>") + "</robot>");
+  }, "mimic multiplier and offset must be finite");
   expect_invalid([&] { (void)chain_from_urdf_string(head2 + joint("j1", "revolute", "a", "b", "<origin xyz='1 two 3'/>") + "</robot>"); },
                  "xyz=\"1 two 3\"");
   expect_invalid([&] { (void)chain_from_urdf_string(head2 + joint("j1", "revolute", "a", "zz") + "</robot>"); },

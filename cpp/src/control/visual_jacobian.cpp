@@ -104,6 +104,8 @@ Camera camera_on_tip(const Camera& camera, const Motor& tip) {
 void visual_jacobian(const Camera& camera, const Chain& chain, ChainData& data, const double* q, std::size_t nq,
                      const Eigen::Vector3d& x, VisualCase c, double* J) {
   if (!x.allFinite()) throw std::invalid_argument("visual_jacobian: the point contains NaN or infinity");
+  if (chain.has_mimic())
+    throw std::invalid_argument("visual_jacobian: chains with mimic joints are not supported (one column per axis)");
   forward(chain, data, q, nq);
   if (c == VisualCase::eye_in_hand) {
     visual_jacobian(camera_on_tip(camera, data.tip), data.lines.data(), chain.dof(), x, c, J);

@@ -138,10 +138,10 @@ CGAKIN_INLINE vd load_q(const double* Q, std::size_t n, std::size_t i, std::size
 /// lines go to J first (n' in rows 3-5, m' in rows 0-2), then rows 0-2
 /// become n' x p + m'.  The same operations as forward_unchecked +
 /// frame_jacobian.
-void scalar_jacobian(const Chain& chain, const double* q, double* J) noexcept {
-  const std::size_t n = chain.dof();
+void scalar_jacobian_axes(const Chain& chain, const double* qa, double* J) noexcept {
+  const std::size_t n = chain.n_axes();
   const LineBivector* L = chain.axes();
-  const Motor tip = walk_joints(chain, q, [&](std::size_t j, const Motor& before, const Motor&) {
+  const Motor tip = walk_axes(chain, qa, [&](std::size_t j, const Motor& before, const Motor&) {
     const LineBivector Lj = j == 0 ? L[0] : kin::transform_line(before, L[j]);  // eq (71)
     J[j] = Lj.c[3], J[n + j] = Lj.c[4], J[2 * n + j] = Lj.c[5];
     J[3 * n + j] = Lj.c[2], J[4 * n + j] = -Lj.c[1], J[5 * n + j] = Lj.c[0];
@@ -154,6 +154,21 @@ void scalar_jacobian(const Chain& chain, const double* q, double* J) noexcept {
   }
 }
 
+void scalar_jacobian(const Chain& chain, const double* q, double* J) noexcept {
+  if (chain.has_mimic()) {
+    // The axes' columns, then each master's column sums its axes' (times the multiplier).
+    const std::size_t n = chain.dof(), na = chain.n_axes();
+    double qa[Chain::max_mimic_axes], Ja[6 * Chain::max_mimic_axes];
+    chain.expand_q(q, qa);
+    scalar_jacobian_axes(chain, qa, Ja);
+    for (std::size_t i = 0; i < 6 * n; ++i) J[i] = 0.0;
+    for (std::size_t j = 0; j < na; ++j)
+      for (std::size_t r = 0; r < 6; ++r) J[r * n + chain.source(j)] += chain.multiplier(j) * Ja[r * na + j];
+    return;
+  }
+  scalar_jacobian_axes(chain, q, J);
+}
+
 }  // namespace
 
 std::size_t batch_lanes() noexcept { return W; }
@@ -163,7 +178,7 @@ void tip_poses_rows(const Chain& chain, const double* Q, std::size_t begin, std:
   const LineBivector* L = chain.axes();
   const double* H = chain.home_tip().c.data();
   std::size_t i = begin;
-  if (n > 0) {
+  if (n > 0 && !chain.has_mimic()) {  // mimic joints: the scalar path
     for (; i + W <= end; i += W) {
       vd A[8] = {splat(1.0)};  // set by the first joint
       for (std::size_t j = 0; j < n; ++j) mul_joint(A, L[j], chain.is_prismatic(j), load_q(Q, n, i, j), j == 0);
@@ -189,7 +204,7 @@ void frame_jacobians_rows(const Chain& chain, const double* Q, std::size_t begin
   const LineBivector* L = chain.axes();
   const double* H = chain.home_tip().c.data();
   std::size_t i = begin;
-  if (n > 0 && n <= kMaxSimdDof) {
+  if (n > 0 && n <= kMaxSimdDof && !chain.has_mimic()) {  // mimic joints: the scalar path
     // cols[6 j + r]: row r of column j (n' then m' of the moved line, then the column).
     vd cols[6 * kMaxSimdDof];
     for (; i + W <= end; i += W) {

@@ -2,6 +2,7 @@
 #include "cgakin/kinematics/chain.hpp"
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -62,11 +63,69 @@ Chain::Chain(std::vector<Joint> joints, const Motor& home_tip, std::string base_
   norm = std::fabs(p.c[0] - 1.0);
   for (int i = 1; i < 8; ++i) norm = std::fmax(norm, std::fabs(p.c[i]));
   if (norm > 1e-9) throw std::invalid_argument("home tip motor is not a unit rigid motor (|M ~M - 1| = " + std::to_string(norm) + ")");
+  resolve_mimics();
+}
+
+void Chain::resolve_mimics() {
+  std::map<std::string, std::size_t> independent;  // name -> joint index
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    if (joints_[j].mimic.empty() && !joints_[j].name.empty()) independent.emplace(joints_[j].name, j);
+  std::map<std::string, std::size_t> var;  // variable name -> index in variables_
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    const Joint& jt = joints_[j];
+    double mult = 1.0, off = 0.0;
+    if (!jt.mimic.empty()) {
+      has_mimic_ = true;
+      if (!std::isfinite(jt.multiplier) || !std::isfinite(jt.offset))
+        throw std::invalid_argument(joint_label(j, jt) + ": mimic multiplier and offset must be finite");
+      if (jt.mimic == jt.name) throw std::invalid_argument(joint_label(j, jt) + ": a joint cannot mimic itself");
+      for (std::size_t k = 0; k < joints_.size(); ++k)
+        if (joints_[k].name == jt.mimic && !joints_[k].mimic.empty())
+          throw std::invalid_argument(joint_label(j, jt) + ": its master '" + jt.mimic +
+                                      "' is itself a mimic joint (expected an independent master)");
+      auto m = independent.find(jt.mimic);
+      if (m != independent.end() && joints_[m->second].type != jt.type)
+        throw std::invalid_argument(joint_label(j, jt) + ": mimic joint of type " + to_string(jt.type) +
+                                    " has a master '" + jt.mimic + "' of another type");
+      mult = jt.multiplier, off = jt.offset;
+    }
+    const std::string key = jt.mimic.empty() ? jt.name : jt.mimic;
+    auto it = key.empty() ? var.end() : var.find(key);
+    std::size_t v;
+    if (it != var.end()) {
+      v = it->second;
+    } else {
+      v = variables_.size();
+      if (!key.empty()) var.emplace(key, v);
+      auto m = independent.find(key);
+      if (m != independent.end()) {
+        variables_.push_back(joints_[m->second]);
+      } else {
+        // An off-chain master: its limits are those that keep this mimic inside its own.
+        Joint master = jt;
+        master.name = key;
+        master.mimic.clear(), master.multiplier = 1.0, master.offset = 0.0;
+        if (mult != 0.0) {
+          const double a = (jt.lower - off) / mult, b = (jt.upper - off) / mult;
+          master.lower = std::fmin(a, b), master.upper = std::fmax(a, b);
+        } else {
+          master.lower = -INFINITY, master.upper = INFINITY;
+        }
+        variables_.push_back(std::move(master));
+      }
+    }
+    source_.push_back(v);
+    multiplier_.push_back(mult);
+    offset_.push_back(off);
+  }
+  if (has_mimic_ && joints_.size() > max_mimic_axes)
+    throw std::invalid_argument("a chain with mimic joints has at most " + std::to_string(max_mimic_axes) +
+                                " moving joints, got " + std::to_string(joints_.size()));
 }
 
 void Chain::check_q(const double* q, std::size_t nq) const {
-  if (nq != joints_.size())
-    throw std::invalid_argument("expected q of length dof = " + std::to_string(joints_.size()) + ", got " +
+  if (nq != variables_.size())
+    throw std::invalid_argument("expected q of length dof = " + std::to_string(variables_.size()) + ", got " +
                                 std::to_string(nq));
   for (std::size_t j = 0; j < nq; ++j)
     if (!std::isfinite(q[j]))
@@ -124,6 +183,9 @@ Chain chain_from_segments(const std::vector<JointSegment>& segments, const Motor
     jt.home_frame = W;
     jt.lower = s.lower;
     jt.upper = s.upper;
+    jt.mimic = s.mimic;
+    jt.multiplier = s.multiplier;
+    jt.offset = s.offset;
     joints.push_back(std::move(jt));
   }
   return Chain(std::move(joints), W * tip_offset, std::move(base_name), std::move(tip_name));

@@ -36,7 +36,7 @@ void tip_pose(const Chain& chain, const double* q, std::size_t nq, double T[16])
 }
 
 void joint_placements(const Chain& chain, const ChainData& data, Motor* out) noexcept {
-  for (std::size_t j = 0; j < chain.dof(); ++j) out[j] = data.joint_motors[j] * chain.joints()[j].home_frame;
+  for (std::size_t j = 0; j < chain.n_axes(); ++j) out[j] = data.joint_motors[j] * chain.joints()[j].home_frame;
 }
 
 Multivector transform_entity(const ChainData& data, const Multivector& X) {

@@ -72,7 +72,7 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
   thread_local Workspace ws;
   ws.data.resize(chain);
   ws.J.resize(6 * n), ws.q.resize(n), ws.q_try.resize(n), ws.dq.resize(n);
-  const auto& joints = chain.joints();
+  const auto& joints = chain.variables();
   auto clamp = [&](std::vector<double>& q) {
     for (std::size_t j = 0; j < n; ++j) q[j] = std::fmin(std::fmax(q[j], joints[j].lower), joints[j].upper);
   };

@@ -21,7 +21,8 @@ struct UrdfJoint {
   std::string name, type, parent, child;
   double xyz[3] = {0, 0, 0}, rpy[3] = {0, 0, 0}, axis[3] = {1, 0, 0};
   double lower = -INFINITY, upper = INFINITY;
-  bool has_mimic = false;
+  std::string mimic;  // master joint name, "" = independent
+  double multiplier = 1.0, offset = 0.0;
 };
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
@@ -90,7 +91,13 @@ UrdfJoint parse_joint(const tinyxml2::XMLElement* e) {
         fail(where, "limit lower = " + std::to_string(j.lower) + " exceeds upper = " + std::to_string(j.upper));
     }
   }
-  j.has_mimic = e->FirstChildElement("mimic") != nullptr;
+  if (const auto* m = e->FirstChildElement("mimic")) {
+    j.mimic = required_attr(m, "joint", where + " <mimic>");
+    if (const char* v = m->Attribute("multiplier")) j.multiplier = parse1(v, where, "mimic multiplier");
+    if (const char* v = m->Attribute("offset")) j.offset = parse1(v, where, "mimic offset");
+    if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset))
+      fail(where, "mimic multiplier and offset must be finite");
+  }
   return j;
 }
 
@@ -182,10 +189,14 @@ Chain build(const tinyxml2::XMLDocument& doc, const std::string& source, const s
     const std::string where = "joint '" + j.name + "'";
     if (j.type == "floating" || j.type == "planar")
       fail(where, "type '" + j.type + "' is not supported (serial chains of revolute, continuous, prismatic and fixed joints)");
-    if (j.has_mimic) fail(where, "mimic joints are not supported on the base-to-tip path");
     pending = pending * kin::motor_from_rpy_xyz(Eigen::Vector3d(j.rpy[0], j.rpy[1], j.rpy[2]),
                                                   Eigen::Vector3d(j.xyz[0], j.xyz[1], j.xyz[2]));
     if (j.type == "fixed") continue;
+    if (!j.mimic.empty()) {
+      bool found = false;
+      for (const UrdfJoint& m : joints) found = found || m.name == j.mimic;
+      if (!found) fail(where, "mimics joint '" + j.mimic + "', which the URDF does not declare");
+    }
     JointSegment s;
     s.name = j.name;
     s.type = j.type == "prismatic" ? JointType::prismatic : JointType::revolute;
@@ -197,6 +208,9 @@ Chain build(const tinyxml2::XMLDocument& doc, const std::string& source, const s
     s.axis = axis / an;
     s.lower = j.lower;
     s.upper = j.upper;
+    s.mimic = j.mimic;
+    s.multiplier = j.multiplier;
+    s.offset = j.offset;
     segs.push_back(std::move(s));
   }
   return chain_from_segments(segs, pending, base, tip);

@@ -45,6 +45,10 @@ struct Joint {
   Motor home_frame;
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
+  /// Mimic joint (URDF <mimic>): "" for an independent joint; else the name of
+  /// the master variable, and the joint follows q_j = multiplier * q_master + offset.
+  std::string mimic;
+  double multiplier = 1.0, offset = 0.0;
 };
 
 /// Immutable model of a serial chain.  Construct it from joints whose axes are
@@ -55,12 +59,39 @@ class Chain {
   /// (|n| > 0, n . m = 0 within 1e-9 |n||m|), a prismatic axis a line at
   /// infinity (n = 0, |d| > 0); lower <= upper; home_tip a unit motor.
   /// Throws std::invalid_argument naming the joint otherwise.
+  ///
+  /// Mimic joints: a joint with a non-empty `mimic` is driven by the variable
+  /// of that name, q_j = multiplier * q_master + offset.  The variables (the
+  /// chain's q, of length dof()) are the independent joints and the masters of
+  /// mimic joints that are not themselves on the chain (an off-chain master gets
+  /// the type of its first mimic and the limits that keep that mimic in its own),
+  /// in order of first appearance.  A master must be independent and of the same
+  /// type as its mimics; multiplier and offset must be finite.  A chain with mimic
+  /// joints has at most max_mimic_axes moving joints.
   Chain(std::vector<Joint> joints, const Motor& home_tip, std::string base_name = "base",
         std::string tip_name = "tip");
 
-  [[nodiscard]] std::size_t dof() const noexcept { return joints_.size(); }
+  static constexpr std::size_t max_mimic_axes = 64;
+
+  /// Number of independent joint variables (the length of q).
+  [[nodiscard]] std::size_t dof() const noexcept { return variables_.size(); }
+  /// Number of moving joints (axis lines), mimic joints included.
+  [[nodiscard]] std::size_t n_axes() const noexcept { return joints_.size(); }
+  /// The moving joints, mimic joints included (n_axes() of them).
   [[nodiscard]] const std::vector<Joint>& joints() const noexcept { return joints_; }
-  [[nodiscard]] const Joint& joint(std::size_t j) const { return joints_.at(j); }
+  /// The independent variables (dof() of them): names, types and limits of q.
+  [[nodiscard]] const std::vector<Joint>& variables() const noexcept { return variables_; }
+  /// Variable j (j < dof()); equals joints()[j] when the chain has no mimic joint.
+  [[nodiscard]] const Joint& joint(std::size_t j) const { return variables_.at(j); }
+  [[nodiscard]] bool has_mimic() const noexcept { return has_mimic_; }
+  /// Axis j is driven by variable source(j) with factor multiplier(j) and offset(j).
+  [[nodiscard]] std::size_t source(std::size_t j) const noexcept { return source_[j]; }
+  [[nodiscard]] double multiplier(std::size_t j) const noexcept { return multiplier_[j]; }
+  [[nodiscard]] double offset(std::size_t j) const noexcept { return offset_[j]; }
+  /// The n_axes() joint values of the axes from the dof() variables q.
+  void expand_q(const double* q, double* q_axes) const noexcept {
+    for (std::size_t j = 0; j < joints_.size(); ++j) q_axes[j] = multiplier_[j] * q[source_[j]] + offset_[j];
+  }
   [[nodiscard]] const Motor& home_tip() const noexcept { return home_tip_; }
   [[nodiscard]] const std::string& base_name() const noexcept { return base_name_; }
   [[nodiscard]] const std::string& tip_name() const noexcept { return tip_name_; }
@@ -73,9 +104,14 @@ class Chain {
   void check_q(const double* q, std::size_t nq) const;
 
  private:
-  std::vector<Joint> joints_;
+  void resolve_mimics();
+
+  std::vector<Joint> joints_, variables_;
   std::vector<LineBivector> axes_;
   std::vector<unsigned char> prismatic_;
+  std::vector<std::size_t> source_;
+  std::vector<double> multiplier_, offset_;
+  bool has_mimic_ = false;
   Motor home_tip_;
   std::string base_name_, tip_name_;
 };
@@ -86,10 +122,11 @@ struct ChainData {
   explicit ChainData(const Chain& chain) { resize(chain); }
   /// Allocates only if the chain has more joints than any chain seen before.
   void resize(const Chain& chain) {
-    joint_motors.resize(chain.dof());
-    lines.resize(chain.dof());
+    joint_motors.resize(chain.n_axes());
+    lines.resize(chain.n_axes());
   }
-  /// joint_motors[j] = M_1 ... M_{j+1} (the motion of the links after joint j).
+  /// joint_motors[j] = M_1 ... M_{j+1} (the motion of the links after moving joint j;
+  /// n_axes() entries, mimic joints included, as lines).
   std::vector<Motor> joint_motors;
   /// lines[j] = L'_{j+1}: axis of joint j+1 at q, in the world frame (eq 71).
   std::vector<LineBivector> lines;
@@ -108,6 +145,9 @@ struct JointSegment {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
+  /// As Joint::mimic, multiplier, offset.
+  std::string mimic;
+  double multiplier = 1.0, offset = 0.0;
 };
 
 /// Convert a chain of segments (followed by the fixed offset tip_offset of

@@ -13,29 +13,43 @@ CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 
-/// The one pass over the joints that forward kinematics and the Jacobians
-/// share: A runs through M_1 ... M_j (eq 58), with the joint motors of
-/// joint_motor_sc from blocked half-angle sines and cosines.
-/// visit(j, A_{j-1}, A_j) sees the product before and after joint j; the
-/// return value is the tip motor A_n M_home.  q must be checked by the caller.
+/// The one pass over the moving joints at the axis values qa (n_axes() of
+/// them; see walk_joints).
 template <class Visit>
-[[nodiscard]] Motor walk_joints(const Chain& chain, const double* q, Visit&& visit) noexcept {
-  const std::size_t n = chain.dof();
+[[nodiscard]] Motor walk_axes(const Chain& chain, const double* qa, Visit&& visit) noexcept {
+  const std::size_t n = chain.n_axes();
   const LineBivector* L = chain.axes();
   Motor A;
   constexpr std::size_t block = 16;
   double s[block], c[block];
   for (std::size_t j0 = 0; j0 < n; j0 += block) {
     const std::size_t m = n - j0 < block ? n - j0 : block;
-    half_angle_sincos(q + j0, m, s, c);
+    half_angle_sincos(qa + j0, m, s, c);
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t j = j0 + i;
       const Motor before = A;
-      A = A * joint_motor_sc(L[j], chain.is_prismatic(j), q[j], s[i], c[i]);
+      A = A * joint_motor_sc(L[j], chain.is_prismatic(j), qa[j], s[i], c[i]);
       visit(j, before, A);
     }
   }
   return A * chain.home_tip();
+}
+
+/// The one pass over the joints that forward kinematics and the Jacobians
+/// share: A runs through M_1 ... M_j (eq 58), with the joint motors of
+/// joint_motor_sc from blocked half-angle sines and cosines.
+/// visit(j, A_{j-1}, A_j) sees the product before and after moving joint j
+/// (j < n_axes(): with mimic joints, j indexes the axes, not q); the
+/// return value is the tip motor A_n M_home.  q (dof() variables) must be
+/// checked by the caller.
+template <class Visit>
+[[nodiscard]] Motor walk_joints(const Chain& chain, const double* q, Visit&& visit) noexcept {
+  if (chain.has_mimic()) {
+    double qa[Chain::max_mimic_axes];
+    chain.expand_q(q, qa);
+    return walk_axes(chain, qa, visit);
+  }
+  return walk_axes(chain, q, visit);
 }
 
 /// Tip motor M(q) = M_1(q_1) ... M_n(q_n) M_home (eq 58), needing no workspace.
@@ -55,8 +69,9 @@ void forward_unchecked(const Chain& chain, ChainData& data, const double* q) noe
 /// Homogeneous pose (row-major 4x4) of the tip at q.
 void tip_pose(const Chain& chain, const double* q, std::size_t nq, double T[16]);
 
-/// World placement oMj of each joint frame at the q of the last forward()
-/// call: out[j] = (M_1 ... M_{j+1}) H_j with H_j the joint's home frame.
+/// World placement oMj of each moving joint frame (n_axes() of them, mimic
+/// joints included) at the q of the last forward() call:
+/// out[j] = (M_1 ... M_{j+1}) H_j with H_j the joint's home frame.
 void joint_placements(const Chain& chain, const ChainData& data, Motor* out) noexcept;
 
 /// Image M X ~M of any entity (point, line, plane, sphere, circle, ...) under

@@ -2,9 +2,12 @@
 //
 // Supported joint types: revolute, continuous, prismatic, fixed, with
 // <origin rpy xyz> (x -> Rz(y) Ry(p) Rx(r) x + xyz), <axis xyz> (default
-// 1 0 0, normalized) and <limit lower upper> (continuous: unbounded).  Joints
-// off the base-to-tip path are ignored; on the path, floating, planar and
-// mimic joints are rejected.  Every error (missing file, malformed XML, a
+// 1 0 0, normalized), <limit lower upper> (continuous: unbounded) and
+// <mimic joint multiplier offset> (defaults 1, 0: the joint follows
+// multiplier * q_master + offset; Chain's dof counts only the independent
+// variables, see Chain).  Joints off the base-to-tip path are ignored (an
+// off-path master of a path joint becomes a variable of the chain); on the
+// path, floating and planar joints are rejected.  Every error (missing file, malformed XML, a
 // link with two parents or a loop, no path from base to tip, an unknown joint
 // type, a bad number) is a std::invalid_argument that says what and where.
 #pragma once
