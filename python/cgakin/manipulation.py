@@ -240,6 +240,11 @@ class GraspController:
         self._core = _m.GraspControllerCore(_core_arm(arm), gains)
 
     gains = property(lambda self: self._core.gains)
+
+    def __reduce__(self):
+        # the arm and the resolved gains rebuild the same controller (it holds no other state)
+        return (_grasp_controller, (self.arm, dict(self._core.gains)))
+
     tol_distance = property(lambda self: self._core.tol_distance)
     tol_angle = property(lambda self: self._core.tol_angle)
 
@@ -391,3 +396,7 @@ def sphere_path(arm, points, gamma, angles, q_current) -> SphereTask:
                        np.asarray(q_current, float))
     d["path"] = TaskPath(**d["path"])
     return SphereTask(**d)
+
+
+def _grasp_controller(arm, gains):
+    return GraspController(arm, **gains)

@@ -69,7 +69,7 @@ py::array_t<double> v3(const Eigen::Vector3d& v) {
 }
 
 cv::Mat frame_view(const py::array& a, const char* what) {
-  if (!a.dtype().is(py::dtype::of<std::uint8_t>()))
+  if (!a.dtype().equal(py::dtype::of<std::uint8_t>()))  // equal, not is: an unpickled array has its own dtype object
     throw std::invalid_argument(std::string(what) + ": expected a uint8 image, got dtype " +
                                 py::str(a.dtype()).cast<std::string>());
   const bool grey = a.ndim() == 2, bgr = a.ndim() == 3 && a.shape(2) == 3;

@@ -29,7 +29,7 @@ using u8array = py::array;
 // A numpy uint8 image (H,W) grey or (H,W,3) BGR, C-contiguous, as a cv::Mat
 // header over the same memory (no copy).  The caller keeps `a` alive.
 cv::Mat image_view(const py::array& a, const char* what) {
-  if (!a.dtype().is(py::dtype::of<std::uint8_t>()))
+  if (!a.dtype().equal(py::dtype::of<std::uint8_t>()))  // equal, not is: an unpickled array has its own dtype object
     throw std::invalid_argument(std::string(what) + ": expected a uint8 image, got dtype " +
                                 py::str(a.dtype()).cast<std::string>());
   const bool grey = a.ndim() == 2, bgr = a.ndim() == 3 && a.shape(2) == 3;
@@ -246,6 +246,17 @@ void wrap_vision(py::module_& parent) {
           }, py::arg("u"), py::arg("v"), "(origin, direction) of the back-projected ray.")
       .def("ray_line", &Camera::ray_line, py::arg("u"), py::arg("v"),
            "The ray as the OPNS CGA line up(c) ^ up(c + d) ^ einf (eq 153).")
+      .def(py::pickle(
+          [](const Camera& c) {
+            return py::make_tuple(from_matx(c.K()), std::vector<double>(c.distortion()), from_matx(c.R()),
+                                  from_matx(cv::Matx31d(c.t().data())),
+                                  py::make_tuple(c.image_size().width, c.image_size().height));
+          },
+          [](const py::tuple& s) {
+            if (s.size() != 5) throw std::invalid_argument("Camera: expected a pickled state of 5 entries");
+            return Camera(to_matx<3, 3>(s[0], "K"), to_dist(s[1]), to_matx<3, 3>(s[2], "R"), to_vec3(s[3], "t"),
+                          to_size(s[4], "image_size"));
+          }))
       .def("__repr__", [](const Camera& c) {
         return "Camera(fx=" + std::to_string(c.K()(0, 0)) + ", fy=" + std::to_string(c.K()(1, 1)) +
                ", center=(" + std::to_string(c.center()[0]) + ", " + std::to_string(c.center()[1]) + ", " +
@@ -297,6 +308,11 @@ void wrap_vision(py::module_& parent) {
           }, py::arg("left"), py::arg("right"), py::arg("alpha") = 0.0, py::arg("left_name") = "left",
           py::arg("right_name") = "right",
           "As two ROS camera_info YAML files; R_rect and P from cv::stereoRectify (CALIB_ZERO_DISPARITY, alpha).")
+      .def(py::pickle([](const StereoRig& r) { return py::make_tuple(r.left(), r.right()); },
+                      [](const py::tuple& s) {
+                        if (s.size() != 2) throw std::invalid_argument("StereoRig: expected a pickled state (left, right)");
+                        return StereoRig(s[0].cast<Camera>(), s[1].cast<Camera>());
+                      }))
       .def_property_readonly("left", &StereoRig::left)
       .def_property_readonly("right", &StereoRig::right)
       .def_property_readonly("R", [](const StereoRig& r) { return from_matx(r.relative_rotation()); })
@@ -386,6 +402,31 @@ void wrap_vision(py::module_& parent) {
             return t.update(v);
           }, py::arg("frame"), "uint8 (H,W) grey or (H,W,3) BGR, C-contiguous; no copy.")
       .def("reset", &CentroidTracker::reset)
+      .def(py::pickle(
+          [](const CentroidTracker& t) {
+            // Parameters, then the state: the ring of frames, their sum, the counters.
+            const CentroidTracker::State st = t.state();
+            return py::make_tuple(t.n(), t.threshold(), t.min_mass(), static_cast<int>(t.weighting()),
+                                  static_cast<int>(t.background_model()), t.level(), st.rows, st.cols, st.count,
+                                  st.head, py::bytes(reinterpret_cast<const char*>(st.ring.data()), st.ring.size()),
+                                  py::bytes(reinterpret_cast<const char*>(st.sum.data()),
+                                            st.sum.size() * sizeof(std::uint16_t)));
+          },
+          [](const py::tuple& s) {
+            if (s.size() != 12) throw std::invalid_argument("CentroidTracker: expected a pickled state of 12 entries");
+            CentroidTracker t(s[0].cast<int>(), s[1].cast<double>(), s[2].cast<double>(),
+                              static_cast<CentroidWeighting>(s[3].cast<int>()),
+                              static_cast<CentroidBackground>(s[4].cast<int>()), s[5].cast<double>());
+            CentroidTracker::State st;
+            st.rows = s[6].cast<int>(), st.cols = s[7].cast<int>(), st.count = s[8].cast<int>(), st.head = s[9].cast<int>();
+            const std::string ring = s[10].cast<std::string>(), sum = s[11].cast<std::string>();
+            if (sum.size() % sizeof(std::uint16_t)) throw std::invalid_argument("CentroidTracker: bad pickled sum");
+            st.ring.assign(ring.begin(), ring.end());
+            st.sum.resize(sum.size() / sizeof(std::uint16_t));
+            std::memcpy(st.sum.data(), sum.data(), sum.size());
+            t.restore(st);
+            return t;
+          }))
       .def_property_readonly("n", &CentroidTracker::n)
       .def_property_readonly("threshold", &CentroidTracker::threshold)
       .def_property_readonly("min_mass", &CentroidTracker::min_mass)

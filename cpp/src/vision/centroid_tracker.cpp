@@ -215,6 +215,33 @@ Centroid CentroidTracker::update(const cv::Mat& frame) {
   return update(frame.data, frame.rows, frame.cols, frame.channels(), static_cast<std::ptrdiff_t>(frame.step[0]));
 }
 
+void CentroidTracker::restore(const State& s) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("CentroidTracker.restore: " + what); };
+  if (s.rows < 0 || s.cols < 0 || s.count < 0 || s.count > n_ || s.head < 0 || s.head >= n_)
+    bad("rows, cols, count (0..n) or head (0..n-1) out of range");
+  if (s.rows > 0 && s.cols > 0 && static_cast<std::size_t>(s.rows) > (std::size_t(1) << 40) / static_cast<std::size_t>(s.cols))
+    bad("frame size too large");
+  const std::size_t area = static_cast<std::size_t>(s.rows) * static_cast<std::size_t>(s.cols);
+  if (background_ == CentroidBackground::level) {
+    if (s.count != 0 || !s.ring.empty() || !s.sum.empty()) bad("the level background keeps no frames");
+  } else if (s.count > 0 || !s.ring.empty()) {
+    if (area == 0 || s.ring.size() != area * static_cast<std::size_t>(n_) || s.sum.size() != area)
+      bad("expected a ring of n * rows * cols bytes and a sum of rows * cols entries");
+    if (s.count > 0 && s.count < n_ && s.head != 0) bad("head must be 0 until the ring is full");
+    if (s.count > 0)
+      for (std::size_t p = 0; p < area; ++p) {
+        unsigned total = 0;
+        for (int k = 0; k < s.count; ++k) total += s.ring[static_cast<std::size_t>(k) * area + p];
+        if (total != s.sum[p]) bad("the sum is not the sum of the frames in the ring");
+      }
+  } else if (!s.sum.empty()) {
+    bad("a sum without a ring");
+  }
+  rows_ = s.rows, cols_ = s.cols, count_ = s.count, head_ = s.head;
+  ring_ = s.ring;
+  sum_ = s.sum;
+}
+
 cv::Mat CentroidTracker::background() const {
   if (background_ == CentroidBackground::level)
     return rows_ > 0 ? cv::Mat(rows_, cols_, CV_64F, cv::Scalar(level_)) : cv::Mat();

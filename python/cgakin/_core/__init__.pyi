@@ -282,9 +282,11 @@ class Chain:
     def from_urdf(path: str, tip: str = '', base: str = '') -> Chain:
         """
         Load the chain from base to tip of a URDF file (revolute, continuous, prismatic, fixed).
-        tip defaults to the last link of the longest chain, base to the root link.
+        tip defaults to the last link of the longest chain, base to the root link.  A mimic joint
+        (<mimic joint multiplier offset>) follows its master, q = multiplier * q_master + offset:
+        dof counts only the independent variables (joint_names), n_axes every moving joint.
         ValueError for a missing or malformed file, a loop, no path from base to tip, or an
-        unsupported joint (floating, planar, mimic) on the path.
+        unsupported joint (floating, planar) on the path.
         """
     @staticmethod
     def from_urdf_string(xml: str, tip: str = '', base: str = '') -> Chain:
@@ -343,18 +345,22 @@ class Chain:
         ...
     @property
     def dof(self) -> int:
-        ...
+        """
+        Number of independent joint variables (the length of q).
+        """
     @property
     def home_lines(self) -> list[Multivector]:
         """
-        Joint axis lines L_j at q = 0 (Multivector bivectors).
+        Axis lines L_j of the n_axes moving joints at q = 0 (Multivector bivectors).
         """
     @property
     def home_pose(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
     def joint_names(self) -> list[str]:
-        ...
+        """
+        Names of the dof variables of q.
+        """
     @property
     def joint_types(self) -> list[str]:
         ...
@@ -362,6 +368,16 @@ class Chain:
     def lower(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Lower joint limits (dof,) (-inf if unbounded).
+        """
+    @property
+    def mimic(self) -> list:
+        """
+        Per moving joint (name, variable index, multiplier, offset): q_axis = multiplier * q[index] + offset.
+        """
+    @property
+    def n_axes(self) -> int:
+        """
+        Number of moving joints, mimic joints included.
         """
     @property
     def tip(self) -> str:

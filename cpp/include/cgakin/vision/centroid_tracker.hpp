@@ -104,6 +104,19 @@ class CentroidTracker {
   /// constant level for the `level` background once a frame has set the size.
   [[nodiscard]] cv::Mat background() const;
 
+  /// The whole mutable state (for pickling and copies): frame size, frames in
+  /// the mean, the ring buffer's head, the ring of frames and their per-pixel sum.
+  struct State {
+    int rows = 0, cols = 0, count = 0, head = 0;
+    std::vector<std::uint8_t> ring;
+    std::vector<std::uint16_t> sum;
+  };
+  [[nodiscard]] State state() const { return {rows_, cols_, count_, head_, ring_, sum_}; }
+  /// Continue from a state() of a tracker with the same parameters: the next
+  /// update() gives what that tracker's would.  Throws std::invalid_argument
+  /// unless the sizes agree with n() and the sum is the sum of the frames in use.
+  void restore(const State& s);
+
  private:
   template <int Channels, bool Full, bool Mask>
   void pass(const std::uint8_t* data, std::ptrdiff_t row_step, Centroid& out);
