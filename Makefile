@@ -18,7 +18,7 @@ APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libt
 # Headless OpenGL for MuJoCo's renderer (MUJOCO_GL=egl): Mesa's EGL and its software driver.
 APT_PKGS += libegl1 libegl-mesa0 libgl1-mesa-dri
 
-.PHONY: test demo deps apt venv build install data ctest pytest bench stubs clean
+.PHONY: test demo deps apt venv build install data ctest pytest bench stubs clean sanitize fuzz
 
 deps: apt venv
 
@@ -93,6 +93,44 @@ stubs: build
 	rm -rf python/cgakin/_core.pyi python/cgakin/_core
 	if [ -d $(BUILD)/stubs/cgakin/_core ]; then cp -r $(BUILD)/stubs/cgakin/_core python/cgakin/_core; \
 	else cp $(BUILD)/stubs/cgakin/_core.pyi python/cgakin/_core.pyi; fi
+
+# AddressSanitizer + UndefinedBehaviorSanitizer (GCC): the library, the C++ tests and the
+# Python extension in build/sanitize; ctest, then pytest on that extension with the ASan
+# runtime preloaded into Python (nothing is installed).  SAN_PYTEST: the pytest arguments.
+SAN_BUILD  := build/sanitize
+SAN_PYTEST ?= tests/python
+UBSAN_ENV  := UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+sanitize: deps data
+	$(VPY) -m cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGAKIN_SANITIZE=ON \
+	  -DCGAKIN_BUILD_BENCH=OFF -DPython_EXECUTABLE=$(abspath $(VPY)) -Dpybind11_DIR="$$($(VPY) -m pybind11 --cmakedir)" \
+	  -DCMAKE_MAKE_PROGRAM="$$(readlink -f $(VENV)/bin/ninja)" > /dev/null
+	$(VPY) -m cmake --build $(SAN_BUILD) -j $(JOBS)
+	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 $(UBSAN_ENV) ctest --output-on-failure -j $(JOBS)
+	PYTHONPATH=$(SAN_BUILD)/python LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
+	  ASAN_OPTIONS=detect_leaks=0 $(UBSAN_ENV) $(VPY) -m pytest -q -p no:cacheprovider $(SAN_PYTEST)
+
+# libFuzzer (Debian's clang): each target of tests/fuzz for FUZZ_RUNS executions from its
+# seed corpus tests/fuzz/corpus/<target>; a crash is written to tests/fuzz/regressions/<target>
+# (which ctest replays through cgakin_fuzz_replay) and fails the run.
+FUZZ_BUILD := build/fuzz
+FUZZ_RUNS  ?= 1000000
+FUZZ_TARGETS := urdf calibration camera_info
+fuzz: deps
+	@command -v clang++ >/dev/null && [ -n "$$(clang++ -print-file-name=libclang_rt.fuzzer-x86_64.a | grep /)" ] || { \
+	  $(SUDO) apt-get update -qq; DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends clang libclang-rt-dev || \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev; }
+	$(VPY) -m cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCGAKIN_FUZZ=ON -DCGAKIN_BUILD_PYTHON=OFF -DCGAKIN_BUILD_TESTS=OFF -DCGAKIN_BUILD_BENCH=OFF -DCGAKIN_BUILD_APPS=OFF \
+	  -DCMAKE_MAKE_PROGRAM="$$(readlink -f $(VENV)/bin/ninja)" > /dev/null
+	$(VPY) -m cmake --build $(FUZZ_BUILD) -j $(JOBS) $(foreach t,$(FUZZ_TARGETS),--target fuzz_$(t))
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t tests/fuzz/regressions/$$t; \
+	  echo "fuzz_$$t: $(FUZZ_RUNS) runs"; \
+	  ASAN_OPTIONS=detect_leaks=1 $(UBSAN_ENV) $(FUZZ_BUILD)/fuzz_$$t -runs=$(FUZZ_RUNS) -max_len=8192 -timeout=10 \
+	    -artifact_prefix=tests/fuzz/regressions/$$t/ $(FUZZ_BUILD)/corpus/$$t tests/fuzz/corpus/$$t 2>&1 | \
+	    tee $(FUZZ_BUILD)/fuzz_$$t.log | grep -E "^#[0-9]+ +DONE|ERROR|Done [0-9]+ runs|SUMMARY" || true; \
+	  grep -q "Done $(FUZZ_RUNS) runs" $(FUZZ_BUILD)/fuzz_$$t.log || { echo "fuzz_$$t found a crash (see $(FUZZ_BUILD)/fuzz_$$t.log)"; exit 1; }; \
+	done
 
 clean:
 	rm -rf build

@@ -257,6 +257,9 @@ TEST(Kinematics, UrdfErrorsAreClear) {
   expect_invalid([&] { (void)chain_from_urdf_string(head2 + joint("j1", "planar", "a", "b") + "</robot>"); },
                  "'planar' is not supported");
   expect_invalid([&] {
+    (void)chain_from_urdf_string(head + joint("j1", "revolute", "a", "b") + joint("j1", "revolute", "b", "c") + "</robot>");
+  }, "joint 'j1' is declared twice");
+  expect_invalid([&] {
     (void)chain_from_urdf_string(head + joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "c", "<mimic joint='j9'/>") + "</robot>");
   }, "mimics joint 'j9', which the URDF does not declare");
   expect_invalid([&] {

@@ -178,6 +178,13 @@ TEST(KinematicsMimic, BadMimicJoints) {
   a = js;
   a[1].mimic = "j0", a[1].offset = NAN;
   expect_invalid(a, "must be finite");
+  // fuzz finding (tests/fuzz/regressions/urdf/crash-e023...): two independent joints
+  // of one name were one variable, and FK read past q; each is its own variable now
+  a = js;
+  a[2].name = "j0";
+  EXPECT_EQ(Chain(a, Motor{}).dof(), 3u);
+  a[1].mimic = "j0";
+  expect_invalid(a, "ambiguous");
   std::vector<Joint> many(Chain::max_mimic_axes + 1, js[0]);
   many[1].mimic = "j0", many[1].name = "m1";
   for (std::size_t j = 2; j < many.size(); ++j) many[j].name = "k" + std::to_string(j);

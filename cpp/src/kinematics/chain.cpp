@@ -68,8 +68,12 @@ Chain::Chain(std::vector<Joint> joints, const Motor& home_tip, std::string base_
 
 void Chain::resolve_mimics() {
   std::map<std::string, std::size_t> independent;  // name -> joint index
+  std::map<std::string, int> uses;                 // name -> independent joints of that name
   for (std::size_t j = 0; j < joints_.size(); ++j)
-    if (joints_[j].mimic.empty() && !joints_[j].name.empty()) independent.emplace(joints_[j].name, j);
+    if (joints_[j].mimic.empty() && !joints_[j].name.empty()) {
+      independent.emplace(joints_[j].name, j);
+      ++uses[joints_[j].name];
+    }
   std::map<std::string, std::size_t> var;  // variable name -> index in variables_
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     const Joint& jt = joints_[j];
@@ -83,22 +87,29 @@ void Chain::resolve_mimics() {
         if (joints_[k].name == jt.mimic && !joints_[k].mimic.empty())
           throw std::invalid_argument(joint_label(j, jt) + ": its master '" + jt.mimic +
                                       "' is itself a mimic joint (expected an independent master)");
+      if (uses[jt.mimic] > 1)
+        throw std::invalid_argument(joint_label(j, jt) + ": its master name '" + jt.mimic +
+                                    "' is shared by several independent joints (ambiguous)");
       auto m = independent.find(jt.mimic);
       if (m != independent.end() && joints_[m->second].type != jt.type)
         throw std::invalid_argument(joint_label(j, jt) + ": mimic joint of type " + to_string(jt.type) +
                                     " has a master '" + jt.mimic + "' of another type");
       mult = jt.multiplier, off = jt.offset;
     }
+    // Every independent joint is a variable of its own (even if its name repeats);
+    // mimic joints share their master's.
     const std::string key = jt.mimic.empty() ? jt.name : jt.mimic;
-    auto it = key.empty() ? var.end() : var.find(key);
+    auto it = jt.mimic.empty() ? var.end() : var.find(key);
     std::size_t v;
     if (it != var.end()) {
       v = it->second;
     } else {
       v = variables_.size();
-      if (!key.empty()) var.emplace(key, v);
+      if (!key.empty()) var.emplace(key, v);  // keeps the first of repeated names
       auto m = independent.find(key);
-      if (m != independent.end()) {
+      if (jt.mimic.empty()) {
+        variables_.push_back(jt);
+      } else if (m != independent.end()) {
         variables_.push_back(joints_[m->second]);
       } else {
         // An off-chain master: its limits are those that keep this mimic inside its own.

@@ -116,8 +116,10 @@ Chain build(const tinyxml2::XMLDocument& doc, const std::string& source, const s
   if (links.empty()) fail(source, "has no <link>");
   std::vector<UrdfJoint> joints;
   std::map<std::string, std::size_t> parent_joint;  // child link -> joint index
+  std::map<std::string, int> joint_names;
   for (const auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     UrdfJoint j = parse_joint(e);
+    if (joint_names[j.name]++) fail(source, "joint '" + j.name + "' is declared twice");
     for (const std::string* l : {&j.parent, &j.child})
       if (!link_index.count(*l)) fail("joint '" + j.name + "'", "refers to undeclared link '" + *l + "'");
     if (j.parent == j.child) fail("joint '" + j.name + "'", "connects link '" + j.child + "' to itself (a loop)");
