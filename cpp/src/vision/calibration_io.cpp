@@ -37,6 +37,9 @@ cv::FileStorage open_read(const std::string& path) {
     fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
   } catch (const cv::Exception& e) {
     throw std::invalid_argument("cannot parse calibration file '" + path + "': " + e.what());
+  } catch (const std::length_error& e) {
+    // OpenCV's parser on some malformed YAML (fuzz finding)
+    throw std::invalid_argument("cannot parse calibration file '" + path + "': " + e.what());
   }
   if (!fs.isOpened()) throw std::invalid_argument("cannot parse calibration file '" + path + "'");
   return fs;
@@ -54,11 +57,23 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& key, const std
       node["data"] >> data;
       const int rows = node["rows"].empty() ? 1 : static_cast<int>(node["rows"]);
       const int cols = node["cols"].empty() ? static_cast<int>(data.size()) : static_cast<int>(node["cols"]);
-      if (static_cast<std::size_t>(rows) * cols != data.size())
-        throw std::invalid_argument("calibration file '" + path + "': key '" + key + "' has rows*cols = " +
-                                    std::to_string(rows * cols) + " but " + std::to_string(data.size()) + " data");
+      // (long long: rows * cols of a malformed file may overflow an int; fuzz finding)
+      const long long n = static_cast<long long>(rows) * cols;
+      if (rows <= 0 || cols <= 0 || n != static_cast<long long>(data.size()))
+        throw std::invalid_argument("calibration file '" + path + "': key '" + key + "' has rows = " +
+                                    std::to_string(rows) + ", cols = " + std::to_string(cols) + " but " +
+                                    std::to_string(data.size()) + " data");
       m = cv::Mat(data, true).reshape(1, rows);
     } else {
+      // An !!opencv-matrix: check its size against its data before OpenCV allocates
+      // rows x cols (a malformed file asked for 48 GB; fuzz finding).
+      if (node.isMap() && !node["rows"].empty() && !node["cols"].empty()) {
+        const long long n = static_cast<long long>(static_cast<int>(node["rows"])) * static_cast<int>(node["cols"]);
+        const cv::FileNode data = node["data"];
+        if (n <= 0 || !data.isSeq() || n > static_cast<long long>(data.size()))
+          throw std::invalid_argument("calibration file '" + path + "': key '" + key +
+                                      "' has rows x cols that do not match its data");
+      }
       node >> m;
     }
   } catch (const cv::Exception& e) {
@@ -106,6 +121,20 @@ cv::Size read_size(const cv::FileStorage& fs) {
   if (!fs["image_width"].empty()) w = static_cast<int>(fs["image_width"]);
   if (!fs["image_height"].empty()) h = static_cast<int>(fs["image_height"]);
   return {w, h};
+}
+
+/// OpenCV's own errors while reading a parsed file (a root that is not a map,
+/// a node of the wrong kind: cv::Exception from FileNode's operator[]) as the
+/// documented std::invalid_argument (fuzz finding).
+template <class F>
+auto cv_guard(const std::string& path, F&& f) {
+  try {
+    return f();
+  } catch (const cv::Exception& e) {
+    throw std::invalid_argument("calibration file '" + path + "' is malformed: " + e.what());
+  } catch (const std::length_error& e) {
+    throw std::invalid_argument("calibration file '" + path + "' is malformed: " + e.what());
+  }
 }
 
 template <class F>
@@ -216,7 +245,24 @@ cv::Vec3d projection_offset(const RosCameraInfo& c, const std::string& path) {
 
 }  // namespace
 
+// The loaders proper (internal); the public functions run them under cv_guard.
+StereoRig load_stereo_rig_files(const std::string& path, const std::string& extrinsics_path);
+Camera load_camera_file(const std::string& path);
+StereoRig load_ros_stereo_files(const std::string& left_yaml, const std::string& right_yaml);
+
 StereoRig load_stereo_rig(const std::string& path, const std::string& extrinsics_path) {
+  return cv_guard(path, [&] { return load_stereo_rig_files(path, extrinsics_path); });
+}
+
+Camera load_camera(const std::string& path) {
+  return cv_guard(path, [&] { return load_camera_file(path); });
+}
+
+StereoRig load_ros_stereo(const std::string& left_yaml, const std::string& right_yaml) {
+  return cv_guard(left_yaml, [&] { return load_ros_stereo_files(left_yaml, right_yaml); });
+}
+
+StereoRig load_stereo_rig_files(const std::string& path, const std::string& extrinsics_path) {
   const cv::FileStorage fs = open_read(path);
   const cv::Matx33d M1 = read_3x3(fs, "M1", path), M2 = read_3x3(fs, "M2", path);
   const std::vector<double> D1 = read_vector(fs, "D1", path), D2 = read_vector(fs, "D2", path);
@@ -245,7 +291,7 @@ void save_stereo_rig(const StereoRig& rig, const std::string& path) {
   fs << "baseline" << rig.baseline();
 }
 
-Camera load_camera(const std::string& path) {
+Camera load_camera_file(const std::string& path) {
   const cv::FileStorage fs = open_read(path);
   const cv::Matx33d K = read_3x3(fs, "camera_matrix", path);
   const std::vector<double> D = read_vector(fs, "distortion_coefficients", path);
@@ -275,7 +321,7 @@ void save_camera_ros(const Camera& camera, const std::string& path, const std::s
 // With d = K2'^-1 P2(:,3) - K1'^-1 P1(:,3) (= (Tx/fx', 0, 0) for ROS files):
 //   x_rect_r = x_rect_l + d,  R2 x_r = R1 x_l + d,
 //   x_r = R2^T R1 x_l + R2^T d  =>  R = R2^T R1,  T = R2^T d.
-StereoRig load_ros_stereo(const std::string& left_yaml, const std::string& right_yaml) {
+StereoRig load_ros_stereo_files(const std::string& left_yaml, const std::string& right_yaml) {
   const RosCameraInfo l = read_ros_camera_info(left_yaml), r = read_ros_camera_info(right_yaml);
   if (l.size != r.size)
     throw std::invalid_argument("ROS stereo: image sizes differ: '" + left_yaml + "' is " +
