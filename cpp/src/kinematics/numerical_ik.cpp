@@ -65,14 +65,14 @@ void check_ik_input(const Motor& target, const IkOptions& opt) {
 }
 
 void clamp_to_limits(const Chain& chain, std::vector<double>& q) {
-  const auto& joints = chain.joints();
+  const auto& joints = chain.variables();  // limits of the independent variables (mimic joints follow)
   for (std::size_t j = 0; j < q.size(); ++j) q[j] = std::fmin(std::fmax(q[j], joints[j].lower), joints[j].upper);
 }
 
 /// Start of attempt `attempt`: q0 (or the middle of the limits) first, then
 /// uniform random configurations within the limits.
 void start_configuration(const Chain& chain, int attempt, const double* q0, SplitMix& rng, std::vector<double>& q) {
-  const auto& joints = chain.joints();
+  const auto& joints = chain.variables();  // limits of the independent variables (mimic joints follow)
   for (std::size_t j = 0; j < q.size(); ++j) {
     const double lo = joints[j].lower, hi = joints[j].upper;
     const bool bounded = std::isfinite(lo) && std::isfinite(hi);
@@ -91,7 +91,7 @@ void start_configuration(const Chain& chain, int attempt, const double* q0, Spli
 /// up the motion instead of a clipped, useless step.
 void damped_step(const Chain& chain, Workspace& ws, const double e[6], int rows, double lambda) {
   const std::size_t n = chain.dof();
-  const auto& joints = chain.joints();
+  const auto& joints = chain.variables();  // limits of the independent variables (mimic joints follow)
   for (int pass = 0; pass < 2; ++pass) {
     Eigen::Matrix<double, 6, 6> A;
     Eigen::Matrix<double, 6, 1> y;
