@@ -141,8 +141,6 @@ def test_controllers_round_trip():
     from cgakin.control import IbvsController, PanTiltController, StereoHead
     from cgakin.ik import PanTilt
 
-    if not _picklable(PanTilt()):
-        pytest.xfail("PanTilt pickling comes with the capability-map branch (bind_ik.cpp)")
     head = StereoHead(PanTilt(h=0.4, d2=0.06), baseline=0.1, camera=_camera())
     q, target = np.array([0.1, -0.2, 1.5]), np.array([0.3, 0.2, 2.0])
     for ctl in (PanTiltController(head, gain=3.0, max_rate=2.0), IbvsController(head, gain=0.5)):
@@ -164,7 +162,7 @@ def test_grasp_controller_round_trip():
     from cgakin.manipulation import GraspController
 
     if not _picklable(Arm5()):
-        pytest.xfail("Arm5 pickling comes with the capability-map branch (bind_ik.cpp)")
+        pytest.fail("Arm5 does not pickle")
     g = GraspController(Arm5(), rotation_gain=0.3, max_halvings=4)
     for clone in (pickle.loads(pickle.dumps(g)), copy.deepcopy(g)):
         assert clone.gains == g.gains and clone.gains["rotation_gain"] == 0.3
