@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bind.hpp"
+#include "image_view.hpp"
 #include "cgakin/control/fixation_loop.hpp"
 #include "cgakin/control/ibvs.hpp"
 #include "cgakin/control/pan_tilt_controller.hpp"
@@ -27,11 +28,6 @@ using namespace cgakin::py_util;
 
 namespace {
 
-darray checked(const py::handle& obj, const char* what) {
-  darray a = to_darray(obj, what);
-  check_finite(a, what);
-  return a;
-}
 
 /// q of the head: (2,) = (pan, tilt) or (3,) = (pan, tilt, depth) (the depth is not used).
 darray head_q(const py::handle& obj) {
@@ -66,19 +62,6 @@ py::array_t<double> v3(const Eigen::Vector3d& v) {
   py::array_t<double> a(3);
   std::copy(v.data(), v.data() + 3, a.mutable_data());
   return a;
-}
-
-cv::Mat frame_view(const py::array& a, const char* what) {
-  if (!a.dtype().equal(py::dtype::of<std::uint8_t>()))  // equal, not is: an unpickled array has its own dtype object
-    throw std::invalid_argument(std::string(what) + ": expected a uint8 image, got dtype " +
-                                py::str(a.dtype()).cast<std::string>());
-  const bool grey = a.ndim() == 2, bgr = a.ndim() == 3 && a.shape(2) == 3;
-  if (!grey && !bgr)
-    throw std::invalid_argument(std::string(what) + ": expected an image of shape (H,W) or (H,W,3), got " + shape_str(a));
-  if (!(a.flags() & py::array::c_style))
-    throw std::invalid_argument(std::string(what) + ": expected a C-contiguous image (use numpy.ascontiguousarray)");
-  return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), grey ? CV_8UC1 : CV_8UC3,
-                 const_cast<void*>(a.data()));
 }
 
 /// (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof)
@@ -238,7 +221,7 @@ void wrap_ibvs_and_loop(py::module_& m) {
       .def("reset", &FixationLoop::reset)
       .def("iterate", [](FixationLoop& loop, const py::array& left, const py::array& right, const py::object& q,
                          double dt) {
-            const cv::Mat l = frame_view(left, "left"), r = frame_view(right, "right");
+            const cv::Mat l = image_view(left, "left"), r = image_view(right, "right");
             darray qa = vec(q, 3, "q");
             FixationStep s;
             {

@@ -24,11 +24,6 @@ namespace {
 
 constexpr int kReasonCount = static_cast<int>(ReachReason::theta1_free) + 1;
 
-darray checked(const py::handle& obj, const char* what) {
-  darray a = to_darray(obj, what);
-  check_finite(a, what);
-  return a;
-}
 
 void require_shape(const darray& a, std::initializer_list<py::ssize_t> shape, const char* what, const char* expected) {
   bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());

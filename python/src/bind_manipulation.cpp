@@ -21,11 +21,6 @@ using namespace cgakin::py_util;
 
 namespace {
 
-darray checked(const py::handle& obj, const char* what) {
-  darray a = to_darray(obj, what);
-  check_finite(a, what);
-  return a;
-}
 
 Eigen::Vector3d vec3(const py::handle& obj, const char* what) {
   darray a = checked(obj, what);

@@ -7,6 +7,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "bind.hpp"
+#include "image_view.hpp"
 #include "cgakin/vision/calibration.hpp"
 #include "cgakin/vision/calibration_io.hpp"
 #include "cgakin/vision/camera.hpp"
@@ -26,21 +27,6 @@ namespace {
 
 using u8array = py::array;
 
-// A numpy uint8 image (H,W) grey or (H,W,3) BGR, C-contiguous, as a cv::Mat
-// header over the same memory (no copy).  The caller keeps `a` alive.
-cv::Mat image_view(const py::array& a, const char* what) {
-  if (!a.dtype().equal(py::dtype::of<std::uint8_t>()))  // equal, not is: an unpickled array has its own dtype object
-    throw std::invalid_argument(std::string(what) + ": expected a uint8 image, got dtype " +
-                                py::str(a.dtype()).cast<std::string>());
-  const bool grey = a.ndim() == 2, bgr = a.ndim() == 3 && a.shape(2) == 3;
-  if (!grey && !bgr)
-    throw std::invalid_argument(std::string(what) + ": expected an image of shape (H,W) or (H,W,3), got " + shape_str(a));
-  if (!(a.flags() & py::array::c_style))
-    throw std::invalid_argument(std::string(what) + ": expected a C-contiguous image (use numpy.ascontiguousarray)");
-  if (a.shape(0) == 0 || a.shape(1) == 0) throw std::invalid_argument(std::string(what) + ": empty image");
-  return cv::Mat(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), grey ? CV_8UC1 : CV_8UC3,
-                 const_cast<void*>(a.data()));
-}
 
 py::array to_numpy(const cv::Mat& m) {
   std::vector<py::ssize_t> shape{m.rows, m.cols};

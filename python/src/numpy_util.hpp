@@ -39,6 +39,13 @@ inline void check_finite(const darray& a, const char* what) {
       throw std::invalid_argument(std::string(what) + " contains NaN or infinity (entry " + std::to_string(i) + ")");
 }
 
+/// The array of `obj` as float64, raising ValueError naming `what` for NaN or infinity.
+inline darray checked(const py::handle& obj, const char* what) {
+  darray a = to_darray(obj, what);
+  check_finite(a, what);
+  return a;
+}
+
 /// Accept shape (k,) as a single item or (N,k) as a batch; returns N (or -1 for a single item).
 inline py::ssize_t item_or_batch(const darray& a, py::ssize_t k, const char* what) {
   if (a.ndim() == 1 && a.shape(0) == k) return -1;
