@@ -145,7 +145,11 @@ if(CGAKIN_BUILD_TESTS)
   target_link_libraries(cgakin_tests PRIVATE cgakin GTest::gtest GTest::gtest_main)
   target_compile_definitions(cgakin_tests PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   include(GoogleTest)
-  gtest_discover_tests(cgakin_tests DISCOVERY_TIMEOUT 60)
+  # OpenCV's sample pairs (data/fetch_opencv_samples.sh, from Debian's opencv-doc): a
+  # fixture, so a plain `cmake --build build && ctest --test-dir build` has them too.
+  add_test(NAME data.opencv_samples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/fetch_opencv_samples.sh)
+  set_tests_properties(data.opencv_samples PROPERTIES FIXTURES_SETUP opencv_samples TIMEOUT 900)
+  gtest_discover_tests(cgakin_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED opencv_samples)
 
   # The layer check (docs/design.md section 1): a translation unit that
   # includes a header of layer X builds as a source of X and stops with the
@@ -199,6 +203,7 @@ if(CGAKIN_BUILD_APPS)
   if(CGAKIN_BUILD_CLI AND CGAKIN_BUILD_TESTS)
     # `cgakin demo` checks its own results (exit code 1 on a failed check).
     add_test(NAME app.cgakin_demo COMMAND cgakin_cli demo)
+    set_tests_properties(app.cgakin_demo PROPERTIES FIXTURES_REQUIRED opencv_samples)
   endif()
   foreach(src ${CGAKIN_APP_SOURCES})
     get_filename_component(name ${src} NAME_WE)
@@ -208,6 +213,7 @@ if(CGAKIN_BUILD_APPS)
     if(CGAKIN_BUILD_TESTS)
       # The demo checks its own results (exit code 1 on a failed check): run it under ctest too.
       add_test(NAME app.${name} COMMAND ${name})
+      set_tests_properties(app.${name} PROPERTIES FIXTURES_REQUIRED opencv_samples)
     endif()
   endforeach()
 endif()
