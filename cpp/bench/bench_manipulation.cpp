@@ -10,11 +10,10 @@
 #include "cgakin/control/error_motor.hpp"
 #include "cgakin/control/grasp.hpp"
 #include "cgakin/control/grasp_controller.hpp"
+#include "cgakin/control/grasp_loop.hpp"
 #include "cgakin/control/stereo_head.hpp"
 #include "cgakin/control/tasks.hpp"
-#include "cgakin/vision/features.hpp"
 #include "cgakin/vision/renderer.hpp"
-#include "cgakin/vision/triangulation.hpp"
 
 namespace {
 
@@ -104,20 +103,22 @@ void BM_WeldPath21(benchmark::State& st) {
 }
 BENCHMARK(BM_WeldPath21);
 
-// ---- one grasp loop iteration on a rendered stereo pair (python/cgakin/sim/grasp_loop.py) ----
+// ---- one grasp loop iteration on a rendered stereo pair (cgakin/control/grasp_loop.hpp) ----
 // The scene of cgakin.sim.GraspSim: the head at (pan, tilt) = (-0.19, 0.37) watching a dark
 // box (half size 25 mm, turned 0.6 rad) and the gripper's three marker balls, 640 x 480,
-// rendered ONCE; each iteration does what the loop does with a frame: Shi-Tomasi corners in
-// both images (in the window 20 px about the prior corners' projections), the detected
-// corner nearest each prior corner's projection, the markers'
+// rendered ONCE; each iteration is the library's GraspLoop step on that frame pair (what
+// cgakin.sim.GraspLoop calls per period): Shi-Tomasi corners in both images (in the window
+// 20 px about the prior corners' projections), the gated nearest corners, the markers'
 // windowed centroids about their predicted pixels, triangulation of the 7 points, the
-// gripper pose by Kabsch, the grasping and gripper circles, the error motor, the control
-// step and Arm5's IK.
+// gripper pose by Kabsch, the held object, the grasping and gripper circles, the error
+// motor, the control step and Arm5's IK.  The per-iteration time is the benchmark's
+// time column (and the Hz counter).
 struct GraspImages {
   StereoRig rig;
   cv::Mat left, right;
   Eigen::Matrix4d head_from_arm = Eigen::Matrix4d::Identity();
-  std::array<V, 4> corners;   // x1, x2, x3 (base), x4 (top above x2), head frame (the prior)
+  Eigen::Matrix4d box = Eigen::Matrix4d::Identity();  // the box's pose, head frame
+  double half = 0.025;
   std::array<V, 3> markers_tool{V(0.035, 0, -0.05), V(-0.035, 0, -0.05), V(0, 0.04, -0.05)};
   std::array<double, 5> q{0.3, 0.6, 1.2, 0.0, 0.8};
   Arm5 arm;
@@ -135,20 +136,9 @@ GraspImages make_grasp_images() {
   const double qh[2] = {-0.19, 0.37};
   g.rig = head.rig(qh);
   g.head_from_arm.block<3, 1>(0, 3) = V(-0.40, 0.0, 0.90);
-  const double a = 0.025, yaw = 0.6;
-  cv::Matx33d R(std::cos(yaw), 0, std::sin(yaw), 0, 1, 0, -std::sin(yaw), 0, std::cos(yaw));
-  const V c(-0.16, a, 0.82);
-  auto corner = [&](double sx, double sy, double sz) {
-    const cv::Vec3d l = R * cv::Vec3d(sx * a, sy * a, sz * a);
-    return V(c.x() + l[0], c.y() + l[1], c.z() + l[2]);
-  };
-  // x1: the base corner nearest the left camera; x2, x3 its base neighbours; x4 above x2
-  const V eye = g.rig.left().center();
-  double best = 1e9, bx = 0, bz = 0;
-  for (double sx : {-1.0, 1.0})
-    for (double sz : {-1.0, 1.0})
-      if ((corner(sx, -1, sz) - eye).norm() < best) best = (corner(sx, -1, sz) - eye).norm(), bx = sx, bz = sz;
-  g.corners = {corner(bx, -1, bz), corner(-bx, -1, bz), corner(bx, -1, -bz), corner(-bx, 1, bz)};
+  const double yaw = 0.6;
+  g.box.topLeftCorner<3, 3>() << std::cos(yaw), 0, std::sin(yaw), 0, 1, 0, -std::sin(yaw), 0, std::cos(yaw);
+  g.box.topRightCorner<3, 1>() = V(-0.16, g.half, 0.82);
   Scene s;
   s.background.origin = V(-2.0, 0.0, 0.2);
   s.background.axis_u = V(4.0, 0.0, 0.0);
@@ -157,9 +147,10 @@ GraspImages make_grasp_images() {
   s.background.base = 150.0;
   s.background.seed = 3;
   Box b;
-  b.center = c;
-  b.half_size = V(a, a, a);
-  b.rotation = R;
+  b.center = g.box.topRightCorner<3, 1>();
+  b.half_size = V(g.half, g.half, g.half);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) b.rotation(i, j) = g.box(i, j);
   b.color = cv::Scalar(30, 30, 30);
   s.boxes.push_back(b);
   const Eigen::Matrix4d G = g.head_from_arm * arm_fk(g.arm, g.q);
@@ -179,94 +170,20 @@ GraspImages make_grasp_images() {
   return g;
 }
 
-// The bounding box of k predicted pixels grown by margin px, inside the image (as
-// cgakin.sim.grasp_loop.measure: the corners are searched near the prior only).
-cv::Rect corner_window(const double* pred, int k, double margin, cv::Size size) {
-  double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
-  for (int i = 0; i < k; ++i) {
-    u0 = std::min(u0, pred[2 * i]), u1 = std::max(u1, pred[2 * i]);
-    v0 = std::min(v0, pred[2 * i + 1]), v1 = std::max(v1, pred[2 * i + 1]);
-  }
-  const cv::Rect r(cv::Point(int(u0 - margin), int(v0 - margin)), cv::Point(int(u1 + margin) + 1, int(v1 + margin) + 1));
-  return r & cv::Rect(cv::Point(0, 0), size);
-}
-
-// The detected corner nearest each predicted pixel (no gate: the bench scene has them all).
-void nearest_corners(const std::vector<cv::Point2d>& det, const double* pred, int k, double* uv) {
-  for (int i = 0; i < k; ++i) {
-    double best = 1e18;
-    for (const cv::Point2d& p : det) {
-      const double d = (p.x - pred[2 * i]) * (p.x - pred[2 * i]) + (p.y - pred[2 * i + 1]) * (p.y - pred[2 * i + 1]);
-      if (d < best) best = d, uv[2 * i] = p.x, uv[2 * i + 1] = p.y;
-    }
-  }
-}
-
-// Intensity-weighted centroid of the pixels above `level` in a (2w+1)^2 window.
-void marker_centroid(const cv::Mat& img, double u, double v, int w, double level, double* uv) {
-  double su = 0, sv = 0, sw = 0;
-  for (int y = std::max(0, int(v) - w); y <= std::min(img.rows - 1, int(v) + w); ++y) {
-    const unsigned char* row = img.ptr<unsigned char>(y);
-    for (int x = std::max(0, int(u) - w); x <= std::min(img.cols - 1, int(u) + w); ++x) {
-      const double wt = row[x] - level;
-      if (wt > 0) su += wt * x, sv += wt * y, sw += wt;
-    }
-  }
-  uv[0] = su / sw;
-  uv[1] = sv / sw;
-}
-
 void BM_GraspLoopIteration_Images640(benchmark::State& st) {
   const GraspImages g = make_grasp_images();
-  const GraspController ctl(g.arm);
-  const Eigen::Matrix4d arm_from_head = g.head_from_arm.inverse();
-  CornerOptions co;
-  co.max_corners = 300;
-  co.min_distance = 3.0;
-  double prior[8], pred_m[6], uvl[14], uvr[14], xyz[21], gap[7];
-  TriangulationStatus status[7];
-  double fails = 0;
+  GraspGains gains;  // cgakin.sim.GraspLoop.DEFAULT_GAINS
+  gains.tol_distance_rel = 0.0015 / 0.43, gains.tol_angle = 0.02, gains.max_translation_step_rel = 0.04 / 0.43;
+  const GraspLoopModel model(GraspController(g.arm, gains), g.head_from_arm, g.half, g.box, g.markers_tool);
+  GraspLoopData data;
+  GraspLoopStep s;
+  double not_moving = 0;
   for (auto _ : st) {
-    for (int side = 0; side < 2; ++side) {  // corners in the window about the prior's projections
-      const Camera& cam = side == 0 ? g.rig.left() : g.rig.right();
-      for (int i = 0; i < 4; ++i) cam.project(g.corners[i].data(), 1, prior + 2 * i);  // V is not packed
-      const cv::Mat& img = side == 0 ? g.left : g.right;
-      const cv::Rect roi = corner_window(prior, 4, 20.0, img.size());
-      std::vector<cv::Point2d> det = detect_corners(img(roi), co);
-      for (cv::Point2d& p : det) p += cv::Point2d(roi.x, roi.y);
-      nearest_corners(det, prior, 4, side == 0 ? uvl : uvr);
-    }
-    const Eigen::Matrix4d G = g.head_from_arm * arm_fk(g.arm, g.q);  // the encoders' prediction
-    for (int side = 0; side < 2; ++side) {
-      const Camera& cam = side == 0 ? g.rig.left() : g.rig.right();
-      double* out = side == 0 ? uvl : uvr;
-      for (int i = 0; i < 3; ++i) {
-        const V m = G.block<3, 3>(0, 0) * g.markers_tool[i] + G.block<3, 1>(0, 3);
-        cam.project(m.data(), 1, pred_m + 2 * i);
-        marker_centroid(side == 0 ? g.left : g.right, pred_m[2 * i], pred_m[2 * i + 1], 5, 200.0, out + 8 + 2 * i);
-      }
-    }
-    triangulate(g.rig, uvl, uvr, 7, xyz, gap, status);
-    std::array<V, 7> X;
-    for (int i = 0; i < 7; ++i)
-      X[i] = arm_from_head.block<3, 3>(0, 0) * V(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) + arm_from_head.block<3, 1>(0, 3);
-    // gripper pose from the markers (Kabsch)
-    V ca = V::Zero(), cb = V::Zero();
-    for (int i = 0; i < 3; ++i) ca += g.markers_tool[i] / 3.0, cb += X[4 + i] / 3.0;
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    for (int i = 0; i < 3; ++i) H += (g.markers_tool[i] - ca) * (X[4 + i] - cb).transpose();
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
-    const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
-    const V p = cb - R * ca;
-    const GraspingCircle gc = grasping_circle(X[0], X[1], X[2], X[3]);
-    const GripperCircle gh = gripper_circle(p, p + 0.03 * R.col(0), p + 0.03 * R.col(1), 0.03);
-    const GraspStep s = ctl.step(gh.z_h, gc.z_t, g.q);
-    fails += s.status == GraspStatus::unreachable ? 1.0 : 0.0;
+    grasp_loop_step(model, data, g.rig, g.left, g.right, g.q, s);
+    not_moving += s.status == GraspLoopStatus::moving ? 0.0 : 1.0;
     benchmark::DoNotOptimize(s);
   }
-  st.counters["unreachable"] = fails;
+  st.counters["not_moving"] = not_moving;  // 0: every iteration saw everything and stepped
   st.counters["Hz"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_GraspLoopIteration_Images640)->Unit(benchmark::kMicrosecond);

@@ -12,7 +12,9 @@
 #include "cgakin/control/error_motor.hpp"
 #include "cgakin/control/grasp.hpp"
 #include "cgakin/control/grasp_controller.hpp"
+#include "cgakin/control/grasp_loop.hpp"
 #include "cgakin/control/tasks.hpp"
+#include "image_view.hpp"
 #include "numpy_util.hpp"
 
 namespace py = pybind11;
@@ -176,6 +178,15 @@ GraspGains gains_from(const py::dict& kw) {
   return g;
 }
 
+py::dict gains_dict(const GraspGains& g) {
+  py::dict d;
+  d["rotation_gain"] = g.rotation_gain; d["translation_gain"] = g.translation_gain;
+  d["max_rotation_step"] = g.max_rotation_step; d["max_translation_step_rel"] = g.max_translation_step_rel;
+  d["tol_distance_rel"] = g.tol_distance_rel; d["tol_angle"] = g.tol_angle; d["max_halvings"] = g.max_halvings;
+  d["max_joint_step"] = g.max_joint_step;
+  return d;
+}
+
 // Section 10: circles, the error motor and the controller.
 void wrap_grasp(py::module_& m) {
   m.def("circle_frame", [](const Multivector& z, const std::string& form) { return frame_dict(circle_frame(z, form_of(form))); },
@@ -215,14 +226,7 @@ void wrap_grasp(py::module_& m) {
       .def_property_readonly("tol_distance", &GraspController::tol_distance)
       .def_property_readonly("tol_angle", [](const GraspController& c) { return c.gains().tol_angle; })
       .def_property_readonly("max_translation_step", &GraspController::max_translation_step)
-      .def_property_readonly("gains", [](const GraspController& c) {
-        const GraspGains& g = c.gains();
-        py::dict d;
-        d["rotation_gain"] = g.rotation_gain; d["translation_gain"] = g.translation_gain;
-        d["max_rotation_step"] = g.max_rotation_step; d["max_translation_step_rel"] = g.max_translation_step_rel;
-        d["tol_distance_rel"] = g.tol_distance_rel; d["tol_angle"] = g.tol_angle; d["max_halvings"] = g.max_halvings;
-        d["max_joint_step"] = g.max_joint_step;
-        return d; })
+      .def_property_readonly("gains", [](const GraspController& c) { return gains_dict(c.gains()); })
       .def("step", [](const GraspController& c, const Multivector& zh, const Multivector& zt, const py::object& q) {
              return step_dict(c.step(zh, zt, joints(q, "q_current"))); },
            py::arg("z_h"), py::arg("z_t"), py::arg("q_current"))
@@ -282,10 +286,216 @@ void wrap_tasks(py::module_& m) {
         py::arg("arm"), py::arg("points"), py::arg("gamma"), py::arg("angles"), py::arg("q_current"));
 }
 
+// ---- the grasp loop on images (cgakin/control/grasp_loop.hpp): the core of cgakin.sim.GraspLoop
+Eigen::Matrix4d pose4(const py::handle& obj, const char* what) {
+  darray a = checked(obj, what);
+  if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+    throw std::invalid_argument(std::string(what) + ": expected shape (4,4), got " + shape_str(a));
+  Eigen::Matrix4d T;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) T(r, c) = a.at(r, c);
+  return T;
+}
+
+template <std::size_t K>
+py::array_t<double> rows3(const std::array<Eigen::Vector3d, K>& p) {
+  py::array_t<double> a({py::ssize_t(K), py::ssize_t(3)});
+  for (std::size_t i = 0; i < K; ++i)
+    for (int j = 0; j < 3; ++j) a.mutable_at(i, j) = p[i][j];
+  return a;
+}
+
+template <std::size_t K>
+py::array_t<double> rows2(const std::array<Eigen::Vector2d, K>& p) {
+  py::array_t<double> a({py::ssize_t(K), py::ssize_t(2)});
+  for (std::size_t i = 0; i < K; ++i) a.mutable_at(i, 0) = p[i][0], a.mutable_at(i, 1) = p[i][1];
+  return a;
+}
+
+cv::Mat grey_view(const py::array& img, const char* what) {
+  const cv::Mat m = image_view(img, what);
+  if (m.type() != CV_8UC1) throw std::invalid_argument(std::string(what) + ": expected a grey image of shape (H,W)");
+  return m;
+}
+
+py::dict measurement_dict(const GraspMeasurement& m) {
+  py::list missing;  // in the order of the reference loop: per view, corners then markers
+  for (int v = 0; v < grasp_view_count; ++v)
+    for (int f = 0; f < grasp_feature_count; ++f)
+      if (m.missing.has(GraspFeature(f), GraspView(v)))
+        missing.append(py::make_tuple(grasp_feature_name(GraspFeature(f)), grasp_view_name(GraspView(v))));
+  py::dict d;
+  d["status"] = m.missing.any() ? "lost" : "ok";
+  d["missing"] = missing;
+  d["x"] = rows3(m.x);
+  d["markers"] = rows3(m.markers);
+  d["gripper"] = mat4(m.gripper);
+  d["uv_corners"] = py::make_tuple(rows2(m.uv_corners[0]), rows2(m.uv_corners[1]));
+  d["uv_markers"] = py::make_tuple(rows2(m.uv_markers[0]), rows2(m.uv_markers[1]));
+  return d;
+}
+
+py::dict loop_step_dict(const GraspLoopStep& s) {
+  py::dict d;
+  d["status"] = grasp_loop_status_name(s.status);
+  d["measurement"] = measurement_dict(s.measurement);
+  d["object_held"] = s.object_held;
+  d["step"] = s.circles ? py::object(step_dict(s.control)) : py::object(py::none());
+  d["z_t"] = s.circles ? py::cast(s.z_t) : py::object(py::none());
+  d["z_h"] = s.circles ? py::cast(s.z_h) : py::object(py::none());
+  d["distance"] = s.distance;
+  d["angle"] = s.angle;
+  d["q"] = arr5(s.q);
+  d["q_command"] = arr5(s.q_command);
+  d["rates"] = arr5(s.rates);
+  return d;
+}
+
+GraspImageOptions image_options(double gate_px, double window_px, double marker_level, int max_corners, double roi_px) {
+  GraspImageOptions o;
+  o.gate_px = gate_px, o.window_px = window_px, o.marker_level = marker_level, o.roi_px = roi_px;
+  o.corners.max_corners = max_corners;
+  return o;
+}
+
+py::dict options_dict(const GraspLoopOptions& o) {
+  py::dict d;
+  d["rho"] = o.rho; d["dt"] = o.dt; d["clear_px"] = o.clear_px; d["hold_object"] = o.hold_object;
+  d["rigid_tolerance"] = o.rigid_tolerance; d["gate_px"] = o.image.gate_px; d["window_px"] = o.image.window_px;
+  d["marker_level"] = o.image.marker_level; d["max_corners"] = o.image.corners.max_corners; d["roi_px"] = o.image.roi_px;
+  return d;
+}
+
+GraspLoopOptions options_from(const py::dict& d) {
+  GraspLoopOptions o;
+  o.rho = d["rho"].cast<double>(); o.dt = d["dt"].cast<double>(); o.clear_px = d["clear_px"].cast<double>();
+  o.hold_object = d["hold_object"].cast<bool>(); o.rigid_tolerance = d["rigid_tolerance"].cast<double>();
+  o.image = image_options(d["gate_px"].cast<double>(), d["window_px"].cast<double>(), d["marker_level"].cast<double>(),
+                          d["max_corners"].cast<int>(), d["roi_px"].cast<double>());
+  return o;
+}
+
+py::tuple loop_state(const GraspLoop& L) {
+  const GraspLoopModel& M = L.model();
+  const GraspLoopData& D = L.data();
+  py::object idx = py::none();
+  if (D.corners_chosen) idx = py::make_tuple(D.corner_index[0], D.corner_index[1], D.corner_index[2], D.corner_index[3]);
+  return py::make_tuple(M.controller().arm(), gains_dict(M.controller().gains()), mat4(M.head_from_arm()), M.box_half(),
+                        mat4(M.box_prior()), rows3(M.markers_in_tool()), options_dict(M.options()), idx,
+                        rows3(D.x_sum), D.x_count);
+}
+
+GraspLoop loop_from_state(const py::tuple& t) {
+  if (t.size() != 10) throw std::invalid_argument("GraspLoopCore pickle state: expected 10 entries");
+  GraspLoop L(GraspLoopModel(GraspController(t[0].cast<Arm5>(), gains_from(t[1].cast<py::dict>())), pose4(t[2], "head_from_arm"),
+                             t[3].cast<double>(), pose4(t[4], "box_prior"), points<3>(t[5], "markers_in_tool"),
+                             options_from(t[6].cast<py::dict>())));
+  GraspLoopData& D = L.data();
+  if (!t[7].is_none()) {
+    const auto idx = t[7].cast<std::array<int, 4>>();
+    for (int i : idx)
+      if (i < 0 || i > 7) throw std::invalid_argument("GraspLoopCore pickle state: corner index out of 0..7");
+    D.corner_index = idx, D.corners_chosen = true;
+  }
+  D.x_count = t[9].cast<int>();
+  if (D.x_count < 0) throw std::invalid_argument("GraspLoopCore pickle state: negative count");
+  if (D.x_count) D.x_sum = points<4>(t[8], "x_sum");
+  return L;
+}
+
+void wrap_grasp_loop(py::module_& m) {
+  m.def("grasp_corner_indices", [](const py::object& T, double half, const py::object& eye) {
+          const auto idx = grasp_corner_indices(box_corners(pose4(T, "T_box"), half), vec3(eye, "eye"));
+          py::array_t<long> a(4);
+          for (int i = 0; i < 4; ++i) a.mutable_at(i) = idx[i];
+          return a; },
+        py::arg("T_box"), py::arg("half"), py::arg("eye"),
+        "Indices (4,) into box_corners of x1, x2, x3 (base; x1 nearest eye) and x4 (top above x2).");
+  m.def("marker_centroids", [](const py::array& image, const py::object& predicted, double window_px, double level) {
+          const cv::Mat img = grey_view(image, "image");
+          darray p = to_darray(predicted, "predicted");  // NaN allowed: not found
+          if (p.ndim() != 2 || p.shape(1) != 2) throw std::invalid_argument("predicted: expected shape (k,2), got " + shape_str(p));
+          const py::ssize_t k = p.shape(0);
+          py::array_t<double> uv({k, py::ssize_t(2)});
+          py::array_t<bool> found(k);
+          for (py::ssize_t i = 0; i < k; ++i) {
+            Eigen::Vector2d c = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+            found.mutable_at(i) = marker_centroid(img, {p.at(i, 0), p.at(i, 1)}, window_px, level, c);
+            uv.mutable_at(i, 0) = c[0], uv.mutable_at(i, 1) = c[1];
+          }
+          return py::make_tuple(uv, found); },
+        py::arg("image"), py::arg("predicted"), py::arg("window_px"), py::arg("level"),
+        "Intensity-weighted centroids of the pixels above level about each predicted pixel: (uv (k,2), found (k,)).");
+  m.def("grasp_measure", [](const py::array& left, const py::array& right, const StereoRig& rig, const py::object& arm_from_head,
+                            const py::object& corners, const py::object& markers, const py::object& layout, double gate_px,
+                            double window_px, double marker_level, int max_corners, double roi_px) {
+          const cv::Mat l = grey_view(left, "left"), r = grey_view(right, "right");
+          const Eigen::Matrix4d T = pose4(arm_from_head, "arm_from_head");
+          const auto C = points<4>(corners, "corners_prior");
+          const auto P = points<3>(markers, "markers_predicted");
+          const auto L = points<3>(layout, "markers_in_tool");
+          const GraspImageOptions o = image_options(gate_px, window_px, marker_level, max_corners, roi_px);
+          GraspScratch scratch;
+          GraspMeasurement out;
+          {
+            py::gil_scoped_release release;
+            grasp_measure(rig, l, r, T, C, P, L, o, scratch, out);
+          }
+          return measurement_dict(out); },
+        py::arg("left"), py::arg("right"), py::arg("rig"), py::arg("arm_from_head"), py::arg("corners_prior"),
+        py::arg("markers_predicted"), py::arg("markers_in_tool"), py::arg("gate_px") = 6.0, py::arg("window_px") = 5.0,
+        py::arg("marker_level") = 200.0, py::arg("max_corners") = 300, py::arg("roi_px") = 20.0,
+        "Corners and markers of one stereo pair, triangulated into the arm's frame (a dict).");
+
+  py::class_<GraspLoop>(m, "GraspLoopCore", "Compiled core of cgakin.sim.GraspLoop (one iteration on images).")
+      .def(py::init([](const GraspController& c, const py::object& head_from_arm, double box_half, const py::object& prior,
+                       const py::object& layout, double rho, double dt, double gate_px, double clear_px, bool hold_object,
+                       double window_px, double marker_level, int max_corners, double roi_px) {
+             GraspLoopOptions o;
+             o.rho = rho, o.dt = dt, o.clear_px = clear_px, o.hold_object = hold_object;
+             o.image = image_options(gate_px, window_px, marker_level, max_corners, roi_px);
+             const Eigen::Matrix4d H = pose4(head_from_arm, "world_from_arm"), P = pose4(prior, "box_prior");
+             const auto M = points<3>(layout, "markers_in_tool");
+             try {
+               return GraspLoop(GraspLoopModel(c, H, box_half, P, M, o));
+             } catch (const std::invalid_argument& e) {  // name the pose as cgakin.sim.GraspLoop does
+               const std::string msg = e.what(), key = "head_from_arm";
+               if (msg.compare(0, key.size(), key) == 0) throw std::invalid_argument("world_from_arm" + msg.substr(key.size()));
+               throw;
+             } }),
+           py::arg("controller"), py::arg("head_from_arm"), py::arg("box_half"), py::arg("box_prior"),
+           py::arg("markers_in_tool"), py::arg("rho") = 0.03, py::arg("dt") = 0.1, py::arg("gate_px") = 6.0,
+           py::arg("clear_px") = 15.0, py::arg("hold_object") = true, py::arg("window_px") = 5.0,
+           py::arg("marker_level") = 200.0, py::arg("max_corners") = 300, py::arg("roi_px") = 20.0)
+      .def("step", [](GraspLoop& L, const StereoRig& rig, const py::array& left, const py::array& right, const py::object& q) {
+             const cv::Mat l = grey_view(left, "left"), r = grey_view(right, "right");
+             const auto qa = joints(q, "q");
+             GraspLoopStep s;
+             {
+               py::gil_scoped_release release;
+               grasp_loop_step(L.model(), L.data(), rig, l, r, qa, s);
+             }
+             return loop_step_dict(s); },
+           py::arg("rig"), py::arg("left"), py::arg("right"), py::arg("q"),
+           "One iteration on the frames taken by rig at the arm's joints q (5,): a dict (GIL released).")
+      .def("reset", &GraspLoop::reset, "Forget the chosen corners and the held object.")
+      .def_property_readonly("corner_index", [](const GraspLoop& L) -> py::object {
+             if (!L.data().corners_chosen) return py::none();
+             py::array_t<long> a(4);
+             for (int i = 0; i < 4; ++i) a.mutable_at(i) = L.data().corner_index[i];
+             return std::move(a); }, "x1..x4 as indices into box_corners (None before the first step).")
+      .def_property_readonly("held_count", [](const GraspLoop& L) { return L.data().x_count; },
+                             "How many clean object measurements the held object's mean has.")
+      .def_property_readonly("options", [](const GraspLoop& L) { return options_dict(L.model().options()); },
+                             "The loop's options (rho, dt, gates, detector settings) as a dict.")
+      .def(py::pickle(&loop_state, &loop_from_state));
+}
+
 }  // namespace
 
 void wrap_manipulation(py::module_& parent) {
   py::module_ m = parent.def_submodule("manipulation", "Manipulation by geometry (section 8) and grasping by circles (section 10).");
   wrap_grasp(m);
+  wrap_grasp_loop(m);
   wrap_tasks(m);
 }

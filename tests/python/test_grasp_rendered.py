@@ -16,6 +16,7 @@ distance never rises more than 5 mm above its start and ends below 5 % of it.
 import numpy as np
 import pytest
 
+from cgakin import manipulation as mp
 from cgakin import vision
 from cgakin.control import StereoHead
 from cgakin.sim import GraspLoop, GraspSim
@@ -192,3 +193,79 @@ def test_grasp_loop_converges_in_millimetres(seed):
     assert steps[-1].true_distance <= TOL_TRUE_DISTANCE * s and steps[-1].true_angle <= TOL_TRUE_ANGLE
     d = np.array([s_.true_distance for s_ in steps])
     assert d.max() <= d[0] + 5e-3 * s and d[-1] <= 0.05 * d[0]
+
+
+def test_every_step_measures_the_true_circles():
+    """The bound (C++) iteration at every step of a run against the simulator's truth: the
+    gripper pose fitted to the markers against Arm5.fk at the simulated joints (3 mm, 0.06 rad:
+    markers 7 cm apart triangulated at ~0.9 m, some crowded by the box on the way), the
+    grasping circle against the numpy circle of the true corners (1.5 mm, 0.04 rad), and the
+    commanded joints against the controller's next circle by FK (1e-9)."""
+    sim = make_sim()
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START + np.array([0.1, -0.2, 0.15, 0.2, -0.1]))
+    loop = make_loop(sim)
+    steps = loop.run(MAX_STEPS)
+    assert steps[-1].status == "converged" and len(steps) <= MAX_STEPS
+    T = np.linalg.inv(sim.world_from_arm)
+    C = sim.truth()["box_corners"] @ T[:3, :3].T + T[:3, 3]
+    c_true, n_true = true_grasping_circle(C, loop._corner_idx)
+    for s in steps:
+        assert s.status in ("moving", "converged")
+        G_true = sim.arm.fk(s.q)  # the joints of that step
+        G = s.measurement.gripper
+        assert np.linalg.norm(G[:3, 3] - G_true[:3, 3]) <= 3e-3
+        assert np.arccos(np.clip(G[:3, 2] @ G_true[:3, 2], -1, 1)) <= 0.06
+        g = mp.circle_frame(s.z_t)
+        assert np.linalg.norm(g.center - c_true) <= 1.5e-3
+        assert np.arccos(np.clip(g.normal @ n_true, -1, 1)) <= TOL_TRUE_ANGLE
+        if s.status == "moving":
+            np.testing.assert_allclose(sim.arm.fk(s.step.q)[:3, 3], s.step.next.center, atol=1e-9)
+
+
+def test_loop_core_pickles_with_its_state():
+    """The loop's C++ state (the chosen corners, the held object) survives pickling: a clone
+    taken mid-run steps exactly as the original on the same frames."""
+    import pickle
+
+    sim = make_sim()
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START)
+    loop = make_loop(sim)
+    for _ in range(3):
+        loop.iterate()
+    clone = pickle.loads(pickle.dumps(loop._core))
+    assert clone.held_count == loop._core.held_count == 3
+    np.testing.assert_array_equal(clone.corner_index, loop._corner_idx)
+    left, right = sim.render()
+    a = loop._core.step(sim.rig(), left, right, sim.q_arm)
+    b = clone.step(sim.rig(), left, right, sim.q_arm)
+    assert a["status"] == b["status"] == "moving"
+    np.testing.assert_array_equal(a["q_command"], b["q_command"])
+    assert clone.options == loop._core.options
+
+
+def test_bound_loop_rejects_bad_input():
+    sim = make_sim()
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START)
+    loop = make_loop(sim)
+    core, rig = loop._core, sim.rig()
+    left, right = sim.render()
+    q = sim.q_arm
+    with pytest.raises(ValueError, match="left: expected a uint8 image"):
+        core.step(rig, left.astype(float), right, q)
+    with pytest.raises(ValueError, match="right: expected a grey image"):
+        core.step(rig, left, np.dstack([right] * 3), q)
+    with pytest.raises(ValueError, match="640 x 480"):
+        core.step(rig, left, np.ascontiguousarray(right[:240, :320]), q)
+    with pytest.raises(ValueError, match=r"q: expected shape \(5,\)"):
+        core.step(rig, left, right, q[:4])
+    with pytest.raises(ValueError, match="q contains NaN"):
+        core.step(rig, left, right, np.array([0.3, np.nan, 1.2, 0.0, 0.8]))
+    assert core.corner_index is None  # bad input changed no state
+    scaled = sim.world_from_arm.copy()
+    scaled[:3, :3] *= 1.01
+    with pytest.raises(ValueError, match="world_from_arm: expected a rigid pose"):
+        GraspLoop(sim, sim.arm, scaled, sim.box_half, sim.box_pose)
+    with pytest.raises(ValueError, match="markers_in_tool: expected three non-collinear"):
+        GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, sim.box_pose, markers_in_tool=np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="rho"):
+        GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, sim.box_pose, rho=0.0)

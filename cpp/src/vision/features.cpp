@@ -21,17 +21,22 @@ cv::Mat to_grey(const cv::Mat& image, const char* who) {
                               cv::typeToString(image.type()));
 }
 
-std::vector<cv::Point2d> detect_corners(const cv::Mat& image, const CornerOptions& o) {
+void detect_corners(const cv::Mat& image, const CornerOptions& o, std::vector<cv::Point2f>& pts) {
   const cv::Mat grey = to_grey(image, "detect_corners");
   if (o.max_corners < 0 || !(o.quality > 0 && o.quality < 1) || o.min_distance < 0 || o.block_size < 1 ||
       o.subpix_window < 0)
     throw std::invalid_argument("detect_corners: expected max_corners >= 0, 0 < quality < 1, min_distance >= 0, "
                                 "block_size >= 1, subpix_window >= 0");
-  std::vector<cv::Point2f> pts;
+  pts.clear();
   cv::goodFeaturesToTrack(grey, pts, o.max_corners, o.quality, o.min_distance, cv::noArray(), o.block_size);
   if (!pts.empty() && o.subpix_window > 0)
     cv::cornerSubPix(grey, pts, cv::Size(o.subpix_window, o.subpix_window), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 40, 1e-3));
+}
+
+std::vector<cv::Point2d> detect_corners(const cv::Mat& image, const CornerOptions& o) {
+  std::vector<cv::Point2f> pts;
+  detect_corners(image, o, pts);
   return {pts.begin(), pts.end()};
 }
 

@@ -6,6 +6,11 @@ circle (159-161) from the markers -> the error motor (162-169) and the control s
 (170-172) of :class:`cgakin.manipulation.GraspController` -> the arm's IK -> joint rates
 that reach the new joints in one period -> the simulator moves the arm -> render again.
 
+The iteration from the two images to the joint command is C++
+(``cgakin/control/grasp_loop.hpp``, bound as ``cgakin._core.manipulation.GraspLoopCore``,
+GIL released); this module fetches the images from the simulator, calls it, applies the
+joint rates and records the step with the simulator's truth.
+
 What the loop knows and what it sees:
 
 * known: the rig (``sim.rig()``), the arm model and its placement ``world_from_arm`` in
@@ -25,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import manipulation as mp
-from .. import vision
+from .._core import manipulation as _m
 from .grasp_sim import MARKERS_IN_TOOL, box_corners
 
 __all__ = ["GRASP_CORNERS", "grasp_corner_indices", "find_features", "marker_centroids", "fit_rigid",
@@ -40,18 +45,16 @@ GRASP_CORNERS = ("x1", "x2", "x3", "x4")
 
 def grasp_corner_indices(T_box, half, eye) -> np.ndarray:
     """Indices (4,) into box_corners(T_box, half) of x1, x2, x3 (base) and x4 (top above x2),
-    x1 being the base corner nearest the point `eye` (the left camera's centre)."""
-    C = box_corners(T_box, half)
-    base = [i for i in range(8) if (i // 2) % 2 == 0]  # sy = -1 (index = 4 ix + 2 iy + iz)
-    i1 = min(base, key=lambda i: np.linalg.norm(C[i] - eye))
-    i2, i3 = i1 ^ 4, i1 ^ 1  # flip x, flip z
-    return np.array([i1, i2, i3, i2 | 2])
+    x1 being the base corner nearest the point `eye` (the left camera's centre).  The loop's
+    own choice (C++)."""
+    return _m.grasp_corner_indices(np.asarray(T_box, float), float(half), np.asarray(eye, float))
 
 
 def find_features(corners, predicted, gate_px):
     """For each predicted pixel (k,2): the detected corner (N,2) nearest it within gate_px, else
-    NaN.  Returns (uv (k,2), found (k,) bool)."""
+    NaN.  Returns (uv (k,2), found (k,) bool).  (numpy; the loop's C++ gate does the same.)"""
     predicted = np.asarray(predicted, float)
+    corners = np.asarray(corners, float).reshape(-1, 2)
     uv = np.full_like(predicted, np.nan)
     found = np.zeros(len(predicted), bool)
     if len(corners):
@@ -64,30 +67,15 @@ def find_features(corners, predicted, gate_px):
 
 def marker_centroids(image, predicted, window_px, level):
     """Intensity-weighted centroids of the pixels brighter than `level` in a square window of
-    half size window_px about each predicted pixel (k,2).  Returns (uv (k,2), found (k,))."""
-    img = np.asarray(image, float)
-    H, W = img.shape
-    uv = np.full((len(predicted), 2), np.nan)
-    found = np.zeros(len(predicted), bool)
-    for k, (u, v) in enumerate(np.asarray(predicted, float)):
-        if not (np.isfinite(u) and np.isfinite(v)):
-            continue
-        u0, u1 = max(int(u - window_px), 0), min(int(u + window_px) + 1, W)
-        v0, v1 = max(int(v - window_px), 0), min(int(v + window_px) + 1, H)
-        if u0 >= u1 or v0 >= v1:
-            continue
-        w = img[v0:v1, u0:u1] - level
-        w[w < 0] = 0.0
-        s = w.sum()
-        if s > 0:
-            vv, uu = np.mgrid[v0:v1, u0:u1]
-            uv[k] = [(w * uu).sum() / s, (w * vv).sum() / s]
-            found[k] = True
-    return uv, found
+    half size window_px about each predicted pixel (k,2) of the grey uint8 `image`.  Returns
+    (uv (k,2), found (k,)).  The loop's own (C++) centroid."""
+    p = np.asarray(predicted, float).reshape(-1, 2)
+    return _m.marker_centroids(np.ascontiguousarray(image), p, float(window_px), float(level))
 
 
 def fit_rigid(local, world) -> np.ndarray:
-    """The pose T (4,4) minimising sum |T local_i - world_i|^2 (Kabsch, det +1)."""
+    """The pose T (4,4) minimising sum |T local_i - world_i|^2 (Kabsch, det +1; numpy, the
+    loop's C++ fit does the same)."""
     a, b = np.asarray(local, float), np.asarray(world, float)
     ca, cb = a.mean(0), b.mean(0)
     U, _, Vt = np.linalg.svd((a - ca).T @ (b - cb))
@@ -101,9 +89,10 @@ def fit_rigid(local, world) -> np.ndarray:
 @dataclass
 class GraspMeasurement:
     """What one stereo pair gave: ``status`` ("ok" or "lost"), ``missing`` [(feature, image)]
-    (an image name, or "triangulation" for rays that do not meet in front of the rig), the
-    corners ``x`` (4,3) and the markers (3,3) in the ARM's frame (NaN where not found), the
-    gripper pose (4,4) fitted to the markers (arm frame), and the pixels found (left, right)."""
+    (an image name, "triangulation" for rays that do not meet in front of the rig, or
+    "geometry" for corners that give no circle), the corners ``x`` (4,3) and the markers
+    (3,3) in the ARM's frame (NaN where not found), the gripper pose (4,4) fitted to the
+    markers (arm frame), and the pixels found (left, right)."""
 
     status: str
     missing: list
@@ -115,60 +104,28 @@ class GraspMeasurement:
 
     @property
     def corners_found(self) -> bool:
+        """All four corners found and triangulated."""
         return bool(np.all(np.isfinite(self.x)))
 
     @property
     def markers_found(self) -> bool:
+        """All three markers found and triangulated."""
         return bool(np.all(np.isfinite(self.markers)))
-
-
-def _triangulated(rig, uv, T, names, missing):
-    if any(n in names for n, _ in missing):
-        return np.full((len(names), 3), np.nan)
-    X, _, st = mp.triangulate_targets(rig, uv[0], uv[1], T)
-    bad = np.flatnonzero(st != 0)
-    missing += [(names[i], "triangulation") for i in bad]
-    return np.full_like(X, np.nan) if len(bad) else X
-
-
-def _corners_near(img, pred, roi_px, max_corners):
-    """Shi-Tomasi corners in the bounding box of the predicted pixels grown by roi_px (the
-    search window of a tracker: a twentieth of the image here), in image pixels."""
-    H, W = img.shape
-    p = pred[np.all(np.isfinite(pred), axis=1)]
-    if not len(p):
-        return np.zeros((0, 2))
-    u0, v0 = np.maximum(np.floor(p.min(0) - roi_px).astype(int), 0)
-    u1, v1 = np.minimum(np.ceil(p.max(0) + roi_px).astype(int) + 1, [W, H])
-    if u1 - u0 < 8 or v1 - v0 < 8:
-        return np.zeros((0, 2))
-    det = vision.detect_corners(np.ascontiguousarray(img[v0:v1, u0:u1]), max_corners=max_corners, quality=0.01,
-                                min_distance=3)
-    return np.asarray(det, float).reshape(-1, 2) + [u0, v0]
 
 
 def measure(left, right, rig, T_head_arm_inv, T_box_prior, half, corner_idx, marker_pred, *, gate_px=6.0,
             window_px=5.0, level=200.0, max_corners=300, roi_px=20.0, markers_in_tool=None) -> GraspMeasurement:
     """Corners near the prior's projections (searched within roi_px of them) and markers near
     the predicted ones (head frame, (3,3)), in both images; triangulated and mapped to the
-    arm's frame by T_head_arm_inv (the arm's base from the head frame, (4,4))."""
-    Xc = box_corners(T_box_prior, half)[corner_idx]
-    names_m = tuple(f"marker{i}" for i in range(3))
-    missing, uvc, uvm = [], [], []
-    for name, img, cam in (("left", left, rig.left), ("right", right, rig.right)):
-        pc = cam.project(Xc)
-        det = _corners_near(img, pc, roi_px, max_corners)
-        uv, ok = find_features(det, pc, gate_px)
-        missing += [(GRASP_CORNERS[i], name) for i in np.flatnonzero(~ok)]
-        um, okm = marker_centroids(img, cam.project(np.asarray(marker_pred, float)), window_px, level)
-        missing += [(names_m[i], name) for i in np.flatnonzero(~okm)]
-        uvc.append(uv)
-        uvm.append(um)
-    x = _triangulated(rig, uvc, T_head_arm_inv, GRASP_CORNERS, missing)
-    m = _triangulated(rig, uvm, T_head_arm_inv, names_m, missing)
+    arm's frame by T_head_arm_inv (the arm's base from the head frame, (4,4)).  The loop's
+    own (C++) measurement."""
+    Xc = box_corners(T_box_prior, half)[np.asarray(corner_idx)]
     layout = MARKERS_IN_TOOL if markers_in_tool is None else markers_in_tool
-    G = fit_rigid(layout, m) if np.all(np.isfinite(m)) else np.full((4, 4), np.nan)
-    return GraspMeasurement("lost" if missing else "ok", missing, x, m, G, tuple(uvc), tuple(uvm))
+    d = _m.grasp_measure(np.ascontiguousarray(left), np.ascontiguousarray(right), rig,
+                         np.asarray(T_head_arm_inv, float), Xc, np.asarray(marker_pred, float),
+                         np.asarray(layout, float), float(gate_px), float(window_px), float(level), int(max_corners),
+                         float(roi_px))
+    return GraspMeasurement(**d)
 
 
 @dataclass
@@ -204,7 +161,9 @@ class GraspLoop:
     found, no gripper marker within clear_px of a corner in either image); a step whose
     corners are hidden or crowded by the gripper uses that mean (``object_held``).  Before
     any clean measurement, and whenever a marker is not found, the step is "lost" and the
-    arm is held."""
+    arm is held.  Each iteration from the two images to the joint rates is one call of the
+    C++ loop (``cgakin._core.manipulation.GraspLoopCore``, ``cgakin/control/grasp_loop.hpp``)
+    built from these fields when the loop is made."""
 
     sim: object
     arm: object
@@ -229,20 +188,17 @@ class GraspLoop:
         g.update(self.gains)
         self.controller = mp.GraspController(self.arm, **g)
         self.T_arm_head = np.linalg.inv(np.asarray(self.world_from_arm, float))
-        self._corner_idx = None
-        self._x_sum, self._x_n = None, 0
         if self.markers_in_tool is None:
             self.markers_in_tool = MARKERS_IN_TOOL
+        self._core = _m.GraspLoopCore(self.controller._core, np.asarray(self.world_from_arm, float), float(self.box_half),
+                                      np.asarray(self.box_prior, float), np.asarray(self.markers_in_tool, float),
+                                      rho=float(self.rho), dt=float(self.dt), gate_px=float(self.gate_px),
+                                      clear_px=float(self.clear_px), hold_object=bool(self.hold_object))
 
-    def _clear_of_gripper(self, rig, marker_pred):
-        """No marker predicted within clear_px of a corner's prior projection (both images):
-        a corner next to the gripper may be hidden or pulled by it."""
-        Xc = box_corners(self.box_prior, self.box_half)[self._corner_idx]
-        for cam in (rig.left, rig.right):
-            d = np.linalg.norm(cam.project(Xc)[:, None] - cam.project(marker_pred)[None], axis=2)
-            if d.min() < self.clear_px:
-                return False
-        return True
+    @property
+    def _corner_idx(self):
+        """x1..x4 as indices into box_corners() (None before the first step)."""
+        return self._core.corner_index
 
     def _truth_errors(self, tr):
         """Centre distance and axis angle of the true gripper circle against the true grasping
@@ -256,41 +212,19 @@ class GraspLoop:
         return d, a
 
     def iterate(self) -> GraspLoopStep:
-        """One pass of the loop (section 10): render, detect and triangulate, step, move the arm."""
-        sim, rig = self.sim, self.sim.rig()
-        if self._corner_idx is None:
-            self._corner_idx = grasp_corner_indices(self.box_prior, self.box_half, rig.left.center)
+        """One pass of the loop (section 10): render, the C++ iteration (detect, triangulate,
+        circles, control step, IK), move the arm by its joint rates."""
+        sim = self.sim
+        rig = sim.rig()
         q = np.asarray(sim.q_arm, float)
-        G_pred = self.world_from_arm @ self.arm.fk(q)  # where the encoders say the markers are
-        marker_pred = self.markers_in_tool @ G_pred[:3, :3].T + G_pred[:3, 3]
         left, right = sim.render()
-        meas = measure(left, right, rig, self.T_arm_head, self.box_prior, self.box_half, self._corner_idx,
-                       marker_pred, gate_px=self.gate_px, markers_in_tool=self.markers_in_tool)
+        d = self._core.step(rig, np.ascontiguousarray(left), np.ascontiguousarray(right), q)
         td, ta = self._truth_errors(sim.truth())
-        x, held = meas.x, False
-        clean = meas.corners_found and self._clear_of_gripper(rig, marker_pred)
-        if clean:  # the object is still: average its clean measurements
-            self._x_sum = x + (self._x_sum if self._x_n else 0.0)
-            self._x_n += 1
-        if self.hold_object and self._x_n:
-            x, held = self._x_sum / self._x_n, not clean
-        elif not clean:
-            x = np.full((4, 3), np.nan)
-        if not meas.markers_found or not np.all(np.isfinite(x)):
-            sim.step(np.zeros(2), self.dt, arm_rates=np.zeros(5))
-            return GraspLoopStep("lost", meas, None, np.nan, np.nan, td, ta, q, object_held=held,
-                                 left=left if self.keep_images else None)
-        z_t = mp.grasping_circle(x).z_t
-        G = meas.gripper
-        p, x, y = G[:3, 3], G[:3, 0], G[:3, 1]
-        z_h = mp.gripper_circle(p, p + self.rho * x, p + self.rho * y, self.rho).z_h
-        s = self.controller.step(z_h, z_t, q)
-        rates = np.zeros(5)
-        if s.status == "moving":
-            rates = (s.q - q) / self.dt  # reach the new joints in one period
-        sim.step(np.zeros(2), self.dt, arm_rates=rates)
-        return GraspLoopStep(s.status, meas, s, s.error.distance, s.error.angle, td, ta, q, z_t, z_h, held,
-                             left if self.keep_images else None)
+        sim.step(np.zeros(2), self.dt, arm_rates=d["rates"])  # zero unless moving
+        meas = GraspMeasurement(**d["measurement"])
+        step = None if d["step"] is None else mp._step(d["step"])
+        return GraspLoopStep(d["status"], meas, step, d["distance"], d["angle"], td, ta, q, d["z_t"], d["z_h"],
+                             d["object_held"], left if self.keep_images else None)
 
     def run(self, max_steps=40, settle=2) -> list:
         """Iterate until `settle` consecutive "converged" steps, an "unreachable" or "lost"

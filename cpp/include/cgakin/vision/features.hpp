@@ -24,6 +24,10 @@ struct CornerOptions {  ///< settings of detect_corners
 /// `image`: CV_8UC1 or CV_8UC3 (BGR, converted to grey).  Returns (u, v) pixels.
 /// Throws std::invalid_argument for an empty image or another type.
 [[nodiscard]] std::vector<cv::Point2d> detect_corners(const cv::Mat& image, const CornerOptions& options = {});
+/// The same corners as float pixels into `out` (cleared, then filled): the form of the
+/// closed loops, which keep `out` from frame to frame (no allocation once its capacity
+/// suffices, besides OpenCV's own working memory).  Throws as detect_corners.
+void detect_corners(const cv::Mat& image, const CornerOptions& options, std::vector<cv::Point2f>& out);
 
 struct ChessboardCorners {  ///< the result of find_chessboard
   bool found = false;               ///< false: no board of that size in the image (not an error)
