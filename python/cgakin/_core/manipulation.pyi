@@ -3,10 +3,11 @@ Manipulation by geometry (section 8) and grasping by circles (section 10).
 """
 from __future__ import annotations
 import cgakin._core
+import cgakin._core.vision
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['GraspControllerCore', 'circle_frame', 'error_motor', 'error_motor_construction', 'grasping_circle', 'gripper_circle', 'oriented_circle', 'sphere_path', 'touch_point', 'weld_path']
+__all__: list[str] = ['GraspControllerCore', 'GraspLoopCore', 'circle_frame', 'error_motor', 'error_motor_construction', 'grasp_corner_indices', 'grasp_measure', 'grasping_circle', 'gripper_circle', 'marker_centroids', 'oriented_circle', 'sphere_path', 'touch_point', 'weld_path']
 class GraspControllerCore:
     """
     Compiled core of cgakin.manipulation.GraspController.
@@ -31,6 +32,39 @@ class GraspControllerCore:
     @property
     def tol_distance(self) -> float:
         ...
+class GraspLoopCore:
+    """
+    Compiled core of cgakin.sim.GraspLoop (one iteration on images).
+    """
+    def __getstate__(self) -> tuple:
+        ...
+    def __init__(self, controller: GraspControllerCore, head_from_arm: typing.Any, box_half: typing.SupportsFloat | typing.SupportsIndex, box_prior: typing.Any, markers_in_tool: typing.Any, rho: typing.SupportsFloat | typing.SupportsIndex = 0.03, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, gate_px: typing.SupportsFloat | typing.SupportsIndex = 6.0, clear_px: typing.SupportsFloat | typing.SupportsIndex = 15.0, hold_object: bool = True, window_px: typing.SupportsFloat | typing.SupportsIndex = 5.0, marker_level: typing.SupportsFloat | typing.SupportsIndex = 200.0, max_corners: typing.SupportsInt | typing.SupportsIndex = 300, roi_px: typing.SupportsFloat | typing.SupportsIndex = 20.0) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Forget the chosen corners and the held object.
+        """
+    def step(self, rig: cgakin._core.vision.StereoRig, left: numpy.ndarray, right: numpy.ndarray, q: typing.Any) -> dict:
+        """
+        One iteration on the frames taken by rig at the arm's joints q (5,): a dict (GIL released).
+        """
+    @property
+    def corner_index(self) -> typing.Any:
+        """
+        x1..x4 as indices into box_corners (None before the first step).
+        """
+    @property
+    def held_count(self) -> int:
+        """
+        How many clean object measurements the held object's mean has.
+        """
+    @property
+    def options(self) -> dict:
+        """
+        The loop's options (rho, dt, gates, detector settings) as a dict.
+        """
 def circle_frame(z: cgakin._core.Multivector, form: str = 'ipns') -> dict:
     """
     Centre, unit axis and radius of a real circle (closed form).
@@ -43,6 +77,14 @@ def error_motor_construction(z_h: cgakin._core.Multivector, z_t: cgakin._core.Mu
     """
     The paper's blades of eqs 162-169 (IPNS circles in).
     """
+def grasp_corner_indices(T_box: typing.Any, half: typing.SupportsFloat | typing.SupportsIndex, eye: typing.Any) -> numpy.typing.NDArray[numpy.int64]:
+    """
+    Indices (4,) into box_corners of x1, x2, x3 (base; x1 nearest eye) and x4 (top above x2).
+    """
+def grasp_measure(left: numpy.ndarray, right: numpy.ndarray, rig: cgakin._core.vision.StereoRig, arm_from_head: typing.Any, corners_prior: typing.Any, markers_predicted: typing.Any, markers_in_tool: typing.Any, gate_px: typing.SupportsFloat | typing.SupportsIndex = 6.0, window_px: typing.SupportsFloat | typing.SupportsIndex = 5.0, marker_level: typing.SupportsFloat | typing.SupportsIndex = 200.0, max_corners: typing.SupportsInt | typing.SupportsIndex = 300, roi_px: typing.SupportsFloat | typing.SupportsIndex = 20.0) -> dict:
+    """
+    Corners and markers of one stereo pair, triangulated into the arm's frame (a dict).
+    """
 def grasping_circle(points: typing.Any) -> dict:
     """
     Eqs 155-158 ((157) corrected) from the rows x1, x2, x3 (base) and x4 (top) of a (4,3) array.
@@ -50,6 +92,10 @@ def grasping_circle(points: typing.Any) -> dict:
 def gripper_circle(p_h: typing.Any, a: typing.Any, b: typing.Any, rho: typing.SupportsFloat | typing.SupportsIndex) -> dict:
     """
     Eqs 159-161 ((160) read as the OPNS plane).
+    """
+def marker_centroids(image: numpy.ndarray, predicted: typing.Any, window_px: typing.SupportsFloat | typing.SupportsIndex, level: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.bool]]:
+    """
+    Intensity-weighted centroids of the pixels above level about each predicted pixel: (uv (k,2), found (k,)).
     """
 def oriented_circle(center: typing.Any, normal: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> cgakin._core.Multivector:
     """
