@@ -149,7 +149,7 @@ class StereoHead:
         self._core = StereoHeadCore(self._pan_tilt._core, float(baseline), self._camera)
 
     pan_tilt = property(lambda self: self._pan_tilt, doc="the cgakin.ik.PanTilt")
-    baseline = property(lambda self: self._core.baseline)
+    baseline = property(lambda self: self._core.baseline, doc="distance between the two optical centres (length)")
     camera = property(lambda self: self._core.camera, doc="the intrinsic camera (identity pose)")
     home_center = property(lambda self: self._core.home_center, doc="p2, the cameras' centre at q = 0")
     size = property(lambda self: self._core.size, doc="|h| + d2: the scale of the controllers' defaults")
@@ -310,7 +310,7 @@ class PanTiltController:
             _nan if singular_threshold is None else float(singular_threshold),
             _nan if min_depth is None else float(min_depth), float(max_depth))
 
-    head = property(lambda self: self._head)
+    head = property(lambda self: self._head, doc="the StereoHead the controller steers")
     options = property(lambda self: self._core.options, doc="the options with the defaults resolved")
 
     def __reduce__(self):
@@ -347,8 +347,9 @@ class IbvsController:
         self._core = IbvsControllerCore(head._core, float(gain), r, _nan if damping is None else float(damping),
                                         _nan if singular_threshold is None else float(singular_threshold))
 
-    head = property(lambda self: self._head)
-    options = property(lambda self: self._core.options)
+    head = property(lambda self: self._head, doc="the StereoHead the controller steers")
+    options = property(lambda self: self._core.options,
+                       doc="dict of gain, max_rate (2,), damping, singular_threshold (px/rad), defaults resolved")
 
     def __reduce__(self):
         return (IbvsController, (self._head,) + self._args)
@@ -401,8 +402,17 @@ class FixationLoop:
                                       bool(reset_on_motion))
 
     def reset(self):
+        """Forget both trackers' background (the next frames rebuild it; no target meanwhile)."""
         self._core.reset()
 
     def iterate(self, left, right, q, dt: float):
+        """Track the uint8 frames ``left``, ``right`` ((H,W) grey or (H,W,3) BGR), triangulate
+        at q (3,) = (pan, tilt, depth) and take one controller step over ``dt`` (s).
+
+        Returns (:class:`ControlResult`, track dict: ``found``, ``target`` (3,),
+        ``gap``, ``uv_left``, ``uv_right``, ``found_left``, ``found_right``,
+        ``triangulation`` (status code), ``reset`` (the trackers were reset before
+        these frames)).  Bad frames, q or dt raise ValueError.
+        """
         c, track = self._core.iterate(np.ascontiguousarray(left), np.ascontiguousarray(right), _q(q, 3), float(dt))
         return _control_result(c), track

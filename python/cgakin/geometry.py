@@ -117,6 +117,7 @@ class Decomposition:
 
     @property
     def is_real(self) -> bool:
+        """False for the imaginary kinds (negative radius squared) and for 'zero' and 'unknown'."""
         return self.kind not in ("imaginary_sphere", "imaginary_circle", "imaginary_point_pair", "zero", "unknown")
 
     def __repr__(self) -> str:
@@ -151,6 +152,7 @@ class Meet:
         self.blade, self.verdict, self.kind, self.distance = t
 
     def decompose(self) -> Decomposition:
+        """The :class:`Decomposition` of the meet's IPNS ``blade``."""
         return decompose(self.blade)
 
     def __repr__(self) -> str:

@@ -87,10 +87,12 @@ class IkBatch:
 
     @property
     def reach(self) -> np.ndarray:
+        """(N,) object array: the verdict name of each target (:data:`REACH_VERDICTS` of ``reach_code``)."""
         return _VERDICTS[self.reach_code]
 
     @property
     def reason(self) -> np.ndarray:
+        """(N,) object array: the reason text of each target's verdict (from ``reason_code``)."""
         return _REASONS[self.reason_code]
 
     def __len__(self) -> int:
@@ -129,15 +131,16 @@ class Arm5:
         lower, upper = limits if limits is not None else (None, None)
         self._core = Arm5Core(d0, h, d1, d2, d3, lower, upper)
 
-    d0 = property(lambda self: self._core.d0)
-    h = property(lambda self: self._core.h)
+    d0 = property(lambda self: self._core.d0, doc="distance origin -> shoulder p0 (78)")
+    h = property(lambda self: self._core.h, doc="height of the plane pi_0: y = h of the shoulder p0 (79)")
     r0 = property(lambda self: self._core.r0, doc="horizontal radius of the circle z_0 of p0 (80)")
-    d1 = property(lambda self: self._core.d1)
-    d2 = property(lambda self: self._core.d2)
-    d3 = property(lambda self: self._core.d3)
+    d1 = property(lambda self: self._core.d1, doc="upper arm length p0 -> p1")
+    d2 = property(lambda self: self._core.d2, doc="forearm length p1 -> p2")
+    d3 = property(lambda self: self._core.d3, doc="wrist-to-tool length p2 -> p_t")
 
     @property
     def limits(self):
+        """(lower (5,), upper (5,)) joint limits in rad, new arrays."""
         return np.array(self._core.lower), np.array(self._core.upper)
 
     def __repr__(self):
@@ -228,8 +231,8 @@ class PanTilt:
         lower, upper = limits if limits is not None else (None, None)
         self._core = PanTiltCore(h, d2, lower, upper)
 
-    h = property(lambda self: self._core.h)
-    d2 = property(lambda self: self._core.d2)
+    h = property(lambda self: self._core.h, doc="height of the tilt centre p1 = (0, h, 0) on the pan axis l_y")
+    d2 = property(lambda self: self._core.d2, doc="offset from the tilt centre p1 to the cameras' centre p2")
 
     def __repr__(self):
         return f"PanTilt(h={self.h}, d2={self.d2})"

@@ -211,10 +211,12 @@ class GraspRun:
 
     @property
     def distances(self) -> np.ndarray:
+        """(k,) |c_t - c_h| before each step (length)."""
         return np.array([s.error.distance for s in self.steps])
 
     @property
     def angles(self) -> np.ndarray:
+        """(k,) angle between the circles' axes before each step (rad)."""
         return np.array([s.error.angle for s in self.steps])
 
 
@@ -239,14 +241,15 @@ class GraspController:
         self.arm = arm
         self._core = _m.GraspControllerCore(_core_arm(arm), gains)
 
-    gains = property(lambda self: self._core.gains)
+    gains = property(lambda self: self._core.gains, doc="dict of the gains, caps and tolerances, defaults filled in")
 
     def __reduce__(self):
         # the arm and the resolved gains rebuild the same controller (it holds no other state)
         return (_grasp_controller, (self.arm, dict(self._core.gains)))
 
-    tol_distance = property(lambda self: self._core.tol_distance)
-    tol_angle = property(lambda self: self._core.tol_angle)
+    tol_distance = property(lambda self: self._core.tol_distance,
+                            doc="absolute distance tolerance of convergence, tol_distance_rel (d1+d2+d3)")
+    tol_angle = property(lambda self: self._core.tol_angle, doc="angle tolerance of convergence (rad)")
 
     def step(self, z_h, z_t, q_current) -> GraspStep:
         """One step of 162-172 and the IK from the circles z_h (gripper) and z_t (target)."""

@@ -97,13 +97,13 @@ blade names, Multivector(array of 32) from coefficients.
             for (int k = 0; k <= 5; ++k) if (mask >> k & 1) g.push_back(k);
             return g; }, py::arg("tol") = 0.0, "Sorted list of the grades present (coefficients above tol).")
       .def("scalar", &Multivector::scalar, "<X>_0")
-      .def("reverse", &Multivector::reverse)
+      .def("reverse", &Multivector::reverse, "Reverse ~X: a blade of grade g is multiplied by (-1)^(g(g-1)/2). Same as ~X.")
       .def("__invert__", &Multivector::reverse)
       .def("involute", &Multivector::involute, "Grade involution.")
       .def("conjugate", &Multivector::conjugate, "Clifford conjugate.")
       .def("dual", &Multivector::dual, "X* = X I^-1 (eq 18-19).")
       .def("undual", &Multivector::undual, "X I, the inverse of dual().")
-      .def("norm", &Multivector::norm, "sqrt(|<X ~X>_0|)")
+      .def("norm", &Multivector::norm, "Magnitude sqrt(|<X ~X>_0|), a float (zero for a null vector).")
       .def("norm2", &Multivector::norm2, "<X ~X>_0 (signed)")
       .def("inv", &Multivector::inverse, "Inverse; ValueError if X is not invertible (e.g. a null vector).")
       .def("exp", [](const Multivector& B) { return cgakin::exp(B); }, "exp of a bivector, in closed form.")
@@ -113,7 +113,8 @@ blade names, Multivector(array of 32) from coefficients.
       .def("sp", &cgakin::scalar_product, "Scalar product <a b>_0.")
       .def("regressive", &cgakin::regressive, "Regressive product undual(dual(a) ^ dual(b)).")
       .def("isclose", [](const Multivector& a, const Multivector& b, double rtol, double atol) {
-            return cgakin::isclose(a, b, rtol, atol); }, py::arg("other"), py::arg("rtol") = 1e-9, py::arg("atol") = 1e-12)
+            return cgakin::isclose(a, b, rtol, atol); }, py::arg("other"), py::arg("rtol") = 1e-9, py::arg("atol") = 1e-12,
+          "True if |a_k - b_k| <= atol + rtol * max(max|a_k|, max|b_k|) for all 32 coefficients.")
       .def("__getitem__", [](const Multivector& X, const py::object& key) {
             if (py::isinstance<py::str>(key)) return X[cgakin::blade_index(py::cast<std::string>(key))];
             const long k = py::cast<long>(key);
@@ -172,14 +173,18 @@ blade names, Multivector(array of 32) from coefficients.
   m.attr("E") = cgakin::basis::E;
   m.attr("I") = cgakin::basis::I;
 
-  m.def("blade_name", &cgakin::blade_name, py::arg("index"));
-  m.def("blade_index", &cgakin::blade_index, py::arg("name"));
+  m.def("blade_name", &cgakin::blade_name, py::arg("index"),
+        "Name of the blade with bitmask index 0..31: '1', 'e1', 'e12', 'e1p', 'e123pm', ... (p = e+, m = e-). "
+        "ValueError outside [0, 32).");
+  m.def("blade_index", &cgakin::blade_index, py::arg("name"),
+        "Bitmask index (0..31) of a blade name, the inverse of blade_name. ValueError for an unknown name.");
   m.def("exp", [](const Multivector& B) { return cgakin::exp(B); }, py::arg("B"),
         "exp(B) of a bivector in closed form (rotations, translations, dilations and mixes).");
   m.def("log_motor", &cgakin::log_motor, py::arg("M"), "log of a unit rigid motor: exp(log_motor(M)) == M.");
   m.def("apply", [](const Multivector& V, const Multivector& X) { return cgakin::apply(V, X); }, py::arg("V"), py::arg("X"), "Versor action V >> X.");
   m.def("allclose", [](const Multivector& a, const Multivector& b, double rtol, double atol) {
-          return cgakin::isclose(a, b, rtol, atol); }, py::arg("a"), py::arg("b"), py::arg("rtol") = 1e-9, py::arg("atol") = 1e-12);
+          return cgakin::isclose(a, b, rtol, atol); }, py::arg("a"), py::arg("b"), py::arg("rtol") = 1e-9, py::arg("atol") = 1e-12,
+        "True if |a_k - b_k| <= atol + rtol * max(max|a_k|, max|b_k|) for all 32 coefficients (a.isclose(b)).");
 
   m.def("up", [](const py::object& obj) -> py::object {
           darray x = to_darray(obj, "up");

@@ -97,31 +97,41 @@ py::array_t<double> per_camera(const py::object& camera, std::size_t n, F&& f) {
 void wrap_head(py::module_& m) {
   py::class_<StereoHead>(m, "StereoHeadCore", "Compiled core of cgakin.control.StereoHead (use that class).")
       .def(py::init<PanTilt, double, const Camera&>(), py::arg("pan_tilt"), py::arg("baseline"), py::arg("camera"))
-      .def_property_readonly("baseline", &StereoHead::baseline)
-      .def_property_readonly("camera", &StereoHead::camera)
-      .def_property_readonly("size", &StereoHead::size)
-      .def_property_readonly("home_center", [](const StereoHead& h) { return v3(h.home_center()); })
-      .def_property_readonly("chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.chain()); })
-      .def_property_readonly("fixation_chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.fixation_chain()); })
-      .def("rig", [](const StereoHead& h, const py::object& q) { return h.rig(head_q(q).data()); }, py::arg("q"))
+      .def_property_readonly("baseline", &StereoHead::baseline, "Distance between the two optical centres (length).")
+      .def_property_readonly("camera", &StereoHead::camera, "The intrinsic Camera of both eyes (identity pose).")
+      .def_property_readonly("size", &StereoHead::size, "|h| + d2 of the PanTilt: the scale of the controllers' defaults.")
+      .def_property_readonly("home_center", [](const StereoHead& h) { return v3(h.home_center()); },
+                             "(3,) the cameras' centre p2 at q = 0, world.")
+      .def_property_readonly("chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.chain()); },
+                             "The (pan, tilt) Chain; its tip is the head camera frame (x right, y down, z optical axis).")
+      .def_property_readonly("fixation_chain", [](const StereoHead& h) { return std::make_shared<Chain>(h.fixation_chain()); },
+                             "The (pan, tilt, depth) Chain of section 9.1 (eq 125-128); its tip's origin is x'_p.")
+      .def("rig", [](const StereoHead& h, const py::object& q) { return h.rig(head_q(q).data()); }, py::arg("q"),
+           "The StereoRig of the two cameras at q (2,) = (pan, tilt) or (3,) (depth unused). ValueError for bad q.")
       .def("head_frame", [](const StereoHead& h, const py::object& q) {
             Eigen::Matrix3d R;
             Eigen::Vector3d o;
             h.head_frame(head_q(q).data(), R, o);
             return py::make_tuple(R, v3(o));
-          }, py::arg("q"))
+          }, py::arg("q"),
+          "(R_wc (3,3), origin (3,)) of the head camera frame at q (2,) or (3,): columns x right, y down, z the "
+          "optical axis in world axes; origin the cameras' centre.")
       .def("fixation_point", [](const StereoHead& h, const py::object& q, double d) {
             return v3(h.fixation_point(vec(q, 2, "q").data(), d));
-          }, py::arg("q"), py::arg("depth"))
+          }, py::arg("q"), py::arg("depth"),
+          "x'_p (3,): the point at depth on the optical axis at q (2,) = (pan, tilt) (eq 128).")
       .def("visual_jacobian", [](const StereoHead& h, const py::object& q, const py::object& x) {
             return Eigen::Matrix<double, 4, 2, Eigen::RowMajor>(h.visual_jacobian(head_q(q).data(), vec3(x, "point")));
-          }, py::arg("q"), py::arg("point"))
+          }, py::arg("q"), py::arg("point"),
+          "(4,2) eye-in-hand visual Jacobian (eq 113) of the fixed world point (3,): rows u_l, v_l, u_r, v_r (px), "
+          "columns pan, tilt (per rad). ValueError for bad input or a point in a focal plane.")
       .def("fixation_jacobian", [](const StereoHead& h, const py::object& q) {
             Eigen::Vector3d xp;
             Eigen::Matrix3d J;
             h.fixation_jacobian(vec(q, 3, "q").data(), xp, J);
             return py::make_tuple(v3(xp), J);
-          }, py::arg("q"));
+          }, py::arg("q"),
+          "(x'_p (3,), J (3,3)) at q (3,) = (pan, tilt, depth): the columns j_i = x'_p . L'_i of eq 129 (134-136).");
 }
 
 void wrap_pan_tilt_controller(py::module_& m) {
@@ -140,13 +150,13 @@ void wrap_pan_tilt_controller(py::module_& m) {
            }),
            py::arg("head"), py::arg("gain"), py::arg("max_rate"), py::arg("damping"), py::arg("singular_threshold"),
            py::arg("min_depth"), py::arg("max_depth"))
-      .def_property_readonly("head", &PanTiltController::head)
+      .def_property_readonly("head", &PanTiltController::head, "The StereoHeadCore the controller steers.")
       .def_property_readonly("options", [](const PanTiltController& c) {
         const auto& o = c.options();
         return py::dict(py::arg("gain") = o.gain, py::arg("max_rate") = o.max_rate, py::arg("damping") = o.damping,
                         py::arg("singular_threshold") = o.singular_threshold, py::arg("min_depth") = o.min_depth,
                         py::arg("max_depth") = o.max_depth);
-      })
+      }, "dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth with the defaults resolved.")
       .def("step", [](const PanTiltController& c, const py::object& qo, const py::object& target, double dt) {
             darray q = to_darray(qo, "q");
             if (q.ndim() != 1 || (q.shape(0) != 3 && q.shape(0) != 2))
@@ -159,7 +169,9 @@ void wrap_pan_tilt_controller(py::module_& m) {
             const ControlResult r = q.shape(0) == 3 ? c.step(q.data(), has ? &t : nullptr, dt)
                                                     : c.step2(q.data(), has ? &t : nullptr, dt);
             return control_tuple(r);
-          }, py::arg("q"), py::arg("target"), py::arg("dt"));
+          }, py::arg("q"), py::arg("target"), py::arg("dt"),
+          "One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None: the tuple (rates, error, "
+          "status, fixation, depth, singularity, damping, saturated, limited, dof). ValueError for bad q, target, dt.");
 }
 
 void wrap_ibvs_and_loop(py::module_& m) {
@@ -174,19 +186,21 @@ void wrap_ibvs_and_loop(py::module_& m) {
              return IbvsController(head, o);
            }),
            py::arg("head"), py::arg("gain"), py::arg("max_rate"), py::arg("damping"), py::arg("singular_threshold"))
-      .def_property_readonly("head", &IbvsController::head)
+      .def_property_readonly("head", &IbvsController::head, "The StereoHeadCore the controller steers.")
       .def_property_readonly("options", [](const IbvsController& c) {
         const auto& o = c.options();
         return py::dict(py::arg("gain") = o.gain, py::arg("max_rate") = o.max_rate, py::arg("damping") = o.damping,
                         py::arg("singular_threshold") = o.singular_threshold);
-      })
+      }, "dict of gain, max_rate (2), damping (px/rad), singular_threshold (px/rad) with the defaults resolved.")
       .def("feature_jacobian", [](const IbvsController& c, const py::object& q, int camera, const py::object& uv,
                                   double Z) {
             if (camera != 0 && camera != 1) throw std::invalid_argument("camera: expected 0 (left) or 1 (right)");
             double LJ[4];
             c.feature_jacobian(vec(q, 2, "q").data(), camera, vec(uv, 2, "uv").data(), Z, LJ);
             return rowmajor(LJ, 2, 2);
-          }, py::arg("q"), py::arg("camera"), py::arg("uv"), py::arg("depth"))
+          }, py::arg("q"), py::arg("camera"), py::arg("uv"), py::arg("depth"),
+          "L J (2,2) of one camera (0 left, 1 right) at q (2,), pixel uv (2,) and depth Z: rows u, v (px), columns "
+          "pan, tilt (per rad).")
       .def("step", [](const IbvsController& c, const py::object& q, const py::object& uvl, const py::object& uvr,
                       const py::object& uvdl, const py::object& uvdr, const py::object& depth, double dt) {
             darray qa = vec(q, 2, "q");
@@ -205,20 +219,24 @@ void wrap_ibvs_and_loop(py::module_& m) {
             return py::make_tuple(rates, err, to_string(res.status), res.cameras, res.singularity, res.damping,
                                   res.saturated, res.limited);
           }, py::arg("q"), py::arg("uv_left"), py::arg("uv_right"), py::arg("uv_desired_left"),
-          py::arg("uv_desired_right"), py::arg("depth"), py::arg("dt"))
+          py::arg("uv_desired_right"), py::arg("depth"), py::arg("dt"),
+          "One IBVS step at q (2,); pixels (2,) or None: (rates (2,), error (4,) px, status, cameras, singularity, "
+          "damping, saturated, limited). ValueError for non-finite input, depth <= 0 or dt <= 0.")
       .def("desired_features", [](const IbvsController& c, double depth) {
             if (!std::isfinite(depth) || !(depth > 0)) throw std::invalid_argument("depth: expected a finite depth > 0");
             py::array_t<double> l(2), r(2);
             c.desired_features(depth, l.mutable_data(), r.mutable_data());
             return py::make_tuple(l, r);
-          }, py::arg("depth"));
+          }, py::arg("depth"),
+          "(uv_left (2,), uv_right (2,)): the distortion-free pixels of the fixation point at depth, "
+          "(cx +- fx b / (2 depth), cy). ValueError unless depth is finite and > 0.");
 
   py::class_<FixationLoop>(m, "FixationLoopCore", "Compiled core of cgakin.control.FixationLoop.")
       .def(py::init([](const PanTiltController& c, int n, double threshold, double min_mass, bool reset_on_motion) {
              return FixationLoop(c, FixationLoopOptions{n, threshold, min_mass, reset_on_motion});
            }),
            py::arg("controller"), py::arg("n"), py::arg("threshold"), py::arg("min_mass"), py::arg("reset_on_motion"))
-      .def("reset", &FixationLoop::reset)
+      .def("reset", &FixationLoop::reset, "Forget both trackers' background (the next frames rebuild it).")
       .def("iterate", [](FixationLoop& loop, const py::array& left, const py::array& right, const py::object& q,
                          double dt) {
             const cv::Mat l = image_view(left, "left"), r = image_view(right, "right");
@@ -234,7 +252,9 @@ void wrap_ibvs_and_loop(py::module_& m) {
                            py::arg("found_left") = s.left.found, py::arg("found_right") = s.right.found,
                            py::arg("triangulation") = static_cast<int>(s.triangulation), py::arg("reset") = s.reset);
             return py::make_tuple(control_tuple(s.control), track);
-          }, py::arg("left"), py::arg("right"), py::arg("q"), py::arg("dt"));
+          }, py::arg("left"), py::arg("right"), py::arg("q"), py::arg("dt"),
+          "Track both uint8 frames, triangulate at q (3,) = (pan, tilt, depth), take one controller step over dt: "
+          "(step tuple as PanTiltControllerCore.step, track dict). GIL released. ValueError for bad frames, q, dt.");
 }
 
 void wrap_visual_jacobian(py::module_& m) {
@@ -245,7 +265,9 @@ void wrap_visual_jacobian(py::module_& m) {
         py::array_t<double> a(2);
         a.mutable_at(0) = s[0], a.mutable_at(1) = s[1];
         return a;
-      }, py::arg("camera"), py::arg("X"), py::arg("Xdot"));
+      }, py::arg("camera"), py::arg("X"), py::arg("Xdot"),
+      "Image velocity (2,) in pixels per unit time of the conformal point X moving with the conformal velocity "
+      "Xdot past the fixed, distortion-free camera (eqs 106-111, sign of 107). ValueError in the focal plane.");
   m.def("visual_jacobian_chain", [](const py::object& camera, const Chain& chain, const py::object& q,
                                     const py::object& point, const std::string& which) {
         const VisualCase vc = visual_case_from_string(which);
@@ -255,7 +277,9 @@ void wrap_visual_jacobian(py::module_& m) {
         return per_camera(camera, chain.dof(), [&](const Camera& c, double* J) {
           visual_jacobian(c, chain, data, qa.data(), chain.dof(), x, vc, J);
         });
-      }, py::arg("camera"), py::arg("chain"), py::arg("q"), py::arg("point"), py::arg("case"));
+      }, py::arg("camera"), py::arg("chain"), py::arg("q"), py::arg("point"), py::arg("case"),
+      "Kernel of cgakin.control.visual_jacobian with a chain at q (dof,): (2,dof) for a Camera, (4,dof) for a "
+      "StereoRig; case 'eye_in_hand' or 'eye_to_hand'. ValueError for bad input or the focal plane.");
   m.def("visual_jacobian_lines", [](const py::object& camera, const std::vector<Multivector>& lines,
                                     const py::object& point, const std::string& which, bool reference) {
         const VisualCase vc = visual_case_from_string(which);
@@ -267,14 +291,18 @@ void wrap_visual_jacobian(py::module_& m) {
           else
             visual_jacobian(c, L.data(), L.size(), x, vc, J);
         });
-      }, py::arg("camera"), py::arg("lines"), py::arg("point"), py::arg("case"), py::arg("reference") = false);
+      }, py::arg("camera"), py::arg("lines"), py::arg("point"), py::arg("case"), py::arg("reference") = false,
+      "Kernel of cgakin.control.visual_jacobian with the moved joint lines L'_j (Multivectors): (2,n) or (4,n); "
+      "reference=True evaluates eq 113 with the Multivector products instead of the fast kernel.");
   m.def("point_interaction_matrix", [](double x, double y, double Z) {
         if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(Z) || Z == 0)
           throw std::invalid_argument("point_interaction_matrix: expected finite x, y and a finite non-zero Z");
         double L[12];
         point_interaction_matrix(x, y, Z, L);
         return rowmajor(L, 2, 6);
-      }, py::arg("x"), py::arg("y"), py::arg("Z"));
+      }, py::arg("x"), py::arg("y"), py::arg("Z"),
+      "ViSP's vpFeaturePoint interaction matrix (2,6) at normalized coordinates (x, y) and depth Z: columns "
+      "(v_x, v_y, v_z, w_x, w_y, w_z) of the camera twist in the camera frame. ValueError for non-finite input or Z = 0.");
 }
 
 Eigen::Vector3d column(const darray& a, int j) { return {a.at(0, j), a.at(1, j), a.at(2, j)}; }

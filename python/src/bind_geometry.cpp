@@ -134,7 +134,8 @@ void wrap_geometry(py::module_& m) {
           return cgakin::point_plane_distance(vec3(x, "point_plane_distance: x"), pi); }, py::arg("x"), py::arg("plane"),
         "Signed distance n . x - d of x from the IPNS plane.");
   m.def("point_line_distance", [](const py::object& x, const Multivector& L) {
-          return cgakin::point_line_distance(vec3(x, "point_line_distance: x"), L); }, py::arg("x"), py::arg("line"));
+          return cgakin::point_line_distance(vec3(x, "point_line_distance: x"), L); }, py::arg("x"), py::arg("line"),
+        "Distance (>= 0) of the point x (3,) from the IPNS line; ValueError if line is not a line.");
   m.def("point_sphere_distance", [](const py::object& x, const Multivector& s) {
           return cgakin::point_sphere_distance(vec3(x, "point_sphere_distance: x"), s); }, py::arg("x"), py::arg("sphere"),
         "Signed distance |x - c| - r from the surface of a real IPNS sphere.");

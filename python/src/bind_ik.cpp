@@ -263,14 +263,14 @@ void wrap_arm5(py::module_& m) {
            }),
            py::arg("d0"), py::arg("h"), py::arg("d1"), py::arg("d2"), py::arg("d3"), py::arg("lower") = py::none(),
            py::arg("upper") = py::none())
-      .def_property_readonly("d0", &Arm5::d0)
-      .def_property_readonly("h", &Arm5::h)
-      .def_property_readonly("r0", &Arm5::r0)
-      .def_property_readonly("d1", &Arm5::d1)
-      .def_property_readonly("d2", &Arm5::d2)
-      .def_property_readonly("d3", &Arm5::d3)
-      .def_property_readonly("lower", [](const Arm5& a) { return a.lower(); })
-      .def_property_readonly("upper", [](const Arm5& a) { return a.upper(); })
+      .def_property_readonly("d0", &Arm5::d0, "Distance origin -> shoulder p0 (eq 78), length units.")
+      .def_property_readonly("h", &Arm5::h, "Height of the plane pi_0: y = h of the shoulder p0 (eq 79).")
+      .def_property_readonly("r0", &Arm5::r0, "Horizontal radius sqrt(d0^2 - h^2) of the shoulder circle z_0 (eq 80).")
+      .def_property_readonly("d1", &Arm5::d1, "Upper arm length p0 -> p1.")
+      .def_property_readonly("d2", &Arm5::d2, "Forearm length p1 -> p2.")
+      .def_property_readonly("d3", &Arm5::d3, "Wrist-to-tool length p2 -> p_t.")
+      .def_property_readonly("lower", [](const Arm5& a) { return a.lower(); }, "Lower joint limits, 5 floats (rad).")
+      .def_property_readonly("upper", [](const Arm5& a) { return a.upper(); }, "Upper joint limits, 5 floats (rad).")
       .def("fk", &fk_any<Arm5, 5>, py::arg("q"), "Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).")
       .def("chain", [](const Arm5& arm) { return std::make_shared<Chain>(arm.chain()); },
            "The arm as a kinematics Chain (same fk, line Jacobian of eqs 71-73).")
@@ -291,12 +291,16 @@ void wrap_arm5(py::module_& m) {
         Arm5Result r;
         arm.ik_pose(T.data(), r, match_plane, tol);
         return result_tuple<Arm5Result, 5>(r, arm5_label);
-      }, py::arg("pose"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7)
+      }, py::arg("pose"), py::arg("match_plane") = true, py::arg("plane_tol") = 1e-7,
+         "Every branch for a (4,4) gripper pose (see Arm5.ik): (verdict, reason, q (k,5) rad, labels, "
+         "within_limits (k,)). ValueError for another shape or non-finite values.")
       .def("ik_direction", [](const Arm5& arm, const py::object& po, const py::object& lo, bool both) {
         Arm5Result r;
         arm.ik_direction(vec3(po, "target position"), vec3(lo, "direction"), r, both);
         return result_tuple<Arm5Result, 5>(r, arm5_label);
-      }, py::arg("position"), py::arg("direction"), py::arg("both_points") = true)
+      }, py::arg("position"), py::arg("direction"), py::arg("both_points") = true,
+         "Every branch for the tool line through position (3,) along direction (3,) (eqs 74-95); both_points: "
+         "both points of P_n2 (near/far), else only near. Returns (verdict, reason, q (k,5), labels, within_limits).")
       .def("ik_direction_plane", [](const Arm5& arm, const py::object& po, const py::object& lo, const py::object& no,
                                     double tol) {
         darray n = checked(no, "plane");
@@ -321,12 +325,14 @@ void wrap_arm5(py::module_& m) {
         Arm5Result r;
         arm.ik_position(vec3(po, "target position"), r);
         return result_tuple<Arm5Result, 5>(r, arm5_label);
-      }, py::arg("position"))
+      }, py::arg("position"),
+         "Touching a point (section 8.1): every branch for the default wrist point, the highest reachable p2 "
+         "(see Arm5.ik). Returns (verdict, reason, q (k,5), labels, within_limits).")
       .def("reachability", [](const Arm5& arm, const py::object& po) {
         ReachReason why;
         const Reach v = arm.reachability(vec3(po, "target position"), &why);
         return py::make_tuple(reach_name(v), reach_reason_text(why));
-      }, py::arg("position"))
+      }, py::arg("position"), "(verdict, reason) of section 8.1 for position (3,) alone, joint limits ignored.")
       .def("entities", [](const Arm5& arm, const py::object& po, const py::object& lo, unsigned bits) {
         const Arm5Entities E = arm.entities(vec3(po, "target position"), vec3(lo, "direction"), bits);
         py::dict d;
@@ -334,7 +340,9 @@ void wrap_arm5(py::module_& m) {
         d["z_0"] = E.z_0; d["pi_1"] = E.pi_1; d["P_p0"] = E.P_p0; d["S_1"] = E.S_1; d["S_2"] = E.S_2;
         d["P_n1"] = E.P_n1; d["pi_3*"] = E.pi_3s; d["l_1*"] = E.l_1s; d["l_2*"] = E.l_2s; d["l_3*"] = E.l_3s;
         return d;
-      }, py::arg("position"), py::arg("direction"), py::arg("branch"))
+      }, py::arg("position"), py::arg("direction"), py::arg("branch"),
+         "The paper's entities (eqs 74-90) of one branch (label bits) of the tool line target, as a dict of "
+         "Multivectors (names as in the paper, starred = OPNS). ValueError if the branch does not exist.")
       .def("reachability_batch", [](const Arm5& arm, const py::object& po) {
         darray P = checked(po, "positions");
         if (P.ndim() != 2 || P.shape(1) != 3) throw std::invalid_argument("positions: expected shape (N,3), got " + shape_str(P));
@@ -372,10 +380,10 @@ void wrap_pan_tilt(py::module_& m) {
                             limits<2>(upper, "limits upper", PanTilt::default_upper()));
            }),
            py::arg("h"), py::arg("d2"), py::arg("lower") = py::none(), py::arg("upper") = py::none())
-      .def_property_readonly("h", &PanTilt::h)
-      .def_property_readonly("d2", &PanTilt::d2)
-      .def_property_readonly("lower", [](const PanTilt& a) { return a.lower(); })
-      .def_property_readonly("upper", [](const PanTilt& a) { return a.upper(); })
+      .def_property_readonly("h", &PanTilt::h, "Height of the tilt centre p1 = (0, h, 0) on the pan axis l_y.")
+      .def_property_readonly("d2", &PanTilt::d2, "Offset from the tilt centre p1 to the cameras' centre p2.")
+      .def_property_readonly("lower", [](const PanTilt& a) { return a.lower(); }, "Lower limits (pan, tilt) in rad.")
+      .def_property_readonly("upper", [](const PanTilt& a) { return a.upper(); }, "Upper limits (pan, tilt) in rad.")
       .def("fk", &fk_any<PanTilt, 2>, py::arg("q"), "Camera pose(s): q (2,) -> (4,4), or (N,2) -> (N,4,4).")
       .def("chain", [](const PanTilt& head) { return std::make_shared<Chain>(head.chain()); },
            "The head as a kinematics Chain (same fk, line Jacobian of eqs 71-73).")
@@ -385,13 +393,17 @@ void wrap_pan_tilt(py::module_& m) {
         PanTiltResult r;
         head.ik(vec3(po, "target"), r);
         return result_tuple<PanTiltResult, 2>(r, pan_tilt_label);
-      }, py::arg("target"))
+      }, py::arg("target"),
+         "Both (pan, tilt) branches fixating target (3,) (eqs 114-118): (verdict, reason, q (k,2) rad, labels "
+         "front/back, within_limits (k,)).")
       .def("entities", [](const PanTilt& head, const py::object& po, unsigned bits) {
         const PanTiltEntities E = head.entities(vec3(po, "target"), bits);
         py::dict d;
         d["S_1"] = E.S_1; d["S_2"] = E.S_2; d["pi_1"] = E.pi_1; d["P_p2"] = E.P_p2; d["l_2*"] = E.l_2s; d["pi_2*"] = E.pi_2s;
         return d;
-      }, py::arg("target"), py::arg("branch"))
+      }, py::arg("target"), py::arg("branch"),
+         "The entities of eqs 114-117 for branch 0 (front) or 1 (back), a dict of Multivectors (starred = OPNS). "
+         "ValueError where they are undefined.")
       .def(py::pickle([](const PanTilt& a) { return py::make_tuple(a.h(), a.d2(), a.lower(), a.upper()); },
                       [](const py::tuple& t) {
                         if (t.size() != 4) throw std::invalid_argument("PanTiltCore pickle state: expected 4 entries");

@@ -361,7 +361,7 @@ void wrap_kinematics(py::module_& m) {
         py::array_t<double> q(static_cast<py::ssize_t>(r.q.size()));
         std::copy(r.q.begin(), r.q.end(), q.mutable_data());
         return q; }, "Joint vector (dof,) (the best found if not converged).")
-      .def_readonly("converged", &IkResult::converged)
+      .def_readonly("converged", &IkResult::converged, "True if both errors are within the tolerances of Chain.ik.")
       .def_readonly("iterations", &IkResult::iterations, "Damped least-squares steps over all attempts.")
       .def_readonly("attempts", &IkResult::attempts, "1 + number of random restarts used.")
       .def_readonly("position_error", &IkResult::position_error, "|p_target - p(q)| in metres.")
@@ -419,7 +419,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
       .def_property_readonly("joint_types", [](const Chain& ch) {
         std::vector<std::string> v;
         for (const auto& j : ch.variables()) v.emplace_back(to_string(j.type));
-        return v; })
+        return v; }, "'revolute' or 'prismatic' for each dof variable of q.")
       .def_property_readonly("mimic", [](const Chain& ch) {
         py::list v;
         for (std::size_t j = 0; j < ch.n_axes(); ++j)
@@ -433,13 +433,14 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         py::array_t<double> a(static_cast<py::ssize_t>(ch.dof()));
         for (std::size_t j = 0; j < ch.dof(); ++j) a.mutable_data()[j] = ch.joint(j).upper;
         return a; }, "Upper joint limits (dof,) (+inf if unbounded).")
-      .def_property_readonly("base", &Chain::base_name)
-      .def_property_readonly("tip", &Chain::tip_name)
+      .def_property_readonly("base", &Chain::base_name, "Name of the base link (the URDF root, or 'base').")
+      .def_property_readonly("tip", &Chain::tip_name, "Name of the tip link (the URDF tip, or 'tip').")
       .def_property_readonly("home_lines", [](const Chain& ch) {
         std::vector<Multivector> v;
         for (std::size_t j = 0; j < ch.n_axes(); ++j) v.push_back(line_mv(ch.axes()[j]));
         return v; }, "Axis lines L_j of the n_axes moving joints at q = 0 (Multivector bivectors).")
-      .def_property_readonly("home_pose", [](const Chain& ch) { return motor_matrix(ch.home_tip()); })
+      .def_property_readonly("home_pose", [](const Chain& ch) { return motor_matrix(ch.home_tip()); },
+                             "Tip pose (4,4) at q = 0 in the base frame (the home tip frame).")
       .def("fk", &fk_single, py::arg("q"), py::arg("out") = py::none(),
            "Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.")
       .def("fk_batch", [](const Chain& ch, const darray& q, const py::object& out) {

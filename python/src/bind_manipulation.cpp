@@ -212,9 +212,12 @@ void wrap_grasp(py::module_& m) {
   py::class_<GraspController>(m, "GraspControllerCore", "Compiled core of cgakin.manipulation.GraspController.")
       .def(py::init([](const Arm5& arm, const py::dict& gains) { return GraspController(arm, gains_from(gains)); }),
            py::arg("arm"), py::arg("gains") = py::dict())
-      .def_property_readonly("tol_distance", &GraspController::tol_distance)
-      .def_property_readonly("tol_angle", [](const GraspController& c) { return c.gains().tol_angle; })
-      .def_property_readonly("max_translation_step", &GraspController::max_translation_step)
+      .def_property_readonly("tol_distance", &GraspController::tol_distance,
+                             "Absolute distance tolerance of convergence: tol_distance_rel (d1 + d2 + d3), length.")
+      .def_property_readonly("tol_angle", [](const GraspController& c) { return c.gains().tol_angle; },
+                             "Angle tolerance of convergence (rad).")
+      .def_property_readonly("max_translation_step", &GraspController::max_translation_step,
+                             "Cap on the translation per step: max_translation_step_rel (d1 + d2 + d3), length.")
       .def_property_readonly("gains", [](const GraspController& c) {
         const GraspGains& g = c.gains();
         py::dict d;
@@ -222,14 +225,19 @@ void wrap_grasp(py::module_& m) {
         d["max_rotation_step"] = g.max_rotation_step; d["max_translation_step_rel"] = g.max_translation_step_rel;
         d["tol_distance_rel"] = g.tol_distance_rel; d["tol_angle"] = g.tol_angle; d["max_halvings"] = g.max_halvings;
         d["max_joint_step"] = g.max_joint_step;
-        return d; })
+        return d; }, "dict of the gains, caps and tolerances (the constructor's keys, defaults filled in).")
       .def("step", [](const GraspController& c, const Multivector& zh, const Multivector& zt, const py::object& q) {
              return step_dict(c.step(zh, zt, joints(q, "q_current"))); },
-           py::arg("z_h"), py::arg("z_t"), py::arg("q_current"))
+           py::arg("z_h"), py::arg("z_t"), py::arg("q_current"),
+           "One step of eqs 170-172 and the IK from the IPNS gripper circle z_h towards the target circle z_t at "
+           "q_current (5,): a dict (status, error, delta_theta, delta_d, halvings, z_h_next, next, pose, q, branch, "
+           "joint_step, reconfiguration, distance_after, angle_after).")
       .def("gripper_circle_at", [](const GraspController& c, const py::object& q, double rho) {
              const GripperCircle g = c.gripper_circle_at(joints(q, "q"), rho);
              return py::make_tuple(g.z_h, frame_dict(g.frame)); },
-           py::arg("q"), py::arg("rho"))
+           py::arg("q"), py::arg("rho"),
+           "(z_h, frame dict): the IPNS gripper circle of radius rho about the tool point at q (5,), axis the tool "
+           "direction, and its centre / axis / radius.")
       .def("run", [](const GraspController& c, const Multivector& zt, const py::object& q0, double rho, int max_steps) {
              const auto q = joints(q0, "q0");
              GraspRun r;
@@ -240,7 +248,9 @@ void wrap_grasp(py::module_& m) {
              py::list steps;
              for (const auto& s : r.steps) steps.append(step_dict(s));
              return py::make_tuple(grasp_status_name(r.status), steps, arr5(r.q)); },
-           py::arg("z_t"), py::arg("q0"), py::arg("rho"), py::arg("max_steps") = 60);
+           py::arg("z_t"), py::arg("q0"), py::arg("rho"), py::arg("max_steps") = 60,
+           "The closed loop in pure geometry from q0 (5,) to the target circle z_t, GIL released: (status "
+           "'converged' / 'unreachable' / 'moving' (step bound hit), list of step dicts, final q (5,)).");
 }
 
 // Section 8: the tasks.
@@ -252,7 +262,9 @@ void wrap_tasks(py::module_& m) {
           d["branches"] = branches_dict(t.branches); d["chosen"] = t.chosen; d["q_goal"] = arr5(t.q_goal);
           d["S_t"] = t.S_t; d["S_e"] = t.S_e; d["path"] = path_dict(t.path);
           return d; },
-        py::arg("arm"), py::arg("p_t"), py::arg("q_current"), py::arg("steps") = 20);
+        py::arg("arm"), py::arg("p_t"), py::arg("q_current"), py::arg("steps") = 20,
+        "Touching a point (section 8.1): dict of reach, reason, branches, chosen (-1: none), q_goal, S_t, S_e and "
+        "path (a joint path of steps equal increments from q_current). ValueError for bad input or steps < 1.");
   m.def("weld_path", [](const Arm5& arm, const py::object& A, const py::object& B, double gamma, const py::object& from,
                         const py::object& to, int steps, const py::object& q) {
           WeldOptions o;
@@ -266,7 +278,9 @@ void wrap_tasks(py::module_& m) {
           d["point"] = arr3(w.point); d["direction"] = arr3(w.direction); d["path"] = path_dict(w.path);
           return d; },
         py::arg("arm"), py::arg("plane_a"), py::arg("plane_b"), py::arg("gamma"), py::arg("from_"), py::arg("to"),
-        py::arg("steps"), py::arg("q_current"));
+        py::arg("steps"), py::arg("q_current"),
+        "Following the line of two planes (section 8.2), each given by three points (3,3): dict of status, the "
+        "planes, l, l1, l2, T1, T2, T_L, point, direction and path. ValueError for bad input.");
   m.def("sphere_path", [](const Arm5& arm, const py::object& X, double gamma, const py::object& angles, const py::object& q) {
           darray a = checked(angles, "angles");
           if (a.ndim() != 2 || a.shape(1) != 2)
@@ -279,7 +293,9 @@ void wrap_tasks(py::module_& m) {
           d["S_opns"] = t.S_opns; d["S"] = t.S; d["center"] = arr3(t.center); d["radius"] = t.radius;
           d["D_gamma"] = t.D_gamma; d["D_d"] = t.D_d; d["S_1"] = t.S_1; d["S_2"] = t.S_2; d["path"] = path_dict(t.path);
           return d; },
-        py::arg("arm"), py::arg("points"), py::arg("gamma"), py::arg("angles"), py::arg("q_current"));
+        py::arg("arm"), py::arg("points"), py::arg("gamma"), py::arg("angles"), py::arg("q_current"),
+        "Following a sphere through four points (4,3) at distance gamma (section 8.3) at (azimuth, polar) angles "
+        "(N,2) rad: dict of status, S_opns, S, center, radius, D_gamma, D_d, S_1, S_2 and path.");
 }
 
 }  // namespace

@@ -183,17 +183,22 @@ void wrap_vision(py::module_& parent) {
             return Camera::from_projection(to_matx<3, 4>(P, "P"), to_size(size, "image_size"));
           }, py::arg("P"), py::arg("image_size") = py::make_tuple(640, 480),
           "From a 3x4 projection matrix (decomposed by cv::decomposeProjectionMatrix).")
-      .def_property_readonly("K", [](const Camera& c) { return from_matx(c.K()); })
+      .def_property_readonly("K", [](const Camera& c) { return from_matx(c.K()); },
+                             "(3,3) intrinsic matrix [fx s cx; 0 fy cy; 0 0 1] in pixels.")
       .def_property_readonly("dist", [](const Camera& c) {
         py::array_t<double> a(static_cast<py::ssize_t>(c.distortion().size()));
         std::copy(c.distortion().begin(), c.distortion().end(), a.mutable_data());
         return a;
-      })
-      .def_property_readonly("R", [](const Camera& c) { return from_matx(c.R()); })
-      .def_property_readonly("t", [](const Camera& c) { return from_matx(cv::Matx31d(c.t().data())); })
-      .def_property_readonly("center", [](const Camera& c) { return from_matx(cv::Matx31d(c.center().data())); })
+      }, "(0,), (4,), (5,) or (8,) distortion coefficients in OpenCV's order k1 k2 p1 p2 [k3 [k4 k5 k6]].")
+      .def_property_readonly("R", [](const Camera& c) { return from_matx(c.R()); },
+                             "(3,3) rotation from world to camera axes: x_cam = R x + t.")
+      .def_property_readonly("t", [](const Camera& c) { return from_matx(cv::Matx31d(c.t().data())); },
+                             "(3,) translation from world to camera, x_cam = R x + t, in world units.")
+      .def_property_readonly("center", [](const Camera& c) { return from_matx(cv::Matx31d(c.center().data())); },
+                             "(3,) optical centre c = -R^T t in world coordinates.")
       .def_property_readonly("P", [](const Camera& c) { return from_matx(c.projection_matrix()); }, "K [R | t]")
-      .def_property_readonly("image_size", [](const Camera& c) { return py::make_tuple(c.image_size().width, c.image_size().height); })
+      .def_property_readonly("image_size", [](const Camera& c) { return py::make_tuple(c.image_size().width, c.image_size().height); },
+                             "(width, height) of the image in pixels.")
       .def("planes", [](const Camera& c) { auto p = c.planes(); return std::vector<Multivector>(p.begin(), p.end()); },
            "The three conformal planes pi_i = P_i1 e1 + P_i2 e2 + P_i3 e3 - P_i4 einf (eq 102).")
       .def("project_conformal", [](const Camera& c, const Multivector& X) { return from_matx(cv::Matx21d(c.project_conformal(X).val)); },
@@ -252,15 +257,20 @@ void wrap_vision(py::module_& parent) {
   py::class_<TriangulationResult>(m, "TriangulationResult",
                                   "points (N,3), gap (N,) length of the common perpendicular, status (N,) "
                                   "0 ok, 1 parallel rays (points NaN), 2 behind a camera.")
-      .def_readonly("points", &TriangulationResult::points)
-      .def_readonly("gap", &TriangulationResult::gap)
-      .def_readonly("status", &TriangulationResult::status);
+      .def_readonly("points", &TriangulationResult::points,
+                    "(N,3) triangulated points in world coordinates ((3,) for one pixel pair); NaN where status is 1.")
+      .def_readonly("gap", &TriangulationResult::gap,
+                    "(N,) length of the common perpendicular of the two rays, world units (0 when they meet).")
+      .def_readonly("status", &TriangulationResult::status,
+                    "(N,) uint8: 0 ok (cgakin.vision.OK), 1 parallel rays (PARALLEL), 2 behind a camera (BEHIND).");
 
-  py::class_<StereoCalibration>(m, "StereoCalibration")
-      .def_readonly("rig", &StereoCalibration::rig)
+  py::class_<StereoCalibration>(m, "StereoCalibration",
+                                "The result of StereoRig.calibrate: the rig, its reprojection errors, which pairs "
+                                "were used and the corners found in them.")
+      .def_readonly("rig", &StereoCalibration::rig, "The calibrated StereoRig; the world frame is the left camera's.")
       .def_readonly("rms", &StereoCalibration::rms, "stereoCalibrate RMS reprojection error (px)")
-      .def_readonly("rms_left", &StereoCalibration::rms_left)
-      .def_readonly("rms_right", &StereoCalibration::rms_right)
+      .def_readonly("rms_left", &StereoCalibration::rms_left, "calibrateCamera RMS reprojection error of the left camera (px)")
+      .def_readonly("rms_right", &StereoCalibration::rms_right, "calibrateCamera RMS reprojection error of the right camera (px)")
       .def_readonly("used", &StereoCalibration::used, "indices of the pairs with the board found in both images")
       .def_readonly("rejected", &StereoCalibration::rejected, "indices of the pairs without")
       .def_property_readonly("per_view_errors", [](const StereoCalibration& c) {
@@ -270,9 +280,11 @@ void wrap_vision(py::module_& parent) {
         return a;
       }, "(K,2) RMS per used pair, left and right (px)")
       .def_property_readonly("corners_left", [](const StereoCalibration& c) {
-        py::list l; for (const auto& v : c.corners_left) l.append(points_array(v)); return l; })
+        py::list l; for (const auto& v : c.corners_left) l.append(points_array(v)); return l; },
+        "list of (N,2) chessboard corners (px) in the left image of each used pair, in the order of used")
       .def_property_readonly("corners_right", [](const StereoCalibration& c) {
-        py::list l; for (const auto& v : c.corners_right) l.append(points_array(v)); return l; });
+        py::list l; for (const auto& v : c.corners_right) l.append(points_array(v)); return l; },
+        "list of (N,2) chessboard corners (px) in the right image of each used pair, in the order of used");
 
   py::class_<StereoRig>(m, "StereoRig", "Two cameras; x_r = R x_l + T (cv::stereoCalibrate's convention).")
       .def(py::init<Camera, Camera>(), py::arg("left"), py::arg("right"))
@@ -281,10 +293,14 @@ void wrap_vision(py::module_& parent) {
             return StereoRig::from_opencv(to_matx<3, 3>(M1, "M1"), to_dist(D1), to_matx<3, 3>(M2, "M2"), to_dist(D2),
                                           to_matx<3, 3>(R, "R"), to_vec3(T, "T"), to_size(size, "image_size"));
           }, py::arg("M1"), py::arg("D1"), py::arg("M2"), py::arg("D2"), py::arg("R"), py::arg("T"),
-          py::arg("image_size") = py::make_tuple(640, 480))
+          py::arg("image_size") = py::make_tuple(640, 480),
+          "From OpenCV's stereo parameters: intrinsics M1, M2 (3,3), distortions D1, D2, and R (3,3), T (3,) with "
+          "x_r = R x_l + T. The world frame is the left camera's. Raises ValueError for bad shapes or values.")
       .def_static("load", &load_stereo_rig, py::arg("path"), py::arg("extrinsics_path") = "",
                   "From OpenCV FileStorage YAML/XML with M1 D1 M2 D2 (and R T, or in extrinsics_path).")
-      .def("save", [](const StereoRig& r, const std::string& p) { save_stereo_rig(r, p); }, py::arg("path"))
+      .def("save", [](const StereoRig& r, const std::string& p) { save_stereo_rig(r, p); }, py::arg("path"),
+           "Write M1 D1 M2 D2 R T image_width image_height (and the baseline, for reading) to one OpenCV "
+           "FileStorage file; the format follows the extension (.yml/.yaml or .xml). Readable by load.")
       .def_static("load_ros", &load_ros_stereo, py::arg("left"), py::arg("right"),
                   "From the two ROS camera_info YAML files of a rectified pair (K, D, R_rect, P): "
                   "R = R_rect_right^T R_rect_left, T = R_rect_right^T (Tx/fx', 0, 0).")
@@ -299,11 +315,14 @@ void wrap_vision(py::module_& parent) {
                         if (s.size() != 2) throw std::invalid_argument("StereoRig: expected a pickled state (left, right)");
                         return StereoRig(s[0].cast<Camera>(), s[1].cast<Camera>());
                       }))
-      .def_property_readonly("left", &StereoRig::left)
-      .def_property_readonly("right", &StereoRig::right)
-      .def_property_readonly("R", [](const StereoRig& r) { return from_matx(r.relative_rotation()); })
-      .def_property_readonly("T", [](const StereoRig& r) { return from_matx(cv::Matx31d(r.relative_translation().data())); })
-      .def_property_readonly("baseline", &StereoRig::baseline)
+      .def_property_readonly("left", &StereoRig::left, "The left Camera (with its world pose).")
+      .def_property_readonly("right", &StereoRig::right, "The right Camera (with its world pose).")
+      .def_property_readonly("R", [](const StereoRig& r) { return from_matx(r.relative_rotation()); },
+                             "(3,3) rotation of the right camera relative to the left: x_r = R x_l + T.")
+      .def_property_readonly("T", [](const StereoRig& r) { return from_matx(cv::Matx31d(r.relative_translation().data())); },
+                             "(3,) translation of the right camera relative to the left: x_r = R x_l + T (world units).")
+      .def_property_readonly("baseline", &StereoRig::baseline,
+                             "Distance between the two optical centres (|T|), world units.")
       .def("with_pose", [](const StereoRig& r, const py::object& R, const py::object& t) {
             return r.with_pose(to_matx<3, 3>(R, "R"), to_vec3(t, "t"));
           }, py::arg("R"), py::arg("t"), "The rig with the left camera at pose (R, t); relative pose kept.")
@@ -328,7 +347,9 @@ void wrap_vision(py::module_& parent) {
   m.def("load_camera", &load_camera, py::arg("path"),
         "A camera from an OpenCV calibration file (camera_matrix, distortion_coefficients) or ROS camera_info YAML.");
   m.def("save_camera", [](const Camera& c, const std::string& p, bool ros) { ros ? save_camera_ros(c, p) : save_camera(c, p); },
-        py::arg("camera"), py::arg("path"), py::arg("ros") = false);
+        py::arg("camera"), py::arg("path"), py::arg("ros") = false,
+        "Write a camera's intrinsics, distortion and image size to path: an OpenCV FileStorage file "
+        "(camera_matrix, distortion_coefficients), or ROS camera_info YAML with ros=True. Readable by load_camera.");
   m.def("read_image", [](const std::string& p, bool grey) { return to_numpy(read_image(p, grey)); }, py::arg("path"),
         py::arg("grey") = true, "cv::imread as a uint8 numpy array (H,W) or (H,W,3) BGR.");
   m.def("read_video", [](const std::string& p, bool grey, int max_frames) {
@@ -356,12 +377,15 @@ void wrap_vision(py::module_& parent) {
       }, py::arg("image"), py::arg("max_corners") = 100, py::arg("quality") = 0.01, py::arg("min_distance") = 10.0,
       py::arg("block_size") = 3, py::arg("subpix_window") = 5, "goodFeaturesToTrack + cornerSubPix, (N,2).");
 
-  py::class_<Centroid>(m, "Centroid")
-      .def_readonly("found", &Centroid::found)
-      .def_readonly("u", &Centroid::u)
-      .def_readonly("v", &Centroid::v)
-      .def_readonly("mass", &Centroid::mass)
-      .def_readonly("pixels", &Centroid::pixels)
+  py::class_<Centroid>(m, "Centroid",
+                       "One frame's result of CentroidTracker.update; falsy when there is no target (no "
+                       "background yet, or mass < min_mass).")
+      .def_readonly("found", &Centroid::found, "False: no target (no background yet, or mass < min_mass).")
+      .def_readonly("u", &Centroid::u, "Column of the centroid (px, origin at the top-left pixel's centre); NaN if not found.")
+      .def_readonly("v", &Centroid::v, "Row of the centroid (px, origin at the top-left pixel's centre); NaN if not found.")
+      .def_readonly("mass", &Centroid::mass,
+                    "Sum of I_k over the pixels above threshold (grey levels x pixels), also when not found.")
+      .def_readonly("pixels", &Centroid::pixels, "Number of pixels above threshold.")
       .def("__bool__", [](const Centroid& c) { return c.found; })
       .def("__repr__", [](const Centroid& c) {
         return c.found ? "Centroid(u=" + std::to_string(c.u) + ", v=" + std::to_string(c.v) + ", mass=" + std::to_string(c.mass) + ")"
@@ -387,7 +411,9 @@ void wrap_vision(py::module_& parent) {
             py::gil_scoped_release release;
             return t.update(v);
           }, py::arg("frame"), "uint8 (H,W) grey or (H,W,3) BGR, C-contiguous; no copy.")
-      .def("reset", &CentroidTracker::reset)
+      .def("reset", &CentroidTracker::reset,
+           "Forget the background (the camera moved; section 9.5 resets N to 0): the next frame is background "
+           "only. No-op for background='level'.")
       .def(py::pickle(
           [](const CentroidTracker& t) {
             // Parameters, then the state: the ring of frames, their sum, the counters.
@@ -413,31 +439,45 @@ void wrap_vision(py::module_& parent) {
             t.restore(st);
             return t;
           }))
-      .def_property_readonly("n", &CentroidTracker::n)
-      .def_property_readonly("threshold", &CentroidTracker::threshold)
-      .def_property_readonly("min_mass", &CentroidTracker::min_mass)
+      .def_property_readonly("n", &CentroidTracker::n, "Frames in the running-mean background (1..255).")
+      .def_property_readonly("threshold", &CentroidTracker::threshold,
+                             "Grey levels by which a pixel must differ from the background to count.")
+      .def_property_readonly("min_mass", &CentroidTracker::min_mass,
+                             "Mass (grey levels x pixels) below which a frame has no target.")
       .def_property_readonly("weighting", [](const CentroidTracker& t) {
-        return std::string(t.weighting() == CentroidWeighting::mask ? "mask" : "difference"); })
+        return std::string(t.weighting() == CentroidWeighting::mask ? "mask" : "difference"); },
+        "'mask' (each counted pixel weighs 1) or 'difference' (weighted by I_k, eq 151-152).")
       .def_property_readonly("background_model", [](const CentroidTracker& t) {
-        return std::string(t.background_model() == CentroidBackground::level ? "level" : "mean"); })
-      .def_property_readonly("level", &CentroidTracker::level)
-      .def_property_readonly("frames_in_background", &CentroidTracker::frames_in_background)
+        return std::string(t.background_model() == CentroidBackground::level ? "level" : "mean"); },
+        "'mean' (the mean of the last n frames, eq 150) or 'level' (a constant grey level); the constructor's "
+        "background argument.")
+      .def_property_readonly("level", &CentroidTracker::level, "Grey level of the 'level' background (0..255).")
+      .def_property_readonly("frames_in_background", &CentroidTracker::frames_in_background,
+                             "Frames in the current background mean (0..n); 0 after reset().")
       .def_property_readonly("background", [](const CentroidTracker& t) -> py::object {
         const cv::Mat b = t.background();
         if (b.empty()) return py::none();
         py::array_t<double> a({b.rows, b.cols});
         std::memcpy(a.mutable_data(), b.data, b.total() * sizeof(double));
         return a;
-      });
+      }, "The current background I_b as a float64 (H,W) array (a copy), or None before the first frame.");
 
-  py::class_<StereoTrack>(m, "StereoTrack")
-      .def_readonly("left", &StereoTrack::left)
-      .def_readonly("right", &StereoTrack::right)
-      .def_readonly("found", &StereoTrack::found)
-      .def_property_readonly("point", [](const StereoTrack& s) { return from_matx(cv::Matx31d(s.point.data())); })
-      .def_readonly("gap", &StereoTrack::gap)
-      .def_property_readonly("status", [](const StereoTrack& s) { return static_cast<int>(s.status); });
-  py::class_<StereoCentroidTracker>(m, "StereoCentroidTracker")
+  py::class_<StereoTrack>(m, "StereoTrack",
+                          "One stereo frame's result of StereoCentroidTracker.update: both centroids and their "
+                          "triangulated point.")
+      .def_readonly("left", &StereoTrack::left, "The left image's Centroid.")
+      .def_readonly("right", &StereoTrack::right, "The right image's Centroid.")
+      .def_readonly("found", &StereoTrack::found,
+                    "Both centroids found and their rays meet in front of both cameras.")
+      .def_property_readonly("point", [](const StereoTrack& s) { return from_matx(cv::Matx31d(s.point.data())); },
+                             "(3,) triangulated point in world coordinates; NaN unless both centroids were found and the rays are not parallel.")
+      .def_readonly("gap", &StereoTrack::gap, "Length of the common perpendicular of the two rays (world units); NaN "
+                    "unless both centroids were found.")
+      .def_property_readonly("status", [](const StereoTrack& s) { return static_cast<int>(s.status); },
+                             "Triangulation status: 0 ok, 1 parallel rays or no centroid pair, 2 behind a camera.");
+  py::class_<StereoCentroidTracker>(m, "StereoCentroidTracker",
+                                    "A CentroidTracker per camera of a StereoRig; the two centroids are "
+                                    "back-projected and met (section 9.5, eq 153-154).")
       .def(py::init([](StereoRig rig, int n, double threshold, double min_mass, const std::string& weighting,
                        const std::string& background, double level) {
              return StereoCentroidTracker(std::move(rig), n, threshold, min_mass, tracker_weighting(weighting),
@@ -450,8 +490,10 @@ void wrap_vision(py::module_& parent) {
             const cv::Mat a = image_view(l, "left frame"), b = image_view(r, "right frame");
             py::gil_scoped_release release;
             return t.update(a, b);
-          }, py::arg("left"), py::arg("right"))
-      .def("reset", &StereoCentroidTracker::reset);
+          }, py::arg("left"), py::arg("right"),
+          "Process one stereo frame (uint8 (H,W) grey or (H,W,3) BGR each, C-contiguous); returns a StereoTrack. "
+          "Raises ValueError for another dtype, shape, or a size that changed without reset().")
+      .def("reset", &StereoCentroidTracker::reset, "Forget both backgrounds (see CentroidTracker.reset).");
 
   py::class_<Scene>(m, "Scene", "Objects for StereoRenderer: a textured background plane, boxes, balls, discs, markers.")
       .def(py::init<>())
@@ -466,22 +508,33 @@ void wrap_vision(py::module_& parent) {
             s.background.seed = seed;
           }, py::arg("enabled") = true, py::arg("origin") = py::make_tuple(-1.5, -1.2, 3.0),
           py::arg("axis_u") = py::make_tuple(3.0, 0.0, 0.0), py::arg("axis_v") = py::make_tuple(0.0, 2.4, 0.0),
-          py::arg("contrast") = 50.0, py::arg("base") = 110.0, py::arg("seed") = 1)
+          py::arg("contrast") = 50.0, py::arg("base") = 110.0, py::arg("seed") = 1,
+          "The background: a random-texture rectangle with corner origin and sides axis_u (width) and axis_v "
+          "(height), world coordinates; contrast and base are grey levels (amplitude and mean; base is also the "
+          "empty background); seed fixes the texture. enabled=False draws only the base grey.")
       .def("add_box", [](Scene& s, const py::object& c, const py::object& h, const py::object& R, const py::object& col) {
             s.boxes.push_back({to_vec3(c, "center"), to_vec3(h, "half_size"),
                                R.is_none() ? cv::Matx33d::eye() : to_matx<3, 3>(R, "rotation"), colour(col)});
           }, py::arg("center"), py::arg("half_size"), py::arg("rotation") = py::none(),
-          py::arg("color") = py::make_tuple(40, 140, 220))
+          py::arg("color") = py::make_tuple(40, 140, 220),
+          "Add a flat-shaded box: center (3,) and half_size (3,) in world units, rotation (3,3) its axes as "
+          "columns (None: world axes), color a grey level or (B, G, R). Its corners are ground-truth kind 1.")
       .def("add_ball", [](Scene& s, const py::object& c, double r, const py::object& col) {
             s.balls.push_back({to_vec3(c, "center"), r, colour(col)});
-          }, py::arg("center"), py::arg("radius"), py::arg("color") = py::make_tuple(60, 200, 60))
+          }, py::arg("center"), py::arg("radius"), py::arg("color") = py::make_tuple(60, 200, 60),
+          "Add a ball (sphere) of one colour: center (3,), radius in world units; color a grey level or (B, G, R). "
+          "Its centre is ground-truth kind 2.")
       .def("add_disc", [](Scene& s, const py::object& c, const py::object& n, double r, const py::object& col) {
             s.discs.push_back({to_vec3(c, "center"), to_vec3(n, "normal"), r, colour(col)});
-          }, py::arg("center"), py::arg("normal"), py::arg("radius"), py::arg("color") = py::make_tuple(200, 80, 80))
+          }, py::arg("center"), py::arg("normal"), py::arg("radius"), py::arg("color") = py::make_tuple(200, 80, 80),
+          "Add a flat disc: center (3,), normal (3,), radius in world units; color a grey level or (B, G, R). "
+          "Its centre is ground-truth kind 3.")
       .def("add_marker", [](Scene& s, const py::object& p, double r, const py::object& col) {
             s.markers.push_back({to_vec3(p, "position"), r, colour(col)});
-          }, py::arg("position"), py::arg("radius_px") = 4.0, py::arg("color") = py::make_tuple(255, 255, 255))
-      .def("clear_markers", [](Scene& s) { s.markers.clear(); });
+          }, py::arg("position"), py::arg("radius_px") = 4.0, py::arg("color") = py::make_tuple(255, 255, 255),
+          "Add a point target at position (3,), world coordinates, drawn as a filled image circle of radius_px "
+          "pixels; color a grey level or (B, G, R). It is ground-truth kind 0.")
+      .def("clear_markers", [](Scene& s) { s.markers.clear(); }, "Remove every marker (boxes, balls, discs stay).");
 
   py::class_<StereoRenderer>(m, "StereoRenderer", "Renders a Scene from a StereoRig; returns (left, right, truth).")
       .def(py::init<StereoRig>(), py::arg("rig"))
@@ -497,5 +550,5 @@ void wrap_vision(py::module_& parent) {
           py::arg("seed") = 0,
           "truth: points (M,3), uv_left/uv_right (M,2), visible_left/right (M,), kind (M,) 0 marker 1 box corner "
           "2 ball centre 3 disc centre.")
-      .def_property_readonly("rig", &StereoRenderer::rig);
+      .def_property_readonly("rig", &StereoRenderer::rig, "The StereoRig the images are rendered from.");
 }

@@ -1,19 +1,19 @@
 """Every public name has a docstring: in Python (the cgakin package and the compiled
 cgakin._core) and in the C++ headers (a doc comment before each public declaration).
 
-Names still missing one are listed in docs/api/undocumented.txt; the test fails for a
-new undocumented name and for a listed name that has meanwhile been documented (so the
-list only shrinks).  Regenerate the list with
-``PYTHONPATH=build/dev/python python tests/python/test_docstrings.py --write``.
+The test fails for any public name without one (there is no list of exceptions).  The
+checkers are tested on probes whose undocumented names are known, so that a checker
+that finds nothing cannot pass for a documented tree.  List what is missing with
+``PYTHONPATH=build/dev/python python tests/python/test_docstrings.py``.
 """
 import importlib
 import inspect
 import re
 import sys
+import types
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-LIST = ROOT / "docs" / "api" / "undocumented.txt"
 # Layer modules first: a name re-exported by the top level is reported once, where it lives.
 MODULES = ["cgakin.geometry", "cgakin.kinematics", "cgakin.ik", "cgakin.vision", "cgakin.control",
            "cgakin.manipulation", "cgakin.sim", "cgakin.experiments", "cgakin"]
@@ -37,9 +37,9 @@ def public_names(mod):
     return [n for n in dir(mod) if not n.startswith("_") and not inspect.ismodule(getattr(mod, n))]
 
 
-def python_missing():
+def python_missing(modules=None):
     missing, seen = set(), set()
-    for name in MODULES + CORE:
+    for name in modules or MODULES + CORE:
         mod = importlib.import_module(name)
         if not has_doc(mod):
             missing.add(f"py {name}")
@@ -129,12 +129,6 @@ def cpp_missing():
     return out
 
 
-def listed():
-    if not LIST.exists():
-        return set()
-    return {ln for ln in LIST.read_text().splitlines() if ln and not ln.startswith("#")}
-
-
 def test_checker_finds_an_undocumented_declaration(tmp_path):
     h = tmp_path / "probe.hpp"
     h.write_text("#pragma once\nnamespace cgakin {\n/// documented\nint f(int x);\nint g(int y);\n\n"
@@ -145,17 +139,42 @@ def test_checker_finds_an_undocumented_declaration(tmp_path):
     assert found == ["struct S {", "void b();", "int c() const { return 1; }"], found
 
 
+def test_checker_finds_an_undocumented_python_name(monkeypatch):
+    mod = types.ModuleType("cgakin_probe", "A documented probe module.")
+
+    def documented():
+        """Documented."""
+
+    def bare():
+        pass
+
+    def signature_only():
+        pass
+
+    signature_only.__doc__ = "signature_only(x: float) -> float\n"  # what pybind11 writes without a doc
+
+    class Probe:
+        """Documented."""
+
+        def method(self):
+            pass
+
+        value = property(lambda self: 1)
+        named = property(lambda self: 1, doc="documented")
+
+    for f in (documented, bare, signature_only, Probe):
+        f.__module__ = "cgakin_probe"
+        setattr(mod, f.__name__, f)
+    monkeypatch.setitem(sys.modules, "cgakin_probe", mod)
+    found = python_missing(["cgakin_probe"])
+    assert found == {"py cgakin_probe.bare", "py cgakin_probe.signature_only", "py cgakin_probe.Probe.method",
+                     "py cgakin_probe.Probe.value"}, found
+
+
 def test_every_public_name_has_a_docstring():
-    now = python_missing() | cpp_missing()
-    known = listed()
-    new = sorted(now - known)
-    fixed = sorted(known - now)
-    assert not new, "undocumented public names (add a docstring / doc comment):\n" + "\n".join(new)
-    assert not fixed, f"documented now: remove from {LIST.relative_to(ROOT)}:\n" + "\n".join(fixed)
+    missing = sorted(python_missing() | cpp_missing())
+    assert not missing, "undocumented public names (add a docstring / doc comment):\n" + "\n".join(missing)
 
 
-if __name__ == "__main__" and "--write" in sys.argv:
-    names = sorted(python_missing() | cpp_missing())
-    LIST.write_text("# Public names without a docstring / doc comment (tests/python/test_docstrings.py).\n"
-                    "# Only shrinks: document one, then delete its line.\n" + "\n".join(names) + "\n")
-    print(f"{len(names)} names -> {LIST}")
+if __name__ == "__main__":
+    print("\n".join(sorted(python_missing() | cpp_missing())) or "every public name is documented")

@@ -16,33 +16,55 @@ class StereoHeadCore:
     def __init__(self, pan_tilt: cgakin._core.PanTiltCore, baseline: typing.SupportsFloat | typing.SupportsIndex, camera: cgakin._core.vision.Camera) -> None:
         ...
     def fixation_jacobian(self, q: typing.Any) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]]:
-        ...
+        """
+        (x'_p (3,), J (3,3)) at q (3,) = (pan, tilt, depth): the columns j_i = x'_p . L'_i of eq 129 (134-136).
+        """
     def fixation_point(self, q: typing.Any, depth: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        x'_p (3,): the point at depth on the optical axis at q (2,) = (pan, tilt) (eq 128).
+        """
     def head_frame(self, q: typing.Any) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], numpy.typing.NDArray[numpy.float64]]:
-        ...
+        """
+        (R_wc (3,3), origin (3,)) of the head camera frame at q (2,) or (3,): columns x right, y down, z the optical axis in world axes; origin the cameras' centre.
+        """
     def rig(self, q: typing.Any) -> cgakin._core.vision.StereoRig:
-        ...
+        """
+        The StereoRig of the two cameras at q (2,) = (pan, tilt) or (3,) (depth unused). ValueError for bad q.
+        """
     def visual_jacobian(self, q: typing.Any, point: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 2]"]:
-        ...
+        """
+        (4,2) eye-in-hand visual Jacobian (eq 113) of the fixed world point (3,): rows u_l, v_l, u_r, v_r (px), columns pan, tilt (per rad). ValueError for bad input or a point in a focal plane.
+        """
     @property
     def baseline(self) -> float:
-        ...
+        """
+        Distance between the two optical centres (length).
+        """
     @property
     def camera(self) -> cgakin._core.vision.Camera:
-        ...
+        """
+        The intrinsic Camera of both eyes (identity pose).
+        """
     @property
     def chain(self) -> cgakin._core.Chain:
-        ...
+        """
+        The (pan, tilt) Chain; its tip is the head camera frame (x right, y down, z optical axis).
+        """
     @property
     def fixation_chain(self) -> cgakin._core.Chain:
-        ...
+        """
+        The (pan, tilt, depth) Chain of section 9.1 (eq 125-128); its tip's origin is x'_p.
+        """
     @property
     def home_center(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,) the cameras' centre p2 at q = 0, world.
+        """
     @property
     def size(self) -> float:
-        ...
+        """
+        |h| + d2 of the PanTilt: the scale of the controllers' defaults.
+        """
 class PanTiltControllerCore:
     """
     Compiled core of cgakin.control.PanTiltController.
@@ -50,13 +72,19 @@ class PanTiltControllerCore:
     def __init__(self, head: StereoHeadCore, gain: typing.SupportsFloat | typing.SupportsIndex, max_rate: typing.Any, damping: typing.SupportsFloat | typing.SupportsIndex, singular_threshold: typing.SupportsFloat | typing.SupportsIndex, min_depth: typing.SupportsFloat | typing.SupportsIndex, max_depth: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def step(self, q: typing.Any, target: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> tuple:
-        ...
+        """
+        One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None: the tuple (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof). ValueError for bad q, target, dt.
+        """
     @property
     def head(self) -> StereoHeadCore:
-        ...
+        """
+        The StereoHeadCore the controller steers.
+        """
     @property
     def options(self) -> dict:
-        ...
+        """
+        dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth with the defaults resolved.
+        """
 class IbvsControllerCore:
     """
     Compiled core of cgakin.control.IbvsController.
@@ -64,17 +92,27 @@ class IbvsControllerCore:
     def __init__(self, head: StereoHeadCore, gain: typing.SupportsFloat | typing.SupportsIndex, max_rate: typing.Any, damping: typing.SupportsFloat | typing.SupportsIndex, singular_threshold: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def desired_features(self, depth: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
-        ...
+        """
+        (uv_left (2,), uv_right (2,)): the distortion-free pixels of the fixation point at depth, (cx +- fx b / (2 depth), cy). ValueError unless depth is finite and > 0.
+        """
     def feature_jacobian(self, q: typing.Any, camera: typing.SupportsInt | typing.SupportsIndex, uv: typing.Any, depth: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        L J (2,2) of one camera (0 left, 1 right) at q (2,), pixel uv (2,) and depth Z: rows u, v (px), columns pan, tilt (per rad).
+        """
     def step(self, q: typing.Any, uv_left: typing.Any, uv_right: typing.Any, uv_desired_left: typing.Any, uv_desired_right: typing.Any, depth: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], str, int, float, float, bool, bool]:
-        ...
+        """
+        One IBVS step at q (2,); pixels (2,) or None: (rates (2,), error (4,) px, status, cameras, singularity, damping, saturated, limited). ValueError for non-finite input, depth <= 0 or dt <= 0.
+        """
     @property
     def head(self) -> StereoHeadCore:
-        ...
+        """
+        The StereoHeadCore the controller steers.
+        """
     @property
     def options(self) -> dict:
-        ...
+        """
+        dict of gain, max_rate (2), damping (px/rad), singular_threshold (px/rad) with the defaults resolved.
+        """
 class FixationLoopCore:
     """
     Compiled core of cgakin.control.FixationLoop.
@@ -82,9 +120,13 @@ class FixationLoopCore:
     def __init__(self, controller: PanTiltControllerCore, n: typing.SupportsInt | typing.SupportsIndex, threshold: typing.SupportsFloat | typing.SupportsIndex, min_mass: typing.SupportsFloat | typing.SupportsIndex, reset_on_motion: bool) -> None:
         ...
     def iterate(self, left: numpy.ndarray, right: numpy.ndarray, q: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> tuple[tuple, dict]:
-        ...
+        """
+        Track both uint8 frames, triangulate at q (3,) = (pan, tilt, depth), take one controller step over dt: (step tuple as PanTiltControllerCore.step, track dict). GIL released. ValueError for bad frames, q, dt.
+        """
     def reset(self) -> None:
-        ...
+        """
+        Forget both trackers' background (the next frames rebuild it).
+        """
 def camera_lines(camera: cgakin._core.vision.Camera) -> tuple[cgakin._core.Multivector, cgakin._core.Multivector]:
     """
     (L_x, L_y) = (pi1 ^ pi3, pi2 ^ pi3) (eqs 109-110).
@@ -94,13 +136,21 @@ def damped_solve(J: typing.Any, V: typing.Any, damping: typing.SupportsFloat | t
     (U, h, lambda) of the controller's damped solve.
     """
 def image_velocity(camera: cgakin._core.vision.Camera, X: cgakin._core.Multivector, Xdot: cgakin._core.Multivector) -> numpy.typing.NDArray[numpy.float64]:
-    ...
+    """
+    Image velocity (2,) in pixels per unit time of the conformal point X moving with the conformal velocity Xdot past the fixed, distortion-free camera (eqs 106-111, sign of 107). ValueError in the focal plane.
+    """
 def point_interaction_matrix(x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, Z: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
-    ...
+    """
+    ViSP's vpFeaturePoint interaction matrix (2,6) at normalized coordinates (x, y) and depth Z: columns (v_x, v_y, v_z, w_x, w_y, w_z) of the camera twist in the camera frame. ValueError for non-finite input or Z = 0.
+    """
 def visual_jacobian_chain(camera: typing.Any, chain: cgakin._core.Chain, q: typing.Any, point: typing.Any, case: str) -> numpy.typing.NDArray[numpy.float64]:
-    ...
+    """
+    Kernel of cgakin.control.visual_jacobian with a chain at q (dof,): (2,dof) for a Camera, (4,dof) for a StereoRig; case 'eye_in_hand' or 'eye_to_hand'. ValueError for bad input or the focal plane.
+    """
 def visual_jacobian_lines(camera: typing.Any, lines: collections.abc.Sequence[cgakin._core.Multivector], point: typing.Any, case: str, reference: bool = False) -> numpy.typing.NDArray[numpy.float64]:
-    ...
+    """
+    Kernel of cgakin.control.visual_jacobian with the moved joint lines L'_j (Multivectors): (2,n) or (4,n); reference=True evaluates eq 113 with the Multivector products instead of the fast kernel.
+    """
 def wedge_pinv2(J: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
     """
     J^+ (2,3) of J = (j1 j2) in wedges (eqs 145-147, (147) corrected).

@@ -59,7 +59,9 @@ class Camera:
         """
     @property
     def K(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,3) intrinsic matrix [fx s cx; 0 fy cy; 0 0 1] in pixels.
+        """
     @property
     def P(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -67,39 +69,62 @@ class Camera:
         """
     @property
     def R(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,3) rotation from world to camera axes: x_cam = R x + t.
+        """
     @property
     def center(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,) optical centre c = -R^T t in world coordinates.
+        """
     @property
     def dist(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (0,), (4,), (5,) or (8,) distortion coefficients in OpenCV's order k1 k2 p1 p2 [k3 [k4 k5 k6]].
+        """
     @property
     def image_size(self) -> tuple[int, int]:
-        ...
+        """
+        (width, height) of the image in pixels.
+        """
     @property
     def t(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,) translation from world to camera, x_cam = R x + t, in world units.
+        """
 class TriangulationResult:
     """
     points (N,3), gap (N,) length of the common perpendicular, status (N,) 0 ok, 1 parallel rays (points NaN), 2 behind a camera.
     """
     @property
     def gap(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (N,) length of the common perpendicular of the two rays, world units (0 when they meet).
+        """
     @property
     def points(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (N,3) triangulated points in world coordinates ((3,) for one pixel pair); NaN where status is 1.
+        """
     @property
     def status(self) -> numpy.typing.NDArray[numpy.uint8]:
-        ...
+        """
+        (N,) uint8: 0 ok (cgakin.vision.OK), 1 parallel rays (PARALLEL), 2 behind a camera (BEHIND).
+        """
 class StereoCalibration:
+    """
+    The result of StereoRig.calibrate: the rig, its reprojection errors, which pairs were used and the corners found in them.
+    """
     @property
     def corners_left(self) -> list:
-        ...
+        """
+        list of (N,2) chessboard corners (px) in the left image of each used pair, in the order of used
+        """
     @property
     def corners_right(self) -> list:
-        ...
+        """
+        list of (N,2) chessboard corners (px) in the right image of each used pair, in the order of used
+        """
     @property
     def per_view_errors(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -112,7 +137,9 @@ class StereoCalibration:
         """
     @property
     def rig(self) -> ...:
-        ...
+        """
+        The calibrated StereoRig; the world frame is the left camera's.
+        """
     @property
     def rms(self) -> float:
         """
@@ -120,10 +147,14 @@ class StereoCalibration:
         """
     @property
     def rms_left(self) -> float:
-        ...
+        """
+        calibrateCamera RMS reprojection error of the left camera (px)
+        """
     @property
     def rms_right(self) -> float:
-        ...
+        """
+        calibrateCamera RMS reprojection error of the right camera (px)
+        """
     @property
     def used(self) -> list[int]:
         """
@@ -140,7 +171,9 @@ class StereoRig:
         """
     @staticmethod
     def from_opencv(M1: typing.Any, D1: typing.Any, M2: typing.Any, D2: typing.Any, R: typing.Any, T: typing.Any, image_size: typing.Any = (640, 480)) -> StereoRig:
-        ...
+        """
+        From OpenCV's stereo parameters: intrinsics M1, M2 (3,3), distortions D1, D2, and R (3,3), T (3,) with x_r = R x_l + T. The world frame is the left camera's. Raises ValueError for bad shapes or values.
+        """
     @staticmethod
     def load(path: str, extrinsics_path: str = '') -> StereoRig:
         """
@@ -158,7 +191,9 @@ class StereoRig:
     def __setstate__(self, arg0: tuple) -> None:
         ...
     def save(self, path: str) -> None:
-        ...
+        """
+        Write M1 D1 M2 D2 R T image_width image_height (and the baseline, for reading) to one OpenCV FileStorage file; the format follows the extension (.yml/.yaml or .xml). Readable by load.
+        """
     def save_ros(self, left: str, right: str, alpha: typing.SupportsFloat | typing.SupportsIndex = 0.0, left_name: str = 'left', right_name: str = 'right') -> None:
         """
         As two ROS camera_info YAML files; R_rect and P from cv::stereoRectify (CALIB_ZERO_DISPARITY, alpha).
@@ -173,39 +208,62 @@ class StereoRig:
         """
     @property
     def R(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,3) rotation of the right camera relative to the left: x_r = R x_l + T.
+        """
     @property
     def T(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,) translation of the right camera relative to the left: x_r = R x_l + T (world units).
+        """
     @property
     def baseline(self) -> float:
-        ...
+        """
+        Distance between the two optical centres (|T|), world units.
+        """
     @property
     def left(self) -> Camera:
-        ...
+        """
+        The left Camera (with its world pose).
+        """
     @property
     def right(self) -> Camera:
-        ...
+        """
+        The right Camera (with its world pose).
+        """
 class Centroid:
+    """
+    One frame's result of CentroidTracker.update; falsy when there is no target (no background yet, or mass < min_mass).
+    """
     def __bool__(self) -> bool:
         ...
     def __repr__(self) -> str:
         ...
     @property
     def found(self) -> bool:
-        ...
+        """
+        False: no target (no background yet, or mass < min_mass).
+        """
     @property
     def mass(self) -> float:
-        ...
+        """
+        Sum of I_k over the pixels above threshold (grey levels x pixels), also when not found.
+        """
     @property
     def pixels(self) -> int:
-        ...
+        """
+        Number of pixels above threshold.
+        """
     @property
     def u(self) -> float:
-        ...
+        """
+        Column of the centroid (px, origin at the top-left pixel's centre); NaN if not found.
+        """
     @property
     def v(self) -> float:
-        ...
+        """
+        Row of the centroid (px, origin at the top-left pixel's centre); NaN if not found.
+        """
 class CentroidTracker:
     """
     Background-subtracted centroid tracker (eq 149-152, read as intended). background='mean': I_k = |I - mean of the last n frames| (eq 150); background='level': I_k = I - level for pixels brighter than level + threshold (a bright target segmented by intensity, no memory, for a moving camera). weighting='mask': the centroid of the pixels with I_k > threshold; 'difference': weighted by I_k (151-152 as printed). A frame has a target when sum(I_k) >= min_mass.
@@ -217,63 +275,103 @@ class CentroidTracker:
     def __setstate__(self, arg0: tuple) -> None:
         ...
     def reset(self) -> None:
-        ...
+        """
+        Forget the background (the camera moved; section 9.5 resets N to 0): the next frame is background only. No-op for background='level'.
+        """
     def update(self, frame: numpy.ndarray) -> Centroid:
         """
         uint8 (H,W) grey or (H,W,3) BGR, C-contiguous; no copy.
         """
     @property
     def background(self) -> typing.Any:
-        ...
+        """
+        The current background I_b as a float64 (H,W) array (a copy), or None before the first frame.
+        """
     @property
     def background_model(self) -> str:
-        ...
+        """
+        'mean' (the mean of the last n frames, eq 150) or 'level' (a constant grey level); the constructor's background argument.
+        """
     @property
     def frames_in_background(self) -> int:
-        ...
+        """
+        Frames in the current background mean (0..n); 0 after reset().
+        """
     @property
     def level(self) -> float:
-        ...
+        """
+        Grey level of the 'level' background (0..255).
+        """
     @property
     def min_mass(self) -> float:
-        ...
+        """
+        Mass (grey levels x pixels) below which a frame has no target.
+        """
     @property
     def n(self) -> int:
-        ...
+        """
+        Frames in the running-mean background (1..255).
+        """
     @property
     def threshold(self) -> float:
-        ...
+        """
+        Grey levels by which a pixel must differ from the background to count.
+        """
     @property
     def weighting(self) -> str:
-        ...
+        """
+        'mask' (each counted pixel weighs 1) or 'difference' (weighted by I_k, eq 151-152).
+        """
 class StereoTrack:
+    """
+    One stereo frame's result of StereoCentroidTracker.update: both centroids and their triangulated point.
+    """
     @property
     def found(self) -> bool:
-        ...
+        """
+        Both centroids found and their rays meet in front of both cameras.
+        """
     @property
     def gap(self) -> float:
-        ...
+        """
+        Length of the common perpendicular of the two rays (world units); NaN unless both centroids were found.
+        """
     @property
     def left(self) -> Centroid:
-        ...
+        """
+        The left image's Centroid.
+        """
     @property
     def point(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        (3,) triangulated point in world coordinates; NaN unless both centroids were found and the rays are not parallel.
+        """
     @property
     def right(self) -> Centroid:
-        ...
+        """
+        The right image's Centroid.
+        """
     @property
     def status(self) -> int:
-        ...
+        """
+        Triangulation status: 0 ok, 1 parallel rays or no centroid pair, 2 behind a camera.
+        """
 class StereoCentroidTracker:
+    """
+    A CentroidTracker per camera of a StereoRig; the two centroids are back-projected and met (section 9.5, eq 153-154).
+    """
     def __init__(self, rig: StereoRig, n: typing.SupportsInt | typing.SupportsIndex = 10, threshold: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_mass: typing.SupportsFloat | typing.SupportsIndex = 2000.0, weighting: str = 'mask', background: str = 'mean', level: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         """
         Two CentroidTrackers with the same options and the rig's triangulation (eq 153-154).
         """
     def reset(self) -> None:
-        ...
+        """
+        Forget both backgrounds (see CentroidTracker.reset).
+        """
     def update(self, left: numpy.ndarray, right: numpy.ndarray) -> StereoTrack:
-        ...
+        """
+        Process one stereo frame (uint8 (H,W) grey or (H,W,3) BGR each, C-contiguous); returns a StereoTrack. Raises ValueError for another dtype, shape, or a size that changed without reset().
+        """
 class Scene:
     """
     Objects for StereoRenderer: a textured background plane, boxes, balls, discs, markers.
@@ -281,17 +379,29 @@ class Scene:
     def __init__(self) -> None:
         ...
     def add_ball(self, center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, color: typing.Any = (60, 200, 60)) -> None:
-        ...
+        """
+        Add a ball (sphere) of one colour: center (3,), radius in world units; color a grey level or (B, G, R). Its centre is ground-truth kind 2.
+        """
     def add_box(self, center: typing.Any, half_size: typing.Any, rotation: typing.Any = None, color: typing.Any = (40, 140, 220)) -> None:
-        ...
+        """
+        Add a flat-shaded box: center (3,) and half_size (3,) in world units, rotation (3,3) its axes as columns (None: world axes), color a grey level or (B, G, R). Its corners are ground-truth kind 1.
+        """
     def add_disc(self, center: typing.Any, normal: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, color: typing.Any = (200, 80, 80)) -> None:
-        ...
+        """
+        Add a flat disc: center (3,), normal (3,), radius in world units; color a grey level or (B, G, R). Its centre is ground-truth kind 3.
+        """
     def add_marker(self, position: typing.Any, radius_px: typing.SupportsFloat | typing.SupportsIndex = 4.0, color: typing.Any = (255, 255, 255)) -> None:
-        ...
+        """
+        Add a point target at position (3,), world coordinates, drawn as a filled image circle of radius_px pixels; color a grey level or (B, G, R). It is ground-truth kind 0.
+        """
     def clear_markers(self) -> None:
-        ...
+        """
+        Remove every marker (boxes, balls, discs stay).
+        """
     def set_background(self, enabled: bool = True, origin: typing.Any = (-1.5, -1.2, 3.0), axis_u: typing.Any = (3.0, 0.0, 0.0), axis_v: typing.Any = (0.0, 2.4, 0.0), contrast: typing.SupportsFloat | typing.SupportsIndex = 50.0, base: typing.SupportsFloat | typing.SupportsIndex = 110.0, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
-        ...
+        """
+        The background: a random-texture rectangle with corner origin and sides axis_u (width) and axis_v (height), world coordinates; contrast and base are grey levels (amplitude and mean; base is also the empty background); seed fixes the texture. enabled=False draws only the base grey.
+        """
 class StereoRenderer:
     """
     Renders a Scene from a StereoRig; returns (left, right, truth).
@@ -304,7 +414,9 @@ class StereoRenderer:
         """
     @property
     def rig(self) -> StereoRig:
-        ...
+        """
+        The StereoRig the images are rendered from.
+        """
 def detect_corners(image: numpy.ndarray, max_corners: typing.SupportsInt | typing.SupportsIndex = 100, quality: typing.SupportsFloat | typing.SupportsIndex = 0.01, min_distance: typing.SupportsFloat | typing.SupportsIndex = 10.0, block_size: typing.SupportsInt | typing.SupportsIndex = 3, subpix_window: typing.SupportsInt | typing.SupportsIndex = 5) -> numpy.typing.NDArray[numpy.float64]:
     """
     goodFeaturesToTrack + cornerSubPix, (N,2).
@@ -326,4 +438,6 @@ def read_video(path: str, grey: bool = True, max_frames: typing.SupportsInt | ty
     Frames of a video (cv::VideoCapture) as a list.
     """
 def save_camera(camera: Camera, path: str, ros: bool = False) -> None:
-    ...
+    """
+    Write a camera's intrinsics, distortion and image size to path: an OpenCV FileStorage file (camera_matrix, distortion_coefficients), or ROS camera_info YAML with ros=True. Readable by load_camera.
+    """

@@ -61,6 +61,12 @@ def make_simulator(kind: str, head, *, rate_limit=None, seed: int = 0):
 
 
 def main(argv=None) -> int:
+    """``python -m cgakin.experiments NAME [--out DIR] [--sim renderer|mujoco] ...``: run one
+    experiment, write its figures (PNG) and numbers (JSON) into the folder and print it.
+
+    ``argv``: the arguments (default ``sys.argv[1:]``).  Returns the exit code: 0, or 2
+    when the experiment raised ValueError (bad input; the message goes to stderr).
+    """
     from .__main__ import main as _main
 
     return _main(argv)

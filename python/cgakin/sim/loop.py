@@ -101,6 +101,7 @@ class History:
 
     @property
     def steps(self) -> int:
+        """N, the number of steps recorded."""
         return len(self.t)
 
 

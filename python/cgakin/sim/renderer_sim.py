@@ -107,10 +107,12 @@ class RendererSim(Simulator):
 
     @property
     def q_head(self) -> np.ndarray:
+        """Joint state (pan, tilt), (2,) rad (a copy)."""
         return self._q.copy()
 
     @property
     def t(self) -> float:
+        """Scene time (s)."""
         return self._t
 
     def rig(self):

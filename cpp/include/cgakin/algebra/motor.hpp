@@ -27,6 +27,7 @@ namespace cgakin {
 struct Motor {
   std::array<double, 8> c{1, 0, 0, 0, 0, 0, 0, 0};
 
+  /// The identity motor 1 (no motion).
   [[nodiscard]] static constexpr Motor identity() noexcept { return Motor{}; }
   /// ~M: bivector coefficients change sign.
   [[nodiscard]] constexpr Motor reverse() const noexcept {

@@ -28,6 +28,7 @@ namespace cgakin {
 
 /// Bitmasks of the basis vectors.
 namespace blade {
+/// Blade k has bit i set for each basis vector i it contains: scalar 0, e1 1, e2 2, e3 4.
 inline constexpr int scalar = 0;
 inline constexpr int e1 = 1;
 inline constexpr int e2 = 2;
@@ -50,6 +51,7 @@ class Multivector {
   static constexpr int size = 32;
   using Coeffs = std::array<double, size>;
 
+  /// Zero.
   constexpr Multivector() noexcept : c_{} {}
   /// The scalar s.
   explicit constexpr Multivector(double s) noexcept : c_{} { c_[0] = s; }
@@ -70,6 +72,7 @@ class Multivector {
 
   [[nodiscard]] constexpr double operator[](int k) const noexcept { return c_[k]; }
   [[nodiscard]] constexpr double& operator[](int k) noexcept { return c_[k]; }
+  /// The 32 coefficients in bitmask order (data(): the same as a raw pointer, for the kernels).
   [[nodiscard]] constexpr const Coeffs& coeffs() const noexcept { return c_; }
   [[nodiscard]] constexpr Coeffs& coeffs() noexcept { return c_; }
   [[nodiscard]] const double* data() const noexcept { return c_.data(); }
@@ -157,6 +160,7 @@ class Multivector {
   generated::lc_dense(a.data(), b.data(), r.data());
   return r;
 }
+/// Left contraction a | b by name (the paper's inner product).
 [[nodiscard]] inline Multivector left_contraction(const Multivector& a, const Multivector& b) noexcept { return a | b; }
 /// Right contraction a |_r b.
 [[nodiscard]] inline Multivector right_contraction(const Multivector& a, const Multivector& b) noexcept {
@@ -207,7 +211,9 @@ class Multivector {
 
 // ---------------------------------------------------------------- constants
 namespace basis {
+/// The scalar 1.
 inline constexpr Multivector one{1.0};
+/// The orthonormal basis vectors e1, e2, e3, e+ (e+^2 = 1), e- (e-^2 = -1).
 inline constexpr Multivector e1 = Multivector::blades2(blade::e1, 1.0);
 inline constexpr Multivector e2 = Multivector::blades2(blade::e2, 1.0);
 inline constexpr Multivector e3 = Multivector::blades2(blade::e3, 1.0);

@@ -22,31 +22,37 @@ CGAKIN_LAYER(6, control);
 
 namespace cgakin {
 
+/// Options of FixationLoop: the trackers' settings (as CentroidTracker) and the reset policy.
 struct FixationLoopOptions {
   int n = 10;               ///< frames in the trackers' background (CentroidTracker)
   double threshold = 20.0;  ///< grey levels
-  double min_mass = 2000.0;
-  bool reset_on_motion = true;
+  double min_mass = 2000.0;  ///< mass below which a frame has no target (CentroidTracker)
+  bool reset_on_motion = true;  ///< reset the trackers after a step that moved the head (section 9.5)
 };
 
+/// What one FixationLoop::iterate saw and did.
 struct FixationStep {
-  Centroid left, right;
+  Centroid left, right;  ///< the centroid in each frame
   bool found = false;  ///< both centroids found and the rays meet in front of both cameras
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< triangulated
   double gap = std::numeric_limits<double>::quiet_NaN();  ///< common perpendicular of the rays
-  TriangulationStatus triangulation = TriangulationStatus::parallel;
-  ControlResult control;
+  TriangulationStatus triangulation = TriangulationStatus::parallel;  ///< parallel also when a centroid is missing
+  ControlResult control;  ///< the controller step (no_target when not found)
   bool reset = false;  ///< the trackers were reset before these frames
 };
 
+/// One closed-loop iteration of section 9.5 (see the header comment): trackers, triangulation, controller.
 class FixationLoop {
  public:
+  /// Two trackers with the options' settings; the controller's head gives the rig at each q.
+  /// Throws std::invalid_argument for tracker options out of range (as CentroidTracker).
   explicit FixationLoop(PanTiltController controller, FixationLoopOptions options = {});
   /// Track, triangulate at q = (pan, tilt, depth), step.  Throws as the
   /// controller and the trackers do (bad q, dt, frame sizes or types).
   FixationStep iterate(const cv::Mat& left, const cv::Mat& right, const double q[3], double dt);
   /// Forget the trackers' background.
   void reset() noexcept;
+  /// The controller each iteration steps.
   [[nodiscard]] const PanTiltController& controller() const noexcept { return controller_; }
 
  private:

@@ -102,7 +102,9 @@ class GraspController {
   /// Throws std::invalid_argument for gains outside (0, 1], non-positive caps or tolerances.
   explicit GraspController(const Arm5& arm, GraspGains gains = {});
 
+  /// The controller's copy of the arm.
   const Arm5& arm() const noexcept { return arm_; }
+  /// The gains, caps and tolerances.
   const GraspGains& gains() const noexcept { return gains_; }
   /// The absolute distance tolerance and translation cap (gains times d1 + d2 + d3).
   double tol_distance() const noexcept { return tol_distance_; }

@@ -33,6 +33,7 @@ namespace cgakin {
 /// columns (v_x, v_y, v_z, w_x, w_y, w_z) of the camera twist in the camera frame.
 void point_interaction_matrix(double x, double y, double Z, double L[12]) noexcept;
 
+/// Gains, rate bounds and damping of IbvsController.
 struct IbvsOptions {
   double gain = 1.0;                        ///< lambda of the law (1/s), > 0
   std::array<double, 2> max_rate{3.0, 3.0};  ///< |pan rate|, |tilt rate| bounds (rad/s), > 0
@@ -42,6 +43,7 @@ struct IbvsOptions {
   double singular_threshold = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// One IbvsController step.
 struct IbvsResult {
   Eigen::Vector2d rates = Eigen::Vector2d::Zero();  ///< (pan, tilt) rates
   /// e = s - s* (u_l, v_l, u_r, v_r), NaN for a camera without a measurement.
@@ -49,15 +51,19 @@ struct IbvsResult {
   ControlStatus status = ControlStatus::no_target;
   int cameras = 0;  ///< cameras used (0, 1 or 2)
   double singularity = std::numeric_limits<double>::quiet_NaN();  ///< h (px/rad)
-  double damping = 0.0;
-  bool saturated = false, limited = false;
+  double damping = 0.0;  ///< lambda used (0: the undamped pseudo-inverse)
+  bool saturated = false, limited = false;  ///< a max_rate bound scaled the rates / a joint limit clipped one
 };
 
+/// Point-feature image-based visual servoing of the pan-tilt head (ViSP's vpFeaturePoint):
+/// qdot = -gain (L J)^+ (s - s*), the baseline of the controllers of section 9.
 class IbvsController {
  public:
   /// Throws std::invalid_argument for bad options (as PanTiltController).
   explicit IbvsController(StereoHead head, IbvsOptions options = {});
+  /// The head being steered.
   [[nodiscard]] const StereoHead& head() const noexcept { return head_; }
+  /// The options with the defaults resolved.
   [[nodiscard]] const IbvsOptions& options() const noexcept { return opt_; }
 
   /// The interaction matrix times the head Jacobian for one camera (0 left, 1

@@ -57,6 +57,7 @@ CGAKIN_LAYER(6, control);
 
 namespace cgakin {
 
+/// What a controller step did (the Python status strings).
 enum class ControlStatus : std::uint8_t {
   tracking = 0,   ///< the exact (undamped, unsaturated) law
   saturated = 1,  ///< a rate bound or a joint limit cut the rates
@@ -64,8 +65,10 @@ enum class ControlStatus : std::uint8_t {
   no_target = 3,  ///< no measurement: zero rates (hold)
 };
 
+/// "tracking", "saturated", "singular" or "no_target".
 [[nodiscard]] const char* to_string(ControlStatus s) noexcept;
 
+/// Gains, rate bounds, damping and depth limits of PanTiltController (NaN: the head-scaled default).
 struct PanTiltControllerOptions {
   double gain = 2.0;  ///< k of (132), 1/s (> 0)
   /// Bounds on |pan rate|, |tilt rate| (rad/s) and |depth rate| (length/s), > 0 (inf: none).
@@ -76,7 +79,7 @@ struct PanTiltControllerOptions {
   double singular_threshold = std::numeric_limits<double>::quiet_NaN();
   /// Limits of the virtual depth joint (length); NaN min_depth: 0.15 head.size().
   double min_depth = std::numeric_limits<double>::quiet_NaN();
-  double max_depth = std::numeric_limits<double>::infinity();
+  double max_depth = std::numeric_limits<double>::infinity();  ///< upper limit of the depth joint (length)
 };
 
 /// One controller step.
@@ -96,12 +99,14 @@ struct ControlResult {
   bool limited = false;    ///< a joint limit clipped a rate
 };
 
+/// Exact linearization of the stereo head by state feedback (sections 9.2-9.4, see the header comment).
 class PanTiltController {
  public:
   /// Throws std::invalid_argument for gain <= 0, max_rate <= 0, damping or
   /// threshold < 0, min_depth > max_depth, or NaN options (other than the NaN defaults).
   explicit PanTiltController(StereoHead head, PanTiltControllerOptions options = {});
 
+  /// The head being steered.
   [[nodiscard]] const StereoHead& head() const noexcept { return head_; }
   /// The options with the defaults resolved.
   [[nodiscard]] const PanTiltControllerOptions& options() const noexcept { return opt_; }

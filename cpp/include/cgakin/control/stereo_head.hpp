@@ -48,6 +48,8 @@ namespace cgakin {
 /// `optical_axis` is the home optical axis (unit, world).
 [[nodiscard]] Chain fixation_chain(const Chain& head_chain, const Eigen::Vector3d& optical_axis);
 
+/// The pan-tilt head with two identical cameras, as the 3-DOF system of section 9.1
+/// (see the header comment): its chains, rigs, fixation point and Jacobians at q.
 class StereoHead {
  public:
   /// The default camera: 640 x 480, fx = fy = 600 px, principal point at the
@@ -57,7 +59,9 @@ class StereoHead {
   /// ignored).  Throws std::invalid_argument for a non-finite or negative baseline.
   explicit StereoHead(PanTilt pan_tilt = PanTilt(), double baseline = 0.12, const Camera& camera = default_camera());
 
+  /// The pan-tilt mechanism.
   [[nodiscard]] const PanTilt& pan_tilt() const noexcept { return pan_tilt_; }
+  /// Distance between the two optical centres (length).
   [[nodiscard]] double baseline() const noexcept { return baseline_; }
   /// The intrinsic camera (identity pose).
   [[nodiscard]] const Camera& camera() const noexcept { return camera_; }

@@ -55,6 +55,7 @@ namespace cgakin {
 /// Which of camera and point the chain carries.
 enum class VisualCase { eye_in_hand, eye_to_hand };
 
+/// "eye_in_hand" or "eye_to_hand".
 [[nodiscard]] const char* to_string(VisualCase c) noexcept;
 /// "eye_in_hand" / "eye_to_hand"; std::invalid_argument otherwise.
 [[nodiscard]] VisualCase visual_case_from_string(const std::string& s);

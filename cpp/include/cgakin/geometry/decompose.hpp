@@ -55,8 +55,13 @@ enum class Kind {
 /// The coarse family of a kind (round, flat, tangent, free).
 enum class Family { none, round, flat, tangent, free };
 
+/// The name of a kind as Python spells it ("sphere", "imaginary_circle", "point_pair", ...).
 [[nodiscard]] const char* kind_name(Kind k) noexcept;
+/// "none", "round", "flat", "tangent" or "free".
 [[nodiscard]] const char* family_name(Family f) noexcept;
+/// The family of a kind: spheres, circles, point pairs (real or imaginary) and points are
+/// round; planes, lines and flat points flat; tangents tangent; free vectors and infinity
+/// free; zero and unknown none.
 [[nodiscard]] Family family_of(Kind k) noexcept;
 
 /// Euclidean parameters of an entity.  Only the fields that the kind has are

@@ -174,6 +174,7 @@ class Arm5 {
   double d3() const noexcept { return d3_; }
   /// The arm's size d0 + d1 + d2 + d3 (the scale of the relative tolerances).
   double size() const noexcept { return d0_ + d1_ + d2_ + d3_; }
+  /// Joint limits theta_1..theta_5 (rad): lower() <= q <= upper() is "within limits".
   const std::array<double, 5>& lower() const noexcept { return lower_; }
   const std::array<double, 5>& upper() const noexcept { return upper_; }
   /// The five joint lines at the home pose (IPNS line bivectors, unit).

@@ -39,7 +39,7 @@ namespace cgakin {
 
 /// Bit of a pan-tilt branch label: back (pan + pi), else front.
 namespace pan_tilt_branch {
-inline constexpr unsigned back = 1u;
+inline constexpr unsigned back = 1u;  ///< the back branch (pan + pi, looking over the top)
 /// Number of fixed branch slots (slot = the back bit: 0 front, 1 back).
 inline constexpr int slots = 2;
 }
@@ -80,10 +80,12 @@ class PanTilt {
   static std::array<double, 2> default_lower() noexcept;
   static std::array<double, 2> default_upper() noexcept;
 
-  double h() const noexcept { return h_; }
-  double d2() const noexcept { return d2_; }
+  double h() const noexcept { return h_; }    ///< height of the tilt centre p1 on l_y
+  double d2() const noexcept { return d2_; }  ///< offset from p1 to the cameras' centre p2
+  /// Limits (pan, tilt) in rad.
   const std::array<double, 2>& lower() const noexcept { return lower_; }
   const std::array<double, 2>& upper() const noexcept { return upper_; }
+  /// The pan and tilt axis lines at the home pose (IPNS line bivectors, unit).
   const std::array<LineBivector, 2>& joint_lines() const noexcept { return lines_; }
   /// The home camera frame as a motor (the pose fk returns at q = 0).
   const Motor& home_frame() const noexcept { return home_; }

@@ -31,8 +31,10 @@ CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 
+/// A rotation about the joint's axis line, or a translation along it.
 enum class JointType { revolute, prismatic };
 
+/// "revolute" or "prismatic".
 [[nodiscard]] const char* to_string(JointType t) noexcept;
 
 /// One moving joint of a chain, at the home configuration, in the world frame.

@@ -18,13 +18,17 @@ CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 
+/// Which Denavit-Hartenberg convention a table uses (see the header comment).
 enum class DHConvention { standard, modified };
 
+/// One row of a DH table: the link parameters (lengths in the chain's unit, angles in
+/// rad; in the modified convention a and alpha are a_{i-1}, alpha_{i-1}), the joint
+/// type and its limits (rad or length; unbounded by default).
 struct DHRow {
-  double a = 0, alpha = 0, d = 0, theta = 0;
+  double a = 0, alpha = 0, d = 0, theta = 0;  ///< offsets at q = 0: q adds to theta (revolute) or d (prismatic)
   JointType type = JointType::revolute;
-  double lower = -std::numeric_limits<double>::infinity();
-  double upper = std::numeric_limits<double>::infinity();
+  double lower = -std::numeric_limits<double>::infinity();  ///< lower limit of q_i
+  double upper = std::numeric_limits<double>::infinity();   ///< upper limit of q_i
 };
 
 /// Throws std::invalid_argument on a non-finite entry.

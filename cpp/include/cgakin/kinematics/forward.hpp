@@ -43,6 +43,7 @@ template <class Visit>
 /// return value is the tip motor A_n M_home.  q (dof() variables) must be
 /// checked by the caller.
 template <class Visit>
+/// (walk_joints: the pass described above, on the dof() variables q.)
 [[nodiscard]] Motor walk_joints(const Chain& chain, const double* q, Visit&& visit) noexcept {
   if (chain.has_mimic()) {
     double qa[Chain::max_mimic_axes];

@@ -80,6 +80,7 @@ inline void motor_rotation(const Motor& M, double R[9]) noexcept {
   return LineBivector{{n2[2], -n2[1], n2[0], m2[0], m2[1], m2[2]}};
 }
 
+/// L' = M L ~M for a unit motor M (its rotation and translation, then the form above).
 [[nodiscard]] inline LineBivector transform_line(const Motor& M, const LineBivector& L) noexcept {
   double R[9];
   motor_rotation(M, R);

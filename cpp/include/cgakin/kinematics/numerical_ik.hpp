@@ -22,6 +22,8 @@ CGAKIN_LAYER(3, kinematics);
 
 namespace cgakin {
 
+/// Settings of solve_ik (damped least squares with random restarts); position_only
+/// matches the tip position alone.
 struct IkOptions {
   bool position_only = false;
   int max_iterations = 50;   ///< per attempt
@@ -32,6 +34,8 @@ struct IkOptions {
   std::uint64_t seed = 0;    ///< for the restarts (deterministic)
 };
 
+/// The answer of solve_ik: q the best joint vector found (dof), its errors, converged
+/// when both are within the tolerances, and the work done.
 struct IkResult {
   std::vector<double> q;
   double position_error = 0;     ///< |p_T - p| at q

@@ -14,6 +14,7 @@ CGAKIN_LAYER(0, numeric);
 namespace cgakin::numeric {
 
 using ::cgakin::pi;  // the one pi of the library (cgakin/algebra/constants.hpp)
+/// 2 pi, one full turn.
 inline constexpr double two_pi = 2.0 * pi;
 
 namespace detail {
