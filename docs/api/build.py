@@ -41,13 +41,20 @@ def header_comments(folder):
     return out
 
 
-# The top level re-exports every layer: its page shows only the algebra's names.
-ALGEBRA = "Multivector, up, down, exp, log_motor, apply, allclose, scalar, blade_name, blade_index"
+# The top level re-exports every layer: its page shows only the algebra's names, one
+# directive each (a :members: list on the module would be widened by the default
+# members option of conf.py, documenting every layer's names twice).
+ALGEBRA = ["Multivector", "up", "down", "exp", "log_motor", "apply", "allclose", "scalar", "blade_name", "blade_index"]
+_DIRECTIVE = {"Multivector": "autoclass", "scalar": "autodata"}
 
 
 def layer_page(page, module, stub, headers, title):
-    members = f"   :members: {ALGEBRA}" if module == "cgakin" else "   :members:"
-    text = [title, "=" * len(title), "", f".. automodule:: {module}", members, "   :imported-members:", ""]
+    if module == "cgakin":
+        text = [title, "=" * len(title), "", f".. automodule:: {module}", "   :no-members:", ""]
+        for name in ALGEBRA:
+            text += [f".. {_DIRECTIVE.get(name, 'autofunction')}:: {module}.{name}", ""]
+    else:
+        text = [title, "=" * len(title), "", f".. automodule:: {module}", "   :members:", "   :imported-members:", ""]
     if stub and (ROOT / "python" / "cgakin" / "_core" / stub).exists():
         text += ["Type stubs of the compiled module", "-" * 33, "",
                  f".. literalinclude:: stubs/{stub}", "   :language: python", ""]
@@ -76,6 +83,8 @@ def main(build_dir, out_dir):
     (src / "errata").mkdir(parents=True)
     shutil.copy(Path(__file__).with_name("conf.py"), src / "conf.py")
     shutil.copytree(ROOT / "python" / "cgakin" / "_core", src / "stubs")
+    if (ROOT / "docs" / "figures").exists():  # the README's images (relative links)
+        shutil.copytree(ROOT / "docs" / "figures", src / "docs" / "figures")
     for page, module, stub, headers, title in LAYERS:
         (src / f"{page}.rst").write_text(layer_page(page, module, stub, headers, title))
     # The README (the tour); its relative links point into the repository.
