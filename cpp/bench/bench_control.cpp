@@ -33,32 +33,27 @@ std::vector<Case> cases(const StereoHead& head, int n) {
   return out;
 }
 
-// PanTiltController::step: FK of the 3-DOF head, the columns j_i, Cramer's rule in wedges, limits.
-void BM_Control_Step(benchmark::State& st) {
+// One controller law (PanTiltController::step or ::step2) of the default head over the
+// 1024 cases, one case per iteration.
+using Law = ControlResult (PanTiltController::*)(const double*, const Eigen::Vector3d*, double) const;
+void run_law(benchmark::State& st, Law law) {
   const StereoHead head;
   const PanTiltController ctl(head);
   const auto c = cases(head, 1024);
   std::size_t i = 0;
   for (auto _ : st) {
     const Case& k = c[i++ & 1023];
-    ControlResult r = ctl.step(k.q, &k.target, 0.01);
+    ControlResult r = (ctl.*law)(k.q, &k.target, 0.01);
     benchmark::DoNotOptimize(r);
   }
 }
+
+// PanTiltController::step: FK of the 3-DOF head, the columns j_i, Cramer's rule in wedges, limits.
+void BM_Control_Step(benchmark::State& st) { run_law(st, &PanTiltController::step); }
 BENCHMARK(BM_Control_Step);
 
 // The 2-DOF law (pseudo-inverse in wedges, eq 148).
-void BM_Control_Step2(benchmark::State& st) {
-  const StereoHead head;
-  const PanTiltController ctl(head);
-  const auto c = cases(head, 1024);
-  std::size_t i = 0;
-  for (auto _ : st) {
-    const Case& k = c[i++ & 1023];
-    ControlResult r = ctl.step2(k.q, &k.target, 0.01);
-    benchmark::DoNotOptimize(r);
-  }
-}
+void BM_Control_Step2(benchmark::State& st) { run_law(st, &PanTiltController::step2); }
 BENCHMARK(BM_Control_Step2);
 
 Chain chain3() {
@@ -69,15 +64,20 @@ Chain chain3() {
   return Chain(j, translator(Eigen::Vector3d(0.3, 0.35, 0.1)));
 }
 
+// The fixed camera of the eye-to-hand benchmarks, as the kernel's projection rows P = K [R | t].
+void camera_rows(double P[12]) {
+  const Camera cam(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), Eigen::Vector3d(-0.3, -0.3, 1.5));
+  projection_rows(cam, P);
+}
+
 // The kernel of (113): 2 x 3 from the moved lines and the camera rows (eye-to-hand).
 void BM_VisualJacobian_2x3(benchmark::State& st) {
   const Chain chain = chain3();
   ChainData data(chain);
   const double q[3] = {0.2, -0.3, 0.4};
   forward(chain, data, q, 3);
-  const Camera cam(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), Eigen::Vector3d(-0.3, -0.3, 1.5));
   double P[12];
-  projection_rows(cam, P);
+  camera_rows(P);
   double x[3];
   apply_point(data.tip, Eigen::Vector3d::Zero().eval().data(), x);
   double J[6];
@@ -93,9 +93,8 @@ BENCHMARK(BM_VisualJacobian_2x3);
 void BM_VisualJacobian_2x3_WithForward(benchmark::State& st) {
   const Chain chain = chain3();
   ChainData data(chain);
-  const Camera cam(cv::Matx33d(600, 0, 319.5, 0, 600, 239.5, 0, 0, 1), {}, cv::Matx33d::eye(), Eigen::Vector3d(-0.3, -0.3, 1.5));
   double P[12];
-  projection_rows(cam, P);
+  camera_rows(P);
   std::mt19937_64 g(3);
   std::vector<double> qs(3 * 1024);
   for (auto& v : qs) v = std::uniform_real_distribution<double>(-1, 1)(g);

@@ -13,14 +13,7 @@ namespace cli {
 cgakin::Arm5 load_arm(const Args& args) {
   if (!args.has("arm")) return cgakin::Arm5();
   const std::string path = args.str("arm");
-  require_file(path, "arm parameter file");
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw BadInput(path + ": not a readable OpenCV YAML/XML file (" + e.msg + ")");
-  }
-  if (!fs.isOpened()) throw BadInput(path + ": not a readable OpenCV YAML/XML file");
+  const cv::FileStorage fs = open_storage(path, "arm parameter file");
   double v[5];
   const char* names[5] = {"d0", "h", "d1", "d2", "d3"};
   for (int i = 0; i < 5; ++i) {

@@ -92,6 +92,9 @@ class Json {
 [[nodiscard]] cv::Size parse_board(const std::string& text);
 /// Throws BadInput "PATH: no such file" unless the file exists and is readable.
 void require_file(const std::string& path, const std::string& what = "file");
+/// The OpenCV YAML/XML file at `path` (a `what`, e.g. "arm parameter file") open for
+/// reading; BadInput for a missing file (as require_file) or one OpenCV cannot parse.
+[[nodiscard]] cv::FileStorage open_storage(const std::string& path, const std::string& what);
 /// cv::imread in colour with BadInput for a missing file or an image that cannot be decoded.
 [[nodiscard]] cv::Mat load_image(const std::string& path);
 /// Files matching a shell pattern, sorted; BadInput if none.

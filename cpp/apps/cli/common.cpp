@@ -153,6 +153,18 @@ void require_file(const std::string& path, const std::string& what) {
   if (!std::ifstream(path)) throw BadInput(path + ": cannot be read (permissions?)");
 }
 
+cv::FileStorage open_storage(const std::string& path, const std::string& what) {
+  require_file(path, what);
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw BadInput(path + ": not a readable OpenCV YAML/XML file (" + e.msg + ")");
+  }
+  if (!fs.isOpened()) throw BadInput(path + ": not a readable OpenCV YAML/XML file");
+  return fs;
+}
+
 cv::Mat load_image(const std::string& path) {
   require_file(path, "image file");
   cv::Mat m = cv::imread(path, cv::IMREAD_COLOR);

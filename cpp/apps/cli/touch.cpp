@@ -54,14 +54,7 @@ std::vector<double> read_numbers(const cv::FileStorage& fs, const std::string& p
 }
 
 cgakin::Motor mount_from_file(const std::string& path) {
-  require_file(path, "camera-to-arm file");
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw BadInput(path + ": not a readable OpenCV YAML/XML file (" + e.msg + ")");
-  }
-  if (!fs.isOpened()) throw BadInput(path + ": not a readable OpenCV YAML/XML file");
+  const cv::FileStorage fs = open_storage(path, "camera-to-arm file");
   const std::vector<double> R = read_numbers(fs, path, "R", 9, "a 3x3 rotation, x_arm = R x_cam + t");
   const std::vector<double> t = read_numbers(fs, path, "t", 3, "3 numbers, metres");
   try {

@@ -100,3 +100,27 @@ def equal_aspect(ax, points):
 def figure(w=11, h=5.5):
     plt = pyplot()
     return plt, plt.figure(figsize=(w, h))
+
+
+def path_panels(plt, fig, x, error_mm, q, *, xlabel, ylabel, title, path):
+    """The right-hand panels of a section 8 task figure, then save it to ``path`` (PNG) and close it.
+
+    Above: ``error_mm`` (N,) the path's error against the true geometry (mm) over ``x`` (N,),
+    with ``ylabel`` and ``title``; below: the five joint angles of ``q`` (N,5) rad, in degrees,
+    over ``x`` labelled ``xlabel``.
+    """
+    ax2 = fig.add_subplot(222)
+    ax2.plot(x, error_mm, "o-", ms=3)
+    ax2.set_ylabel(ylabel)
+    ax2.set_title(title, fontsize=10)
+    ax2.grid(alpha=0.3)
+    ax3 = fig.add_subplot(224)
+    for j in range(5):
+        ax3.plot(x, np.degrees(q[:, j]), label=f"θ{j + 1}")
+    ax3.set_xlabel(xlabel)
+    ax3.set_ylabel("joint angle (deg)")
+    ax3.legend(fontsize=7, ncol=5)
+    ax3.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

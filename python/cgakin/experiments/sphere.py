@@ -49,19 +49,7 @@ def run(args, sim_factory) -> dict:
     af.equal_aspect(ax, np.vstack([af.arm_points(arm, qs[0]), s.path.p_2, s.path.p_t]))
     ax.legend(fontsize=7, loc="upper left")
     ax.view_init(elev=25, azim=-55)
-    ax2 = fig.add_subplot(222)
-    ax2.plot(np.degrees(np.linspace(0, 2 * np.pi, 25)), dist * 1e3, "o-", ms=3)
-    ax2.set_ylabel("|p_t − c| − (ρ + γ)\nvs the true sphere (mm)")
-    ax2.set_title("Distance from the TRUE sphere along the path", fontsize=10)
-    ax2.grid(alpha=0.3)
-    ax3 = fig.add_subplot(224)
-    for j in range(5):
-        ax3.plot(np.degrees(np.linspace(0, 2 * np.pi, 25)), np.degrees(s.path.q[:, j]), label=f"θ{j + 1}")
-    ax3.set_xlabel("azimuth (deg)")
-    ax3.set_ylabel("joint angle (deg)")
-    ax3.legend(fontsize=7, ncol=5)
-    ax3.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(f"{args.out}/sphere.png", dpi=110)
-    plt.close(fig)
+    af.path_panels(plt, fig, np.degrees(np.linspace(0, 2 * np.pi, 25)), dist * 1e3, s.path.q,
+                   xlabel="azimuth (deg)", ylabel="|p_t − c| − (ρ + γ)\nvs the true sphere (mm)",
+                   title="Distance from the TRUE sphere along the path", path=f"{args.out}/sphere.png")
     return out

@@ -54,19 +54,7 @@ def run(args, sim_factory) -> dict:
     af.equal_aspect(ax, np.vstack([af.arm_points(arm, Q0), af.arm_points(arm, qs[-1]), w.path.p_t]))
     ax.legend(fontsize=7, loc="upper left")
     ax.view_init(elev=22, azim=-50)
-    ax2 = fig.add_subplot(222)
-    ax2.plot(off * 1e3, "o-", ms=3)
-    ax2.set_ylabel("distance from\nthe true line (mm)")
-    ax2.set_title("Tool path minus γ e2 against the true meet", fontsize=10)
-    ax2.grid(alpha=0.3)
-    ax3 = fig.add_subplot(224)
-    for j in range(5):
-        ax3.plot(np.degrees(w.path.q[:, j]), label=f"θ{j + 1}")
-    ax3.set_xlabel("waypoint")
-    ax3.set_ylabel("joint angle (deg)")
-    ax3.legend(fontsize=7, ncol=5)
-    ax3.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(f"{args.out}/weld.png", dpi=110)
-    plt.close(fig)
+    af.path_panels(plt, fig, np.arange(len(off)), off * 1e3, w.path.q, xlabel="waypoint",
+                   ylabel="distance from\nthe true line (mm)", title="Tool path minus γ e2 against the true meet",
+                   path=f"{args.out}/weld.png")
     return out
