@@ -264,6 +264,8 @@ void wrap_vision(py::module_& parent) {
       .def_readonly("status", &TriangulationResult::status,
                     "(N,) uint8: 0 ok (cgakin.vision.OK), 1 parallel rays (PARALLEL), 2 behind a camera (BEHIND).");
 
+  // Registered before StereoCalibration so that the signature of its `rig` names the Python type.
+  py::class_<StereoRig> stereo_rig(m, "StereoRig", "Two cameras; x_r = R x_l + T (cv::stereoCalibrate's convention).");
   py::class_<StereoCalibration>(m, "StereoCalibration",
                                 "The result of StereoRig.calibrate: the rig, its reprojection errors, which pairs "
                                 "were used and the corners found in them.")
@@ -286,8 +288,7 @@ void wrap_vision(py::module_& parent) {
         py::list l; for (const auto& v : c.corners_right) l.append(points_array(v)); return l; },
         "list of (N,2) chessboard corners (px) in the right image of each used pair, in the order of used");
 
-  py::class_<StereoRig>(m, "StereoRig", "Two cameras; x_r = R x_l + T (cv::stereoCalibrate's convention).")
-      .def(py::init<Camera, Camera>(), py::arg("left"), py::arg("right"))
+  stereo_rig.def(py::init<Camera, Camera>(), py::arg("left"), py::arg("right"))
       .def_static("from_opencv", [](const py::object& M1, const py::object& D1, const py::object& M2, const py::object& D2,
                                     const py::object& R, const py::object& T, const py::object& size) {
             return StereoRig::from_opencv(to_matx<3, 3>(M1, "M1"), to_dist(D1), to_matx<3, 3>(M2, "M2"), to_dist(D2),
@@ -453,14 +454,15 @@ void wrap_vision(py::module_& parent) {
         "background argument.")
       .def_property_readonly("level", &CentroidTracker::level, "Grey level of the 'level' background (0..255).")
       .def_property_readonly("frames_in_background", &CentroidTracker::frames_in_background,
-                             "Frames in the current background mean (0..n); 0 after reset().")
+                             "Frames in the current background mean (0..n); 0 after reset() and always for 'level'.")
       .def_property_readonly("background", [](const CentroidTracker& t) -> py::object {
         const cv::Mat b = t.background();
         if (b.empty()) return py::none();
         py::array_t<double> a({b.rows, b.cols});
         std::memcpy(a.mutable_data(), b.data, b.total() * sizeof(double));
         return a;
-      }, "The current background I_b as a float64 (H,W) array (a copy), or None before the first frame.");
+      }, "The current background I_b as a float64 (H,W) array (a copy), or None while no frame is in it (before the "
+         "first frame, after reset()); for 'level' the constant level once a frame has set the size.");
 
   py::class_<StereoTrack>(m, "StereoTrack",
                           "One stereo frame's result of StereoCentroidTracker.update: both centroids and their "

@@ -111,55 +111,6 @@ class TriangulationResult:
         """
         (N,) uint8: 0 ok (cgakin.vision.OK), 1 parallel rays (PARALLEL), 2 behind a camera (BEHIND).
         """
-class StereoCalibration:
-    """
-    The result of StereoRig.calibrate: the rig, its reprojection errors, which pairs were used and the corners found in them.
-    """
-    @property
-    def corners_left(self) -> list:
-        """
-        list of (N,2) chessboard corners (px) in the left image of each used pair, in the order of used
-        """
-    @property
-    def corners_right(self) -> list:
-        """
-        list of (N,2) chessboard corners (px) in the right image of each used pair, in the order of used
-        """
-    @property
-    def per_view_errors(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        (K,2) RMS per used pair, left and right (px)
-        """
-    @property
-    def rejected(self) -> list[int]:
-        """
-        indices of the pairs without
-        """
-    @property
-    def rig(self) -> ...:
-        """
-        The calibrated StereoRig; the world frame is the left camera's.
-        """
-    @property
-    def rms(self) -> float:
-        """
-        stereoCalibrate RMS reprojection error (px)
-        """
-    @property
-    def rms_left(self) -> float:
-        """
-        calibrateCamera RMS reprojection error of the left camera (px)
-        """
-    @property
-    def rms_right(self) -> float:
-        """
-        calibrateCamera RMS reprojection error of the right camera (px)
-        """
-    @property
-    def used(self) -> list[int]:
-        """
-        indices of the pairs with the board found in both images
-        """
 class StereoRig:
     """
     Two cameras; x_r = R x_l + T (cv::stereoCalibrate's convention).
@@ -231,6 +182,55 @@ class StereoRig:
         """
         The right Camera (with its world pose).
         """
+class StereoCalibration:
+    """
+    The result of StereoRig.calibrate: the rig, its reprojection errors, which pairs were used and the corners found in them.
+    """
+    @property
+    def corners_left(self) -> list:
+        """
+        list of (N,2) chessboard corners (px) in the left image of each used pair, in the order of used
+        """
+    @property
+    def corners_right(self) -> list:
+        """
+        list of (N,2) chessboard corners (px) in the right image of each used pair, in the order of used
+        """
+    @property
+    def per_view_errors(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (K,2) RMS per used pair, left and right (px)
+        """
+    @property
+    def rejected(self) -> list[int]:
+        """
+        indices of the pairs without
+        """
+    @property
+    def rig(self) -> StereoRig:
+        """
+        The calibrated StereoRig; the world frame is the left camera's.
+        """
+    @property
+    def rms(self) -> float:
+        """
+        stereoCalibrate RMS reprojection error (px)
+        """
+    @property
+    def rms_left(self) -> float:
+        """
+        calibrateCamera RMS reprojection error of the left camera (px)
+        """
+    @property
+    def rms_right(self) -> float:
+        """
+        calibrateCamera RMS reprojection error of the right camera (px)
+        """
+    @property
+    def used(self) -> list[int]:
+        """
+        indices of the pairs with the board found in both images
+        """
 class Centroid:
     """
     One frame's result of CentroidTracker.update; falsy when there is no target (no background yet, or mass < min_mass).
@@ -285,7 +285,7 @@ class CentroidTracker:
     @property
     def background(self) -> typing.Any:
         """
-        The current background I_b as a float64 (H,W) array (a copy), or None before the first frame.
+        The current background I_b as a float64 (H,W) array (a copy), or None while no frame is in it (before the first frame, after reset()); for 'level' the constant level once a frame has set the size.
         """
     @property
     def background_model(self) -> str:
@@ -295,7 +295,7 @@ class CentroidTracker:
     @property
     def frames_in_background(self) -> int:
         """
-        Frames in the current background mean (0..n); 0 after reset().
+        Frames in the current background mean (0..n); 0 after reset() and always for 'level'.
         """
     @property
     def level(self) -> float:
