@@ -332,6 +332,12 @@ py::dict measurement_dict(const GraspMeasurement& m) {
   d["gripper"] = mat4(m.gripper);
   d["uv_corners"] = py::make_tuple(rows2(m.uv_corners[0]), rows2(m.uv_corners[1]));
   d["uv_markers"] = py::make_tuple(rows2(m.uv_markers[0]), rows2(m.uv_markers[1]));
+  d["corners"] = grasp_corner_verdict_name(m.corners);
+  d["reason"] = grasp_corner_reason(m);
+  d["ray_gap_px"] = m.ray_gap_px;
+  d["max_ray_gap_px"] = m.max_ray_gap_px;
+  d["model_residual"] = m.model_residual;
+  d["model_tolerance"] = m.model_tolerance;
   return d;
 }
 
@@ -351,18 +357,25 @@ py::dict loop_step_dict(const GraspLoopStep& s) {
   return d;
 }
 
-GraspImageOptions image_options(double gate_px, double window_px, double marker_level, int max_corners, double roi_px) {
+GraspImageOptions image_options(double gate_px, double window_px, double marker_level, int max_corners, double roi_px,
+                                double min_corner_strength, double max_ray_gap_px, double model_px) {
   GraspImageOptions o;
   o.gate_px = gate_px, o.window_px = window_px, o.marker_level = marker_level, o.roi_px = roi_px;
   o.corners.max_corners = max_corners;
+  o.min_corner_strength = min_corner_strength, o.max_ray_gap_px = max_ray_gap_px, o.model_px = model_px;
   return o;
 }
+
+// The defaults of the corners' checks (GraspImageOptions), for the keyword arguments.
+const GraspImageOptions image_defaults{};
 
 py::dict options_dict(const GraspLoopOptions& o) {
   py::dict d;
   d["rho"] = o.rho; d["dt"] = o.dt; d["clear_px"] = o.clear_px; d["hold_object"] = o.hold_object;
   d["rigid_tolerance"] = o.rigid_tolerance; d["gate_px"] = o.image.gate_px; d["window_px"] = o.image.window_px;
   d["marker_level"] = o.image.marker_level; d["max_corners"] = o.image.corners.max_corners; d["roi_px"] = o.image.roi_px;
+  d["min_corner_strength"] = o.image.min_corner_strength; d["max_ray_gap_px"] = o.image.max_ray_gap_px;
+  d["model_px"] = o.image.model_px;
   return d;
 }
 
@@ -371,7 +384,10 @@ GraspLoopOptions options_from(const py::dict& d) {
   o.rho = d["rho"].cast<double>(); o.dt = d["dt"].cast<double>(); o.clear_px = d["clear_px"].cast<double>();
   o.hold_object = d["hold_object"].cast<bool>(); o.rigid_tolerance = d["rigid_tolerance"].cast<double>();
   o.image = image_options(d["gate_px"].cast<double>(), d["window_px"].cast<double>(), d["marker_level"].cast<double>(),
-                          d["max_corners"].cast<int>(), d["roi_px"].cast<double>());
+                          d["max_corners"].cast<int>(), d["roi_px"].cast<double>(),
+                          d.contains("min_corner_strength") ? d["min_corner_strength"].cast<double>() : image_defaults.min_corner_strength,
+                          d.contains("max_ray_gap_px") ? d["max_ray_gap_px"].cast<double>() : image_defaults.max_ray_gap_px,
+                          d.contains("model_px") ? d["model_px"].cast<double>() : image_defaults.model_px);
   return o;
 }
 
@@ -428,13 +444,15 @@ void wrap_grasp_loop(py::module_& m) {
         "Intensity-weighted centroids of the pixels above level about each predicted pixel: (uv (k,2), found (k,)).");
   m.def("grasp_measure", [](const py::array& left, const py::array& right, const StereoRig& rig, const py::object& arm_from_head,
                             const py::object& corners, const py::object& markers, const py::object& layout, double gate_px,
-                            double window_px, double marker_level, int max_corners, double roi_px) {
+                            double window_px, double marker_level, int max_corners, double roi_px,
+                            double min_corner_strength, double max_ray_gap_px, double model_px) {
           const cv::Mat l = grey_view(left, "left"), r = grey_view(right, "right");
           const Eigen::Matrix4d T = pose4(arm_from_head, "arm_from_head");
           const auto C = points<4>(corners, "corners_prior");
           const auto P = points<3>(markers, "markers_predicted");
           const auto L = points<3>(layout, "markers_in_tool");
-          const GraspImageOptions o = image_options(gate_px, window_px, marker_level, max_corners, roi_px);
+          const GraspImageOptions o = image_options(gate_px, window_px, marker_level, max_corners, roi_px,
+                                                    min_corner_strength, max_ray_gap_px, model_px);
           GraspScratch scratch;
           GraspMeasurement out;
           {
@@ -445,15 +463,20 @@ void wrap_grasp_loop(py::module_& m) {
         py::arg("left"), py::arg("right"), py::arg("rig"), py::arg("arm_from_head"), py::arg("corners_prior"),
         py::arg("markers_predicted"), py::arg("markers_in_tool"), py::arg("gate_px") = 6.0, py::arg("window_px") = 5.0,
         py::arg("marker_level") = 200.0, py::arg("max_corners") = 300, py::arg("roi_px") = 20.0,
-        "Corners and markers of one stereo pair, triangulated into the arm's frame (a dict).");
+        py::arg("min_corner_strength") = image_defaults.min_corner_strength,
+        py::arg("max_ray_gap_px") = image_defaults.max_ray_gap_px, py::arg("model_px") = image_defaults.model_px,
+        "Corners and markers of one stereo pair, triangulated into the arm's frame, the corners checked against "
+        "the box model of corners_prior (a dict; 'corners' and 'reason' give the verdict).");
 
   py::class_<GraspLoop>(m, "GraspLoopCore", "Compiled core of cgakin.sim.GraspLoop (one iteration on images).")
       .def(py::init([](const GraspController& c, const py::object& head_from_arm, double box_half, const py::object& prior,
                        const py::object& layout, double rho, double dt, double gate_px, double clear_px, bool hold_object,
-                       double window_px, double marker_level, int max_corners, double roi_px) {
+                       double window_px, double marker_level, int max_corners, double roi_px, double min_corner_strength,
+                       double max_ray_gap_px, double model_px) {
              GraspLoopOptions o;
              o.rho = rho, o.dt = dt, o.clear_px = clear_px, o.hold_object = hold_object;
-             o.image = image_options(gate_px, window_px, marker_level, max_corners, roi_px);
+             o.image = image_options(gate_px, window_px, marker_level, max_corners, roi_px, min_corner_strength,
+                                     max_ray_gap_px, model_px);
              const Eigen::Matrix4d H = pose4(head_from_arm, "world_from_arm"), P = pose4(prior, "box_prior");
              const auto M = points<3>(layout, "markers_in_tool");
              try {
@@ -466,7 +489,9 @@ void wrap_grasp_loop(py::module_& m) {
            py::arg("controller"), py::arg("head_from_arm"), py::arg("box_half"), py::arg("box_prior"),
            py::arg("markers_in_tool"), py::arg("rho") = 0.03, py::arg("dt") = 0.1, py::arg("gate_px") = 6.0,
            py::arg("clear_px") = 15.0, py::arg("hold_object") = true, py::arg("window_px") = 5.0,
-           py::arg("marker_level") = 200.0, py::arg("max_corners") = 300, py::arg("roi_px") = 20.0)
+           py::arg("marker_level") = 200.0, py::arg("max_corners") = 300, py::arg("roi_px") = 20.0,
+           py::arg("min_corner_strength") = image_defaults.min_corner_strength,
+           py::arg("max_ray_gap_px") = image_defaults.max_ray_gap_px, py::arg("model_px") = image_defaults.model_px)
       .def("step", [](GraspLoop& L, const StereoRig& rig, const py::array& left, const py::array& right, const py::object& q) {
              const cv::Mat l = grey_view(left, "left"), r = grey_view(right, "right");
              const auto qa = joints(q, "q");
@@ -486,6 +511,13 @@ void wrap_grasp_loop(py::module_& m) {
              return std::move(a); }, "x1..x4 as indices into box_corners (None before the first step).")
       .def_property_readonly("held_count", [](const GraspLoop& L) { return L.data().x_count; },
                              "How many clean object measurements the held object's mean has.")
+      .def_property_readonly("held_x", [](const GraspLoop& L) -> py::object {
+             const GraspLoopData& D = L.data();
+             if (!D.x_count) return py::none();
+             std::array<Eigen::Vector3d, 4> x;
+             for (int i = 0; i < 4; ++i) x[i] = D.x_sum[i] / D.x_count;
+             return rows3(x); }, "The held object: the mean (4,3) of the clean corner measurements x1..x4 (arm frame), "
+                                 "None before the first.")
       .def_property_readonly("options", [](const GraspLoop& L) { return options_dict(L.model().options()); },
                              "The loop's options (rho, dt, gates, detector settings) as a dict.")
       .def(py::pickle(&loop_state, &loop_from_state));

@@ -33,9 +33,9 @@ def make_sim():
     return GraspSim(StereoHead())  # 640 x 480, f = 600 px
 
 
-def make_loop(sim, prior_error=(0.003, -0.002, 0.03)):
+def make_loop(sim, prior_error=(0.003, -0.002, 0.03), **kw):
     dx, dz, dyaw = prior_error  # a coarse object model, not the truth
-    return GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, sim.box_pose @ yaw_pose((dx, 0, dz), dyaw))
+    return GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, sim.box_pose @ yaw_pose((dx, 0, dz), dyaw), **kw)
 
 
 def true_grasping_circle(C, idx):
@@ -269,3 +269,138 @@ def test_bound_loop_rejects_bad_input():
         GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, sim.box_pose, markers_in_tool=np.zeros((3, 3)))
     with pytest.raises(ValueError, match="rho"):
         GraspLoop(sim, sim.arm, sim.world_from_arm, sim.box_half, sim.box_pose, rho=0.0)
+
+
+# ---- the corners' checks: a lost target is a status, never a measurement (grasp_measurement.hpp)
+UNCHECKED = {"min_corner_strength": 0.0, "max_ray_gap_px": 1e9, "model_px": 1e9}  # the gated search alone
+
+
+def clear_of_gripper(loop, sim, q):
+    """The loop's rule for a clean frame, by numpy: no predicted marker (Arm5.fk at q) within
+    clear_px of a prior corner's projection in either image."""
+    X = box_corners(loop.box_prior, loop.box_half)[loop._corner_idx]
+    G = loop.world_from_arm @ sim.arm.fk(q)
+    M = loop.markers_in_tool @ G[:3, :3].T + G[:3, 3]
+    rig = sim.rig()
+    for cam in (rig.left, rig.right):
+        d = np.linalg.norm(cam.project(X)[:, None] - cam.project(M)[None], axis=2)
+        if d.min() < loop.clear_px:
+            return False
+    return True
+
+
+class _SceneSim(GraspSim):
+    """GraspSim with the box absent (box=False), a floor of another contrast, and extra boxes
+    (center, half, rotation, grey) drawn in front."""
+
+    def __init__(self, *a, box=True, floor_contrast=12.0, extra=(), **kw):
+        self._box, self._contrast, self._extra = box, floor_contrast, list(extra)
+        super().__init__(*a, **kw)
+
+    def _ball_scene(self, p):
+        s = vision.Scene()
+        u = self.units
+        s.set_background(True, origin=(-2.0 * u, 0.0, 0.2 * u), axis_u=(4.0 * u, 0.0, 0.0), axis_v=(0.0, 0.0, 3.0 * u),
+                         contrast=self._contrast, base=150.0, seed=3)
+        if self._box:
+            s.add_box(center=self.box_pose[:3, 3], half_size=(self.box_half,) * 3, rotation=self.box_pose[:3, :3],
+                      color=(30, 30, 30))
+        for c, h, R, g in self._extra:
+            s.add_box(center=c, half_size=(h,) * 3, rotation=R, color=(g,) * 3)
+        for m in self.markers():
+            s.add_ball(center=m, radius=self.marker_radius, color=(self.marker_grey,) * 3)
+        return s
+
+
+def _held_then(loop, sim, other):
+    """One clean step on sim, then one on `other` (same joints): (first step, second step, the
+    held object before and after, the held counts before and after)."""
+    s1 = loop.iterate()
+    assert s1.measurement.corners == "found" and loop._core.held_count == 1
+    before = loop._core.held_x.copy()
+    other.reset(q_head=Q_HEAD, q_arm=sim.q_arm)
+    loop.sim = other
+    s2 = loop.iterate()
+    return s1, s2, before, loop._core.held_x, loop._core.held_count
+
+
+@pytest.mark.parametrize("contrast,noise", [(12.0, 1.0), (12.0, 4.0), (120.0, 2.0)])
+def test_box_absent_on_a_textured_noisy_floor_is_lost(contrast, noise):
+    """Without the box the gated search alone takes floor or noise corners for the box's (the
+    defect, checked); with the checks the corners are lost with a reason, the step is lost
+    (nothing held yet) and, on a loop holding the object, the held estimate is unchanged."""
+    absent = _SceneSim(StereoHead(), box=False, floor_contrast=contrast, noise_sigma=noise)
+    absent.reset(q_head=Q_HEAD, q_arm=Q_START)
+    bare = make_loop(absent, checks=UNCHECKED)
+    assert bare.iterate().measurement.corners == "found"  # the defect is real in this frame
+    absent.reset(q_head=Q_HEAD, q_arm=Q_START)
+    loop = make_loop(absent)
+    s = loop.iterate()
+    assert s.status == "lost" and s.measurement.corners != "found" and s.measurement.reason
+    assert not s.measurement.corners_found and loop._core.held_count == 0 and loop._core.held_x is None
+    np.testing.assert_array_equal(absent.q_arm, Q_START)  # no motion
+    sim = make_sim()
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START)
+    s1, s2, before, after, count = _held_then(make_loop(sim), sim, absent)
+    assert s2.measurement.corners != "found" and s2.object_held and count == 1
+    np.testing.assert_array_equal(after, before)
+
+
+def test_corner_hidden_by_a_distractor_is_lost():
+    """x1 hidden behind a grey cube 3 cm nearer, turned 45 degrees about the view axis, its top
+    corner 2.5 px above x1's projection: its corner passes the gated search (checked) and the
+    box model rejects it (residual > tolerance, named in the reason)."""
+    sim = make_sim()
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START)
+    rig = sim.rig()
+    idx = grasp_corner_indices(sim.box_pose, sim.box_half, rig.left.center)
+    x1 = box_corners(sim.box_pose, sim.box_half)[idx[0]]
+    R = np.asarray(rig.left.R)
+    right, down, fwd = R[0], R[1], R[2]
+    mid = 0.5 * (rig.left.center + rig.right.center)
+    r = np.linalg.norm(x1 - mid)
+    near = r - 0.03
+    D = mid + near / r * (x1 - mid) - 2.5 * near / np.asarray(rig.left.K)[0, 0] * down
+    h = 0.007
+    Rd = np.column_stack([(right + down) / np.sqrt(2), (down - right) / np.sqrt(2), fwd])
+    hidden = _SceneSim(StereoHead(), extra=[(D + h * np.sqrt(2) * down + h * fwd, h, Rd, 90)])
+    hidden.reset(q_head=Q_HEAD, q_arm=Q_START)
+    bare = make_loop(hidden, checks=UNCHECKED)
+    b = bare.iterate().measurement
+    assert b.corners == "found"
+    T = np.linalg.inv(sim.world_from_arm)
+    assert np.linalg.norm(b.x[0] - (T[:3, :3] @ x1 + T[:3, 3])) > 0.02  # the distractor's corner, not x1
+    hidden.reset(q_head=Q_HEAD, q_arm=Q_START)
+    loop = make_loop(hidden)
+    s = loop.iterate()
+    m = s.measurement
+    assert s.status == "lost" and m.corners == "off_model" and m.model_residual > m.model_tolerance
+    assert "inconsistent with the box model" in m.reason
+    assert {("x1", "geometry"), ("x4", "geometry")} <= set(m.missing)
+    s1, s2, before, after, count = _held_then(make_loop(sim), sim, hidden)
+    assert s2.measurement.corners == "off_model" and s2.object_held and count == 1
+    np.testing.assert_array_equal(after, before)
+    assert s2.status in ("moving", "converged")  # on the held object
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_no_good_frame_is_rejected(seed):
+    """Every step of a converging run whose corners are clear of the gripper (the loop's clean
+    frames) has them found and fitting the box model, and triangulated within 3 mm of the truth;
+    the checks' numbers within their bounds."""
+    sim = make_sim()
+    rng = np.random.default_rng(seed)
+    sim.reset(q_head=Q_HEAD, q_arm=Q_START + rng.uniform(-0.25, 0.25, 5))
+    loop = make_loop(sim)
+    steps = loop.run(MAX_STEPS)
+    assert steps[-1].status == "converged"
+    T = np.linalg.inv(sim.world_from_arm)
+    X = sim.truth()["box_corners"][loop._corner_idx] @ T[:3, :3].T + T[:3, 3]
+    clear = [clear_of_gripper(loop, sim, s.q) for s in steps]
+    assert sum(clear) >= 5
+    for s, c in zip(steps, clear):
+        m = s.measurement
+        if c:
+            assert m.corners == "found", m.reason
+            assert m.ray_gap_px <= m.max_ray_gap_px and m.model_residual <= m.model_tolerance
+            assert np.linalg.norm(m.x - X, axis=1).max() <= 3e-3

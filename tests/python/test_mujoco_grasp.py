@@ -20,6 +20,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from cgakin.control import StereoHead  # noqa: E402
+from cgakin.sim.grasp_sim import box_corners  # noqa: E402
 from cgakin.sim_mujoco.grasp import grasp_loop, grasp_sim  # noqa: E402
 
 Q_HEAD = [-0.19, 0.37]
@@ -45,6 +46,16 @@ def circle_of_box(C, idx):
     return cc + 0.5 * h * n, -np.sign(h) * n
 
 
+def clear_of_gripper(loop, q, rig):
+    """The loop's rule for a clean frame, by numpy: no predicted marker (Arm5.fk at q) within
+    clear_px of a prior corner's projection in either image."""
+    X = box_corners(loop.box_prior, loop.box_half)[loop._corner_idx]
+    G = loop.world_from_arm @ loop.arm.fk(q)
+    M = loop.markers_in_tool @ G[:3, :3].T + G[:3, 3]
+    return all(np.linalg.norm(c.project(X)[:, None] - c.project(M)[None], axis=2).min() >= loop.clear_px
+               for c in (rig.left, rig.right))
+
+
 @pytest.mark.parametrize("seed", range(5))
 def test_grasp_loop_converges_on_mujoco_images(sim, seed):
     rng = np.random.default_rng(seed)
@@ -55,6 +66,12 @@ def test_grasp_loop_converges_on_mujoco_images(sim, seed):
     steps = loop.run(MAX_STEPS)
     assert steps[-1].status == "converged", [(s.status, s.measurement.missing) for s in steps]
     assert all(s.status in ("moving", "converged") for s in steps)
+    # the corners' checks reject no good frame: every frame clear of the gripper has them found
+    rig = sim.rig()
+    clear = [clear_of_gripper(loop, s.q, rig) for s in steps]
+    assert sum(clear) >= 3
+    assert all(s.measurement.corners == "found" for s, c in zip(steps, clear) if c), \
+        [s.measurement.reason for s, c in zip(steps, clear) if c]
     tr = sim.truth()
     T = np.linalg.inv(loop.world_from_arm)
     C = tr["box_corners"] @ T[:3, :3].T + T[:3, 3]

@@ -42,6 +42,10 @@ void check_options(const GraspLoopOptions& o) {
   if (!(std::isfinite(m.window_px) && m.window_px >= 0)) bad("image.window_px", "finite pixels >= 0", m.window_px);
   if (!(std::isfinite(m.marker_level) && m.marker_level >= 0 && m.marker_level < 255))
     bad("image.marker_level", "a grey level in [0, 255)", m.marker_level);
+  if (!(std::isfinite(m.min_corner_strength) && m.min_corner_strength >= 0))
+    bad("image.min_corner_strength", "a finite (grey level / px)^2 >= 0", m.min_corner_strength);
+  if (!(std::isfinite(m.max_ray_gap_px) && m.max_ray_gap_px > 0)) bad("image.max_ray_gap_px", "finite pixels > 0", m.max_ray_gap_px);
+  if (!(std::isfinite(m.model_px) && m.model_px > 0)) bad("image.model_px", "finite pixels of disparity > 0", m.model_px);
   if (m.corners.max_corners < 1) bad("image.corners.max_corners", "at least 1", m.corners.max_corners);
   if (!(m.corners.quality > 0 && m.corners.quality < 1)) bad("image.corners.quality", "0 < quality < 1", m.corners.quality);
   if (!(m.corners.min_distance >= 0)) bad("image.corners.min_distance", "pixels >= 0", m.corners.min_distance);

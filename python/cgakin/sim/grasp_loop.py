@@ -21,7 +21,12 @@ What the loop knows and what it sees:
   error motor are built from the triangulated points alone.
 
 A marker not found in one image, or a corner of the object never yet found, is the status
-``"lost"`` of the step, naming the feature and the image; the arm is then held.
+``"lost"`` of the step, naming the feature and the image; the arm is then held.  Corners
+found by the detector count only if they pass three checks (``GraspMeasurement.corners``,
+``.reason``): an absolute minimum corner strength, rays that meet (the triangulation gap in
+pixels) and a rigid fit to the box model (the residual against a tolerance of model_px pixels
+of disparity at the corners' depth); corners that fail are lost, never averaged into the held
+object (``cgakin/control/grasp_measurement.hpp``).
 """
 from __future__ import annotations
 
@@ -89,10 +94,15 @@ def fit_rigid(local, world) -> np.ndarray:
 @dataclass
 class GraspMeasurement:
     """What one stereo pair gave: ``status`` ("ok" or "lost"), ``missing`` [(feature, image)]
-    (an image name, "triangulation" for rays that do not meet in front of the rig, or
-    "geometry" for corners that give no circle), the corners ``x`` (4,3) and the markers
-    (3,3) in the ARM's frame (NaN where not found), the gripper pose (4,4) fitted to the
-    markers (arm frame), and the pixels found (left, right)."""
+    (an image name, "triangulation" for rays that do not meet in front of the rig or miss
+    each other by more than max_ray_gap_px, or "geometry" for corners that do not fit the box
+    model or give no circle), the corners ``x`` (4,3) and the markers (3,3) in the ARM's frame
+    (NaN where not found), the gripper pose (4,4) fitted to the markers (arm frame), and the
+    pixels found (left, right).  ``corners``: the corners' verdict ("found", "not_found",
+    "not_in_front", "rays_apart", "off_model"), ``reason`` the same in words with its numbers
+    ("" when found); ``ray_gap_px`` the corners' largest ray gap (px) and its bound,
+    ``model_residual`` the largest residual of the rigid fit to the box model (model units)
+    and its tolerance (NaN where the check was not reached)."""
 
     status: str
     missing: list
@@ -101,6 +111,12 @@ class GraspMeasurement:
     gripper: np.ndarray
     uv_corners: tuple
     uv_markers: tuple
+    corners: str = "found"
+    reason: str = ""
+    ray_gap_px: float = float("nan")
+    max_ray_gap_px: float = float("nan")
+    model_residual: float = float("nan")
+    model_tolerance: float = float("nan")
 
     @property
     def corners_found(self) -> bool:
@@ -114,17 +130,19 @@ class GraspMeasurement:
 
 
 def measure(left, right, rig, T_head_arm_inv, T_box_prior, half, corner_idx, marker_pred, *, gate_px=6.0,
-            window_px=5.0, level=200.0, max_corners=300, roi_px=20.0, markers_in_tool=None) -> GraspMeasurement:
+            window_px=5.0, level=200.0, max_corners=300, roi_px=20.0, markers_in_tool=None,
+            **checks) -> GraspMeasurement:
     """Corners near the prior's projections (searched within roi_px of them) and markers near
     the predicted ones (head frame, (3,3)), in both images; triangulated and mapped to the
-    arm's frame by T_head_arm_inv (the arm's base from the head frame, (4,4)).  The loop's
-    own (C++) measurement."""
+    arm's frame by T_head_arm_inv (the arm's base from the head frame, (4,4)); the corners
+    checked against the box model (``checks``: min_corner_strength, max_ray_gap_px,
+    model_px; defaults those of the C++ options).  The loop's own (C++) measurement."""
     Xc = box_corners(T_box_prior, half)[np.asarray(corner_idx)]
     layout = MARKERS_IN_TOOL if markers_in_tool is None else markers_in_tool
     d = _m.grasp_measure(np.ascontiguousarray(left), np.ascontiguousarray(right), rig,
                          np.asarray(T_head_arm_inv, float), Xc, np.asarray(marker_pred, float),
                          np.asarray(layout, float), float(gate_px), float(window_px), float(level), int(max_corners),
-                         float(roi_px))
+                         float(roi_px), **{k: float(v) for k, v in checks.items()})
     return GraspMeasurement(**d)
 
 
@@ -158,8 +176,9 @@ class GraspLoop:
     the object model; rho (m) the circles' radius; dt (s) the control period; the
     controller's gains in ``gains`` (defaults: :attr:`DEFAULT_GAINS`).  hold_object: the
     object is still, so its estimate is the mean of its clean measurements (all four corners
-    found, no gripper marker within clear_px of a corner in either image); a step whose
-    corners are hidden or crowded by the gripper uses that mean (``object_held``).  Before
+    found and passing the checks of the box model, ``checks``; no gripper marker within
+    clear_px of a corner in either image); a step whose corners are hidden, rejected or
+    crowded by the gripper uses that mean (``object_held``).  Before
     any clean measurement, and whenever a marker is not found, the step is "lost" and the
     arm is held.  Each iteration from the two images to the joint rates is one call of the
     C++ loop (``cgakin._core.manipulation.GraspLoopCore``, ``cgakin/control/grasp_loop.hpp``)
@@ -178,6 +197,9 @@ class GraspLoop:
     keep_images: bool = False
     clear_px: float = 15.0
     markers_in_tool: np.ndarray = None  # the marker layout (3,3) in the tool frame; default MARKERS_IN_TOOL
+    #: the corners' checks (GraspImageOptions): min_corner_strength ((grey level/px)^2),
+    #: max_ray_gap_px, model_px; absent keys keep the C++ defaults
+    checks: dict = field(default_factory=dict)
 
     #: vision-level tolerances: 1.5 mm and 0.02 rad on the measured circles (the tests bound
     #: the truth separately); gains 0.5 as the geometric loop, the step capped at 4 cm
@@ -193,7 +215,8 @@ class GraspLoop:
         self._core = _m.GraspLoopCore(self.controller._core, np.asarray(self.world_from_arm, float), float(self.box_half),
                                       np.asarray(self.box_prior, float), np.asarray(self.markers_in_tool, float),
                                       rho=float(self.rho), dt=float(self.dt), gate_px=float(self.gate_px),
-                                      clear_px=float(self.clear_px), hold_object=bool(self.hold_object))
+                                      clear_px=float(self.clear_px), hold_object=bool(self.hold_object),
+                                      **{k: float(v) for k, v in self.checks.items()})
 
     @property
     def _corner_idx(self):

@@ -15,6 +15,26 @@
 // A feature not found in an image, or whose rays do not meet in front of both
 // cameras, is reported in GraspMissing (feature, view); its group (the corners or the
 // markers) is then NaN: a measurement is never a guess.
+//
+// The corner detector's quality threshold is relative to the window's strongest corner,
+// so a window without the box (absent, hidden) still yields corners: floor texture,
+// image noise, a distractor's corner.  Three checks, none relative, keep them out
+// (docs/design.md, "The grasp measurement"):
+//   * strength: a detected corner counts only if the smaller eigenvalue of its mean
+//     structure tensor (central differences over the block_size^2 pixels about it) is
+//     at least min_corner_strength, in (grey level / px)^2: an absolute contrast, the
+//     same in any length unit;
+//   * the rays: the gap of a corner's two rays, in pixels at the point's depth
+//     (gap fx / z, z in the left camera), at most max_ray_gap_px; else the corner is
+//     missed in the triangulation (two image corners that are not one 3D point);
+//   * the box model: the rigid fit (Kabsch) of the model's x1..x4 (the prior's, any
+//     rigid pose of the model: the residual does not depend on it) to the triangulated
+//     corners leaves every corner within model_tolerance = model_px * z^2 / (fx b) of
+//     its fitted place -- model_px pixels of disparity at the corners' largest depth z
+//     (b the baseline), the depth a disparity error of model_px moves a point by; else
+//     all four corners are missed in the geometry.
+// The verdict and its numbers are in GraspMeasurement (corners, ray_gap_px,
+// model_residual, model_tolerance); grasp_corner_reason() says it in words.
 #pragma once
 
 #include "cgakin/algebra/layer.hpp"
@@ -24,6 +44,7 @@ CGAKIN_LAYER(6, control);
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -63,6 +84,17 @@ struct GraspMissing {
   }
 };
 
+/// The verdict on the corners x1..x4 of one stereo pair (the first check that failed).
+enum class GraspCornerVerdict : std::uint8_t {
+  found = 0,     ///< all four found, their rays meet, and they fit the box model
+  not_found,     ///< a corner (at least min_corner_strength) not within gate_px in an image
+  not_in_front,  ///< a corner's rays do not meet in front of both cameras
+  rays_apart,    ///< a corner's rays miss each other by more than max_ray_gap_px
+  off_model      ///< the four points do not fit the box model within model_tolerance
+};
+/// "found", "not_found", "not_in_front", "rays_apart", "off_model".
+[[nodiscard]] const char* grasp_corner_verdict_name(GraspCornerVerdict v) noexcept;
+
 /// Pixel tolerances and detector settings of the measurement (pixels and grey levels:
 /// the same in any length unit).
 struct GraspImageOptions {
@@ -71,6 +103,20 @@ struct GraspImageOptions {
   double window_px = 5.0;      ///< half size of a marker's centroid window about its prediction
   double marker_level = 200.0; ///< grey level above which a pixel belongs to a marker
   CornerOptions corners{300, 0.01, 3.0, 3, 5};  ///< Shi-Tomasi settings in the window
+  /// (grey level / px)^2: the smallest structure-tensor eigenvalue of a corner that counts.
+  /// 20: an ideal 90-degree corner of contrast C (blur 0.5 px) has C^2 / 27 to C^2 / 19, so
+  /// 20 is a corner of edges of about 20 to 25 grey levels; pure sensor noise of 1 grey level
+  /// reaches 1.5 (its gradients' variance is 1/2), and the box's corners in the project's
+  /// scene 125 to 215 (docs/design.md, "The grasp measurement").
+  double min_corner_strength = 20.0;
+  /// Pixels: the largest gap of a corner's rays at its depth.  1: a true match misses by its
+  /// corners' localisation error (0.03 to 0.15 px in the project's scene); two unrelated
+  /// corners, each anywhere within gate_px of its prediction, by up to 2 gate_px.
+  double max_ray_gap_px = 1.0;
+  /// Pixels of disparity: the box-model tolerance (model_tolerance in the header comment).
+  /// 0.5: corners found to 0.25 px in each image; the box's corners in the project's scene
+  /// fit to 0.1 to 0.2 px of disparity (1.2 to 2.2 mm at 0.9 m; the tolerance is 5.6 mm).
+  double model_px = 0.5;
 };
 
 /// What one stereo pair gave.  Points are in the ARM's frame; NaN where not found.
@@ -81,11 +127,27 @@ struct GraspMeasurement {
   Eigen::Matrix4d gripper;                 ///< the gripper pose fitted to the markers (NaN if missing)
   std::array<Eigen::Vector2d, 4> uv_corners[2];  ///< corner pixels found (left, right); NaN if not
   std::array<Eigen::Vector2d, 3> uv_markers[2];  ///< marker pixels found (left, right); NaN if not
+  GraspCornerVerdict corners = GraspCornerVerdict::not_found;  ///< the corners' verdict
+  double ray_gap_px = std::numeric_limits<double>::quiet_NaN();  ///< largest ray gap of the corners (px; NaN if untried)
+  double max_ray_gap_px = std::numeric_limits<double>::quiet_NaN();  ///< the options' bound on it (px)
+  double model_residual = std::numeric_limits<double>::quiet_NaN();  ///< largest box-model residual (length; NaN if untried)
+  double model_tolerance = std::numeric_limits<double>::quiet_NaN(); ///< its bound at these depths (length)
   /// True if all four corners were found and triangulated.
   [[nodiscard]] bool corners_found() const noexcept;
   /// True if all three markers were found and triangulated.
   [[nodiscard]] bool markers_found() const noexcept;
 };
+
+/// The corners' verdict in words, with the numbers of the check that failed, e.g.
+/// "corners inconsistent with the box model: residual 0.031 > tolerance 0.017 (length
+/// units of the rig)"; "" when found.  (Allocates: for reports, not the hot path.)
+[[nodiscard]] std::string grasp_corner_reason(const GraspMeasurement& m);
+
+/// The strength of a corner at (u, v) of `grey` (CV_8UC1, not checked): the smaller
+/// eigenvalue of the mean structure tensor [gx^2 gx gy; gx gy gy^2] of the central
+/// differences gx = (I(x+1) - I(x-1)) / 2 over the block x block pixels about the pixel
+/// nearest (u, v), clipped to the image, in (grey level / px)^2.  0 if no pixel is inside.
+[[nodiscard]] double corner_strength(const cv::Mat& grey, double u, double v, int block) noexcept;
 
 /// Working memory of grasp_measure, kept from frame to frame (no allocation once grown).
 struct GraspScratch {
@@ -121,7 +183,8 @@ bool nearest_within_gate(const cv::Point2f* detected, long n, const Eigen::Vecto
 [[nodiscard]] Eigen::Matrix4d fit_rigid(const Eigen::Vector3d* local, const Eigen::Vector3d* world, int n) noexcept;
 
 /// Corners and markers of one stereo pair (see the header comment): `left`, `right` grey
-/// CV_8UC1 frames of the rig's image sizes; the prior corners x1..x4 and the predicted
+/// CV_8UC1 frames of the rig's image sizes; the prior corners x1..x4 (a rigid image of the
+/// box model: the model check fits them to what is seen) and the predicted
 /// markers in the rig's (head) frame; `arm_from_head` maps the triangulated points into
 /// the arm's frame; `markers_in_tool` is the marker layout (the gripper pose is fitted to
 /// it).  Throws std::invalid_argument naming the image for a wrong type or size.
