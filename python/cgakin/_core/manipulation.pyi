@@ -38,7 +38,7 @@ class GraspLoopCore:
     """
     def __getstate__(self) -> tuple:
         ...
-    def __init__(self, controller: GraspControllerCore, head_from_arm: typing.Any, box_half: typing.SupportsFloat | typing.SupportsIndex, box_prior: typing.Any, markers_in_tool: typing.Any, rho: typing.SupportsFloat | typing.SupportsIndex = 0.03, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, gate_px: typing.SupportsFloat | typing.SupportsIndex = 6.0, clear_px: typing.SupportsFloat | typing.SupportsIndex = 15.0, hold_object: bool = True, window_px: typing.SupportsFloat | typing.SupportsIndex = 5.0, marker_level: typing.SupportsFloat | typing.SupportsIndex = 200.0, max_corners: typing.SupportsInt | typing.SupportsIndex = 300, roi_px: typing.SupportsFloat | typing.SupportsIndex = 20.0) -> None:
+    def __init__(self, controller: GraspControllerCore, head_from_arm: typing.Any, box_half: typing.SupportsFloat | typing.SupportsIndex, box_prior: typing.Any, markers_in_tool: typing.Any, rho: typing.SupportsFloat | typing.SupportsIndex = 0.03, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, gate_px: typing.SupportsFloat | typing.SupportsIndex = 6.0, clear_px: typing.SupportsFloat | typing.SupportsIndex = 15.0, hold_object: bool = True, window_px: typing.SupportsFloat | typing.SupportsIndex = 5.0, marker_level: typing.SupportsFloat | typing.SupportsIndex = 200.0, max_corners: typing.SupportsInt | typing.SupportsIndex = 300, roi_px: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_corner_strength: typing.SupportsFloat | typing.SupportsIndex = 20.0, max_ray_gap_px: typing.SupportsFloat | typing.SupportsIndex = 1.0, model_px: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
@@ -61,6 +61,11 @@ class GraspLoopCore:
         How many clean object measurements the held object's mean has.
         """
     @property
+    def held_x(self) -> typing.Any:
+        """
+        The held object: the mean (4,3) of the clean corner measurements x1..x4 (arm frame), None before the first.
+        """
+    @property
     def options(self) -> dict:
         """
         The loop's options (rho, dt, gates, detector settings) as a dict.
@@ -81,9 +86,9 @@ def grasp_corner_indices(T_box: typing.Any, half: typing.SupportsFloat | typing.
     """
     Indices (4,) into box_corners of x1, x2, x3 (base; x1 nearest eye) and x4 (top above x2).
     """
-def grasp_measure(left: numpy.ndarray, right: numpy.ndarray, rig: cgakin._core.vision.StereoRig, arm_from_head: typing.Any, corners_prior: typing.Any, markers_predicted: typing.Any, markers_in_tool: typing.Any, gate_px: typing.SupportsFloat | typing.SupportsIndex = 6.0, window_px: typing.SupportsFloat | typing.SupportsIndex = 5.0, marker_level: typing.SupportsFloat | typing.SupportsIndex = 200.0, max_corners: typing.SupportsInt | typing.SupportsIndex = 300, roi_px: typing.SupportsFloat | typing.SupportsIndex = 20.0) -> dict:
+def grasp_measure(left: numpy.ndarray, right: numpy.ndarray, rig: cgakin._core.vision.StereoRig, arm_from_head: typing.Any, corners_prior: typing.Any, markers_predicted: typing.Any, markers_in_tool: typing.Any, gate_px: typing.SupportsFloat | typing.SupportsIndex = 6.0, window_px: typing.SupportsFloat | typing.SupportsIndex = 5.0, marker_level: typing.SupportsFloat | typing.SupportsIndex = 200.0, max_corners: typing.SupportsInt | typing.SupportsIndex = 300, roi_px: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_corner_strength: typing.SupportsFloat | typing.SupportsIndex = 20.0, max_ray_gap_px: typing.SupportsFloat | typing.SupportsIndex = 1.0, model_px: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> dict:
     """
-    Corners and markers of one stereo pair, triangulated into the arm's frame (a dict).
+    Corners and markers of one stereo pair, triangulated into the arm's frame, the corners checked against the box model of corners_prior (a dict; 'corners' and 'reason' give the verdict).
     """
 def grasping_circle(points: typing.Any) -> dict:
     """

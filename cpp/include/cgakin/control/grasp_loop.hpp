@@ -18,14 +18,18 @@
 // joints) is given with every frame.
 //
 // The held object (hold_object, the default): the object is still, so its estimate is
-// the mean of its clean measurements -- all four corners found and no predicted marker
-// within clear_px of a prior corner's projection in either image (a corner next to the
-// gripper may be hidden or pulled by it).  A step whose corners are hidden or crowded
-// uses that mean (object_held).
+// the mean of its clean measurements -- all four corners found and passing the checks of
+// grasp_measurement.hpp (an absolute corner strength, rays that meet, a rigid fit to the
+// box model: GraspMeasurement::corners is found), and no predicted marker within clear_px
+// of a prior corner's projection in either image (a corner next to the gripper may be
+// hidden or pulled by it).  Corners that fail the checks (the box absent or hidden, floor
+// texture, noise, a distractor's corner) are lost, never averaged in.  A step whose corners
+// are lost or crowded uses that mean (object_held).
 //
 // Statuses (never exceptions): moving, converged, unreachable (the controller's), lost --
 // a marker not found or not triangulated, or no object estimate yet (which feature, in
-// which view, is in the measurement's GraspMissing); a lost step commands no motion.
+// which view, is in the measurement's GraspMissing; why the corners were lost in its
+// verdict, grasp_corner_reason); a lost step commands no motion.
 // Bad input throws std::invalid_argument naming the value: frames of another type or
 // size than the rig's cameras, non-finite joints, a non-rigid pose, a degenerate marker
 // layout, options out of range.

@@ -18,8 +18,7 @@
 //
 // The corner detector's quality threshold is relative to the window's strongest corner,
 // so a window without the box (absent, hidden) still yields corners: floor texture,
-// image noise, a distractor's corner.  Three checks, none relative, keep them out
-// (docs/design.md, "The grasp measurement"):
+// image noise, a distractor's corner.  Three checks, none relative, keep them out:
 //   * strength: a detected corner counts only if the smaller eigenvalue of its mean
 //     structure tensor (central differences over the block_size^2 pixels about it) is
 //     at least min_corner_strength, in (grey level / px)^2: an absolute contrast, the
@@ -105,17 +104,16 @@ struct GraspImageOptions {
   CornerOptions corners{300, 0.01, 3.0, 3, 5};  ///< Shi-Tomasi settings in the window
   /// (grey level / px)^2: the smallest structure-tensor eigenvalue of a corner that counts.
   /// 20: an ideal 90-degree corner of contrast C (blur 0.5 px) has C^2 / 27 to C^2 / 19, so
-  /// 20 is a corner of edges of about 20 to 25 grey levels; pure sensor noise of 1 grey level
-  /// reaches 1.5 (its gradients' variance is 1/2), and the box's corners in the project's
-  /// scene 125 to 215 (docs/design.md, "The grasp measurement").
+  /// corners of edges of 20 to 25 grey levels and more count; sensor noise of sigma grey
+  /// levels alone reaches about 1.5 sigma^2 (its gradients' variance is sigma^2 / 2), so
+  /// noise up to sigma = 3 does not.
   double min_corner_strength = 20.0;
   /// Pixels: the largest gap of a corner's rays at its depth.  1: a true match misses by its
-  /// corners' localisation error (0.03 to 0.15 px in the project's scene); two unrelated
-  /// corners, each anywhere within gate_px of its prediction, by up to 2 gate_px.
+  /// corners' sub-pixel localisation error; two unrelated corners, each anywhere within
+  /// gate_px of its prediction, by up to 2 gate_px.
   double max_ray_gap_px = 1.0;
   /// Pixels of disparity: the box-model tolerance (model_tolerance in the header comment).
-  /// 0.5: corners found to 0.25 px in each image; the box's corners in the project's scene
-  /// fit to 0.1 to 0.2 px of disparity (1.2 to 2.2 mm at 0.9 m; the tolerance is 5.6 mm).
+  /// 0.5: corners found to 0.25 px in each image are off by at most 0.5 px of disparity.
   double model_px = 0.5;
 };
 
