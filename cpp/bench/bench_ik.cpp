@@ -6,7 +6,10 @@
 #include <vector>
 
 #include "cgakin/ik/arm5.hpp"
+#include "cgakin/ik/fitted_arm.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
+#include "cgakin/kinematics/forward.hpp"
+#include "cgakin/kinematics/frames.hpp"
 
 namespace {
 
@@ -89,6 +92,63 @@ void BM_Arm5_Fk(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_Arm5_Fk);
+
+// The Arm5 with every axis line and the home tool frame moved by a random motor of about
+// 1e-3 rad and 1e-3 m (a calibrated arm), as a FittedArm5.
+Chain perturbed_arm_chain(std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> U(-1e-3, 1e-3);
+  auto motor = [&] {
+    const LineBivector B{{U(g), U(g), U(g), U(g), U(g), U(g)}};
+    return motor_exp(B, 1.0);
+  };
+  const Chain& c = Arm5().chain();
+  std::vector<LineBivector> lines;
+  for (std::size_t j = 0; j < 5; ++j) lines.push_back(kin::transform_line(motor(), c.axes()[j]));
+  return chain_from_lines(lines, motor() * c.home_tip());
+}
+
+// Polished IK on a calibrated arm: the nominal tool-line branches, each polished by
+// Gauss-Newton on the exact chain (then the gripper plane), targets from the chain's FK.
+void BM_FittedArm5_IkPose_Polished(benchmark::State& st) {
+  const FittedArm5 fit(perturbed_arm_chain(7));
+  std::mt19937_64 g(42);
+  std::vector<std::array<double, 16>> T(1024);
+  for (auto& P : T) {
+    double q[5];
+    for (int j = 0; j < 5; ++j)
+      q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
+    fit.fk(q, P.data());
+  }
+  FittedArm5Result r;
+  size_t i = 0;
+  for (auto _ : st) {
+    fit.ik_pose(T[i++ & 1023].data(), r);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_FittedArm5_IkPose_Polished);
+
+// The same arm, an oriented tool line (position + tool axis): up to 8 polished branches.
+void BM_FittedArm5_IkDirection_Polished(benchmark::State& st) {
+  const FittedArm5 fit(perturbed_arm_chain(7));
+  std::mt19937_64 g(42);
+  std::vector<std::array<double, 16>> T(1024);
+  for (auto& P : T) {
+    double q[5];
+    for (int j = 0; j < 5; ++j)
+      q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
+    fit.fk(q, P.data());
+  }
+  FittedArm5Result r;
+  size_t i = 0;
+  for (auto _ : st) {
+    const auto& P = T[i++ & 1023];
+    fit.ik_direction(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[2], P[6], P[10]), r);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_FittedArm5_IkDirection_Polished);
 
 void BM_PanTilt_Ik(benchmark::State& st) {
   const PanTilt head;

@@ -3,6 +3,9 @@
 * :class:`Arm5` - the paper's 5-DOF arm (Figs. 8-11, eqs 74-101): every branch,
   signed angles that agree with :meth:`Arm5.fk`, reachability verdicts (8.1).
 * :class:`PanTilt` - the pan-tilt head (Fig. 12, eqs 114-118).
+* :class:`FittedArm5`, :class:`FittedPanTilt` - a real (calibrated, URDF) arm or head
+  close to those: the nominal model fitted, its closed-form branches polished by
+  Gauss-Newton on the exact chain (:class:`PolishedBranches`, :class:`FitReport`).
 
 Conventions (world frame y up).  Arm joints in the paper's order: theta_1 base
 about +y; theta_2 shoulder (0 = upper arm along +y, positive leans away from the
@@ -32,9 +35,10 @@ from typing import Optional
 
 import numpy as np
 
-from ._core import Arm5Core, PanTiltCore, reach_reasons, reach_verdicts
+from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore, reach_reasons, reach_verdicts
 
-__all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS"]
+__all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
+           "FitReport", "PolishedBranches"]
 
 #: Verdict names in the order of the integer codes (``IkBatch.reach_code``).
 REACH_VERDICTS = tuple(reach_verdicts())
@@ -255,3 +259,205 @@ class PanTilt:
     def ik_batch(self, targets) -> IkBatch:
         """IK of N targets (N,3), GIL released: an :class:`IkBatch` with the slots front, back."""
         return _batch(self._core.ik_batch(targets))
+
+
+# ---------------------------------------------------------------- real arms (issue 14)
+
+
+@dataclass
+class FitReport:
+    """How close an exact chain is to its fitted nominal model (see ``cgakin/ik/fitted_arm.hpp``).
+
+    ``names`` the chain's joint names and, last, ``"tool"`` / ``"camera"``; ``angle`` (k,) rad:
+    the angle between each axis and its nominal direction (last: the rotation angle between
+    the home tip frames); ``offset`` (k,) in the chain's length unit: the distance of each
+    nominal joint point from the chain's axis line (last: between the home tip points);
+    ``max_angle``, ``max_offset``; ``size`` the fitted model's size (arm: d0 + d1 + d2 + d3,
+    head: |h| + d2), the scale of ``max_offset_rel``.
+    """
+
+    names: list
+    angle: np.ndarray
+    offset: np.ndarray
+    max_angle: float
+    max_offset: float
+    size: float
+
+
+@dataclass
+class PolishedBranches:
+    """The nominal model's branches polished on the exact chain.
+
+    Solutions (the converged branches): ``solutions`` (k, dof) rad, ``labels``,
+    ``within_limits`` (of the chain's limits), ``position_residual`` (k,) in the chain's
+    length unit, ``orientation_residual`` (k,) rad, ``iterations`` (k,) Gauss-Newton
+    steps.  Not solutions, but reported: ``lost`` (the branches whose polish did not
+    converge, and duplicates of an earlier solution) with ``lost_labels``, ``lost_status``
+    (``"lost"``, ``"duplicate"``; for a pose also ``"other_plane"``: the tool line is reached
+    with another gripper plane), ``lost_position_residual`` and ``lost_orientation_residual``
+    of their last iterate.  ``reach`` / ``reason``: the nominal solver's verdict;
+    ``nominal_count`` its number of branches (= ``len(self) + len(self.lost_labels)``).
+    """
+
+    reach: str
+    reason: str
+    solutions: np.ndarray
+    labels: list
+    within_limits: np.ndarray
+    position_residual: np.ndarray
+    orientation_residual: np.ndarray
+    iterations: np.ndarray
+    lost: np.ndarray
+    lost_labels: list
+    lost_status: list
+    lost_position_residual: np.ndarray
+    lost_orientation_residual: np.ndarray
+
+    @property
+    def nominal_count(self) -> int:
+        return len(self.labels) + len(self.lost_labels)
+
+    def __len__(self) -> int:
+        return len(self.labels)
+
+
+def _polished(answer) -> PolishedBranches:
+    reach, reason, q, labels, ok, status, pr, orr, it = answer
+    good = np.array([s == "converged" for s in status], dtype=bool)
+    bad = ~good
+    return PolishedBranches(reach, reason, q[good], [l for l, g in zip(labels, good) if g], ok[good], pr[good],
+                            orr[good], it[good], q[bad], [l for l, g in zip(labels, good) if not g],
+                            [s for s in status if s != "converged"], pr[bad], orr[bad])
+
+
+def _report(d) -> FitReport:
+    return FitReport(list(d["names"]), d["angle"], d["offset"], d["max_angle"], d["max_offset"], d["size"])
+
+
+class _Fitted:
+    """Shared construction and accessors of :class:`FittedArm5` / :class:`FittedPanTilt`."""
+
+    _Core = None
+
+    def __init__(self, chain, max_angle=0.05, max_offset_rel=0.05):
+        self._core = self._Core(chain, max_angle, max_offset_rel)
+
+    @classmethod
+    def from_urdf(cls, path, tip="", base="", max_angle=0.05, max_offset_rel=0.05):
+        """Fit the model to the chain of a URDF file (base and tip links as :meth:`cgakin.Chain.from_urdf`)."""
+        self = cls.__new__(cls)
+        self._core = cls._Core.from_urdf(str(path), tip, base, max_angle, max_offset_rel)
+        return self
+
+    @classmethod
+    def from_urdf_string(cls, xml, tip="", base="", max_angle=0.05, max_offset_rel=0.05):
+        """As :meth:`from_urdf`, from the URDF text."""
+        self = cls.__new__(cls)
+        self._core = cls._Core.from_urdf_string(xml, tip, base, max_angle, max_offset_rel)
+        return self
+
+    @property
+    def chain(self):
+        """The exact chain (a :class:`cgakin.Chain`)."""
+        return self._core.chain
+
+    @property
+    def report(self) -> FitReport:
+        """The :class:`FitReport`: per axis the angle (rad) and offset from the nominal."""
+        return _report(self._core.report)
+
+    def fk(self, q) -> np.ndarray:
+        """The exact chain's tip pose: q (dof,) -> (4,4), or (N,dof) -> (N,4,4)."""
+        return self._core.fk(q)
+
+    def __reduce__(self):
+        return (type(self), (self.chain, self._core.max_angle, self._core.max_offset_rel))
+
+
+class FittedArm5(_Fitted):
+    """A real 5-revolute arm close to :class:`Arm5`: the exact chain and the fitted nominal arm.
+
+    ``FittedArm5(chain)``, ``FittedArm5.from_urdf(path)`` or ``.from_urdf_string(xml)``.  The
+    chain's base frame is the nominal arm's world frame (y up, the base axis through the
+    origin), its joints in the paper's order with the nominal zero angles.  The nominal
+    (d0, h, d1, d2, d3) are the least-squares fit of the nominal joint points to the chain's
+    axis lines; ``report`` says how far each axis is.  A chain farther than ``max_angle``
+    rad or ``max_offset_rel`` times the arm's size from the fit, or of another family (not 5
+    revolute joints, mimic joints), raises ValueError naming the deviation and the bound.
+    """
+
+    _Core = FittedArm5Core
+
+    @property
+    def nominal(self) -> Arm5:
+        """The fitted nominal :class:`Arm5` (limits: the chain's where finite, else [-pi, pi])."""
+        arm = Arm5.__new__(Arm5)
+        arm._core = self._core.nominal
+        return arm
+
+    def __repr__(self):
+        r = self.report
+        return f"FittedArm5({self.nominal!r}, max angle {r.max_angle:.3g} rad, max offset {r.max_offset:.3g})"
+
+    def ik(self, target, direction=None, *, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
+           plane_tol=1e-7) -> PolishedBranches:
+        """Every closed-form branch of the nominal arm, polished on the exact chain.
+
+        * ``target`` (4,4) pose: the tool-line branches (``Arm5.ik(..., match_plane=False)``)
+          polished on position and tool axis; those whose gripper plane is then within
+          ``plane_tol`` rad of the pose's are polished on the whole pose (orientation up to
+          the sign of x and y, as :meth:`Arm5.ik`), the others are reported as
+          ``other_plane``.  On a real arm the nominal wrist twin (theta_4 + pi, -theta_5)
+          generically reaches the tool line with another gripper plane.
+        * ``target`` (3,) with ``direction`` (3,): the oriented tool line, the near-point
+          branches (as ``Arm5.ik(target, direction=...)`` with only P_n2's near point).
+
+        Damped Gauss-Newton (at most ``max_iterations`` steps, initial damping ``damping``);
+        converged when the position residual is <= ``tol_rel`` times the arm's size and the
+        orientation residual <= ``tol_rad``.  Returns :class:`PolishedBranches`.
+        """
+        opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol)
+        if np.shape(target) == (4, 4):
+            if direction is not None:
+                raise ValueError("a (4,4) pose target carries its own direction")
+            return _polished(self._core.ik_pose(target, *opts))
+        if np.shape(target) != (3,) or direction is None:
+            raise ValueError(f"target: expected a pose (4,4), or a position (3,) with a direction; got shape "
+                             f"{np.shape(target)}, direction {'given' if direction is not None else 'missing'}")
+        return _polished(self._core.ik_direction(target, direction, *opts))
+
+    def ik_batch(self, poses, *, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9, plane_tol=1e-7):
+        """Polished IK of N poses (N,4,4), GIL released: a dict with ``q`` (N,8,5) (NaN where
+        a slot has no nominal branch), ``status`` (N,8) (-1 no branch, 0 converged, 1 lost,
+        2 duplicate, 3 other_plane), ``within_limits``, ``position_residual``,
+        ``orientation_residual`` (N,8) and the 8 slot ``labels`` of a pose target."""
+        return self._core.ik_batch(poses, max_iterations, tol_rel, tol_rad, damping, plane_tol)
+
+
+class FittedPanTilt(_Fitted):
+    """A real pan-tilt head close to :class:`PanTilt`: the exact chain and the fitted nominal head.
+
+    As :class:`FittedArm5` (same constructors, tolerances and ``report``), for a chain of two
+    revolute joints (pan about +y through the origin, tilt about +x at (0, h, 0), the camera
+    frame at home x = -e1, y = -e2, z = e3); the nominal (h, d2) are fitted.
+    """
+
+    _Core = FittedPanTiltCore
+
+    @property
+    def nominal(self) -> PanTilt:
+        """The fitted nominal :class:`PanTilt`."""
+        head = PanTilt.__new__(PanTilt)
+        head._core = self._core.nominal
+        return head
+
+    def __repr__(self):
+        r = self.report
+        return f"FittedPanTilt({self.nominal!r}, max angle {r.max_angle:.3g} rad, max offset {r.max_offset:.3g})"
+
+    def ik(self, target, *, max_iterations=10, tol_rad=1e-12, damping=1e-9) -> PolishedBranches:
+        """Both nominal branches (front, back) polished so that the exact chain's optical axis
+        passes through ``target`` (3,), the target in front.  Residuals: the distance of the
+        target from the optical axis and the angle between the axis and the target's
+        direction; converged when the angle is <= ``tol_rad``."""
+        return _polished(self._core.ik(target, max_iterations, 1e-12, tol_rad, damping, 1e-7))

@@ -239,6 +239,7 @@ std::vector<Multivector> line_mvs(const std::array<LineBivector, N>& lines) {
 
 static void wrap_arm5(py::module_& m);
 static void wrap_pan_tilt(py::module_& m);
+void wrap_ik_fitted(py::module_& m);  // bind_ik_fitted.cpp
 
 void wrap_ik(py::module_& m) {
   m.def("reach_verdicts", [] {
@@ -253,6 +254,7 @@ void wrap_ik(py::module_& m) {
   }, "The reason texts, indexed by the reason codes of the batch forms.");
   wrap_arm5(m);
   wrap_pan_tilt(m);
+  wrap_ik_fitted(m);
 }
 
 void wrap_arm5(py::module_& m) {

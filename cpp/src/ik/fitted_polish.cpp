@@ -1,0 +1,324 @@
+// The closed-form branches of the nominal Arm5 / PanTilt polished by damped Gauss-Newton
+// on the exact chain (see cgakin/ik/fitted_arm.hpp): the residuals, their Jacobians
+// from the line Jacobian (eqs 71-73), the Levenberg-Marquardt loop (fixed size, no
+// allocation) and the per-branch bookkeeping.
+#include <Eigen/Dense>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "cgakin/ik/fitted_arm.hpp"
+#include "cgakin/ik/tolerances.hpp"
+#include "cgakin/kinematics/forward.hpp"
+#include "cgakin/kinematics/frames.hpp"
+#include "cgakin/numeric/angles.hpp"
+
+namespace cgakin {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using numeric::pi;
+using numeric::two_pi;
+
+/// The tip frame (columns x, y, z), its origin and the columns (linear, angular) of the
+/// frame Jacobian at the tip: column j = (n'_j x p + m'_j ; n'_j), L'_j = (n'_j, m'_j) the
+/// axis of joint j at q (eq 71-73).  Fixed size: N = the chain's joints (no mimic).
+template <int N>
+struct TipJacobian {
+  Mat3 R;
+  Vec3 p;
+  Eigen::Matrix<double, 3, N> Jv, Jw;
+};
+
+template <int N>
+void tip_jacobian(const Chain& chain, const double* q, TipJacobian<N>& out) noexcept {
+  std::array<Motor, N> before;
+  const Motor tip = walk_joints(chain, q, [&](std::size_t j, const Motor& b, const Motor&) { before[j] = b; });
+  double R[9];
+  kin::motor_rotation(tip, R);
+  out.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
+  motor_translation(tip, out.p.data());
+  for (int j = 0; j < N; ++j) {
+    kin::motor_rotation(before[j], R);
+    const LineBivector L = kin::transform_line(R, motor_translation(before[j]), chain.axes()[j]);
+    const Vec3 n = kin::line_direction(L), m(L.c[3], L.c[4], L.c[5]);
+    out.Jw.col(j) = n;
+    out.Jv.col(j) = n.cross(out.p) + m;
+  }
+}
+
+/// Residual measures in the inputs' units (position) and rad (orientation).
+struct Measure {
+  double position = 0, orientation = 0;
+  bool in_front = true;
+};
+
+/// Damped Gauss-Newton on r(q) (M rows, N joints): eval(q, r, J) returns the Measure.  A
+/// step dq solves (J^T J + lambda 1) dq = -J^T r; it is tried whole, then halved up to
+/// 6 times (keeping the Gauss-Newton direction, which near a singular configuration points
+/// along the flat joint where a larger lambda would only creep); the first that lowers
+/// |r| is taken and lambda returns to options.damping, else lambda grows (x 100).  Returns the steps
+/// taken; q holds the best iterate, m its measure.  Fixed size: no allocation.
+template <int M, int N, class Eval, class Done>
+int polish(Eval&& eval, Done&& done, std::array<double, N>& q, Measure& m, const PolishOptions& o) noexcept {
+  using VecM = Eigen::Matrix<double, M, 1>;
+  using MatMN = Eigen::Matrix<double, M, N>;
+  using VecN = Eigen::Matrix<double, N, 1>;
+  VecM r, r2;
+  MatMN J, J2;
+  m = eval(q.data(), r, J);
+  double cost = r.squaredNorm(), lambda = o.damping;
+  int it = 0;
+  for (; it < o.max_iterations && !done(m); ++it) {
+    Eigen::Matrix<double, N, N> H = J.transpose() * J;
+    H.diagonal().array() += lambda;
+    const VecN dq = -H.ldlt().solve(J.transpose() * r);
+    if (!dq.allFinite()) break;
+    bool taken = false;
+    double step = 1.0;
+    for (int half = 0; half <= 6 && !taken; ++half, step *= 0.5) {
+      std::array<double, N> qn;
+      for (int j = 0; j < N; ++j) qn[j] = q[j] + step * dq[j];
+      const Measure mn = eval(qn.data(), r2, J2);
+      if (r2.squaredNorm() < cost) {
+        q = qn, r = r2, J = J2, m = mn, cost = r.squaredNorm();
+        taken = true;
+      }
+    }
+    if (taken) {
+      lambda = o.damping;  // back to Gauss-Newton: a lingering lambda would converge only linearly
+    } else {
+      lambda *= 100.0;
+      if (lambda > 1e6) break;  // stuck: no descent even with tiny steps
+    }
+  }
+  return it;
+}
+
+/// The rotation angle between two frames (columns), accurate at small angles.
+double rotation_angle(const Mat3& A, const Mat3& B) noexcept {
+  const Mat3 Rr = A.transpose() * B;
+  const Vec3 v(Rr(2, 1) - Rr(1, 2), Rr(0, 2) - Rr(2, 0), Rr(1, 0) - Rr(0, 1));
+  return std::atan2(0.5 * v.norm(), 0.5 * (Rr.trace() - 1.0));
+}
+
+/// Wrap into (-pi, pi], then shift by 2 pi into the chain's limits where that helps.
+template <int Dof, int Max>
+void finish(const Chain& chain, PolishedResult<Dof, Max>& out) noexcept {
+  out.converged = out.lost = 0;
+  for (int k = 0; k < out.count; ++k) {
+    bool ok = true;
+    for (int j = 0; j < Dof; ++j) {
+      double& a = out.q[k][j];
+      a = numeric::wrap_angle(a);
+      const double lo = chain.joint(j).lower, hi = chain.joint(j).upper;
+      if (a >= lo && a <= hi) continue;
+      if (a - two_pi >= lo && a - two_pi <= hi)
+        a -= two_pi;
+      else if (a + two_pi >= lo && a + two_pi <= hi)
+        a += two_pi;
+      else
+        ok = false;
+    }
+    out.within_limits[k] = ok;
+    if (out.status[k] != BranchStatus::converged) continue;
+    for (int e = 0; e < k; ++e) {  // an earlier converged branch with the same angles
+      if (out.status[e] != BranchStatus::converged) continue;
+      bool same = true;
+      for (int j = 0; j < Dof && same; ++j)
+        same = std::abs(numeric::wrap_angle(out.q[k][j] - out.q[e][j])) <= ik_tol::polished_duplicate_rad;
+      if (same) {
+        out.status[k] = BranchStatus::duplicate;
+        break;
+      }
+    }
+  }
+  for (int k = 0; k < out.count; ++k) {
+    out.converged += out.status[k] == BranchStatus::converged;
+    out.lost += out.status[k] == BranchStatus::lost;
+  }
+}
+
+void check_options(const PolishOptions& o) {
+  if (o.max_iterations < 0 || !(o.tol_rel > 0) || !(o.tol_rad > 0) || !(o.damping >= 0) || !(o.plane_tol >= 0) ||
+      !std::isfinite(o.tol_rel + o.tol_rad + o.damping + o.plane_tol))
+    throw std::invalid_argument("PolishOptions: max_iterations >= 0, tol_rel > 0, tol_rad > 0, damping >= 0 and plane_tol >= 0 "
+                                "must hold (finite)");
+}
+
+/// The target of an Arm5 polish: p_T, the unit tool axis z_T with a, b orthogonal to it
+/// (for a pose: x_T, y_T), and whether the gripper plane (x_T) is part of the residual.
+struct ArmTarget {
+  Vec3 p, z, a, b;
+};
+
+// Rows: (p - p_T) / L (3), z . a, z . b (tool axis), and with Rows = 6 also y . x_T
+// (the wrist axis in the target's gripper plane).  Measure: |p - p_T|; the angle of z to
+// z_T (Rows = 5) or the rotation angle of the frame to the target's up to the sign of x
+// and y (Rows = 6).
+template <int Rows>
+Measure arm_residual(const Chain& chain, const ArmTarget& T, double L, const double* q,
+                     Eigen::Matrix<double, Rows, 1>& r, Eigen::Matrix<double, Rows, 5>& J) noexcept {
+  TipJacobian<5> f;
+  tip_jacobian<5>(chain, q, f);
+  const Vec3 x = f.R.col(0), y = f.R.col(1), z = f.R.col(2);
+  r.template head<3>() = (f.p - T.p) / L;
+  J.template topRows<3>() = f.Jv / L;
+  r[3] = z.dot(T.a), r[4] = z.dot(T.b);
+  J.row(3) = z.cross(T.a).transpose() * f.Jw;  // d(z . a) = (w x z) . a = w . (z x a)
+  J.row(4) = z.cross(T.b).transpose() * f.Jw;
+  Measure m;
+  m.position = (f.p - T.p).norm();
+  if constexpr (Rows == 6) {
+    r[5] = y.dot(T.a);
+    J.row(5) = y.cross(T.a).transpose() * f.Jw;
+    Mat3 RT;
+    RT << T.a, T.b, T.z;
+    Mat3 flipped = f.R;
+    flipped.col(0) = -x, flipped.col(1) = -y;
+    m.orientation = std::min(rotation_angle(RT, f.R), rotation_angle(RT, flipped));
+  } else {
+    m.orientation = std::atan2(z.cross(T.z).norm(), z.dot(T.z));
+  }
+  return m;
+}
+
+// Polishes one seed towards T (tool line; then, for a pose, the gripper plane) into slot k.
+void polish_arm_branch(const Chain& chain, const ArmTarget& T, bool pose, double L, const std::array<double, 5>& seed,
+                       unsigned bits, int k, FittedArm5Result& out, const PolishOptions& o) noexcept {
+  auto done = [&](const Measure& m) { return m.position <= o.tol_rel * L && m.orientation <= o.tol_rad; };
+  std::array<double, 5> q = seed;
+  Measure m;
+  out.branch[k] = bits;
+  out.iterations[k] = polish<5, 5>(
+      [&](const double* qq, Eigen::Matrix<double, 5, 1>& r, Eigen::Matrix<double, 5, 5>& J) {
+        return arm_residual<5>(chain, T, L, qq, r, J);
+      },
+      done, q, m, o);
+  out.status[k] = done(m) ? BranchStatus::converged : BranchStatus::lost;
+  if (pose && out.status[k] == BranchStatus::converged) {
+    Eigen::Matrix<double, 6, 1> r6;
+    Eigen::Matrix<double, 6, 5> J6;
+    m = arm_residual<6>(chain, T, L, q.data(), r6, J6);
+    if (std::asin(std::min(1.0, std::abs(r6[5]))) > o.plane_tol) {
+      out.status[k] = BranchStatus::other_plane;
+    } else {
+      out.iterations[k] += polish<6, 5>(
+          [&](const double* qq, Eigen::Matrix<double, 6, 1>& r, Eigen::Matrix<double, 6, 5>& J) {
+            return arm_residual<6>(chain, T, L, qq, r, J);
+          },
+          done, q, m, o);
+      out.status[k] = done(m) ? BranchStatus::converged : BranchStatus::lost;
+    }
+  }
+  out.q[k] = q;
+  out.position_residual[k] = m.position;
+  out.orientation_residual[k] = m.orientation;
+}
+
+// Polishes every seed of the nominal arm, then the branches of the reach-extended arm
+// (`more`) whose labels the nominal arm did not give: the exact chain's target may lie just
+// outside the nominal workspace for a branch with a near-straight elbow.
+void polish_arm(const Chain& chain, const ArmTarget& T, bool pose, double L, const Arm5Result& seeds,
+                const Arm5Result& more, FittedArm5Result& out, const PolishOptions& o) noexcept {
+  out.reach = seeds.reach, out.reason = seeds.reason, out.count = 0;
+  for (int k = 0; k < seeds.count; ++k) polish_arm_branch(chain, T, pose, L, seeds.q[k], seeds.branch[k], out.count++, out, o);
+  for (int m = 0; m < more.count && out.count < FittedArm5Result::max_solutions; ++m) {
+    bool seen = false;
+    for (int k = 0; k < seeds.count && !seen; ++k) seen = seeds.branch[k] == more.branch[m];
+    if (!seen) polish_arm_branch(chain, T, pose, L, more.q[m], more.branch[m], out.count++, out, o);
+  }
+  finish(chain, out);
+}
+
+// Two unit vectors orthogonal to the unit z (and to each other).
+void complete_basis(const Vec3& z, Vec3& a, Vec3& b) noexcept {
+  a = (std::abs(z[0]) < 0.9 ? Vec3::UnitX() : Vec3::UnitY());
+  a = (a - z * z.dot(a)).normalized();
+  b = z.cross(a);
+}
+
+}  // namespace
+
+void FittedArm5::fk(const double q[5], double pose[16]) const noexcept {
+  kin::motor_to_matrix(tip_motor_unchecked(*chain_, q), pose);
+}
+
+void FittedArm5::ik_pose(const double pose[16], FittedArm5Result& out, const PolishOptions& o) const {
+  check_options(o);
+  for (int i = 0; i < 16; ++i)
+    if (!std::isfinite(pose[i]))
+      throw std::invalid_argument("FittedArm5.ik_pose: pose contains NaN or infinity (entry " + std::to_string(i) + ")");
+  Mat3 R;
+  R << pose[0], pose[1], pose[2], pose[4], pose[5], pose[6], pose[8], pose[9], pose[10];
+  const double defect = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
+  if (!(defect <= 1e-6) || R.determinant() < 0)
+    throw std::invalid_argument("FittedArm5.ik_pose: the rotation part is not orthonormal with det +1 (max |R^T R - 1| = " +
+                                std::to_string(defect) + ", tolerance 1e-6)");
+  ArmTarget T;
+  T.p = Vec3(pose[3], pose[7], pose[11]);
+  T.z = R.col(2).normalized();
+  T.a = (R.col(0) - T.z * T.z.dot(R.col(0))).normalized();
+  T.b = T.z.cross(T.a);
+  Arm5Result seeds, more;
+  nominal_.ik_pose(pose, seeds, false);
+  if (seeds.count < arm5_branch::pose_slots) extended_.ik_pose(pose, more, false);
+  polish_arm(*chain_, T, true, report_.size, seeds, more, out, o);
+}
+
+void FittedArm5::ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, FittedArm5Result& out,
+                              const PolishOptions& o) const {
+  check_options(o);
+  Arm5Result seeds, more;
+  nominal_.ik_direction(pt, lt, seeds, false);  // checks the input
+  if (seeds.count < arm5_branch::pose_slots) extended_.ik_direction(pt, lt, more, false);
+  ArmTarget T;
+  T.p = pt;
+  T.z = lt.normalized();
+  complete_basis(T.z, T.a, T.b);
+  polish_arm(*chain_, T, false, report_.size, seeds, more, out, o);
+}
+
+void FittedPanTilt::fk(const double q[2], double pose[16]) const noexcept {
+  kin::motor_to_matrix(tip_motor_unchecked(*chain_, q), pose);
+}
+
+void FittedPanTilt::ik(const Eigen::Vector3d& pt, FittedPanTiltResult& out, const PolishOptions& o) const {
+  check_options(o);
+  PanTiltResult seeds;
+  nominal_.ik(pt, seeds);  // checks the input
+  out.reach = seeds.reach, out.reason = seeds.reason, out.count = seeds.count;
+  // Rows: (p_t - c) . x / D, (p_t - c) . y / D, D = |p_t - c| (the sines of the angle of the
+  // optical axis to p_t - c).  d((p_t - c) . x) = -v . x + w . (x x (p_t - c)); the
+  // derivative of 1/D multiplies a residual that vanishes at the solution and is left out.
+  auto eval = [&](const double* q, Eigen::Matrix<double, 2, 1>& r, Eigen::Matrix<double, 2, 2>& J) {
+    TipJacobian<2> f;
+    tip_jacobian<2>(*chain_, q, f);
+    const Vec3 d = pt - f.p, x = f.R.col(0), y = f.R.col(1), z = f.R.col(2);
+    const double D = std::max(d.norm(), 1e-300);
+    r << d.dot(x) / D, d.dot(y) / D;
+    J.row(0) = (-x.transpose() * f.Jv + x.cross(d).transpose() * f.Jw) / D;
+    J.row(1) = (-y.transpose() * f.Jv + y.cross(d).transpose() * f.Jw) / D;
+    Measure m;
+    m.position = (d - z * z.dot(d)).norm();
+    m.orientation = std::atan2(z.cross(d).norm(), z.dot(d));
+    m.in_front = z.dot(d) > 0;
+    return m;
+  };
+  auto done = [&](const Measure& m) { return m.in_front && m.orientation <= o.tol_rad; };
+  for (int k = 0; k < seeds.count; ++k) {
+    std::array<double, 2> q = seeds.q[k];
+    Measure m;
+    out.branch[k] = seeds.branch[k];
+    out.iterations[k] = polish<2, 2>(eval, done, q, m, o);
+    out.status[k] = done(m) ? BranchStatus::converged : BranchStatus::lost;
+    out.q[k] = q;
+    out.position_residual[k] = m.position;
+    out.orientation_residual[k] = m.orientation;
+  }
+  finish(*chain_, out);
+}
+
+}  // namespace cgakin

@@ -1,0 +1,81 @@
+// URDF text of the nominal Arm5 / PanTilt, optionally perturbed, written from the
+// geometry documented in cgakin/ik/arm5.hpp and pan_tilt.hpp (joint origins relative to
+// the previous joint frame, all nominal frames unrotated), independently of the models'
+// own chain() construction.  Shared by the fitted-model tests.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace cgakin::test {
+
+struct UrdfJoint {
+  std::string name, type;  // "revolute" or "fixed"
+  std::array<double, 3> xyz, rpy, axis;
+  double lower = -3.14159, upper = 3.14159;
+};
+
+/// Adds eps_ang * U(-1,1) to every rpy and axis entry and eps_off * U(-1,1) to every xyz
+/// entry, drawn from g in joint order (the same draws for every scale).
+inline void perturb(std::vector<UrdfJoint>& joints, double eps_ang, double eps_off, double scale, std::mt19937_64& g) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (auto& j : joints) {
+    for (int i = 0; i < 3; ++i) j.xyz[i] += eps_off * scale * U(g);
+    for (int i = 0; i < 3; ++i) j.rpy[i] += eps_ang * U(g);
+    for (int i = 0; i < 3; ++i) j.axis[i] += eps_ang * U(g);
+  }
+}
+
+inline std::string urdf_text(const std::vector<UrdfJoint>& joints, const std::string& tip) {
+  std::string s = "<robot name=\"fitted\">\n  <link name=\"l0\"/>\n";
+  char b[512];
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const auto& j = joints[k];
+    const std::string child = k + 1 == joints.size() ? tip : "l" + std::to_string(k + 1);
+    s += "  <link name=\"" + child + "\"/>\n";
+    std::snprintf(b, sizeof b,
+                  "  <joint name=\"%s\" type=\"%s\"><parent link=\"l%zu\"/><child link=\"%s\"/>"
+                  "<origin xyz=\"%.17g %.17g %.17g\" rpy=\"%.17g %.17g %.17g\"/>",
+                  j.name.c_str(), j.type.c_str(), k, child.c_str(), j.xyz[0], j.xyz[1], j.xyz[2], j.rpy[0], j.rpy[1],
+                  j.rpy[2]);
+    s += b;
+    if (j.type != "fixed") {
+      std::snprintf(b, sizeof b, "<axis xyz=\"%.17g %.17g %.17g\"/><limit lower=\"%.17g\" upper=\"%.17g\" effort=\"1\" velocity=\"1\"/>",
+                    j.axis[0], j.axis[1], j.axis[2], j.lower, j.upper);
+      s += b;
+    }
+    s += "</joint>\n";
+  }
+  return s + "</robot>\n";
+}
+
+/// The Arm5 (header comment of arm5.hpp): base about +y at the origin; shoulder about -z
+/// at p0 = (r0, h, 0); elbow about -z at p1 = p0 + d1 e2; roll about +y at p1; wrist about
+/// -z at p2 = p1 + d2 e2; the gripper frame at p_t = p2 + d3 e2 with x = e1, y = -e3,
+/// z = e2 (rpy = (-pi/2, 0, 0)).  Lengths times `scale`; limits as Arm5's defaults.
+inline std::vector<UrdfJoint> arm5_joints(double d0, double h, double d1, double d2, double d3, double scale = 1.0) {
+  const double r0 = std::sqrt(d0 * d0 - h * h), pi = 3.141592653589793;
+  std::vector<UrdfJoint> j = {
+      {"base", "revolute", {0, 0, 0}, {0, 0, 0}, {0, 1, 0}, -pi, pi},
+      {"shoulder", "revolute", {r0 * scale, h * scale, 0}, {0, 0, 0}, {0, 0, -1}, -pi / 2, pi / 2},
+      {"elbow", "revolute", {0, d1 * scale, 0}, {0, 0, 0}, {0, 0, -1}, -0.75 * pi, 0.75 * pi},
+      {"roll", "revolute", {0, 0, 0}, {0, 0, 0}, {0, 1, 0}, -pi, pi},
+      {"wrist", "revolute", {0, d2 * scale, 0}, {0, 0, 0}, {0, 0, -1}, -0.75 * pi, 0.75 * pi},
+      {"tool", "fixed", {0, d3 * scale, 0}, {-pi / 2, 0, 0}, {1, 0, 0}}};
+  return j;
+}
+
+/// The PanTilt (pan_tilt.hpp): pan about +y at the origin, tilt about +x at (0, h, 0),
+/// the camera at (0, h + d2, 0) with x = -e1, y = -e2, z = e3 (rpy = (0, 0, pi)).
+inline std::vector<UrdfJoint> pan_tilt_joints(double h, double d2, double scale = 1.0) {
+  const double pi = 3.141592653589793;
+  return {{"pan", "revolute", {0, 0, 0}, {0, 0, 0}, {0, 1, 0}, -pi, pi},
+          {"tilt", "revolute", {0, h * scale, 0}, {0, 0, 0}, {1, 0, 0}, -pi / 2, pi / 2},
+          {"camera", "fixed", {0, d2 * scale, 0}, {0, 0, pi}, {1, 0, 0}}};
+}
+
+}  // namespace cgakin::test
