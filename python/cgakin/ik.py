@@ -315,6 +315,7 @@ class PolishedBranches:
 
     @property
     def nominal_count(self) -> int:
+        """The number of nominal branches polished (solutions and lost ones)."""
         return len(self.labels) + len(self.lost_labels)
 
     def __len__(self) -> int:

@@ -131,15 +131,22 @@ template <class Fitted, class Cls>
 void common(Cls& c) {
   c.def_static("from_urdf", [](const std::string& path, const std::string& tip, const std::string& base, double a, double o) {
          return Fitted::from_urdf_file(path, tip, base, fit_tol(a, o)); },
-       py::arg("path"), py::arg("tip") = "", py::arg("base") = "", py::arg("max_angle") = 0.05, py::arg("max_offset_rel") = 0.05)
+       py::arg("path"), py::arg("tip") = "", py::arg("base") = "", py::arg("max_angle") = 0.05, py::arg("max_offset_rel") = 0.05,
+       "Fit the nominal model to the chain of a URDF file (ValueError if not of the family within the bounds).")
       .def_static("from_urdf_string", [](const std::string& xml, const std::string& tip, const std::string& base, double a,
                                          double o) { return Fitted::from_urdf_string(xml, tip, base, fit_tol(a, o)); },
-       py::arg("xml"), py::arg("tip") = "", py::arg("base") = "", py::arg("max_angle") = 0.05, py::arg("max_offset_rel") = 0.05)
-      .def_property_readonly("chain", [](const Fitted& f) { return std::make_shared<Chain>(f.chain()); })
-      .def_property_readonly("nominal", [](const Fitted& f) { return f.nominal(); })
-      .def_property_readonly("report", [](const Fitted& f) { return report_dict(f.report()); })
-      .def_property_readonly("max_angle", [](const Fitted& f) { return f.tolerance().max_angle; })
-      .def_property_readonly("max_offset_rel", [](const Fitted& f) { return f.tolerance().max_offset_rel; })
+       py::arg("xml"), py::arg("tip") = "", py::arg("base") = "", py::arg("max_angle") = 0.05, py::arg("max_offset_rel") = 0.05,
+       "As from_urdf, from the URDF text.")
+      .def_property_readonly("chain", [](const Fitted& f) { return std::make_shared<Chain>(f.chain()); },
+                             "The exact chain.")
+      .def_property_readonly("nominal", [](const Fitted& f) { return f.nominal(); },
+                             "The fitted nominal model (a copy).")
+      .def_property_readonly("report", [](const Fitted& f) { return report_dict(f.report()); },
+                             "The fit's report: names, angle (rad), offset, max_angle, max_offset, size.")
+      .def_property_readonly("max_angle", [](const Fitted& f) { return f.tolerance().max_angle; },
+                             "The fit's angle bound (rad).")
+      .def_property_readonly("max_offset_rel", [](const Fitted& f) { return f.tolerance().max_offset_rel; },
+                             "The fit's offset bound, relative to the model's size.")
       .def(py::pickle([](const Fitted& f) {
              return py::make_tuple(std::make_shared<Chain>(f.chain()), f.tolerance().max_angle, f.tolerance().max_offset_rel); },
                       [](const py::tuple& t) {
@@ -162,13 +169,16 @@ void wrap_ik_fitted(py::module_& m) {
         FittedArm5Result r;
         f.ik_pose(T.data(), r, options(it, tr, ta, d, pt));
         return result_tuple(r, arm5_label);
-      }, py::arg("pose"), CGAKIN_POLISH_ARGS)
+      }, py::arg("pose"), CGAKIN_POLISH_ARGS,
+         "Polished branches of a pose (4,4): (reach, reason, q, labels, within_limits, status, position residual,\n"
+         "orientation residual, iterations).")
       .def("ik_direction", [](const FittedArm5& f, const py::object& po, const py::object& lo, int it, double tr, double ta,
                               double d, double pt) {
         FittedArm5Result r;
         f.ik_direction(vec3(po, "target position"), vec3(lo, "direction"), r, options(it, tr, ta, d, pt));
         return result_tuple(r, arm5_label);
-      }, py::arg("position"), py::arg("direction"), CGAKIN_POLISH_ARGS)
+      }, py::arg("position"), py::arg("direction"), CGAKIN_POLISH_ARGS,
+         "Polished branches of an oriented tool line (position (3,), direction (3,)); the tuple of ik_pose.")
       .def("ik_batch", [](const FittedArm5& f, const py::object& To, int it, double tr, double ta, double d, double pt) {
         return arm_batch(f, To, options(it, tr, ta, d, pt));
       }, py::arg("poses"), CGAKIN_POLISH_ARGS,
@@ -183,6 +193,7 @@ void wrap_ik_fitted(py::module_& m) {
         FittedPanTiltResult r;
         f.ik(vec3(po, "target"), r, options(it, tr, ta, d, pt));
         return result_tuple(r, head_label);
-      }, py::arg("target"), CGAKIN_POLISH_ARGS);
+      }, py::arg("target"), CGAKIN_POLISH_ARGS,
+         "Both branches fixating target (3,), polished on the exact chain; the tuple of FittedArm5Core.ik_pose.");
   common<FittedPanTilt>(h);
 }

@@ -9,7 +9,7 @@ import typing
 from . import vision
 from . import control
 from . import manipulation
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -514,6 +514,121 @@ class PanTiltCore:
     @property
     def upper(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
         ...
+class FittedArm5Core:
+    """
+    Compiled core of cgakin.ik.FittedArm5 (use that class).
+    """
+    @staticmethod
+    def from_urdf(path: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedArm5Core:
+        """
+        Fit the nominal model to the chain of a URDF file (ValueError if not of the family within the bounds).
+        """
+    @staticmethod
+    def from_urdf_string(xml: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedArm5Core:
+        """
+        As from_urdf, from the URDF text.
+        """
+    def __getstate__(self) -> tuple[Chain, float, float]:
+        ...
+    def __init__(self, chain: Chain, max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        The exact chain's tip pose(s): (5,) -> (4,4), (N,5) -> (N,4,4).
+        """
+    def ik_batch(self, poses: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+        """
+        Polished IK of N poses (N,4,4) in the 8 pose slots, GIL released: a dict of arrays.
+        """
+    def ik_direction(self, position: typing.Any, direction: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Polished branches of an oriented tool line (position (3,), direction (3,)); the tuple of ik_pose.
+        """
+    def ik_pose(self, pose: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Polished branches of a pose (4,4): (reach, reason, q, labels, within_limits, status, position residual,
+        orientation residual, iterations).
+        """
+    @property
+    def chain(self) -> Chain:
+        """
+        The exact chain.
+        """
+    @property
+    def max_angle(self) -> float:
+        """
+        The fit's angle bound (rad).
+        """
+    @property
+    def max_offset_rel(self) -> float:
+        """
+        The fit's offset bound, relative to the model's size.
+        """
+    @property
+    def nominal(self) -> Arm5Core:
+        """
+        The fitted nominal model (a copy).
+        """
+    @property
+    def report(self) -> dict:
+        """
+        The fit's report: names, angle (rad), offset, max_angle, max_offset, size.
+        """
+class FittedPanTiltCore:
+    """
+    Compiled core of cgakin.ik.FittedPanTilt (use that class).
+    """
+    @staticmethod
+    def from_urdf(path: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedPanTiltCore:
+        """
+        Fit the nominal model to the chain of a URDF file (ValueError if not of the family within the bounds).
+        """
+    @staticmethod
+    def from_urdf_string(xml: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedPanTiltCore:
+        """
+        As from_urdf, from the URDF text.
+        """
+    def __getstate__(self) -> tuple[Chain, float, float]:
+        ...
+    def __init__(self, chain: Chain, max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        The exact chain's camera pose(s): (2,) -> (4,4), (N,2) -> (N,4,4).
+        """
+    def ik(self, target: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Both branches fixating target (3,), polished on the exact chain; the tuple of FittedArm5Core.ik_pose.
+        """
+    @property
+    def chain(self) -> Chain:
+        """
+        The exact chain.
+        """
+    @property
+    def max_angle(self) -> float:
+        """
+        The fit's angle bound (rad).
+        """
+    @property
+    def max_offset_rel(self) -> float:
+        """
+        The fit's offset bound, relative to the model's size.
+        """
+    @property
+    def nominal(self) -> PanTiltCore:
+        """
+        The fitted nominal model (a copy).
+        """
+    @property
+    def report(self) -> dict:
+        """
+        The fit's report: names, angle (rad), offset, max_angle, max_offset, size.
+        """
 def _closest_points(arg0: Multivector, arg1: Multivector) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, bool]:
     ...
 def _decompose(X: Multivector, form: str = 'ipns') -> dict:

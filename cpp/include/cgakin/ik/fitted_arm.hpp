@@ -104,12 +104,14 @@ enum class BranchStatus : unsigned char {
   other_plane,  ///< pose targets: reaches the tool line, with another gripper plane
 };
 
+/// The status's name ("converged", "lost", "duplicate", "other_plane").
 [[nodiscard]] const char* to_string(BranchStatus s) noexcept;
 
-/// The polished branches of one call; fixed capacity, no allocation.  Only the entries
-/// with status converged are solutions.
 template <int Dof, int Max>
+/// The polished branches of one call (Dof joints, capacity Max); no allocation.  Only the
+/// entries with status converged are solutions.
 struct PolishedResult {
+  /// Capacity: the nominal solver's.
   static constexpr int max_solutions = Max;
   Reach reach = Reach::unreachable;      ///< the nominal solver's verdict at the target
   ReachReason reason = ReachReason::none;
@@ -125,6 +127,7 @@ struct PolishedResult {
   std::array<int, Max> iterations{};                ///< Gauss-Newton steps taken
 };
 
+/// The result of FittedArm5's ik calls, and of FittedPanTilt::ik.
 using FittedArm5Result = PolishedResult<5, Arm5Result::max_solutions>;
 using FittedPanTiltResult = PolishedResult<2, PanTiltResult::max_solutions>;
 
@@ -141,6 +144,7 @@ class FittedArm5 {
   static FittedArm5 from_urdf_file(const std::string& path, const std::string& tip = "",
                                    const std::string& base = "", const FitTolerance& tol = {});
 
+  /// The fitted nominal arm, the exact chain, the fit's report and tolerance.
   [[nodiscard]] const Arm5& nominal() const noexcept { return nominal_; }
   [[nodiscard]] const Chain& chain() const noexcept { return *chain_; }
   [[nodiscard]] const FitReport& report() const noexcept { return report_; }
@@ -186,10 +190,12 @@ class FittedPanTilt {
   static FittedPanTilt from_urdf_file(const std::string& path, const std::string& tip = "",
                                       const std::string& base = "", const FitTolerance& tol = {});
 
+  /// The fitted nominal head, the exact chain, the fit's report and tolerance.
   [[nodiscard]] const PanTilt& nominal() const noexcept { return nominal_; }
   [[nodiscard]] const Chain& chain() const noexcept { return *chain_; }
   [[nodiscard]] const FitReport& report() const noexcept { return report_; }
   [[nodiscard]] const FitTolerance& tolerance() const noexcept { return tol_; }
+  /// The exact chain's camera pose (row-major 4x4) at q.
   void fk(const double q[2], double pose[16]) const noexcept;
 
   /// Fixate p_t: both nominal branches (PanTilt::ik) polished so that the exact chain's
