@@ -102,7 +102,8 @@ Chain perturbed_arm_chain(std::uint64_t seed) {
     const LineBivector B{{U(g), U(g), U(g), U(g), U(g), U(g)}};
     return motor_exp(B, 1.0);
   };
-  const Chain& c = Arm5().chain();
+  const Arm5 arm;
+  const Chain& c = arm.chain();
   std::vector<LineBivector> lines;
   for (std::size_t j = 0; j < 5; ++j) lines.push_back(kin::transform_line(motor(), c.axes()[j]));
   return chain_from_lines(lines, motor() * c.home_tip());

@@ -33,14 +33,16 @@ struct TipJacobian {
 };
 
 template <int N>
-void tip_jacobian(const Chain& chain, const double* q, TipJacobian<N>& out) noexcept {
+void tip_jacobian(const Chain& chain, const double* q, TipJacobian<N>& out, bool with_jacobian = true) noexcept {
   std::array<Motor, N> before;
-  const Motor tip = walk_joints(chain, q, [&](std::size_t j, const Motor& b, const Motor&) { before[j] = b; });
+  const Motor tip = with_jacobian
+                        ? walk_joints(chain, q, [&](std::size_t j, const Motor& b, const Motor&) { before[j] = b; })
+                        : tip_motor_unchecked(chain, q);
   double R[9];
   kin::motor_rotation(tip, R);
   out.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
   motor_translation(tip, out.p.data());
-  for (int j = 0; j < N; ++j) {
+  for (int j = 0; j < N && with_jacobian; ++j) {
     kin::motor_rotation(before[j], R);
     const LineBivector L = kin::transform_line(R, motor_translation(before[j]), chain.axes()[j]);
     const Vec3 n = kin::line_direction(L), m(L.c[3], L.c[4], L.c[5]);
@@ -55,9 +57,10 @@ struct Measure {
   bool in_front = true;
 };
 
-/// Damped Gauss-Newton on r(q) (M rows, N joints): eval(q, r, J) returns the Measure.  A
+/// Damped Gauss-Newton on r(q) (M rows, N joints): eval(q, r, J) returns the Measure (J
+/// may be nullptr: the residual alone, for the halved trial steps).  A
 /// step dq solves (J^T J + lambda 1) dq = -J^T r; it is tried whole, then halved up to
-/// 6 times (keeping the Gauss-Newton direction, which near a singular configuration points
+/// 4 times (keeping the Gauss-Newton direction, which near a singular configuration points
 /// along the flat joint where a larger lambda would only creep); the first that lowers
 /// |r| is taken and lambda returns to options.damping, else lambda grows (x 100).  Returns the steps
 /// taken; q holds the best iterate, m its measure.  Fixed size: no allocation.
@@ -68,7 +71,7 @@ int polish(Eval&& eval, Done&& done, std::array<double, N>& q, Measure& m, const
   using VecN = Eigen::Matrix<double, N, 1>;
   VecM r, r2;
   MatMN J, J2;
-  m = eval(q.data(), r, J);
+  m = eval(q.data(), r, &J);
   double cost = r.squaredNorm(), lambda = o.damping;
   int it = 0;
   for (; it < o.max_iterations && !done(m); ++it) {
@@ -78,12 +81,16 @@ int polish(Eval&& eval, Done&& done, std::array<double, N>& q, Measure& m, const
     if (!dq.allFinite()) break;
     bool taken = false;
     double step = 1.0;
-    for (int half = 0; half <= 6 && !taken; ++half, step *= 0.5) {
+    for (int half = 0; half <= 4 && !taken; ++half, step *= 0.5) {
       std::array<double, N> qn;
       for (int j = 0; j < N; ++j) qn[j] = q[j] + step * dq[j];
-      const Measure mn = eval(qn.data(), r2, J2);
+      const Measure mn = eval(qn.data(), r2, half ? nullptr : &J2);
       if (r2.squaredNorm() < cost) {
-        q = qn, r = r2, J = J2, m = mn, cost = r.squaredNorm();
+        q = qn, r = r2, m = mn, cost = r.squaredNorm();
+        if (half)
+          eval(q.data(), r2, &J);
+        else
+          J = J2;
         taken = true;
       }
     }
@@ -160,20 +167,22 @@ struct ArmTarget {
 // and y (Rows = 6).
 template <int Rows>
 Measure arm_residual(const Chain& chain, const ArmTarget& T, double L, const double* q,
-                     Eigen::Matrix<double, Rows, 1>& r, Eigen::Matrix<double, Rows, 5>& J) noexcept {
+                     Eigen::Matrix<double, Rows, 1>& r, Eigen::Matrix<double, Rows, 5>* J) noexcept {
   TipJacobian<5> f;
-  tip_jacobian<5>(chain, q, f);
+  tip_jacobian<5>(chain, q, f, J != nullptr);
   const Vec3 x = f.R.col(0), y = f.R.col(1), z = f.R.col(2);
   r.template head<3>() = (f.p - T.p) / L;
-  J.template topRows<3>() = f.Jv / L;
   r[3] = z.dot(T.a), r[4] = z.dot(T.b);
-  J.row(3) = z.cross(T.a).transpose() * f.Jw;  // d(z . a) = (w x z) . a = w . (z x a)
-  J.row(4) = z.cross(T.b).transpose() * f.Jw;
+  if (J) {
+    J->template topRows<3>() = f.Jv / L;
+    J->row(3) = z.cross(T.a).transpose() * f.Jw;  // d(z . a) = (w x z) . a = w . (z x a)
+    J->row(4) = z.cross(T.b).transpose() * f.Jw;
+  }
   Measure m;
   m.position = (f.p - T.p).norm();
   if constexpr (Rows == 6) {
     r[5] = y.dot(T.a);
-    J.row(5) = y.cross(T.a).transpose() * f.Jw;
+    if (J) J->row(5) = y.cross(T.a).transpose() * f.Jw;
     Mat3 RT;
     RT << T.a, T.b, T.z;
     Mat3 flipped = f.R;
@@ -193,7 +202,7 @@ void polish_arm_branch(const Chain& chain, const ArmTarget& T, bool pose, double
   Measure m;
   out.branch[k] = bits;
   out.iterations[k] = polish<5, 5>(
-      [&](const double* qq, Eigen::Matrix<double, 5, 1>& r, Eigen::Matrix<double, 5, 5>& J) {
+      [&](const double* qq, Eigen::Matrix<double, 5, 1>& r, Eigen::Matrix<double, 5, 5>* J) {
         return arm_residual<5>(chain, T, L, qq, r, J);
       },
       done, q, m, o);
@@ -201,12 +210,12 @@ void polish_arm_branch(const Chain& chain, const ArmTarget& T, bool pose, double
   if (pose && out.status[k] == BranchStatus::converged) {
     Eigen::Matrix<double, 6, 1> r6;
     Eigen::Matrix<double, 6, 5> J6;
-    m = arm_residual<6>(chain, T, L, q.data(), r6, J6);
+    m = arm_residual<6>(chain, T, L, q.data(), r6, &J6);
     if (std::asin(std::min(1.0, std::abs(r6[5]))) > o.plane_tol) {
       out.status[k] = BranchStatus::other_plane;
     } else {
       out.iterations[k] += polish<6, 5>(
-          [&](const double* qq, Eigen::Matrix<double, 6, 1>& r, Eigen::Matrix<double, 6, 5>& J) {
+          [&](const double* qq, Eigen::Matrix<double, 6, 1>& r, Eigen::Matrix<double, 6, 5>* J) {
             return arm_residual<6>(chain, T, L, qq, r, J);
           },
           done, q, m, o);
@@ -293,14 +302,16 @@ void FittedPanTilt::ik(const Eigen::Vector3d& pt, FittedPanTiltResult& out, cons
   // Rows: (p_t - c) . x / D, (p_t - c) . y / D, D = |p_t - c| (the sines of the angle of the
   // optical axis to p_t - c).  d((p_t - c) . x) = -v . x + w . (x x (p_t - c)); the
   // derivative of 1/D multiplies a residual that vanishes at the solution and is left out.
-  auto eval = [&](const double* q, Eigen::Matrix<double, 2, 1>& r, Eigen::Matrix<double, 2, 2>& J) {
+  auto eval = [&](const double* q, Eigen::Matrix<double, 2, 1>& r, Eigen::Matrix<double, 2, 2>* J) {
     TipJacobian<2> f;
-    tip_jacobian<2>(*chain_, q, f);
+    tip_jacobian<2>(*chain_, q, f, J != nullptr);
     const Vec3 d = pt - f.p, x = f.R.col(0), y = f.R.col(1), z = f.R.col(2);
     const double D = std::max(d.norm(), 1e-300);
     r << d.dot(x) / D, d.dot(y) / D;
-    J.row(0) = (-x.transpose() * f.Jv + x.cross(d).transpose() * f.Jw) / D;
-    J.row(1) = (-y.transpose() * f.Jv + y.cross(d).transpose() * f.Jw) / D;
+    if (J) {
+      J->row(0) = (-x.transpose() * f.Jv + x.cross(d).transpose() * f.Jw) / D;
+      J->row(1) = (-y.transpose() * f.Jv + y.cross(d).transpose() * f.Jw) / D;
+    }
     Measure m;
     m.position = (d - z * z.dot(d)).norm();
     m.orientation = std::atan2(z.cross(d).norm(), z.dot(d));
