@@ -279,3 +279,23 @@ def test_pickle_and_batch_agree_with_single_calls():
     head = FittedPanTilt(PanTilt().chain())
     assert pickle.loads(pickle.dumps(head)).report.names == ["pan", "tilt", "camera"]
     assert isinstance(fit.chain, cgakin.Chain)
+
+
+def test_one_fitted_arm_shared_by_eight_threads_answers_as_serial():
+    """The fitted model is immutable: the GIL-released batch and single calls from 8 threads
+    at once give the serial answers bit for bit."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    fit = FittedArm5.from_urdf_string(_urdf(_perturb(_arm_joints(), 1e-3, 1, 4), "gripper"))
+    T = fit.fk(np.random.default_rng(4).uniform(*fit.nominal.limits, size=(200, 5)))
+    serial = fit.ik_batch(T)
+    single = [fit.ik(t).solutions for t in T[:20]]
+    with ThreadPoolExecutor(8) as pool:
+        batches = list(pool.map(lambda _: fit.ik_batch(T), range(8)))
+        singles = list(pool.map(lambda _: [fit.ik(t).solutions for t in T[:20]], range(8)))
+    for b in batches:
+        np.testing.assert_array_equal(b["q"], serial["q"])
+        np.testing.assert_array_equal(b["status"], serial["status"])
+    for s in singles:
+        for a, b in zip(s, single):
+            np.testing.assert_array_equal(a, b)

@@ -41,9 +41,10 @@
 // Polishing.  Residuals are dimensionless: position rows divided by the model's size,
 // orientation rows are sines.  A step solves (J^T J + lambda 1) dq = -J^T r in fixed
 // size (no allocation), accepted if |r| drops (lambda / 10), else rejected (lambda x 10);
-// at most PolishOptions::max_iterations steps.  A branch has converged when the position
-// residual is <= tol_rel * size and the orientation residual <= tol_rad (and, for a
-// camera, the target lies in front).  Every seed of the nominal solver stays in the
+// at most PolishOptions::max_iterations steps.  An arm's branch has converged when the
+// position residual is <= tol_rel * size and the orientation residual <= tol_rad; a
+// head's when the orientation residual (the angle of the optical axis to the target) is
+// <= tol_rad and the target lies in front.  Every seed of the nominal solver stays in the
 // result with its status: converged branches are the solutions; lost and duplicate ones
 // keep their last iterate and residuals, and are not solutions.
 //
