@@ -299,3 +299,13 @@ def test_one_fitted_arm_shared_by_eight_threads_answers_as_serial():
     for s in singles:
         for a, b in zip(s, single):
             np.testing.assert_array_equal(a, b)
+
+
+def test_compiled_cores_pickle_through_chain_and_bounds():
+    xml = _urdf(_perturb(_head_joints(), 1e-3, 1, 5), "camera")
+    for core in (FittedArm5.from_urdf_string(_urdf(_perturb(_arm_joints(), 1e-3, 1, 5), "gripper"))._core,
+                 FittedPanTilt.from_urdf_string(xml, max_angle=0.02)._core):
+        copy = pickle.loads(pickle.dumps(core))
+        assert copy.max_angle == core.max_angle and copy.max_offset_rel == core.max_offset_rel
+        np.testing.assert_array_equal(copy.report["offset"], core.report["offset"])
+        np.testing.assert_array_equal(copy.chain.fk(np.zeros(copy.chain.dof)), core.chain.fk(np.zeros(core.chain.dof)))
