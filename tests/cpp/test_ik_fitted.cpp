@@ -235,7 +235,7 @@ TEST(IkFitted, PerturbedArmBranchesReachTheTargetOnTheExactChainInMetresAndMilli
               << ", lost " << pose.lost << ", other plane " << pose.other_plane << ", q* missed " << pose.missed << "\n";
     // The tool line (5 equations, 5 joints): the nominal branch count carries over up to the
     // branches lost near singular configurations; a pose: only q* and its exact twins.
-    // Measured (10 steps): 98.7 %, 96.5 %, 91.8 % of the nominal count at 1e-4, 1e-3, 1e-2;
+    // Measured (10 steps): 98.7 %, 96.5 %, 92.3 % of the nominal count at 1e-4, 1e-3, 1e-2;
     // the lost ones are reported (and q* is missed only where ill-conditioned, see above).
     EXPECT_GE(line.converged, 0.9 * line.nominal);
     EXPECT_LE(line.missed, 0.1 * line.targets);
