@@ -9,7 +9,7 @@ import typing
 from . import vision
 from . import control
 from . import manipulation
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -167,9 +167,7 @@ class Multivector:
         Grade involution.
         """
     def isclose(self, other: Multivector, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-09, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
-        """
-        True if |a_k - b_k| <= atol + rtol * max(max|a_k|, max|b_k|) for all 32 coefficients.
-        """
+        ...
     def lc(self, arg0: Multivector) -> Multivector:
         """
         Left contraction.
@@ -180,7 +178,7 @@ class Multivector:
         """
     def norm(self) -> float:
         """
-        Magnitude sqrt(|<X ~X>_0|), a float (zero for a null vector).
+        sqrt(|<X ~X>_0|)
         """
     def norm2(self) -> float:
         """
@@ -195,9 +193,7 @@ class Multivector:
         Regressive product undual(dual(a) ^ dual(b)).
         """
     def reverse(self) -> Multivector:
-        """
-        Reverse ~X: a blade of grade g is multiplied by (-1)^(g(g-1)/2). Same as ~X.
-        """
+        ...
     def scalar(self) -> float:
         """
         <X>_0
@@ -227,9 +223,7 @@ class IkResult:
         """
     @property
     def converged(self) -> bool:
-        """
-        True if both errors are within the tolerances of Chain.ik.
-        """
+        ...
     @property
     def iterations(self) -> int:
         """
@@ -352,9 +346,7 @@ class Chain:
         """
     @property
     def base(self) -> str:
-        """
-        Name of the base link (the URDF root, or 'base').
-        """
+        ...
     @property
     def dof(self) -> int:
         """
@@ -367,9 +359,7 @@ class Chain:
         """
     @property
     def home_pose(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        Tip pose (4,4) at q = 0 in the base frame (the home tip frame).
-        """
+        ...
     @property
     def joint_names(self) -> list[str]:
         """
@@ -377,9 +367,7 @@ class Chain:
         """
     @property
     def joint_types(self) -> list[str]:
-        """
-        'revolute' or 'prismatic' for each dof variable of q.
-        """
+        ...
     @property
     def lower(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -397,9 +385,7 @@ class Chain:
         """
     @property
     def tip(self) -> str:
-        """
-        Name of the tip link (the URDF tip, or 'tip').
-        """
+        ...
     @property
     def upper(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -425,9 +411,7 @@ class Arm5Core:
         The arm as a kinematics Chain (same fk, line Jacobian of eqs 71-73).
         """
     def entities(self, position: typing.Any, direction: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
-        """
-        The paper's entities (eqs 74-90) of one branch (label bits) of the tool line target, as a dict of Multivectors (names as in the paper, starred = OPNS). ValueError if the branch does not exist.
-        """
+        ...
     def fk(self, q: typing.Any) -> typing.Any:
         """
         Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).
@@ -437,9 +421,7 @@ class Arm5Core:
         IK of N poses (N,4,4) in the 8 fixed slots of a pose target, GIL released: a dict of arrays.
         """
     def ik_direction(self, position: typing.Any, direction: typing.Any, both_points: bool = True) -> tuple:
-        """
-        Every branch for the tool line through position (3,) along direction (3,) (eqs 74-95); both_points: both points of P_n2 (near/far), else only near. Returns (verdict, reason, q (k,5), labels, within_limits).
-        """
+        ...
     def ik_direction_plane(self, position: typing.Any, direction: typing.Any, plane: typing.Any, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
         """
         A tool line with a gripper plane (normal (3,), or [n, d] (4,) of which only n is used).
@@ -449,13 +431,9 @@ class Arm5Core:
         Position and gripper plane (normal (3,), or [n, d] (4,) of which only n is used), eqs 96-101.
         """
     def ik_pose(self, pose: typing.Any, match_plane: bool = True, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
-        """
-        Every branch for a (4,4) gripper pose (see Arm5.ik): (verdict, reason, q (k,5) rad, labels, within_limits (k,)). ValueError for another shape or non-finite values.
-        """
+        ...
     def ik_position(self, position: typing.Any) -> tuple:
-        """
-        Touching a point (section 8.1): every branch for the default wrist point, the highest reachable p2 (see Arm5.ik). Returns (verdict, reason, q (k,5), labels, within_limits).
-        """
+        ...
     def joint_lines(self) -> list[Multivector]:
         """
         The five joint axis lines at the home pose (IPNS line bivectors, eq 57).
@@ -465,53 +443,35 @@ class Arm5Core:
         Rows p0, p1, p2, p_t at q.
         """
     def reachability(self, position: typing.Any) -> tuple[str, str]:
-        """
-        (verdict, reason) of section 8.1 for position (3,) alone, joint limits ignored.
-        """
+        ...
     def reachability_batch(self, positions: typing.Any) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32]]:
         """
         Section 8.1 verdicts of N positions (N,3), GIL released: (reach codes, reason codes).
         """
     @property
     def d0(self) -> float:
-        """
-        Distance origin -> shoulder p0 (eq 78), length units.
-        """
+        ...
     @property
     def d1(self) -> float:
-        """
-        Upper arm length p0 -> p1.
-        """
+        ...
     @property
     def d2(self) -> float:
-        """
-        Forearm length p1 -> p2.
-        """
+        ...
     @property
     def d3(self) -> float:
-        """
-        Wrist-to-tool length p2 -> p_t.
-        """
+        ...
     @property
     def h(self) -> float:
-        """
-        Height of the plane pi_0: y = h of the shoulder p0 (eq 79).
-        """
+        ...
     @property
     def lower(self) -> typing.Annotated[list[float], "FixedSize(5)"]:
-        """
-        Lower joint limits, 5 floats (rad).
-        """
+        ...
     @property
     def r0(self) -> float:
-        """
-        Horizontal radius sqrt(d0^2 - h^2) of the shoulder circle z_0 (eq 80).
-        """
+        ...
     @property
     def upper(self) -> typing.Annotated[list[float], "FixedSize(5)"]:
-        """
-        Upper joint limits, 5 floats (rad).
-        """
+        ...
 class PanTiltCore:
     """
     Compiled core of cgakin.ik.PanTilt (use that class).
@@ -527,17 +487,13 @@ class PanTiltCore:
         The head as a kinematics Chain (same fk, line Jacobian of eqs 71-73).
         """
     def entities(self, target: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
-        """
-        The entities of eqs 114-117 for branch 0 (front) or 1 (back), a dict of Multivectors (starred = OPNS). ValueError where they are undefined.
-        """
+        ...
     def fk(self, q: typing.Any) -> typing.Any:
         """
         Camera pose(s): q (2,) -> (4,4), or (N,2) -> (N,4,4).
         """
     def ik(self, target: typing.Any) -> tuple:
-        """
-        Both (pan, tilt) branches fixating target (3,) (eqs 114-118): (verdict, reason, q (k,2) rad, labels front/back, within_limits (k,)).
-        """
+        ...
     def ik_batch(self, targets: typing.Any) -> dict:
         """
         IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.
@@ -548,23 +504,130 @@ class PanTiltCore:
         """
     @property
     def d2(self) -> float:
-        """
-        Offset from the tilt centre p1 to the cameras' centre p2.
-        """
+        ...
     @property
     def h(self) -> float:
-        """
-        Height of the tilt centre p1 = (0, h, 0) on the pan axis l_y.
-        """
+        ...
     @property
     def lower(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
-        """
-        Lower limits (pan, tilt) in rad.
-        """
+        ...
     @property
     def upper(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        ...
+class FittedArm5Core:
+    """
+    Compiled core of cgakin.ik.FittedArm5 (use that class).
+    """
+    @staticmethod
+    def from_urdf(path: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedArm5Core:
         """
-        Upper limits (pan, tilt) in rad.
+        Fit the nominal model to the chain of a URDF file (ValueError if not of the family within the bounds).
+        """
+    @staticmethod
+    def from_urdf_string(xml: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedArm5Core:
+        """
+        As from_urdf, from the URDF text.
+        """
+    def __getstate__(self) -> tuple[Chain, float, float]:
+        ...
+    def __init__(self, chain: Chain, max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        The exact chain's tip pose(s): (5,) -> (4,4), (N,5) -> (N,4,4).
+        """
+    def ik_batch(self, poses: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+        """
+        Polished IK of N poses (N,4,4) in the 8 pose slots, GIL released: a dict of arrays.
+        """
+    def ik_direction(self, position: typing.Any, direction: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Polished branches of an oriented tool line (position (3,), direction (3,)); the tuple of ik_pose.
+        """
+    def ik_pose(self, pose: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Polished branches of a pose (4,4): (reach, reason, q, labels, within_limits, status, position residual,
+        orientation residual, iterations).
+        """
+    @property
+    def chain(self) -> Chain:
+        """
+        The exact chain.
+        """
+    @property
+    def max_angle(self) -> float:
+        """
+        The fit's angle bound (rad).
+        """
+    @property
+    def max_offset_rel(self) -> float:
+        """
+        The fit's offset bound, relative to the model's size.
+        """
+    @property
+    def nominal(self) -> Arm5Core:
+        """
+        The fitted nominal model (a copy).
+        """
+    @property
+    def report(self) -> dict:
+        """
+        The fit's report: names, angle (rad), offset, max_angle, max_offset, size.
+        """
+class FittedPanTiltCore:
+    """
+    Compiled core of cgakin.ik.FittedPanTilt (use that class).
+    """
+    @staticmethod
+    def from_urdf(path: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedPanTiltCore:
+        """
+        Fit the nominal model to the chain of a URDF file (ValueError if not of the family within the bounds).
+        """
+    @staticmethod
+    def from_urdf_string(xml: str, tip: str = '', base: str = '', max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> FittedPanTiltCore:
+        """
+        As from_urdf, from the URDF text.
+        """
+    def __getstate__(self) -> tuple[Chain, float, float]:
+        ...
+    def __init__(self, chain: Chain, max_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_offset_rel: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        The exact chain's camera pose(s): (2,) -> (4,4), (N,2) -> (N,4,4).
+        """
+    def ik(self, target: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Both branches fixating target (3,), polished on the exact chain; the tuple of FittedArm5Core.ik_pose.
+        """
+    @property
+    def chain(self) -> Chain:
+        """
+        The exact chain.
+        """
+    @property
+    def max_angle(self) -> float:
+        """
+        The fit's angle bound (rad).
+        """
+    @property
+    def max_offset_rel(self) -> float:
+        """
+        The fit's offset bound, relative to the model's size.
+        """
+    @property
+    def nominal(self) -> PanTiltCore:
+        """
+        The fitted nominal model (a copy).
+        """
+    @property
+    def report(self) -> dict:
+        """
+        The fit's report: names, angle (rad), offset, max_angle, max_offset, size.
         """
 def _closest_points(arg0: Multivector, arg1: Multivector) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, bool]:
     ...
@@ -577,21 +640,15 @@ def _meet3(arg0: Multivector, arg1: Multivector, arg2: Multivector) -> tuple:
 def _motor_screw(arg0: Multivector) -> tuple[Multivector, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, float, float]:
     ...
 def allclose(a: Multivector, b: Multivector, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-09, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
-    """
-    True if |a_k - b_k| <= atol + rtol * max(max|a_k|, max|b_k|) for all 32 coefficients (a.isclose(b)).
-    """
+    ...
 def apply(V: Multivector, X: Multivector) -> Multivector:
     """
     Versor action V >> X.
     """
 def blade_index(name: str) -> int:
-    """
-    Bitmask index (0..31) of a blade name, the inverse of blade_name. ValueError for an unknown name.
-    """
+    ...
 def blade_name(index: typing.SupportsInt | typing.SupportsIndex) -> str:
-    """
-    Name of the blade with bitmask index 0..31: '1', 'e1', 'e12', 'e1p', 'e123pm', ... (p = e+, m = e-). ValueError outside [0, 32).
-    """
+    ...
 def circle(center: typing.Any, normal: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """
     IPNS circle z = s ^ pi (eqs 24, 75).
@@ -690,9 +747,7 @@ def point_distance(a: typing.Any, b: typing.Any) -> float:
     |a - b| of two points (conformal points or (3,) arrays).
     """
 def point_line_distance(x: typing.Any, line: Multivector) -> float:
-    """
-    Distance (>= 0) of the point x (3,) from the IPNS line; ValueError if line is not a line.
-    """
+    ...
 def point_pair(a: typing.Any, b: typing.Any) -> Multivector:
     """
     IPNS point pair (a trivector, Table I).
