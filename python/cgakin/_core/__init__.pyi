@@ -167,7 +167,9 @@ class Multivector:
         Grade involution.
         """
     def isclose(self, other: Multivector, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-09, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
-        ...
+        """
+        True if |a_k - b_k| <= atol + rtol * max(max|a_k|, max|b_k|) for all 32 coefficients.
+        """
     def lc(self, arg0: Multivector) -> Multivector:
         """
         Left contraction.
@@ -178,7 +180,7 @@ class Multivector:
         """
     def norm(self) -> float:
         """
-        sqrt(|<X ~X>_0|)
+        Magnitude sqrt(|<X ~X>_0|), a float (zero for a null vector).
         """
     def norm2(self) -> float:
         """
@@ -193,7 +195,9 @@ class Multivector:
         Regressive product undual(dual(a) ^ dual(b)).
         """
     def reverse(self) -> Multivector:
-        ...
+        """
+        Reverse ~X: a blade of grade g is multiplied by (-1)^(g(g-1)/2). Same as ~X.
+        """
     def scalar(self) -> float:
         """
         <X>_0
@@ -223,7 +227,9 @@ class IkResult:
         """
     @property
     def converged(self) -> bool:
-        ...
+        """
+        True if both errors are within the tolerances of Chain.ik.
+        """
     @property
     def iterations(self) -> int:
         """
@@ -346,7 +352,9 @@ class Chain:
         """
     @property
     def base(self) -> str:
-        ...
+        """
+        Name of the base link (the URDF root, or 'base').
+        """
     @property
     def dof(self) -> int:
         """
@@ -359,7 +367,9 @@ class Chain:
         """
     @property
     def home_pose(self) -> numpy.typing.NDArray[numpy.float64]:
-        ...
+        """
+        Tip pose (4,4) at q = 0 in the base frame (the home tip frame).
+        """
     @property
     def joint_names(self) -> list[str]:
         """
@@ -367,7 +377,9 @@ class Chain:
         """
     @property
     def joint_types(self) -> list[str]:
-        ...
+        """
+        'revolute' or 'prismatic' for each dof variable of q.
+        """
     @property
     def lower(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -385,7 +397,9 @@ class Chain:
         """
     @property
     def tip(self) -> str:
-        ...
+        """
+        Name of the tip link (the URDF tip, or 'tip').
+        """
     @property
     def upper(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -411,7 +425,9 @@ class Arm5Core:
         The arm as a kinematics Chain (same fk, line Jacobian of eqs 71-73).
         """
     def entities(self, position: typing.Any, direction: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
-        ...
+        """
+        The paper's entities (eqs 74-90) of one branch (label bits) of the tool line target, as a dict of Multivectors (names as in the paper, starred = OPNS). ValueError if the branch does not exist.
+        """
     def fk(self, q: typing.Any) -> typing.Any:
         """
         Gripper pose(s): q (5,) -> (4,4), or (N,5) -> (N,4,4).
@@ -421,7 +437,9 @@ class Arm5Core:
         IK of N poses (N,4,4) in the 8 fixed slots of a pose target, GIL released: a dict of arrays.
         """
     def ik_direction(self, position: typing.Any, direction: typing.Any, both_points: bool = True) -> tuple:
-        ...
+        """
+        Every branch for the tool line through position (3,) along direction (3,) (eqs 74-95); both_points: both points of P_n2 (near/far), else only near. Returns (verdict, reason, q (k,5), labels, within_limits).
+        """
     def ik_direction_plane(self, position: typing.Any, direction: typing.Any, plane: typing.Any, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
         """
         A tool line with a gripper plane (normal (3,), or [n, d] (4,) of which only n is used).
@@ -431,9 +449,13 @@ class Arm5Core:
         Position and gripper plane (normal (3,), or [n, d] (4,) of which only n is used), eqs 96-101.
         """
     def ik_pose(self, pose: typing.Any, match_plane: bool = True, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
-        ...
+        """
+        Every branch for a (4,4) gripper pose (see Arm5.ik): (verdict, reason, q (k,5) rad, labels, within_limits (k,)). ValueError for another shape or non-finite values.
+        """
     def ik_position(self, position: typing.Any) -> tuple:
-        ...
+        """
+        Touching a point (section 8.1): every branch for the default wrist point, the highest reachable p2 (see Arm5.ik). Returns (verdict, reason, q (k,5), labels, within_limits).
+        """
     def joint_lines(self) -> list[Multivector]:
         """
         The five joint axis lines at the home pose (IPNS line bivectors, eq 57).
@@ -443,35 +465,53 @@ class Arm5Core:
         Rows p0, p1, p2, p_t at q.
         """
     def reachability(self, position: typing.Any) -> tuple[str, str]:
-        ...
+        """
+        (verdict, reason) of section 8.1 for position (3,) alone, joint limits ignored.
+        """
     def reachability_batch(self, positions: typing.Any) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32]]:
         """
         Section 8.1 verdicts of N positions (N,3), GIL released: (reach codes, reason codes).
         """
     @property
     def d0(self) -> float:
-        ...
+        """
+        Distance origin -> shoulder p0 (eq 78), length units.
+        """
     @property
     def d1(self) -> float:
-        ...
+        """
+        Upper arm length p0 -> p1.
+        """
     @property
     def d2(self) -> float:
-        ...
+        """
+        Forearm length p1 -> p2.
+        """
     @property
     def d3(self) -> float:
-        ...
+        """
+        Wrist-to-tool length p2 -> p_t.
+        """
     @property
     def h(self) -> float:
-        ...
+        """
+        Height of the plane pi_0: y = h of the shoulder p0 (eq 79).
+        """
     @property
     def lower(self) -> typing.Annotated[list[float], "FixedSize(5)"]:
-        ...
+        """
+        Lower joint limits, 5 floats (rad).
+        """
     @property
     def r0(self) -> float:
-        ...
+        """
+        Horizontal radius sqrt(d0^2 - h^2) of the shoulder circle z_0 (eq 80).
+        """
     @property
     def upper(self) -> typing.Annotated[list[float], "FixedSize(5)"]:
-        ...
+        """
+        Upper joint limits, 5 floats (rad).
+        """
 class PanTiltCore:
     """
     Compiled core of cgakin.ik.PanTilt (use that class).
@@ -487,13 +527,17 @@ class PanTiltCore:
         The head as a kinematics Chain (same fk, line Jacobian of eqs 71-73).
         """
     def entities(self, target: typing.Any, branch: typing.SupportsInt | typing.SupportsIndex) -> dict:
-        ...
+        """
+        The entities of eqs 114-117 for branch 0 (front) or 1 (back), a dict of Multivectors (starred = OPNS). ValueError where they are undefined.
+        """
     def fk(self, q: typing.Any) -> typing.Any:
         """
         Camera pose(s): q (2,) -> (4,4), or (N,2) -> (N,4,4).
         """
     def ik(self, target: typing.Any) -> tuple:
-        ...
+        """
+        Both (pan, tilt) branches fixating target (3,) (eqs 114-118): (verdict, reason, q (k,2) rad, labels front/back, within_limits (k,)).
+        """
     def ik_batch(self, targets: typing.Any) -> dict:
         """
         IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.
@@ -504,16 +548,24 @@ class PanTiltCore:
         """
     @property
     def d2(self) -> float:
-        ...
+        """
+        Offset from the tilt centre p1 to the cameras' centre p2.
+        """
     @property
     def h(self) -> float:
-        ...
+        """
+        Height of the tilt centre p1 = (0, h, 0) on the pan axis l_y.
+        """
     @property
     def lower(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
-        ...
+        """
+        Lower limits (pan, tilt) in rad.
+        """
     @property
     def upper(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
-        ...
+        """
+        Upper limits (pan, tilt) in rad.
+        """
 class FittedArm5Core:
     """
     Compiled core of cgakin.ik.FittedArm5 (use that class).
@@ -640,15 +692,21 @@ def _meet3(arg0: Multivector, arg1: Multivector, arg2: Multivector) -> tuple:
 def _motor_screw(arg0: Multivector) -> tuple[Multivector, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, float, float]:
     ...
 def allclose(a: Multivector, b: Multivector, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-09, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
-    ...
+    """
+    True if |a_k - b_k| <= atol + rtol * max(max|a_k|, max|b_k|) for all 32 coefficients (a.isclose(b)).
+    """
 def apply(V: Multivector, X: Multivector) -> Multivector:
     """
     Versor action V >> X.
     """
 def blade_index(name: str) -> int:
-    ...
+    """
+    Bitmask index (0..31) of a blade name, the inverse of blade_name. ValueError for an unknown name.
+    """
 def blade_name(index: typing.SupportsInt | typing.SupportsIndex) -> str:
-    ...
+    """
+    Name of the blade with bitmask index 0..31: '1', 'e1', 'e12', 'e1p', 'e123pm', ... (p = e+, m = e-). ValueError outside [0, 32).
+    """
 def circle(center: typing.Any, normal: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """
     IPNS circle z = s ^ pi (eqs 24, 75).
@@ -747,7 +805,9 @@ def point_distance(a: typing.Any, b: typing.Any) -> float:
     |a - b| of two points (conformal points or (3,) arrays).
     """
 def point_line_distance(x: typing.Any, line: Multivector) -> float:
-    ...
+    """
+    Distance (>= 0) of the point x (3,) from the IPNS line; ValueError if line is not a line.
+    """
 def point_pair(a: typing.Any, b: typing.Any) -> Multivector:
     """
     IPNS point pair (a trivector, Table I).

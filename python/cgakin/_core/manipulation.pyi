@@ -15,23 +15,37 @@ class GraspControllerCore:
     def __init__(self, arm: cgakin._core.Arm5Core, gains: dict = {}) -> None:
         ...
     def gripper_circle_at(self, q: typing.Any, rho: typing.SupportsFloat | typing.SupportsIndex) -> tuple[cgakin._core.Multivector, dict]:
-        ...
+        """
+        (z_h, frame dict): the IPNS gripper circle of radius rho about the tool point at q (5,), axis the tool direction, and its centre / axis / radius.
+        """
     def run(self, z_t: cgakin._core.Multivector, q0: typing.Any, rho: typing.SupportsFloat | typing.SupportsIndex, max_steps: typing.SupportsInt | typing.SupportsIndex = 60) -> tuple[str, list, numpy.typing.NDArray[numpy.float64]]:
-        ...
+        """
+        The closed loop in pure geometry from q0 (5,) to the target circle z_t, GIL released: (status 'converged' / 'unreachable' / 'moving' (step bound hit), list of step dicts, final q (5,)).
+        """
     def step(self, z_h: cgakin._core.Multivector, z_t: cgakin._core.Multivector, q_current: typing.Any) -> dict:
-        ...
+        """
+        One step of eqs 170-172 and the IK from the IPNS gripper circle z_h towards the target circle z_t at q_current (5,): a dict (status, error, delta_theta, delta_d, halvings, z_h_next, next, pose, q, branch, joint_step, reconfiguration, distance_after, angle_after).
+        """
     @property
     def gains(self) -> dict:
-        ...
+        """
+        dict of the gains, caps and tolerances (the constructor's keys, defaults filled in).
+        """
     @property
     def max_translation_step(self) -> float:
-        ...
+        """
+        Cap on the translation per step: max_translation_step_rel (d1 + d2 + d3), length.
+        """
     @property
     def tol_angle(self) -> float:
-        ...
+        """
+        Angle tolerance of convergence (rad).
+        """
     @property
     def tol_distance(self) -> float:
-        ...
+        """
+        Absolute distance tolerance of convergence: tol_distance_rel (d1 + d2 + d3), length.
+        """
 class GraspLoopCore:
     """
     Compiled core of cgakin.sim.GraspLoop (one iteration on images).
@@ -107,8 +121,14 @@ def oriented_circle(center: typing.Any, normal: typing.Any, radius: typing.Suppo
     IPNS circle s ^ pi of unit weight whose axis is +normal.
     """
 def sphere_path(arm: cgakin._core.Arm5Core, points: typing.Any, gamma: typing.SupportsFloat | typing.SupportsIndex, angles: typing.Any, q_current: typing.Any) -> dict:
-    ...
+    """
+    Following a sphere through four points (4,3) at distance gamma (section 8.3) at (azimuth, polar) angles (N,2) rad: dict of status, S_opns, S, center, radius, D_gamma, D_d, S_1, S_2 and path.
+    """
 def touch_point(arm: cgakin._core.Arm5Core, p_t: typing.Any, q_current: typing.Any, steps: typing.SupportsInt | typing.SupportsIndex = 20) -> dict:
-    ...
+    """
+    Touching a point (section 8.1): dict of reach, reason, branches, chosen (-1: none), q_goal, S_t, S_e and path (a joint path of steps equal increments from q_current). ValueError for bad input or steps < 1.
+    """
 def weld_path(arm: cgakin._core.Arm5Core, plane_a: typing.Any, plane_b: typing.Any, gamma: typing.SupportsFloat | typing.SupportsIndex, from_: typing.Any, to: typing.Any, steps: typing.SupportsInt | typing.SupportsIndex, q_current: typing.Any) -> dict:
-    ...
+    """
+    Following the line of two planes (section 8.2), each given by three points (3,3): dict of status, the planes, l, l1, l2, T1, T2, T_L, point, direction and path. ValueError for bad input.
+    """
