@@ -183,7 +183,7 @@ class Arm5:
           gripper plane parallel to pi_t (only its normal is used) and the tool
           direction in it free.  The paper's pi_j (99-101) is exact only when the
           normal of pi_t lies in the arm plane, so the condition "l_2 meets j_z" is
-          solved on z_t instead (a trigonometric polynomial of degree 10 in the angle of
+          solved on z_t instead (a trigonometric polynomial of degree <= 12 (10 in fact) in the angle of
           p2 on z_t, its real roots isolated by a certified scan, each root polished and
           verified); labels carry the root number ("front/up/near/+#2").
         """

@@ -1,5 +1,6 @@
 // Python bindings of the geometry layer (entities, decomposition, meets, distances, versors).
 // The Python-level API (result classes, docstrings) is python/cgakin/geometry.py.
+#include <cmath>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -120,6 +121,11 @@ void wrap_geometry(py::module_& m) {
   // ---------------------------------------------------------------- decomposition, incidence
   m.def("_decompose", [](const Multivector& X, const std::string& form) {
           return decomposition_dict(cgakin::decompose(X, form_of(form))); }, py::arg("X"), py::arg("form") = "ipns");
+  m.def("_entity_length_scale", &cgakin::entity_length_scale, py::arg("X"),
+        "Length scale of a blade (decompose.hpp): 0 if it has none.");
+  m.def("_scale_lengths", [](const Multivector& X, double s) {
+          if (!(s > 0.0) || !std::isfinite(s)) throw std::invalid_argument("scale_lengths: s must be positive and finite, got " + std::to_string(s));
+          return cgakin::scale_lengths(X, s); }, py::arg("X"), py::arg("s"), "The dilation x -> s x of a blade (outermorphism).");
   m.def("_meet", [](const Multivector& A, const Multivector& B) { return meet_tuple(cgakin::meet(A, B)); });
   m.def("_meet3", [](const Multivector& A, const Multivector& B, const Multivector& C) { return meet_tuple(cgakin::meet(A, B, C)); });
   m.def("join", &cgakin::join, py::arg("A"), py::arg("B"), "Join of OPNS entities: A ^ B (ValueError if zero).");

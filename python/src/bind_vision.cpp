@@ -390,21 +390,23 @@ void wrap_vision(py::module_& parent) {
       .def("reset", &CentroidTracker::reset)
       .def(py::pickle(
           [](const CentroidTracker& t) {
-            // Parameters, then the state: the ring of frames, their sum, the counters.
+            // Parameters, then the state: the counters, the ring of frames, their sum, the channel count.
             const CentroidTracker::State st = t.state();
             return py::make_tuple(t.n(), t.threshold(), t.min_mass(), static_cast<int>(t.weighting()),
                                   static_cast<int>(t.background_model()), t.level(), st.rows, st.cols, st.count,
                                   st.head, py::bytes(reinterpret_cast<const char*>(st.ring.data()), st.ring.size()),
                                   py::bytes(reinterpret_cast<const char*>(st.sum.data()),
-                                            st.sum.size() * sizeof(std::uint16_t)));
+                                            st.sum.size() * sizeof(std::uint16_t)),
+                                  st.channels);
           },
           [](const py::tuple& s) {
-            if (s.size() != 12) throw std::invalid_argument("CentroidTracker: expected a pickled state of 12 entries");
+            if (s.size() != 13) throw std::invalid_argument("CentroidTracker: expected a pickled state of 13 entries");
             CentroidTracker t(s[0].cast<int>(), s[1].cast<double>(), s[2].cast<double>(),
                               static_cast<CentroidWeighting>(s[3].cast<int>()),
                               static_cast<CentroidBackground>(s[4].cast<int>()), s[5].cast<double>());
             CentroidTracker::State st;
             st.rows = s[6].cast<int>(), st.cols = s[7].cast<int>(), st.count = s[8].cast<int>(), st.head = s[9].cast<int>();
+            st.channels = s[12].cast<int>();
             const std::string ring = s[10].cast<std::string>(), sum = s[11].cast<std::string>();
             if (sum.size() % sizeof(std::uint16_t)) throw std::invalid_argument("CentroidTracker: bad pickled sum");
             st.ring.assign(ring.begin(), ring.end());

@@ -106,6 +106,29 @@ def test_tracker_restore_rejects_a_corrupt_state(rng):
         CentroidTracker.__new__(CentroidTracker).__setstate__(tuple(bad))
 
 
+def test_tracker_pickles_the_channel_count_of_its_background(rng):
+    """A tracker whose running mean was built from BGR frames keeps rejecting grey ones
+    after pickling (the channel count is part of the state), and continues identically
+    on BGR frames; a corrupt channel count is rejected."""
+    frames = [np.repeat(f[:, :, None], 3, axis=2) for f in _frames(rng, 10)]
+    t = CentroidTracker(n=3, min_mass=100.0)
+    _centroids(t, frames[:4])
+    state = t.__getstate__()
+    assert state[12] == 3
+    for c in (pickle.loads(pickle.dumps(t)), copy.deepcopy(t)):
+        with pytest.raises(ValueError, match="channel"):
+            c.update(frames[4][:, :, 0].copy())
+    c = pickle.loads(pickle.dumps(t))
+    truth = _centroids(t, frames[4:])
+    assert truth[:, 0].sum() >= 3
+    np.testing.assert_array_equal(_centroids(c, frames[4:]), truth)
+    for channels in (0, 2, 4):
+        bad = list(state)
+        bad[12] = channels
+        with pytest.raises(ValueError, match="channel"):
+            CentroidTracker.__new__(CentroidTracker).__setstate__(tuple(bad))
+
+
 def _track_in_worker(args):
     tracker, frames = args
     return _centroids(tracker, frames)

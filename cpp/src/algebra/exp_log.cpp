@@ -2,6 +2,7 @@
 // decomposition for any bivector of G(4,1).
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "cgakin/algebra/constants.hpp"
 #include "cgakin/algebra/motor.hpp"
@@ -161,7 +162,7 @@ Bivector LineBivector::to_bivector() const noexcept {
 Motor exp(const LineBivector& B) noexcept {
   const double b12 = B.c[0], b13 = B.c[1], b23 = B.c[2];
   const double t1 = B.c[3], t2 = B.c[4], t3 = B.c[5];
-  const double theta = std::sqrt(b12 * b12 + b13 * b13 + b23 * b23);
+  const double theta = std::hypot(b12, b13, b23);  // (hypot: no overflow of the squares)
   // P = B_rot ^ B_trans = p e123inf (the e123inf part of the motor product B_rot B_trans).
   const double p = b12 * t3 - b13 * t2 + b23 * t1;
   const double s = sinc(theta), f = screw_f(theta);
@@ -234,7 +235,22 @@ Motor normalized(const Motor& M) {
 }
 
 // ------------------------------------------------------------ generic exp
+namespace {
+Multivector exp_unchecked(const Multivector& B);
+}  // namespace
+
 Multivector exp(const Multivector& B) {
+  const Multivector E = exp_unchecked(B);
+  // A bivector so large that exp overflows (a boost beyond cosh's range, or a rotation
+  // whose squared angle or screw product exceeds the doubles): an error, never NaN.
+  if (!E.is_finite())
+    throw std::domain_error("exp: the bivector is too large, exp(B) overflows (max |B_k| = " +
+                            std::to_string(B.max_abs()) + ")");
+  return E;
+}
+
+namespace {
+Multivector exp_unchecked(const Multivector& B) {
   const double scale = B.max_abs();
   if (!B.is_finite()) throw std::domain_error("exp: non-finite bivector " + B.str());
   if ((B.grades(1e-12 * std::max(1.0, scale)) & ~4u) != 0)
@@ -274,6 +290,7 @@ Multivector exp(const Multivector& B) {
   simple_exp_coeffs(l2, c2, s2);
   return Multivector(c1 * c2) + (c2 * s1) * Bi + (c1 * s2) * Bj + (s1 * s2 * 0.5) * beta;
 }
+}  // namespace
 
 Multivector log_motor(const Multivector& M) {
   Motor m;

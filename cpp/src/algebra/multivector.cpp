@@ -207,6 +207,10 @@ Multivector up(double x, double y, double z) {
     throw std::invalid_argument("up: point coordinates must be finite, got (" + fmt_double(x, 17) + ", " +
                                 fmt_double(y, 17) + ", " + fmt_double(z, 17) + ")");
   const double h = 0.5 * (x * x + y * y + z * z);
+  // |x|^2 / 2 overflows beyond ~1.3e154: the einf coefficient would be inf (never silently)
+  if (!std::isfinite(h))
+    throw std::invalid_argument("up: |x|^2 / 2 overflows for the point (" + fmt_double(x, 17) + ", " +
+                                fmt_double(y, 17) + ", " + fmt_double(z, 17) + ")");
   Multivector X;
   X[blade::e1] = x;
   X[blade::e2] = y;

@@ -164,7 +164,7 @@ Decomposition read_direct(const Multivector& D, int grade, const ClassifyToleran
     return finish(d);
   }
   const Multivector s1 = sigma.grade(1);
-  if ((sigma - s1).max_abs() > 1e-8 * s1.max_abs()) {
+  if ((sigma - s1).max_abs() > std::max(1e-8, tol.flat * 1e3) * s1.max_abs()) {  // 1e-8 at the default tolerance
     d.kind = Kind::unknown;
     return finish(d);
   }
@@ -201,7 +201,102 @@ Decomposition read_direct(const Multivector& D, int grade, const ClassifyToleran
   return finish(d);
 }
 
+/// The weight of a blade of kind k read from its unscaled OPNS form D (or IPNS vector for
+/// gd 1 / 4): the same coefficients read_vector and read_direct normalize by.
+double weight_of(Kind k, const Multivector& D, int gd) {
+  if (gd == 1 || gd == 4) {
+    const Multivector v = gd == 4 ? D.undual() : D;
+    double alpha, beta;
+    null_coords(v, alpha, beta);
+    if (k == Kind::infinity) return beta;
+    if (k == Kind::plane) return euclid(v).norm();
+    return alpha;
+  }
+  Eigen::Vector3d u, m;
+  switch (k) {
+    case Kind::free:
+      return gd == 2 ? Eigen::Vector3d(D[e1 | ep], D[e2 | ep], D[e3 | ep]).norm()
+                     : Eigen::Vector3d(D[e2 | e3 | ep], -D[e1 | e3 | ep], D[e1 | e2 | ep]).norm();
+    case Kind::flat_point: return -D[ep | em];
+    case Kind::line: line_coords(D, u, m); return u.norm();
+    case Kind::unknown: case Kind::zero: return 0.0;
+    default: break;  // rounds and tangents: the weight of the carrier flat
+  }
+  const Multivector carrier = D ^ basis::einf;
+  if (gd == 3) return euclid(carrier.undual()).norm();
+  line_coords(carrier, u, m);
+  return u.norm();
+}
+
+/// Lengths of a decomposition read at 1/l of the scale, back to the scale.
+void scale_back(Decomposition& d, double l) {
+  d.center *= l;
+  d.radius *= l;
+  d.radius2 *= l * l;
+  d.distance *= l;
+  d.moment *= l;
+  d.location *= l;
+  d.points[0] *= l;
+  d.points[1] *= l;
+}
+
+int bit_count(int b) { return (b & 1) + ((b >> 1) & 1) + ((b >> 2) & 1); }
+
 }  // namespace
+
+double entity_length_scale(const Multivector& X) noexcept {
+  // A coefficient defines a class only if it is meaningful: above the rounding of the
+  // blade's largest coefficient (the noise of the products that made the blade), and,
+  // for the e0 / einf coefficients of one Euclidean blade (stored together in e+ and e-),
+  // above the rounding of its partner.  So rounding-level coefficients (a line through
+  // the origin built with a 1e-17 offset, a point at 1e-292 whose einf part underflowed)
+  // give no length scale, while small exact ones (a sphere of radius 1e-6) do.
+  constexpr double meaningful = 16.0 * 2.220446049250313e-16;
+  const double floor = meaningful * X.max_abs();
+  double M[6] = {0, 0, 0, 0, 0, 0};
+  auto count = [&](int k, double v, double partner) {
+    if (std::abs(v) > floor && std::abs(v) > meaningful * std::abs(partner)) M[k] = std::max(M[k], std::abs(v));
+  };
+  for (int B = 0; B < 8; ++B) {  // the Euclidean part of the blade
+    const int j = bit_count(B);
+    const double al = X[B], be = X[B | ep], ga = X[B | em], E = X[B | ep | em];
+    const double a = 0.5 * (be + ga), b = ga - be;  // einf and e0 coefficients (e+- = einf/2 -+ e0)
+    count(j, al, 0.0);
+    count(j + 2, E, 0.0);
+    count(j + 2, a, b);
+    count(j, b, a);
+  }
+  int k0 = 0;
+  while (k0 < 6 && !(M[k0] > 0.0)) ++k0;
+  if (k0 == 6) return 0.0;
+  double l = 0.0;
+  for (int k = k0 + 1; k < 6; ++k)
+    if (M[k] > 0.0) l = std::max(l, std::pow(M[k] / M[k0], 1.0 / (k - k0)));
+  return std::isfinite(l) ? l : 0.0;
+}
+
+double storage_rounding(double l) noexcept {
+  if (!(l > 0.0)) return 0.0;
+  const double r = std::max(l * l, 1.0 / (l * l));
+  return 2.220446049250313e-16 * r;
+}
+
+double storage_rounding_e0(double l) noexcept { return l > 1.0 ? storage_rounding(l) : 0.0; }
+
+Multivector scale_lengths(const Multivector& X, double s) noexcept {
+  Multivector Y = X;
+  for (int B = 0; B < 8; ++B) {
+    const int j = bit_count(B);
+    const double lo = std::pow(s, j), hi = lo * s * s;
+    const double be = X[B | ep], ga = X[B | em];
+    const double a = 0.5 * (be + ga) * hi, b = (ga - be) * lo;
+    Y[B] = X[B] * lo;
+    Y[B | ep | em] = X[B | ep | em] * hi;
+    Y[B | ep] = a - 0.5 * b;
+    Y[B | em] = a + 0.5 * b;
+  }
+  return Y;
+}
 
 Decomposition decompose(const Multivector& X, Form form, ClassifyTolerance tol) {
   if (!X.is_finite()) throw std::invalid_argument("decompose: the blade is not finite: " + X.str());
@@ -222,14 +317,25 @@ Decomposition decompose(const Multivector& X, Form form, ClassifyTolerance tol) 
     d.kind = Kind::unknown;
     return finish(d);
   }
-  const Multivector Y = X.grade(g) * (1.0 / scale);  // scale-free classification
+  // Scale-free classification: the blade dilated to unit length scale and unit size
+  // (docs/design.md: verdicts independent of the unit), its lengths scaled back after.
+  const Multivector Xg = X.grade(g) * (1.0 / scale);
+  const double l0 = entity_length_scale(Xg), l = l0 > 0.0 ? l0 : 1.0;
+  // The tolerances cannot be finer than the rounding of the e+/e- storage at this scale:
+  // the flat tests read e0 parts (the lesser of a pair only for l > 1), the point /
+  // tangent decision r^2 ~ 0 reads both.
+  tol.flat = std::max(tol.flat, 64.0 * storage_rounding_e0(l0));  // zero tests of noisy products: a margin
+  tol.radius = std::max(tol.radius, storage_rounding(l0));        // the tangent decision: the rounding itself
+  Multivector Y = scale_lengths(Xg, 1.0 / l);
+  Y = Y * (1.0 / Y.max_abs());
   const Multivector D = form == Form::ipns ? to_opns(Y) : Y;
   const int gd = form == Form::ipns ? 5 - g : g;
   Decomposition r;
   if (gd == 4) r = read_vector(D.undual(), tol);
   else if (gd == 1) r = read_vector(D, tol);  // a grade-4 IPNS blade read through its dual vector (eq 29)
   else r = read_direct(D, gd, tol);
-  r.weight *= scale;
+  scale_back(r, l);
+  r.weight = weight_of(r.kind, form == Form::ipns ? to_opns(X.grade(g)) : X.grade(g), gd);
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
+#include <initializer_list>
 #include <string>
 
 #include "cgakin/geometry/entities.hpp"
@@ -51,9 +52,26 @@ Verdict verdict_of(Kind k) {
   }
 }
 
-Meet classify_meet(const Multivector& blade, double scale, const ClassifyTolerance& tol) {
+/// The blades dilated by one common factor to unit length scale, each of unit size: their
+/// outer product is zero below a unit-free tolerance (the same in metres and millimetres).
+/// Also the storage rounding at that scale (storage_rounding), the floor of the test.
+double unit_wedge_size(std::initializer_list<const Multivector*> blades, double* rounding = nullptr) {
+  double l = 0.0;
+  for (const Multivector* X : blades) l = std::max(l, entity_length_scale(*X));
+  if (rounding) *rounding = 64.0 * storage_rounding(l);
+  if (!(l > 0.0)) l = 1.0;
+  Multivector W(1.0);
+  for (const Multivector* X : blades) {
+    if (!(X->max_abs() > 0.0)) return 0.0;  // a zero blade: the outer product is zero
+    const Multivector Y = scale_lengths(*X * (1.0 / X->max_abs()), 1.0 / l);  // normalized first: no overflow
+    W = W ^ (Y * (1.0 / Y.max_abs()));
+  }
+  return W.max_abs();
+}
+
+Meet classify_meet(const Multivector& blade, double unit_size, double rounding, const ClassifyTolerance& tol) {
   Meet r;
-  if (blade.max_abs() <= 1e-12 * scale) {
+  if (unit_size <= std::max(1e-12, rounding)) {
     r.blade = Multivector();
     r.kind = Kind::zero;
   } else {
@@ -68,7 +86,9 @@ Meet meet_lines(const Multivector& L1, const Multivector& L2) {
   const LineClosestPoints c = closest_points(L1, L2);
   Meet r;
   r.distance = c.distance;
-  const double scale = 1.0 + std::max(c.p1.norm(), c.p2.norm());
+  // rounding of the closest points is relative to the lines' own positions (no absolute 1)
+  const Decomposition a = decompose(L1), b = decompose(L2);
+  const double scale = std::max({c.p1.norm(), c.p2.norm(), a.location.norm(), b.location.norm()});
   if (c.distance <= 1e-9 * scale) {
     if (c.parallel) {
       r.kind = Kind::zero;
@@ -93,18 +113,23 @@ Meet meet(const Multivector& A, const Multivector& B, ClassifyTolerance tol) {
   if (ga + gb > 3)
     throw std::invalid_argument("meet: grades " + std::to_string(ga) + " and " + std::to_string(gb) +
                                 " (IPNS) add up to more than 3; expected spheres, planes, circles, lines and their meets");
-  return classify_meet(A ^ B, A.max_abs() * B.max_abs(), tol);
+  double rounding = 0.0;
+  const double size = unit_wedge_size({&A, &B}, &rounding);
+  return classify_meet(A ^ B, size, rounding, tol);
 }
 
 Meet meet(const Multivector& A, const Multivector& B, const Multivector& C, ClassifyTolerance tol) {
   const int ga = single_grade(A, "meet", "A"), gb = single_grade(B, "meet", "B"), gc = single_grade(C, "meet", "C");
   if (ga + gb + gc > 3) throw std::invalid_argument("meet: the three grades add up to more than 3");
-  return classify_meet(A ^ B ^ C, A.max_abs() * B.max_abs() * C.max_abs(), tol);
+  double rounding = 0.0;
+  const double size = unit_wedge_size({&A, &B, &C}, &rounding);
+  return classify_meet(A ^ B ^ C, size, rounding, tol);
 }
 
 Multivector join(const Multivector& A, const Multivector& B) {
   const Multivector J = A ^ B;
-  if (!(J.max_abs() > 1e-12 * A.max_abs() * B.max_abs()))
+  double rounding = 0.0;
+  if (!(J.max_abs() > 0.0) || !(unit_wedge_size({&A, &B}, &rounding) > std::max(1e-12, rounding)))
     throw std::domain_error("join: the outer product is zero; the entities share a point or are dependent");
   return J;
 }

@@ -74,12 +74,27 @@ namespace {
 // The wrist axis l_2 x l_t lies in pi_t iff l_2 . k = 0, k = s e_a - c e_b = n x t;
 // times rho: l_2 . g = 0 with g = (sigma A, k_y rho), A = p2_x k_x + p2_z k_z.
 // Squaring away eps: e_sigma = P^2 (D.g)^2 - Q (D_perp.g)^2 = 0.  e_{-sigma}(rho) =
-// e_sigma(-rho), so F = e_+ e_- is even in rho, a polynomial in (cos phi, sin phi):
-// by degree counting at most 20, in fact 10 (checked numerically when this was written:
-// a 128-point DFT of F over random poses has coefficients beyond 10 at rounding level).
+// e_sigma(-rho), so F = e_+ e_- is even in rho, a polynomial in (c, s) = (cos phi, sin phi)
+// and rho^2 = p2_x^2 + p2_z^2 (degree 2).
+// Its degree (docs/paper-errata.md; tested in tests/python/test_certify_plane.py).  Count rho
+// as degree 1 (F has only even powers of it).  With t = c e_a + s e_b (unit, in pi_t) and
+// k = s e_a - c e_b (unit, normal to t and n), p2 = p_t + d3 t gives
+//   |p2|^2 = |p_t|^2 + d3^2 + 2 d3 p_t.t     (degree 1, not 2),
+//   p2.k  = p_t.k                            (degree 1: k . t = 0),
+// so A = p2.k - y2 k_y is of degree 2 and
+//   |D|^2 = |p2|^2 - 2 h y2 + h^2 + r0^2 - 2 sigma r0 rho             degree 1,
+//   P     = (|D|^2 - d1^2 + d2^2) / 2, P^2                           degree 1, 2,
+//   Q     = d2^2 |D|^2 - P^2                                          degree 2,
+//   D.g   = rho (p_t.k - h k_y) - sigma r0 A                          degree 2,
+//   D_perp.g = sigma (k_y |p2|^2 - y2 p_t.k + h p_t.k - h y2 k_y) - r0 k_y rho   degree 2,
+// (using A + (y2 - h) k_y = p_t.k - h k_y and rho^2 k_y - (y2 - h) A = the bracket).  So
+// e_sigma = P^2 (D.g)^2 - Q (D_perp.g)^2 has degree <= 6 and F = e_+ e_- degree <= 12.
+// That bound is what the scan rests on: 32 samples > 2 * 12, so the DFT gives F's
+// coefficients exactly up to rounding.  (The coefficients of degree 11 and 12 vanish as
+// well, F has degree 10 in fact; the test samples F at 256 points over random poses.)
 // Lengths are scaled by 1/L (dimensionless F).
 struct PlaneCondition {
-  static constexpr int degree = 10;   // F's degree in phi (see above)
+  static constexpr int degree = 12;   // the proven bound on F's degree in phi (see above)
   static constexpr int samples = 32;  // > 2 degree: the DFT of the samples is exact
   double r0, h, d1, d2, d3, P0[3];
   const WristCircle& zt;
@@ -341,7 +356,7 @@ void Arm5::ik_position_plane_roots(const double pt[3], const double n[3], Arm5Re
   // z_t = S_t ^ pi_t (97): p2(phi) = p_t + d3 (cos phi e_a + sin phi e_b).
   const WristCircle zt(pt, n, d3_);
   const PlaneCondition C(*this, pt, zt);
-  // Fourier coefficients of F from 32 samples (exact for degree 10 up to rounding).
+  // Fourier coefficients of F from 32 samples (exact for degree <= 12 up to rounding).
   const numeric::TrigTable& T = numeric::trig_table();
   constexpr int stride = numeric::trig_grid / PlaneCondition::samples;
   double Fs[PlaneCondition::samples], mag_max = 0.0;

@@ -38,14 +38,16 @@ void Arm5::ik_direction(const Eigen::Vector3d& ptv, const Eigen::Vector3d& lt, A
 namespace {
 using Residual = Eigen::Matrix<double, 7, 1>;
 
-// Residual of a full pose target at q: position (3), tool axis z (3) and the wrist axis
+// Residual of a full pose target at q: position (3, in units of the arm's size L, so the
+// residual and its tolerances are dimensionless), tool axis z (3) and the wrist axis
 // (y column) against the gripper-plane normal x_T (1: y . x_T = 0 <=> x = +-x_T).
 Residual pose_residual(const Arm5& arm, const double q[5], const double pt[3], const double z[3],
                        const double x[3]) noexcept {
   double F[16];
   arm.fk(q, F);
   Residual r;
-  r << F[3] - pt[0], F[7] - pt[1], F[11] - pt[2], F[2] - z[0], F[6] - z[1], F[10] - z[2],
+  const double iL = 1.0 / arm.size();
+  r << (F[3] - pt[0]) * iL, (F[7] - pt[1]) * iL, (F[11] - pt[2]) * iL, F[2] - z[0], F[6] - z[1], F[10] - z[2],
       F[1] * x[0] + F[5] * x[1] + F[9] * x[2];
   return r;
 }
@@ -103,8 +105,39 @@ void Arm5::ik_pose_near_axis(const double pt[3], const double z[3], const double
   rejected += out.count == 0;
 }
 
+namespace {
+
+// A pose target must be a rigid transform (ik_tol::rigid_pose): a scaled or sheared
+// matrix is not a pose, and answering it "unreachable" would hide the mistake.
+// Without match_plane only the z column (the tool direction) and p_t are used: then the
+// last row and |z| = 1 are checked, not the x and y columns.
+void require_rigid_pose(const double T[16], bool match_plane) {
+  double defect = std::max({std::abs(T[12]), std::abs(T[13]), std::abs(T[14]), std::abs(T[15] - 1.0)});
+  if (!match_plane) {
+    defect = std::max(defect, std::abs(T[2] * T[2] + T[6] * T[6] + T[10] * T[10] - 1.0));
+    if (!(defect <= ik_tol::rigid_pose))
+      throw std::invalid_argument("target pose: not a pose (last row's departure from (0,0,0,1) or |z|^2 - 1: " +
+                                  std::to_string(defect) + "; tolerance " + std::to_string(ik_tol::rigid_pose) + ")");
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const double rtr = T[a] * T[b] + T[4 + a] * T[4 + b] + T[8 + a] * T[8 + b];  // (R^T R)_ab
+      defect = std::max(defect, std::abs(rtr - (a == b ? 1.0 : 0.0)));
+    }
+  const double det = T[0] * (T[5] * T[10] - T[6] * T[9]) - T[1] * (T[4] * T[10] - T[6] * T[8]) +
+                     T[2] * (T[4] * T[9] - T[5] * T[8]);
+  if (!(defect <= ik_tol::rigid_pose) || !(det > 0.0))
+    throw std::invalid_argument("target pose: not a rigid transform (largest entry of |R^T R - 1| and of the last row's "
+                                "departure from (0,0,0,1): " + std::to_string(defect) + ", det R = " +
+                                std::to_string(det) + "; tolerance " + std::to_string(ik_tol::rigid_pose) + ")");
+}
+
+}  // namespace
+
 void Arm5::ik_pose(const double pose[16], Arm5Result& out, bool match_plane, double plane_tol) const {
   require_finite(pose, 16, "target pose");
+  require_rigid_pose(pose, match_plane);
   const double pt[3] = {pose[3], pose[7], pose[11]};
   double z[3] = {pose[2], pose[6], pose[10]}, x[3] = {pose[0], pose[4], pose[8]};
   const double nz = std::sqrt(dot3(z, z));

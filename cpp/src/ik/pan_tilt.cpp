@@ -70,6 +70,8 @@ void PanTilt::ik(const Eigen::Vector3d& ptv, PanTiltResult& out) const {
   double rho = norm2d(pt[0], pt[2]);
   const double Ty = pt[1] - h_;
   const double D2 = rho * rho + Ty * Ty;
+  if (!std::isfinite(D2))  // |p_t - p1|^2 overflows: no verdict can be computed (never a wrong one)
+    throw std::invalid_argument("PanTilt.ik: target too far, |p_t - p1|^2 overflows");
   const double tol = ik_tol::on_axis_rel * scale;
   // (115): d3^2 = D^2 - d2^2; D < d2 means p_t is inside S_1: no tangent from p_t.
   double d3sq = D2 - d2_ * d2_;

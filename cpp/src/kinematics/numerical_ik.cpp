@@ -46,6 +46,26 @@ void pose_error(const Motor& target, const Motor& M, bool position_only, double 
   e[3] = k * x, e[4] = k * y, e[5] = k * z;
 }
 
+/// Length scale L of a chain: the largest distance of an axis line from the origin,
+/// of the home tip, and finite prismatic limit (1 if all vanish).  The position rows of
+/// the error and the Jacobian are divided by L, so the damping and the step acceptance are
+/// the same in metres and millimetres.
+double chain_length_scale(const Chain& chain) {
+  double L = motor_translation(chain.home_tip()).norm();
+  for (std::size_t j = 0; j < chain.n_axes(); ++j) {
+    if (chain.is_prismatic(j)) continue;
+    const LineBivector& a = chain.axes()[j];
+    const double u = std::sqrt(a.c[0] * a.c[0] + a.c[1] * a.c[1] + a.c[2] * a.c[2]);
+    if (u > 0) L = std::fmax(L, std::sqrt(a.c[3] * a.c[3] + a.c[4] * a.c[4] + a.c[5] * a.c[5]) / u);
+  }
+  for (const Joint& jt : chain.variables()) {
+    if (jt.type != JointType::prismatic) continue;
+    if (std::isfinite(jt.lower)) L = std::fmax(L, std::fabs(jt.lower));
+    if (std::isfinite(jt.upper)) L = std::fmax(L, std::fabs(jt.upper));
+  }
+  return L > 0 && std::isfinite(L) ? L : 1.0;
+}
+
 struct Workspace {
   ChainData data;
   std::vector<double> J, q, q_try, dq;
@@ -141,10 +161,16 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
     for (int i = 0; i < rows; ++i) s += e[i] * e[i];
     return s;
   };
+  // Dimensionless problem: positions in units of L (see chain_length_scale).
+  const double L = chain_length_scale(chain), iL = 1.0 / L, tol_p = opt.tol_position * iL;
+  auto error = [&](const Motor& M, double e[6]) {
+    pose_error(target, M, opt.position_only, e);
+    for (int i = 0; i < 3; ++i) e[i] *= iL;
+  };
   auto done = [&](const double e[6]) {
     const double ep = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
     const double er = opt.position_only ? 0.0 : e[3] * e[3] + e[4] * e[4] + e[5] * e[5];
-    return ep <= opt.tol_position * opt.tol_position && er <= opt.tol_orientation * opt.tol_orientation;
+    return ep <= tol_p * tol_p && er <= opt.tol_orientation * opt.tol_orientation;
   };
 
   SplitMix rng{opt.seed * 0x2545F4914F6CDD1Dull + 1};
@@ -157,18 +183,25 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
     ++res.attempts;
     forward_unchecked(chain, ws.data, ws.q.data());
     double e[6];
-    pose_error(target, ws.data.tip, opt.position_only, e);
+    error(ws.data.tip, e);
     double E = error_norm2(e);
     double lambda = opt.damping;
     for (int it = 0; it < opt.max_iterations && !done(e) && lambda < 1e8; ++it) {
       ++res.iterations;
       frame_jacobian(chain, ws.data, ws.J.data());
+      // Dimensionless: position rows (row-major 6 x n) over L, prismatic variables in units of L.
+      for (std::size_t k = 0; k < 3 * n; ++k) ws.J[k] *= iL;
+      for (std::size_t j = 0; j < n; ++j)
+        if (chain.variables()[j].type == JointType::prismatic)
+          for (int a = 0; a < 6; ++a) ws.J[a * n + j] *= L;
       damped_step(chain, ws, e, rows, lambda);
+      for (std::size_t j = 0; j < n; ++j)
+        if (chain.variables()[j].type == JointType::prismatic) ws.dq[j] *= L;
       for (std::size_t j = 0; j < n; ++j) ws.q_try[j] = ws.q[j] + ws.dq[j];
       clamp_to_limits(chain, ws.q_try);
       Motor M = tip_motor_unchecked(chain, ws.q_try.data());
       double e_try[6];
-      pose_error(target, M, opt.position_only, e_try);
+      error(M, e_try);
       const double E_try = error_norm2(e_try);
       if (E_try < E) {  // accept and relax the damping, else damp harder
         ws.q.swap(ws.q_try);
@@ -190,7 +223,7 @@ IkResult solve_ik(const Chain& chain, const Motor& target, const double* q0, std
     }
   }
   res.q = best_q;
-  res.position_error = std::sqrt(best_e[0] * best_e[0] + best_e[1] * best_e[1] + best_e[2] * best_e[2]);
+  res.position_error = L * std::sqrt(best_e[0] * best_e[0] + best_e[1] * best_e[1] + best_e[2] * best_e[2]);
   res.orientation_error = opt.position_only ? 0.0 : std::sqrt(best_e[3] * best_e[3] + best_e[4] * best_e[4] + best_e[5] * best_e[5]);
   return res;
 }

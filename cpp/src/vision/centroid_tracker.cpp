@@ -172,6 +172,7 @@ Centroid CentroidTracker::update(const std::uint8_t* data, int rows, int cols, i
     }
     rows_ = rows;
     cols_ = cols;
+    channels_ = channels;
     head_ = 0;
     for (int r = 0; r < rows; ++r) {
       const std::uint8_t* src = data + r * row_step;
@@ -191,6 +192,12 @@ Centroid CentroidTracker::update(const std::uint8_t* data, int rows, int cols, i
     throw std::invalid_argument("CentroidTracker: frame is " + std::to_string(cols) + "x" + std::to_string(rows) +
                                 " but the background is " + std::to_string(cols_) + "x" + std::to_string(rows_) +
                                 "; call reset() before changing the image size");
+  // A stream that switches between grey and BGR is almost certainly a mistake (another
+  // camera or a forgotten conversion): rejected, not silently converted.
+  if (channels != channels_)
+    throw std::invalid_argument("CentroidTracker: frame has " + std::to_string(channels) +
+                                " channel(s) but the background was built from " + std::to_string(channels_) +
+                                "-channel frames; convert the frame or call reset() before changing the format");
   const bool full = count_ == n_;
   if (channels == 1) {
     if (mask) {
@@ -237,7 +244,10 @@ void CentroidTracker::restore(const State& s) {
   } else if (!s.sum.empty()) {
     bad("a sum without a ring");
   }
-  rows_ = s.rows, cols_ = s.cols, count_ = s.count, head_ = s.head;
+  if (s.channels != 0 && s.channels != 1 && s.channels != 3) bad("channels must be 0, 1 or 3");
+  if (background_ == CentroidBackground::running_mean && s.count > 0 && s.channels == 0)
+    bad("a running mean needs the channel count (1 or 3) of its frames");
+  rows_ = s.rows, cols_ = s.cols, count_ = s.count, head_ = s.head, channels_ = s.channels;
   ring_ = s.ring;
   sum_ = s.sum;
 }

@@ -518,12 +518,20 @@ def _closest_points(arg0: Multivector, arg1: Multivector) -> tuple[numpy.typing.
     ...
 def _decompose(X: Multivector, form: str = 'ipns') -> dict:
     ...
+def _entity_length_scale(X: Multivector) -> float:
+    """
+    Length scale of a blade (decompose.hpp): 0 if it has none.
+    """
 def _meet(arg0: Multivector, arg1: Multivector) -> tuple:
     ...
 def _meet3(arg0: Multivector, arg1: Multivector, arg2: Multivector) -> tuple:
     ...
 def _motor_screw(arg0: Multivector) -> tuple[Multivector, numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float, float, float]:
     ...
+def _scale_lengths(X: Multivector, s: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
+    """
+    The dilation x -> s x of a blade (outermorphism).
+    """
 def allclose(a: Multivector, b: Multivector, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-09, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
     ...
 def apply(V: Multivector, X: Multivector) -> Multivector:

@@ -236,9 +236,9 @@ class Arm5 {
   /// solved, completely:
   ///   * With p2(phi) on z_t and the elbow of (85) written as |D|^2 (p2 - p1) =
   ///     P D - eps sqrt(Q) D_perp, the condition squared over eps and multiplied over
-  ///     the two shoulders is F(phi) = e_+ e_-, a trigonometric polynomial of degree 10
-  ///     in phi (derived in arm5_plane.cpp) -- equivalently a polynomial of degree 20 in
-  ///     tan(phi/2).
+  ///     the two shoulders is F(phi) = e_+ e_-, a trigonometric polynomial of degree <= 12
+  ///     in phi (derived in arm5_plane.cpp; 10 in fact, tested) -- equivalently a
+  ///     polynomial of degree 24 (20) in tan(phi/2).
   ///   * Its coefficients come exactly from a 32-point DFT; its real roots are isolated
   ///     by the certified interval scan of cgakin/numeric/trig_roots.hpp.
   ///   * F carries a factor ~rho^4 (rho = distance of p2 from l_y), and near-coincident

@@ -19,6 +19,12 @@ inline constexpr double min_direction_norm = 1e-12;
 /// direction) of a pose target, relative to the tool direction's unit length.
 inline constexpr double min_plane_normal = 1e-9;
 
+/// unit: a pose target must be rigid: its rotation block R has |R^T R - 1| (largest entry)
+/// at most rigid_pose and det R > 0, and its last row is (0, 0, 0, 1) within rigid_pose;
+/// otherwise it is rejected (std::invalid_argument).  Dimensionless, so any length unit.
+/// With match_plane = false only the last row and |z|^2 - 1 (the tool direction) are checked.
+inline constexpr double rigid_pose = 1e-6;
+
 // ---------------------------------------------------------------- the base axis
 /// rel: a point (p2 in steps 2-5, p_t in the verdict) within on_axis_rel L of l_y
 /// spans no arm plane pi_1 = l_y ^ p (81): theta_1 is then chosen, not computed.
@@ -58,7 +64,7 @@ inline constexpr double near_axis_loose_sin = 1e-2;
 inline constexpr int polish_steps = 4;
 /// ... central-difference step of the FK Jacobian (rad; truncation ~1e-14) ...
 inline constexpr double polish_fd_step = 1e-7;
-/// ... stop once max |residual| (m and unit) is below this ...
+/// ... stop once max |residual| (unit: the position part divided by L) is below this ...
 inline constexpr double polish_converged = 1e-14;
 /// ... and keep a polished branch only if max |residual| is below this.
 inline constexpr double polish_accept = 1e-10;

@@ -9,6 +9,9 @@
 // (lambda shrinks) and rejected otherwise (lambda grows).  An attempt stops on
 // convergence, on max_iterations, or when lambda exceeds 1e8 (stuck); then a
 // restart draws q uniformly within the limits (unbounded joints: [-pi, pi]).
+// Units: the position rows of e and J are divided by the chain's length scale L (its
+// axes' and home tip's distances from the origin), so the damping, the stuck test and
+// the iterates are the same in any length unit; tol_position is in the chain's unit.
 #pragma once
 
 #include <cstddef>
@@ -26,7 +29,7 @@ struct IkOptions {
   bool position_only = false;
   int max_iterations = 50;   ///< per attempt
   int max_attempts = 30;     ///< the first from q0, then random restarts
-  double tol_position = 1e-6;     ///< metres
+  double tol_position = 1e-6;     ///< in the chain's length unit (metres: 1 um; pass 1e-3 for 1 um in mm)
   double tol_orientation = 1e-6;  ///< radians
   double damping = 1e-3;     ///< initial lambda
   std::uint64_t seed = 0;    ///< for the restarts (deterministic)

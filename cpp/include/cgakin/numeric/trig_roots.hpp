@@ -1,6 +1,6 @@
 // Real roots of a trigonometric polynomial on the circle, by a certified
 // interval scan (used by the 5-DOF "position + gripper plane" IK, eqs 96-101,
-// whose condition is such a polynomial of degree 10 in the angle of the wrist
+// whose condition is such a polynomial of degree <= 12 (10 in fact) in the angle of the wrist
 // point on z_t).  The numeric module sits below the ik layer and uses only the
 // standard library (docs/design.md section 1).
 //

@@ -42,7 +42,9 @@
 // accumulates the moments, and updates the sum and the ring buffer; all
 // buffers are allocated when the first frame (or the first after reset())
 // arrives, none per frame.  Grey (CV_8UC1) or BGR (CV_8UC3, converted per
-// pixel with OpenCV's fixed-point BGR2GRAY weights) frames.
+// pixel with OpenCV's fixed-point BGR2GRAY weights) frames; with a memory
+// (running_mean) every frame must have the channel count of the first one
+// (a grey frame after BGR ones, or the reverse, is rejected until reset()).
 #pragma once
 
 #include <cstddef>
@@ -83,8 +85,8 @@ class CentroidTracker {  ///< background-subtracted centroid of one camera (sect
 
   /// Process one frame: rows x cols pixels of `channels` (1 grey or 3 BGR) bytes,
   /// rows `row_step` bytes apart.  Throws std::invalid_argument for another
-  /// channel count, a non-positive size, or a size that differs from the
-  /// frames before (call reset() first).
+  /// channel count, a non-positive size, or a size or channel count that differs
+  /// from the frames of the running-mean background (call reset() first).
   Centroid update(const std::uint8_t* data, int rows, int cols, int channels, std::ptrdiff_t row_step);
   /// Same on a cv::Mat of type CV_8UC1 or CV_8UC3.
   Centroid update(const cv::Mat& frame);
@@ -105,16 +107,19 @@ class CentroidTracker {  ///< background-subtracted centroid of one camera (sect
   [[nodiscard]] cv::Mat background() const;
 
   /// The whole mutable state (for pickling and copies): frame size, frames in
-  /// the mean, the ring buffer's head, the ring of frames and their per-pixel sum.
+  /// the mean, the ring buffer's head, the ring of frames and their per-pixel sum,
+  /// and the channel count (1 or 3) of the frames the running mean was built from.
   struct State {
     int rows = 0, cols = 0, count = 0, head = 0;
     std::vector<std::uint8_t> ring;
     std::vector<std::uint16_t> sum;
+    int channels = 0;
   };
-  [[nodiscard]] State state() const { return {rows_, cols_, count_, head_, ring_, sum_}; }
+  [[nodiscard]] State state() const { return {rows_, cols_, count_, head_, ring_, sum_, channels_}; }
   /// Continue from a state() of a tracker with the same parameters: the next
   /// update() gives what that tracker's would.  Throws std::invalid_argument
-  /// unless the sizes agree with n() and the sum is the sum of the frames in use.
+  /// unless the sizes agree with n(), the sum is the sum of the frames in use and
+  /// the channel count is 1 or 3 (0 when no running mean is held).
   void restore(const State& s);
 
  private:
@@ -127,7 +132,7 @@ class CentroidTracker {  ///< background-subtracted centroid of one camera (sect
   CentroidWeighting weighting_;
   CentroidBackground background_;
   double level_;
-  int rows_ = 0, cols_ = 0;
+  int rows_ = 0, cols_ = 0, channels_ = 0;
   int count_ = 0, head_ = 0;
   std::vector<std::uint8_t> ring_;   // n frames of grey, rows*cols each
   std::vector<std::uint16_t> sum_;   // per-pixel sum of the frames in the ring (<= 255 * 255)
