@@ -31,6 +31,7 @@ from typing import Optional
 
 import numpy as np
 
+from ._arrays import real_array
 from ._core.control import (
     FixationLoopCore,
     IbvsControllerCore,
@@ -105,11 +106,11 @@ def visual_jacobian(camera, chain=None, q=None, point=None, *, lines=None, case=
         return visual_jacobian_lines(camera, list(lines), point, case)
     if chain is None or q is None or point is None:
         raise ValueError("visual_jacobian: expected chain, q and point (or lines and point)")
-    return visual_jacobian_chain(camera, chain, np.asarray(q, float), point, case)
+    return visual_jacobian_chain(camera, chain, real_array(q, "q"), point, case)
 
 
 def _q(q, n, what="q") -> np.ndarray:
-    a = np.asarray(q, dtype=float)
+    a = real_array(q, "q")
     if a.shape != (n,):
         raise ValueError(f"{what}: expected shape ({n},), got {a.shape}")
     if not np.all(np.isfinite(a)):
@@ -119,7 +120,7 @@ def _q(q, n, what="q") -> np.ndarray:
 
 def _q23(q) -> np.ndarray:
     """q (2,) = (pan, tilt) or (3,) = (pan, tilt, depth)."""
-    a = np.asarray(q, dtype=float)
+    a = real_array(q, "q")
     if a.shape not in ((2,), (3,)):
         raise ValueError(f"q: expected shape (2,) (pan, tilt) or (3,) (pan, tilt, depth), got {a.shape}")
     if not np.all(np.isfinite(a)):
@@ -198,7 +199,7 @@ class StereoHead:
     def axis_depth(self, q, point) -> float:
         """The depth of a world point (3,) along the optical axis at q: (x - p2') . z."""
         R, o = self.head_frame(q)
-        p = np.asarray(point, dtype=float)
+        p = real_array(point, "point")
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise ValueError(f"point: expected a finite (3,), got shape {p.shape}")
         return float((p - o) @ R[:, 2])
@@ -256,7 +257,7 @@ def _control_result(t) -> ControlResult:
 
 
 def _rates3(max_rate, what="max_rate"):
-    r = np.atleast_1d(np.asarray(max_rate, dtype=float))
+    r = np.atleast_1d(real_array(max_rate, "max_rate"))
     if r.shape == (1,):
         r = np.array([r[0], r[0], _inf])
     elif r.shape == (2,):

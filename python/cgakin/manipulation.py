@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._arrays import real_array
 from ._core import manipulation as _m
 
 __all__ = [
@@ -42,7 +43,7 @@ def _core_arm(arm):
 
 
 def _points(x, k, what):
-    a = np.asarray(x, dtype=float)
+    a = real_array(x, "x")
     if a.shape != (k, 3):
         raise ValueError(f"{what}: expected shape ({k},3), got {a.shape}")
     if not np.all(np.isfinite(a)):
@@ -250,18 +251,18 @@ class GraspController:
 
     def step(self, z_h, z_t, q_current) -> GraspStep:
         """One step of 162-172 and the IK from the circles z_h (gripper) and z_t (target)."""
-        return _step(self._core.step(z_h, z_t, np.asarray(q_current, float)))
+        return _step(self._core.step(z_h, z_t, real_array(q_current, "q_current")))
 
     def gripper_circle_at(self, q, rho):
         """(z_h, frame) of the gripper circle of radius rho at the tool point of fk(q), axis
         the tool direction (from the markers p_t, p_t + rho x, p_t + rho y of the frame)."""
-        z, f = self._core.gripper_circle_at(np.asarray(q, float), float(rho))
+        z, f = self._core.gripper_circle_at(real_array(q, "q"), float(rho))
         return z, _frame(f)
 
     def run(self, z_t, q0, rho, max_steps: int = 60) -> GraspRun:
         """The loop in pure geometry (fk -> gripper circle -> step -> IK) until converged,
         unreachable, or max_steps; GIL released."""
-        status, steps, q = self._core.run(z_t, np.asarray(q0, float), float(rho), int(max_steps))
+        status, steps, q = self._core.run(z_t, real_array(q0, "q0"), float(rho), int(max_steps))
         return GraspRun(status, [_step(s) for s in steps], q)
 
 
@@ -274,14 +275,19 @@ def triangulate_targets(rig, uv_left, uv_right, rig_to_arm=None):
     in the arm's frame (default: the same frame).  Returns ``(points (N,3), gap (N,),
     status (N,))``; status 0 ok, 1 parallel rays (points NaN), 2 behind a camera.
     """
-    res = rig.triangulate(np.asarray(uv_left, float), np.asarray(uv_right, float))
+    res = rig.triangulate(real_array(uv_left, "uv_left"), real_array(uv_right, "uv_right"))
     X = np.asarray(res.points, float)
     if rig_to_arm is not None:
-        T = np.asarray(rig_to_arm, dtype=float)
+        T = real_array(rig_to_arm, "rig_to_arm")
         if T.shape != (4, 4):
             raise ValueError(f"rig_to_arm: expected shape (4,4), got {T.shape}")
         if not np.all(np.isfinite(T)) or not np.allclose(T[3], [0, 0, 0, 1]):
             raise ValueError("rig_to_arm: expected a finite homogeneous pose with last row (0, 0, 0, 1)")
+        R = T[:3, :3]
+        defect = np.abs(R.T @ R - np.eye(3)).max()
+        if defect > 1e-6 or np.linalg.det(R) <= 0:
+            raise ValueError(f"rig_to_arm: expected a rigid pose (|R^T R - 1| <= 1e-6, det R > 0), got "
+                             f"|R^T R - 1| = {defect:.3g}, det R = {np.linalg.det(R):.3g}")
         X = X @ T[:3, :3].T + T[:3, 3]
     return X, np.asarray(res.gap), np.asarray(res.status)
 
@@ -327,7 +333,7 @@ class TouchTask:
 
 def touch_point(arm, p_t, q_current, steps: int = 20) -> TouchTask:
     """Touch the point p_t (e.g. triangulated) from q_current (section 8.1)."""
-    d = _m.touch_point(_core_arm(arm), p_t, np.asarray(q_current, float), int(steps))
+    d = _m.touch_point(_core_arm(arm), p_t, real_array(q_current, "q_current"), int(steps))
     b = d["branches"]
     return TouchTask(d["reach"], d["reason"], b["solutions"], list(b["labels"]), b["within_limits"],
                      d["chosen"], d["q_goal"], d["S_t"], d["S_e"], TaskPath(**d["path"]))
@@ -361,7 +367,7 @@ def weld_path(arm, plane_a, plane_b, gamma, start, end, q_current, steps: int = 
     from the foot of ``start`` to the foot of ``end`` in ``steps`` translator steps.
     Parallel / coincident planes, collinear points and a vertical line are statuses."""
     d = _m.weld_path(_core_arm(arm), _points(plane_a, 3, "plane_a"), _points(plane_b, 3, "plane_b"),
-                     float(gamma), start, end, int(steps), np.asarray(q_current, float))
+                     float(gamma), start, end, int(steps), real_array(q_current, "q_current"))
     d["path"] = TaskPath(**d["path"])
     return WeldTask(**d)
 
@@ -389,11 +395,11 @@ def sphere_path(arm, points, gamma, angles, q_current) -> SphereTask:
     (azimuth, polar) angles (N,2) (rad; polar 0 = the upper point, polar about the axis
     through the centre along e3, azimuth about the vertical through the centre; eqs 123-124).
     Coplanar points are the status ``"coplanar_points"``."""
-    a = np.asarray(angles, dtype=float)
+    a = real_array(angles, "angles")
     if a.ndim != 2 or a.shape[1] != 2:
         raise ValueError(f"angles: expected shape (N,2) of (azimuth, polar), got {a.shape}")
     d = _m.sphere_path(_core_arm(arm), _points(points, 4, "points"), float(gamma), a,
-                       np.asarray(q_current, float))
+                       real_array(q_current, "q_current"))
     d["path"] = TaskPath(**d["path"])
     return SphereTask(**d)
 

@@ -53,7 +53,10 @@ _VERDICTS = ("unreachable", "tangent", "circle", "sphere", "singular_base_axis")
 def fibonacci_directions(n: int) -> np.ndarray:
     """n unit vectors (n,3) evenly covering the sphere (Fibonacci lattice: equal-area
     latitude bands z_i = 1 - (2i+1)/n, longitudes stepped by the golden angle)."""
-    n = int(n)
+    try:
+        n = int(n)
+    except (OverflowError, TypeError, ValueError):
+        raise ValueError(f"directions: expected an integer count >= 1, got {n!r}") from None
     if n < 1:
         raise ValueError(f"directions: expected a count >= 1, got {n}")
     i = np.arange(n, dtype=float)

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -314,6 +315,9 @@ void wrap_solves(py::module_& m) {
         return out;
       }, py::arg("J"), py::arg("V"), "U = (j1 ^ j2)^-1 . (V ^ j2, j1 ^ V) (eq 148).");
   m.def("damped_solve", [](const py::object& J, const py::object& V, double lambda_max, double h0) {
+        if (!std::isfinite(lambda_max) || lambda_max < 0 || !std::isfinite(h0) || h0 < 0)
+          throw std::invalid_argument("damped_solve: damping and singular_threshold must be finite and >= 0, got " +
+                                      std::to_string(lambda_max) + " and " + std::to_string(h0));
         darray a = checked(J, "J");
         const Eigen::Vector3d Vv = vec3(V, "V");
         if (a.ndim() != 2 || a.shape(0) != 3 || (a.shape(1) != 3 && a.shape(1) != 2))

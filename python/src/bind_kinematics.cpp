@@ -442,18 +442,21 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
       .def_property_readonly("home_pose", [](const Chain& ch) { return motor_matrix(ch.home_tip()); })
       .def("fk", &fk_single, py::arg("q"), py::arg("out") = py::none(),
            "Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.")
-      .def("fk_batch", [](const Chain& ch, const darray& q, const py::object& out) {
+      .def("fk_batch", [](const Chain& ch, const py::object& q_in, const py::object& out) {
+        const darray q = to_darray(q_in, "q");
         if (q.ndim() != 2) throw std::invalid_argument("Q: expected shape (N," + std::to_string(ch.dof()) + "), got " + shape_str(q));
         return fk_impl(ch, q, out); }, py::arg("Q"), py::arg("out") = py::none(),
            "Tip poses (N,4,4) of Q (N,dof); releases the GIL.\nout: optional (N,4,4) float64 array filled in place.")
       .def("jacobian", &jac_single, py::arg("q"), py::arg("out") = py::none(),
            "Frame Jacobian (6,dof) [linear; angular] at the tip, world axes (eq 71-73); (N,6,dof) for a batch.\n"
            "out: optional (6,dof) float64 array filled in place.")
-      .def("jacobian_batch", [](const Chain& ch, const darray& q, const py::object& out) {
+      .def("jacobian_batch", [](const Chain& ch, const py::object& q_in, const py::object& out) {
+        const darray q = to_darray(q_in, "q");
         if (q.ndim() != 2) throw std::invalid_argument("Q: expected shape (N," + std::to_string(ch.dof()) + "), got " + shape_str(q));
         return jac_impl(ch, q, out); }, py::arg("Q"), py::arg("out") = py::none(),
            "Frame Jacobians (N,6,dof) of Q (N,dof); releases the GIL.\nout: optional (N,6,dof) float64 array filled in place.")
-      .def("point_jacobian", [](const Chain& ch, const darray& q, const py::object& x_tip) {
+      .def("point_jacobian", [](const Chain& ch, const py::object& q_in, const py::object& x_tip) {
+        const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         darray x = to_darray(x_tip, "x_tip");
         if (x.ndim() != 1 || x.shape(0) != 3) throw std::invalid_argument("x_tip: expected shape (3,), got " + shape_str(x));
@@ -465,17 +468,20 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         point_jacobian(ch, data, Eigen::Vector3d(x.data()[0], x.data()[1], x.data()[2]), J.mutable_data());
         return J; }, py::arg("q"), py::arg("x_tip"),
            "Point Jacobian (3,dof) of the point x_tip (tip-frame coordinates): columns x' . L'_j (eq 72-73).")
-      .def("tip_motor", [](const Chain& ch, const darray& q) {
+      .def("tip_motor", [](const Chain& ch, const py::object& q_in) {
+        const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         return tip_motor_unchecked(ch, q.data()).to_multivector(); }, py::arg("q"), "Tip motor M(q) as a Multivector (eq 58).")
-      .def("lines", [](const Chain& ch, const darray& q) {
+      .def("lines", [](const Chain& ch, const py::object& q_in) {
+        const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         ChainData& data = local_data(ch);
         forward_unchecked(ch, data, q.data());
         std::vector<Multivector> v;
         for (std::size_t j = 0; j < ch.n_axes(); ++j) v.push_back(line_mv(data.lines[j]));
         return v; }, py::arg("q"), "The moved axis lines L'_j (eq 71) at q, as Multivectors.")
-      .def("joint_poses", [](const Chain& ch, const darray& q) {
+      .def("joint_poses", [](const Chain& ch, const py::object& q_in) {
+        const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         ChainData& data = local_data(ch);
         forward_unchecked(ch, data, q.data());
@@ -484,7 +490,8 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         py::array_t<double> T({static_cast<py::ssize_t>(ch.n_axes()), py::ssize_t(4), py::ssize_t(4)});
         for (std::size_t j = 0; j < ch.n_axes(); ++j) kin::motor_to_matrix(oMj[j], T.mutable_data() + 16 * j);
         return T; }, py::arg("q"), "World pose (dof,4,4) of every joint frame at q (joint motion included).")
-      .def("transform", [](const Chain& ch, const darray& q, const Multivector& X) {
+      .def("transform", [](const Chain& ch, const py::object& q_in, const Multivector& X) {
+        const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         return apply(tip_motor_unchecked(ch, q.data()).to_multivector(), X); }, py::arg("q"), py::arg("X"),
            "Image M(q) X ~M(q) of any entity (point, line, plane, sphere, circle) under the chain (eq 58).")

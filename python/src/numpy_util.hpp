@@ -24,9 +24,17 @@ inline std::string shape_str(const py::array& a) {
   return s + ")";
 }
 
-/// Convert to a C-contiguous double array; ValueError for non-numeric input.
+/// Convert to a C-contiguous double array; ValueError for non-numeric input and for
+/// dtypes that would convert silently but wrongly (complex: the imaginary part dropped;
+/// strings: parsed; objects, dates): only real numbers (float, int, uint, bool) pass.
 inline darray to_darray(const py::handle& obj, const char* what) {
-  darray a = darray::ensure(obj);
+  const py::array raw = py::array::ensure(obj);
+  if (!raw) throw std::invalid_argument(std::string(what) + ": expected a numeric array");
+  const char kind = raw.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
+    throw std::invalid_argument(std::string(what) + ": expected a real numeric array, got dtype " +
+                                py::str(raw.dtype()).cast<std::string>());
+  darray a = darray::ensure(raw);
   if (!a) throw std::invalid_argument(std::string(what) + ": expected a numeric array");
   return a;
 }

@@ -210,7 +210,7 @@ class CentroidTracker:
     """
     Background-subtracted centroid tracker (eq 149-152, read as intended). background='mean': I_k = |I - mean of the last n frames| (eq 150); background='level': I_k = I - level for pixels brighter than level + threshold (a bright target segmented by intensity, no memory, for a moving camera). weighting='mask': the centroid of the pixels with I_k > threshold; 'difference': weighted by I_k (151-152 as printed). A frame has a target when sum(I_k) >= min_mass.
     """
-    def __getstate__(self) -> tuple[int, float, float, int, int, float, int, int, int, int, bytes, bytes]:
+    def __getstate__(self) -> tuple[int, float, float, int, int, float, int, int, int, int, bytes, bytes, int]:
         ...
     def __init__(self, n: typing.SupportsInt | typing.SupportsIndex = 10, threshold: typing.SupportsFloat | typing.SupportsIndex = 20.0, min_mass: typing.SupportsFloat | typing.SupportsIndex = 2000.0, weighting: str = 'mask', background: str = 'mean', level: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
