@@ -271,3 +271,33 @@ def test_numerical_ik_iterates_the_same_in_any_unit(scale):
         assert r1.iterations == rs.iterations
         np.testing.assert_allclose(rs.q, r1.q, rtol=0, atol=1e-7)
         np.testing.assert_allclose(cs.fk(rs.q)[:3, 3], Ts[:3, 3], rtol=0, atol=1e-9 * scale)
+
+
+@pytest.mark.parametrize("scale", SCALES)
+def test_numerical_ik_with_a_prismatic_joint_in_any_unit(scale):
+    """A chain with a prismatic joint (its variable a length): scaled by `scale`, with its
+    limits and the prismatic q scaled too, takes the same iterations; the revolute angles
+    are equal and the prismatic variable is scale times the metre one."""
+    dh = np.array([[0.3, np.pi / 2, 0.2, 0], [0.0, np.pi / 2, 0.1, 0], [0.3, 0, 0, 0], [0, np.pi / 2, 0.1, 0],
+                   [0, -np.pi / 2, 0.1, 0], [0, 0, 0.05, 0]])
+    lo = np.array([-np.pi, -0.2, -np.pi, -np.pi, -np.pi, -np.pi])
+    hi = np.array([np.pi, 0.4, np.pi, np.pi, np.pi, np.pi])
+    unit = np.array([1.0, 1, 1, 1, 1, 1])
+
+    def chain(s):
+        t = dh.copy()
+        t[:, 0] *= s
+        t[:, 2] *= s
+        k = unit.copy()
+        k[1] = s
+        return cg.Chain.from_dh(t, joint_types="RPRRRR", lower=lo * k, upper=hi * k), k
+    (c1, _), (cs, k) = chain(1.0), chain(scale)
+    rng = np.random.default_rng(22)
+    for _ in range(10):
+        q = rng.uniform(-1, 1, 6) * [2, 0.15, 2, 2, 2, 2]
+        q0 = q + rng.uniform(-0.2, 0.2, 6) * [1, 0.1, 1, 1, 1, 1]
+        r1 = c1.ik(c1.fk(q), q0=q0, tol_position=1e-9)
+        rs = cs.ik(cs.fk(q * k), q0=q0 * k, tol_position=1e-9 * scale)
+        assert r1.converged and rs.converged
+        assert r1.iterations == rs.iterations
+        np.testing.assert_allclose(rs.q / k, r1.q, rtol=0, atol=1e-7)

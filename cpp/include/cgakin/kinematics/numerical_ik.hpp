@@ -10,8 +10,9 @@
 // convergence, on max_iterations, or when lambda exceeds 1e8 (stuck); then a
 // restart draws q uniformly within the limits (unbounded joints: [-pi, pi]).
 // Units: the position rows of e and J are divided by the chain's length scale L (its
-// axes' and home tip's distances from the origin), so the damping, the stuck test and
-// the iterates are the same in any length unit; tol_position is in the chain's unit.
+// axes' and home tip's distances from the origin, finite prismatic limits) and prismatic
+// variables are measured in units of L, so the damping, the stuck test and the iterates
+// are the same in any length unit; tol_position is in the chain's unit.
 #pragma once
 
 #include <cstddef>
