@@ -113,10 +113,16 @@ stubs: build
 	else cp $(BUILD)/stubs/cgakin/_core.pyi python/cgakin/_core.pyi; fi
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (GCC): the library, the C++ tests and the
-# Python extension in build/sanitize; ctest, then pytest on that extension with the ASan
-# runtime preloaded into Python (nothing is installed).  SAN_PYTEST: the pytest arguments.
+# Python extension in build/sanitize; the whole ctest, then the whole pytest on that extension
+# and on the sanitized `cgakin` tool (CGAKIN_CLI) with the ASan runtime preloaded into Python
+# (nothing is installed; leaks are checked in ctest only: CPython keeps its objects at exit).
+# Every report of the pytest part (also from the tool, the forked workers and the subprocesses)
+# goes to $(SAN_BUILD)/reports; any file there fails the run, and is printed.
+# SAN_PYTEST: the pytest arguments (default: all of tests/python but the `install` tests,
+# which `make test-install` runs).  No suppressions are needed (tests/sanitize/README.md).
 SAN_BUILD  := build/sanitize
 SAN_PYTEST ?= tests/python
+SAN_REPORTS = $(abspath $(SAN_BUILD))/reports
 UBSAN_ENV  := UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 sanitize: deps data
 	$(VPY) -m cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGAKIN_SANITIZE=ON \
@@ -124,8 +130,13 @@ sanitize: deps data
 	  -DCMAKE_MAKE_PROGRAM="$$(readlink -f $(VENV)/bin/ninja)" > /dev/null
 	$(VPY) -m cmake --build $(SAN_BUILD) -j $(JOBS)
 	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 $(UBSAN_ENV) ctest --output-on-failure -j $(JOBS)
-	PYTHONPATH=$(SAN_BUILD)/python LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
-	  ASAN_OPTIONS=detect_leaks=0 $(UBSAN_ENV) $(VPY) -m pytest -q -p no:cacheprovider $(SAN_PYTEST)
+	rm -rf $(SAN_REPORTS) && mkdir -p $(SAN_REPORTS)
+	PYTHONPATH=$(SAN_BUILD)/python CGAKIN_CLI=$(abspath $(SAN_BUILD))/cgakin \
+	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
+	  ASAN_OPTIONS=detect_leaks=0:log_path=$(SAN_REPORTS)/asan $(UBSAN_ENV):log_path=$(SAN_REPORTS)/ubsan \
+	  $(VPY) -m pytest -q -p no:cacheprovider $(SAN_PYTEST) || status=1; \
+	if [ -n "$$(ls -A $(SAN_REPORTS))" ]; then cat $(SAN_REPORTS)/*; echo "sanitizer reports in $(SAN_REPORTS)"; exit 1; fi; \
+	exit $${status:-0}
 
 # libFuzzer (Debian's clang): each target of tests/fuzz for FUZZ_RUNS executions from its
 # seed corpus tests/fuzz/corpus/<target>; a crash is written to tests/fuzz/regressions/<target>

@@ -89,12 +89,14 @@ py::object new_array(int nd, const Py_intptr_t* dims, double** data) {
   return py::reinterpret_steal<py::object>(a);
 }
 
-/// If obj is a C-contiguous float64 ndarray of exactly `shape`, its data; else nullptr.
+/// If obj is an aligned C-contiguous float64 ndarray of exactly `shape`, its data; else nullptr
+/// (a misaligned q takes the converting path, a misaligned out= is rejected: see darray).
 double* exact_array(const py::handle& obj, int nd, const Py_intptr_t* shape, bool writeable) {
   auto& api = py::detail::npy_api::get();
   if (!api.PyArray_Check_(obj.ptr())) return nullptr;
   const auto* p = py::detail::array_proxy(obj.ptr());
   if (p->nd != nd || !(p->flags & py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_)) return nullptr;
+  if (!(p->flags & py::detail::npy_api::NPY_ARRAY_ALIGNED_)) return nullptr;
   if (writeable && !(p->flags & py::detail::npy_api::NPY_ARRAY_WRITEABLE_)) return nullptr;
   if (p->descr != double_descr() && !py::reinterpret_borrow<py::array>(obj).dtype().is(py::dtype::of<double>())) {
     if (!py::reinterpret_borrow<py::array>(obj).dtype().equal(py::dtype::of<double>())) return nullptr;
@@ -121,10 +123,13 @@ double* out_array(const py::object& out, std::initializer_list<Py_intptr_t> shap
   if (double* p = exact_array(out, static_cast<int>(shape.size()), shape.begin(), true)) return p;
   std::string want = "(";
   for (auto it = shape.begin(); it != shape.end(); ++it) want += (it == shape.begin() ? "" : ",") + std::to_string(*it);
-  const std::string got = py::isinstance<py::array>(out) ? shape_str(py::reinterpret_borrow<py::array>(out)) + " " +
+  std::string got = py::isinstance<py::array>(out) ? shape_str(py::reinterpret_borrow<py::array>(out)) + " " +
                                                                py::str(py::reinterpret_borrow<py::array>(out).dtype()).cast<std::string>()
                                                          : std::string(py::str(py::type::handle_of(out)));
-  throw std::invalid_argument("out: expected a writeable C-contiguous float64 array of shape " + want + "), got " + got);
+  const bool misaligned = py::isinstance<py::array>(out) &&
+                          !(py::detail::array_proxy(out.ptr())->flags & py::detail::npy_api::NPY_ARRAY_ALIGNED_);
+  if (misaligned) got += " (misaligned)";
+  throw std::invalid_argument("out: expected a writeable aligned C-contiguous float64 array of shape " + want + "), got " + got);
 }
 
 py::object fk_single(const Chain& c, const py::object& q, const py::object& out);

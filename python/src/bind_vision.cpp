@@ -33,7 +33,8 @@ py::array to_numpy(const cv::Mat& m) {
   if (m.channels() > 1) shape.push_back(m.channels());
   py::array_t<std::uint8_t> out(shape);
   const cv::Mat c = m.isContinuous() ? m : m.clone();
-  std::memcpy(out.mutable_data(), c.data, c.total() * c.elemSize());
+  // memcpy from an empty Mat's null data is undefined even for 0 bytes (UBSan, make sanitize)
+  if (c.total() > 0) std::memcpy(out.mutable_data(), c.data, c.total() * c.elemSize());
   return out;
 }
 
@@ -409,7 +410,8 @@ void wrap_vision(py::module_& parent) {
             if (sum.size() % sizeof(std::uint16_t)) throw std::invalid_argument("CentroidTracker: bad pickled sum");
             st.ring.assign(ring.begin(), ring.end());
             st.sum.resize(sum.size() / sizeof(std::uint16_t));
-            std::memcpy(st.sum.data(), sum.data(), sum.size());
+            // a fresh tracker's sum is empty: memcpy into its null data() is undefined (UBSan)
+            if (!sum.empty()) std::memcpy(st.sum.data(), sum.data(), sum.size());
             t.restore(st);
             return t;
           }))

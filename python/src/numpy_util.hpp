@@ -12,7 +12,10 @@
 namespace cgakin::py_util {
 
 namespace py = pybind11;
-using darray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+// ALIGNED too: a C-contiguous float64 array need not be 8-byte aligned (np.frombuffer at an
+// odd offset, an array unpickled out of a Dask/pickle-5 buffer); reading it through double*
+// is undefined (UBSan, make sanitize), so numpy copies such an array into an aligned one.
+using darray = py::array_t<double, py::array::c_style | py::array::forcecast | py::detail::npy_api::NPY_ARRAY_ALIGNED_>;
 
 inline std::string shape_str(const py::array& a) {
   std::string s = "(";
