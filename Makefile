@@ -119,7 +119,7 @@ stubs: build
 # Every report of the pytest part (also from the tool, the forked workers and the subprocesses)
 # goes to $(SAN_BUILD)/reports; any file there fails the run, and is printed.
 # SAN_PYTEST: the pytest arguments (default: all of tests/python but the `install` tests,
-# which `make test-install` runs).  No suppressions are needed (tests/sanitize/README.md).
+# which `make test-install` runs).  No suppression file: the run is clean without one.
 SAN_BUILD  := build/sanitize
 SAN_PYTEST ?= tests/python
 SAN_REPORTS = $(abspath $(SAN_BUILD))/reports

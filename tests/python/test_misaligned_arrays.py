@@ -57,14 +57,15 @@ def test_misaligned_out_is_rejected(rng):
 
 
 def test_arm5_batches_on_misaligned_positions(rng):
+    # the kernels of cgakin.workspace (the Dask workers of the original finding)
     arm = Arm5()
     P = rng.uniform(-0.5, 0.5, (200, 3))
     F = np.array([np.eye(3), [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]], dtype=float)
-    got, want = arm.capability(misaligned(P), misaligned(F)), arm.capability(P, F)
+    got, want = arm._core.capability(misaligned(P), misaligned(F)), arm._core.capability(P, F)
     for g, w in zip(got, want):
         np.testing.assert_array_equal(g, w)
     assert want[0].sum() > 0  # some positions are reached: a comparison that can fail
-    got, want = arm.reachability_batch(misaligned(P)), arm.reachability_batch(P)
+    got, want = arm._core.reachability_batch(misaligned(P)), arm._core.reachability_batch(P)
     for g, w in zip(got, want):
         np.testing.assert_array_equal(g, w)
 
