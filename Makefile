@@ -116,8 +116,11 @@ stubs: build
 # Python extension in build/sanitize; the whole ctest, then the whole pytest on that extension
 # and on the sanitized `cgakin` tool (CGAKIN_CLI) with the ASan runtime preloaded into Python
 # (nothing is installed; leaks are checked in ctest only: CPython keeps its objects at exit).
-# Every report of the pytest part (also from the tool, the forked workers and the subprocesses)
-# goes to $(SAN_BUILD)/reports; any file there fails the run, and is printed.
+# Every ASan report of the pytest part (also from the tool, the forked workers and the
+# subprocesses) goes to $(SAN_BUILD)/reports; any file there fails the run, and is printed.
+# UBSan (GCC 12's runtime ignores log_path) reports on stderr and halts the process:
+# --capture=sys leaves the file descriptor 2 uncaptured, so a report of pytest's own
+# process is printed rather than lost with pytest's capture when the process stops.
 # SAN_PYTEST: the pytest arguments (default: all of tests/python but the `install` tests,
 # which `make test-install` runs).  No suppression file: the run is clean without one.
 SAN_BUILD  := build/sanitize
@@ -134,7 +137,7 @@ sanitize: deps data
 	PYTHONPATH=$(SAN_BUILD)/python CGAKIN_CLI=$(abspath $(SAN_BUILD))/cgakin \
 	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
 	  ASAN_OPTIONS=detect_leaks=0:log_path=$(SAN_REPORTS)/asan $(UBSAN_ENV):log_path=$(SAN_REPORTS)/ubsan \
-	  $(VPY) -m pytest -q -p no:cacheprovider $(SAN_PYTEST) || status=1; \
+	  $(VPY) -m pytest -q -p no:cacheprovider --capture=sys $(SAN_PYTEST) || status=1; \
 	if [ -n "$$(ls -A $(SAN_REPORTS))" ]; then cat $(SAN_REPORTS)/*; echo "sanitizer reports in $(SAN_REPORTS)"; exit 1; fi; \
 	exit $${status:-0}
 
