@@ -151,6 +151,28 @@ void BM_FittedArm5_IkDirection_Polished(benchmark::State& st) {
 }
 BENCHMARK(BM_FittedArm5_IkDirection_Polished);
 
+// The same arm, a position with a gripper plane (eqs 96-101): the nominal roots, each
+// polished on the tool point and the tool and wrist axes in the plane.
+void BM_FittedArm5_IkPositionPlane_Polished(benchmark::State& st) {
+  const FittedArm5 fit(perturbed_arm_chain(7));
+  std::mt19937_64 g(42);
+  std::vector<std::array<double, 16>> T(256);
+  for (auto& P : T) {
+    double q[5];
+    for (int j = 0; j < 5; ++j)
+      q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
+    fit.fk(q, P.data());
+  }
+  FittedArm5Result r;
+  size_t i = 0;
+  for (auto _ : st) {
+    const auto& P = T[i++ & 255];
+    fit.ik_position_plane(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[0], P[4], P[8]), r);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_FittedArm5_IkPositionPlane_Polished);
+
 void BM_PanTilt_Ik(benchmark::State& st) {
   const PanTilt head;
   std::mt19937_64 g(5);

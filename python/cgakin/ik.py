@@ -403,9 +403,12 @@ class FittedArm5(_Fitted):
         r = self.report
         return f"FittedArm5({self.nominal!r}, max angle {r.max_angle:.3g} rad, max offset {r.max_offset:.3g})"
 
-    def ik(self, target, direction=None, *, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
+    def ik(self, target, direction=None, *, plane=None, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
            plane_tol=1e-7) -> PolishedBranches:
         """Every closed-form branch of the nominal arm, polished on the exact chain.
+
+        The target kinds of :meth:`Arm5.ik`, each with its own residual (``direction`` is the
+        second positional argument here, ``plane`` keyword-only):
 
         * ``target`` (4,4) pose: the tool-line branches (``Arm5.ik(..., match_plane=False)``)
           polished on position and tool axis; those whose gripper plane is then within
@@ -415,6 +418,15 @@ class FittedArm5(_Fitted):
           generically reaches the tool line with another gripper plane.
         * ``target`` (3,) with ``direction`` (3,): the oriented tool line, the near-point
           branches (as ``Arm5.ik(target, direction=...)`` with only P_n2's near point).
+        * ``target`` (3,) with ``direction`` and ``plane`` (normal (3,) or [n, d] (4,)): the
+          pose with z = direction, x = the normal made orthogonal to it (as :meth:`Arm5.ik`).
+        * ``target`` (3,) with ``plane`` only (eqs 96-101, the tool direction in the plane
+          free): the branches of ``Arm5.ik(target, plane=...)`` polished on the tool point
+          and on the tool and wrist axes lying in the plane (5 rows); orientation residual:
+          the angle between the gripper plane's normal (x) and +-n.
+        * ``target`` (3,) alone (touching a point): the branches of the nominal default
+          wrist point polished on the position alone, by minimum-norm least-squares steps;
+          orientation residual 0.
 
         Damped Gauss-Newton (at most ``max_iterations`` steps, initial damping ``damping``);
         converged when the position residual is <= ``tol_rel`` times the arm's size and the
@@ -422,13 +434,18 @@ class FittedArm5(_Fitted):
         """
         opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol)
         if np.shape(target) == (4, 4):
-            if direction is not None:
-                raise ValueError("a (4,4) pose target carries its own direction")
+            if direction is not None or plane is not None:
+                raise ValueError("a (4,4) pose target carries its own plane and direction")
             return _polished(self._core.ik_pose(target, *opts))
-        if np.shape(target) != (3,) or direction is None:
-            raise ValueError(f"target: expected a pose (4,4), or a position (3,) with a direction; got shape "
-                             f"{np.shape(target)}, direction {'given' if direction is not None else 'missing'}")
-        return _polished(self._core.ik_direction(target, direction, *opts))
+        if np.shape(target) != (3,):
+            raise ValueError(f"target: expected a pose (4,4), or a position (3,); got shape {np.shape(target)}")
+        if direction is not None and plane is not None:
+            return _polished(self._core.ik_direction_plane(target, direction, plane, *opts))
+        if direction is not None:
+            return _polished(self._core.ik_direction(target, direction, *opts))
+        if plane is not None:
+            return _polished(self._core.ik_plane(target, plane, *opts))
+        return _polished(self._core.ik_position(target, *opts))
 
     def ik_batch(self, poses, *, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9, plane_tol=1e-7):
         """Polished IK of N poses (N,4,4), GIL released: a dict with ``q`` (N,8,5) (NaN where

@@ -63,6 +63,14 @@ py::tuple result_tuple(const PolishedResult<Dof, Max>& r, std::string (*label)(u
   return py::make_tuple(reach_name(r.reach), reach_reason_text(r.reason), q, labels, ok, status, pr, orr, it);
 }
 
+// A gripper plane given as its normal (3,) or as [n, d] (4,), of which only n is used.
+Eigen::Vector3d plane_normal(const py::object& no) {
+  darray n = checked(no, "plane");
+  if (n.ndim() != 1 || (n.shape(0) != 3 && n.shape(0) != 4))
+    throw std::invalid_argument("plane: expected a normal (3,) or [n, d] (4,), got shape " + shape_str(n));
+  return Eigen::Vector3d(n.at(0), n.at(1), n.at(2));
+}
+
 std::string head_label(unsigned bits) { return (bits & pan_tilt_branch::back) ? "back" : "front"; }
 
 FitTolerance fit_tol(double max_angle, double max_offset_rel) { return FitTolerance{max_angle, max_offset_rel}; }
@@ -179,6 +187,27 @@ void wrap_ik_fitted(py::module_& m) {
         return result_tuple(r, arm5_label);
       }, py::arg("position"), py::arg("direction"), CGAKIN_POLISH_ARGS,
          "Polished branches of an oriented tool line (position (3,), direction (3,)); the tuple of ik_pose.")
+      .def("ik_direction_plane", [](const FittedArm5& f, const py::object& po, const py::object& lo, const py::object& no,
+                                    int it, double tr, double ta, double d, double pt) {
+        FittedArm5Result r;
+        f.ik_direction_plane(vec3(po, "target position"), vec3(lo, "direction"), plane_normal(no), r,
+                             options(it, tr, ta, d, pt));
+        return result_tuple(r, arm5_label);
+      }, py::arg("position"), py::arg("direction"), py::arg("plane"), CGAKIN_POLISH_ARGS,
+         "Polished branches of a tool line with a gripper plane (normal (3,) or [n, d] (4,)); the tuple of ik_pose.")
+      .def("ik_plane", [](const FittedArm5& f, const py::object& po, const py::object& no, int it, double tr, double ta,
+                          double d, double pt) {
+        FittedArm5Result r;
+        f.ik_position_plane(vec3(po, "target position"), plane_normal(no), r, options(it, tr, ta, d, pt));
+        return result_tuple(r, arm5_label);
+      }, py::arg("position"), py::arg("plane"), CGAKIN_POLISH_ARGS,
+         "Polished branches of a position with a gripper plane (normal (3,) or [n, d] (4,)), eqs 96-101; the tuple of ik_pose.")
+      .def("ik_position", [](const FittedArm5& f, const py::object& po, int it, double tr, double ta, double d, double pt) {
+        FittedArm5Result r;
+        f.ik_position(vec3(po, "target position"), r, options(it, tr, ta, d, pt));
+        return result_tuple(r, arm5_label);
+      }, py::arg("position"), CGAKIN_POLISH_ARGS,
+         "Polished branches of a position alone (least squares, minimum-norm steps); the tuple of ik_pose.")
       .def("ik_batch", [](const FittedArm5& f, const py::object& To, int it, double tr, double ta, double d, double pt) {
         return arm_batch(f, To, options(it, tr, ta, d, pt));
       }, py::arg("poses"), CGAKIN_POLISH_ARGS,

@@ -10,7 +10,8 @@ same random draws: the same angles).
 
 Bad input tried: an arm of another family (shoulder about x), six joints, the head
 for the arm and the arm for the head, a tight tolerance, NaN and non-rigid poses,
-wrong shapes, a zero direction.
+wrong shapes, a zero direction, a plane of the wrong shape or a zero normal, a plane
+given with a pose.
 """
 import pickle
 
@@ -191,6 +192,76 @@ def test_perturbed_arm_branches_reach_the_target_on_the_chain_and_in_pinocchio(e
     assert line["missed"] <= 0.1 * line["targets"]
 
 
+def test_nominal_arm_chain_gives_arm5_plane_and_position_branches(rng):
+    arm = Arm5()
+    fit = FittedArm5(arm.chain())
+    for _ in range(30):
+        T = arm.fk(rng.uniform(*arm.limits))
+        ref, r = arm.ik(T[:3, 3], plane=T[:3, 0]), fit.ik(T[:3, 3], plane=T[:3, 0])
+        strip = lambda labels: [l.split("#")[0] for l in labels]  # noqa: E731  (root numbers may differ at 1e-16)
+        assert strip(r.labels) == strip(ref.labels) and not r.lost_labels
+        assert _wrapped_close(r.solutions, ref.solutions, 1e-9)
+        ref, r = arm.ik(T[:3, 3]), fit.ik(T[:3, 3])
+        assert r.labels == ref.labels and not r.lost_labels
+        assert _wrapped_close(r.solutions, ref.solutions, 1e-12)  # +-pi wrap
+        ref = arm.ik(T[:3, 3], plane=T[:3, 0], direction=T[:3, 2])
+        r = fit.ik(T[:3, 3], T[:3, 2], plane=T[:3, 0])
+        assert sorted(r.labels) == sorted(ref.labels)
+
+
+def _plane_sigma_min(chain, q, n, L):
+    """Smallest singular value of the position + plane Jacobian (tip velocity / L, the rates
+    of z . n and y . n) from the chain's frame Jacobian."""
+    J, T = chain.jacobian(q), chain.fk(q)
+    A = np.vstack([J[:3] / L, np.cross(T[:3, 2], n) @ J[3:], np.cross(T[:3, 1], n) @ J[3:]])
+    return np.linalg.svd(A, compute_uv=False)[-1]
+
+
+@pytest.mark.parametrize("eps", [1e-4, 1e-3, 1e-2])
+def test_perturbed_arm_plane_and_position_targets_on_the_chain_and_in_pinocchio(eps):
+    t = dict(targets=0, nominal=0, converged=0, missed=0, pos_nominal=0, pos_converged=0)
+    for seed in (1, 2):
+        sols = []
+        for scale in (1.0, 1000.0):
+            xml = _urdf(_perturb(_arm_joints(scale), eps, scale, seed), "gripper")
+            fit, pin = FittedArm5.from_urdf_string(xml), _Pin(xml, "gripper")
+            nom, chain, rng, out = fit.nominal, fit.chain, np.random.default_rng(seed), []
+            for _ in range(12):
+                qs = rng.uniform(*nom.limits)
+                T, N = chain.fk(qs), nom.fk(qs)
+                p, n = T[:3, 3], T[:3, 0]
+                r, n_ref = fit.ik(p, plane=n), len(nom.ik(N[:3, 3], plane=N[:3, 0]).labels)
+                t["targets"] += 1
+                t["nominal"] += n_ref
+                t["converged"] += len(r)
+                if not any(_wrapped_close(q, qs, 1e-8) for q in r.solutions):
+                    # ill-conditioned with its seed reported lost or duplicate, or unseeded: near
+                    # a fold of the (96-101) condition the nominal root pair at the real target is complex
+                    ill = _plane_sigma_min(chain, qs, n, fit.report.size) < 0.05 and len(r.lost_status) > 0
+                    assert ill or r.nominal_count < n_ref, (_plane_sigma_min(chain, qs, n, fit.report.size), r)
+                    t["missed"] += 1
+                for q in r.solutions:
+                    for F in (chain.fk(q), pin.fk(q)):
+                        x = F[:3, 0]
+                        assert np.linalg.norm(F[:3, 3] - p) <= 1e-10 * scale
+                        assert np.arctan2(np.linalg.norm(np.cross(x, n)), abs(x @ n)) <= 1e-10
+                        assert abs(F[:3, 2] @ n) <= 1e-10  # the tool direction lies in the plane
+                rp = fit.ik(p)
+                t["pos_nominal"] += rp.nominal_count
+                t["pos_converged"] += len(rp)
+                for q in rp.solutions:
+                    for F in (chain.fk(q), pin.fk(q)):
+                        assert np.linalg.norm(F[:3, 3] - p) <= 1e-10 * scale
+                out += [r.solutions, rp.solutions]
+            sols.append(out)
+        assert [len(a) for a in sols[0]] == [len(a) for a in sols[1]]  # millimetres: the same angles
+        for a, b in zip(*sols):
+            assert _wrapped_close(a, b, 1e-9)
+    print(eps, t)
+    assert t["converged"] >= 0.8 * t["nominal"] and t["missed"] <= (0.1 if eps < 5e-3 else 0.3) * t["targets"], t
+    assert t["pos_converged"] >= 0.95 * t["pos_nominal"], t
+
+
 @pytest.mark.parametrize("eps", [1e-4, 1e-3, 1e-2])
 def test_perturbed_head_fixates_on_the_chain_and_in_pinocchio(eps):
     for seed in (1, 2):
@@ -251,8 +322,12 @@ def test_other_families_and_bad_input_are_refused():
         fit.ik(np.zeros(2), np.ones(3))
     with pytest.raises(ValueError, match=r"direction: expected shape \(3,\)"):
         fit.ik(np.zeros(3), np.ones(4))
-    with pytest.raises(ValueError, match="direction"):
-        fit.ik(np.ones(3))
+    with pytest.raises(ValueError, match=r"plane: expected a normal \(3,\) or \[n, d\] \(4,\)"):
+        fit.ik(np.ones(3), plane=np.ones(2))
+    with pytest.raises(ValueError):
+        fit.ik(np.ones(3), plane=np.zeros(3))
+    with pytest.raises(ValueError, match="carries its own plane"):
+        fit.ik(np.eye(4), plane=np.ones(3))
     with pytest.raises(ValueError, match="non-zero"):
         fit.ik(np.ones(3), np.zeros(3))
     with pytest.raises(ValueError, match=r"\(N,4,4\)"):

@@ -75,9 +75,16 @@ int polish(Eval&& eval, Done&& done, std::array<double, N>& q, Measure& m, const
   double cost = r.squaredNorm(), lambda = o.damping;
   int it = 0;
   for (; it < o.max_iterations && !done(m); ++it) {
-    Eigen::Matrix<double, N, N> H = J.transpose() * J;
-    H.diagonal().array() += lambda;
-    const VecN dq = -H.ldlt().solve(J.transpose() * r);
+    VecN dq;
+    if constexpr (M < N) {  // fewer rows than joints: the minimum-norm step (the same as the
+      Eigen::Matrix<double, M, M> G = J * J.transpose();  // normal equations' by J^T (J J^T + l) = (J^T J + l) J^T,
+      G.diagonal().array() += lambda;                    // without squaring a rank-deficient J^T J)
+      dq = -J.transpose() * G.ldlt().solve(r);
+    } else {
+      Eigen::Matrix<double, N, N> H = J.transpose() * J;
+      H.diagonal().array() += lambda;
+      dq = -H.ldlt().solve(J.transpose() * r);
+    }
     if (!dq.allFinite()) break;
     bool taken = false;
     double step = 1.0;
@@ -194,18 +201,61 @@ Measure arm_residual(const Chain& chain, const ArmTarget& T, double L, const dou
   return m;
 }
 
-// Polishes one seed towards T (tool line; then, for a pose, the gripper plane) into slot k.
-void polish_arm_branch(const Chain& chain, const ArmTarget& T, bool pose, double L, const std::array<double, 5>& seed,
+/// The target kinds of FittedArm5 (see the header): tool line, pose, position + gripper plane
+/// (T.a = the plane's unit normal), position only.
+enum class ArmKind : unsigned char { line, pose, plane, position };
+
+// Position + gripper plane (96-101), rows (p - p_T) / L (3), z . n, y . n: the tool axis and
+// the wrist axis in pi_t (x along +-n).  Position only: the first 3 rows.  Measure: |p - p_T|
+// and the angle between x and +-n (0 for position only).
+template <int Rows>
+Measure plane_residual(const Chain& chain, const ArmTarget& T, double L, const double* q,
+                       Eigen::Matrix<double, Rows, 1>& r, Eigen::Matrix<double, Rows, 5>* J) noexcept {
+  TipJacobian<5> f;
+  tip_jacobian<5>(chain, q, f, J != nullptr);
+  r.template head<3>() = (f.p - T.p) / L;
+  if (J) J->template topRows<3>() = f.Jv / L;
+  Measure m;
+  m.position = (f.p - T.p).norm();
+  if constexpr (Rows == 5) {
+    const Vec3 x = f.R.col(0), y = f.R.col(1), z = f.R.col(2);
+    r[3] = z.dot(T.a), r[4] = y.dot(T.a);
+    if (J) {
+      J->row(3) = z.cross(T.a).transpose() * f.Jw;  // d(z . n) = (w x z) . n = w . (z x n)
+      J->row(4) = y.cross(T.a).transpose() * f.Jw;
+    }
+    m.orientation = std::atan2(x.cross(T.a).norm(), std::abs(x.dot(T.a)));
+  }
+  return m;
+}
+
+// Polishes one seed towards T into slot k: tool line; for a pose then the gripper plane;
+// position + plane or position alone on their own rows.
+void polish_arm_branch(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const std::array<double, 5>& seed,
                        unsigned bits, int k, FittedArm5Result& out, const PolishOptions& o) noexcept {
   auto done = [&](const Measure& m) { return m.position <= o.tol_rel * L && m.orientation <= o.tol_rad; };
+  const bool pose = kind == ArmKind::pose;
   std::array<double, 5> q = seed;
   Measure m;
   out.branch[k] = bits;
-  out.iterations[k] = polish<5, 5>(
-      [&](const double* qq, Eigen::Matrix<double, 5, 1>& r, Eigen::Matrix<double, 5, 5>* J) {
-        return arm_residual<5>(chain, T, L, qq, r, J);
-      },
-      done, q, m, o);
+  if (kind == ArmKind::plane)
+    out.iterations[k] = polish<5, 5>(
+        [&](const double* qq, Eigen::Matrix<double, 5, 1>& r, Eigen::Matrix<double, 5, 5>* J) {
+          return plane_residual<5>(chain, T, L, qq, r, J);
+        },
+        done, q, m, o);
+  else if (kind == ArmKind::position)
+    out.iterations[k] = polish<3, 5>(
+        [&](const double* qq, Eigen::Matrix<double, 3, 1>& r, Eigen::Matrix<double, 3, 5>* J) {
+          return plane_residual<3>(chain, T, L, qq, r, J);
+        },
+        done, q, m, o);
+  else
+    out.iterations[k] = polish<5, 5>(
+        [&](const double* qq, Eigen::Matrix<double, 5, 1>& r, Eigen::Matrix<double, 5, 5>* J) {
+          return arm_residual<5>(chain, T, L, qq, r, J);
+        },
+        done, q, m, o);
   out.status[k] = done(m) ? BranchStatus::converged : BranchStatus::lost;
   if (pose && out.status[k] == BranchStatus::converged) {
     Eigen::Matrix<double, 6, 1> r6;
@@ -230,14 +280,14 @@ void polish_arm_branch(const Chain& chain, const ArmTarget& T, bool pose, double
 // Polishes every seed of the nominal arm, then the branches of the reach-extended arm
 // (`more`) whose labels the nominal arm did not give: the exact chain's target may lie just
 // outside the nominal workspace for a branch with a near-straight elbow.
-void polish_arm(const Chain& chain, const ArmTarget& T, bool pose, double L, const Arm5Result& seeds,
+void polish_arm(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const Arm5Result& seeds,
                 const Arm5Result& more, FittedArm5Result& out, const PolishOptions& o) noexcept {
   out.reach = seeds.reach, out.reason = seeds.reason, out.count = 0;
-  for (int k = 0; k < seeds.count; ++k) polish_arm_branch(chain, T, pose, L, seeds.q[k], seeds.branch[k], out.count++, out, o);
+  for (int k = 0; k < seeds.count; ++k) polish_arm_branch(chain, T, kind, L, seeds.q[k], seeds.branch[k], out.count++, out, o);
   for (int m = 0; m < more.count && out.count < FittedArm5Result::max_solutions; ++m) {
     bool seen = false;
     for (int k = 0; k < seeds.count && !seen; ++k) seen = seeds.branch[k] == more.branch[m];
-    if (!seen) polish_arm_branch(chain, T, pose, L, more.q[m], more.branch[m], out.count++, out, o);
+    if (!seen) polish_arm_branch(chain, T, kind, L, more.q[m], more.branch[m], out.count++, out, o);
   }
   finish(chain, out);
 }
@@ -274,7 +324,7 @@ void FittedArm5::ik_pose(const double pose[16], FittedArm5Result& out, const Pol
   Arm5Result seeds, more;
   nominal_.ik_pose(pose, seeds, false);
   if (seeds.count < arm5_branch::pose_slots) extended_.ik_pose(pose, more, false);
-  polish_arm(*chain_, T, true, report_.size, seeds, more, out, o);
+  polish_arm(*chain_, T, ArmKind::pose, report_.size, seeds, more, out, o);
 }
 
 void FittedArm5::ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, FittedArm5Result& out,
@@ -287,7 +337,37 @@ void FittedArm5::ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& 
   T.p = pt;
   T.z = lt.normalized();
   complete_basis(T.z, T.a, T.b);
-  polish_arm(*chain_, T, false, report_.size, seeds, more, out, o);
+  polish_arm(*chain_, T, ArmKind::line, report_.size, seeds, more, out, o);
+}
+
+void FittedArm5::ik_direction_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, const Eigen::Vector3d& normal,
+                                    FittedArm5Result& out, const PolishOptions& o) const {
+  check_options(o);
+  Arm5Result probe;
+  nominal_.ik_direction_plane(pt, lt, normal, probe, o.plane_tol);  // checks the input as Arm5 does
+  const Vec3 z = lt.normalized(), x = (normal - z * z.dot(normal)).normalized(), y = z.cross(x);
+  const double pose[16] = {x[0], y[0], z[0], pt[0], x[1], y[1], z[1], pt[1], x[2], y[2], z[2], pt[2], 0, 0, 0, 1};
+  ik_pose(pose, out, o);
+}
+
+void FittedArm5::ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& normal, FittedArm5Result& out,
+                                   const PolishOptions& o) const {
+  check_options(o);
+  Arm5Result seeds, none;
+  nominal_.ik_position_plane(pt, normal, seeds, o.plane_tol);  // checks the input
+  ArmTarget T;
+  T.p = pt;
+  T.a = normal.normalized();
+  polish_arm(*chain_, T, ArmKind::plane, report_.size, seeds, none, out, o);
+}
+
+void FittedArm5::ik_position(const Eigen::Vector3d& pt, FittedArm5Result& out, const PolishOptions& o) const {
+  check_options(o);
+  Arm5Result seeds, none;
+  nominal_.ik_position(pt, seeds);  // checks the input
+  ArmTarget T;
+  T.p = pt;
+  polish_arm(*chain_, T, ArmKind::position, report_.size, seeds, none, out, o);
 }
 
 void FittedPanTilt::fk(const double q[2], double pose[16]) const noexcept {

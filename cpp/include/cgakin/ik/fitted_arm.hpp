@@ -38,6 +38,10 @@
 // and the fitted parameters make a valid nominal model (d1, d2, d3 > 0; r0 >= 0 and
 // d2 >= 0 within the offset bound, else clamped to 0).
 //
+// Target kinds: every kind Arm5 accepts -- pose, oriented tool line, tool line with gripper
+// plane (as a pose), position + gripper plane (96-101, 5 rows for 5 joints) and position
+// only (3 rows: least squares on the target's constraints, minimum-norm steps).
+//
 // Polishing.  Residuals are dimensionless: position rows divided by the model's size,
 // orientation rows are sines.  A step solves (J^T J + lambda 1) dq = -J^T r in fixed
 // size (no allocation), accepted if |r| drops (lambda / 10), else rejected (lambda x 10);
@@ -168,6 +172,23 @@ class FittedArm5 {
   /// axis and l_t.  Throws std::invalid_argument as Arm5::ik_direction.
   void ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, FittedArm5Result& out,
                     const PolishOptions& options = {}) const;
+  /// A tool line with a gripper plane (Arm5::ik_direction_plane): solved as the pose
+  /// x = the normal made orthogonal to lt, z = lt (ik_pose).  Throws std::invalid_argument as
+  /// Arm5::ik_direction_plane.
+  void ik_direction_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, const Eigen::Vector3d& normal,
+                          FittedArm5Result& out, const PolishOptions& options = {}) const;
+  /// Position p_t and gripper plane pi_t of normal n, the tool direction in it free (the
+  /// 5-DOF case, eqs 96-101): every branch of Arm5::ik_position_plane (with
+  /// options.plane_tol) polished on 5 rows: (p - p_t) / L, z . n and y . n (tool axis and
+  /// wrist axis in pi_t).  Orientation residual: the angle between the gripper plane's
+  /// normal x and +-n.  Throws std::invalid_argument as Arm5::ik_position_plane.
+  void ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& normal, FittedArm5Result& out,
+                         const PolishOptions& options = {}) const;
+  /// Position only (Arm5::ik_position, touching a point): each branch of the nominal
+  /// default wrist point polished on the 3 position rows alone, with minimum-norm steps
+  /// (dq = -J^T (J J^T + lambda 1)^-1 r): the least change of the seed's orientation.
+  /// Orientation residual: 0 (no orientation is asked).  Throws as Arm5::ik_position.
+  void ik_position(const Eigen::Vector3d& pt, FittedArm5Result& out, const PolishOptions& options = {}) const;
 
  private:
   std::shared_ptr<const Chain> chain_;

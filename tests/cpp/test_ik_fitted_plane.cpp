@@ -1,0 +1,220 @@
+// FittedArm5's other target kinds: position + gripper plane (eqs 96-101), tool line with a
+// gripper plane, position only -- the nominal branches polished on the exact chain.
+// Truths: the perturbed chain is a URDF written by the test from the documented geometry
+// (test_support_urdf.hpp); every converged branch is checked by that chain's own forward
+// kinematics (tip_pose) on the target's constraints; the generating configuration q* must be
+// among the converged branches where the target's Jacobian is well conditioned (else a lost
+// branch must be reported); on the exact nominal chain the result is Arm5's own branches.
+// Scales: metres and millimetres (the same draws: equal angles).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "cgakin/ik/fitted_arm.hpp"
+#include "cgakin/kinematics/forward.hpp"
+#include "cgakin/kinematics/jacobian.hpp"
+#include "cgakin/kinematics/urdf.hpp"
+#include "cgakin/numeric/angles.hpp"
+#include "test_support.hpp"
+#include "test_support_urdf.hpp"
+
+namespace {
+
+using namespace cgakin;
+using Vec3 = Eigen::Vector3d;
+
+std::string perturbed_arm(double eps, unsigned seed, double scale) {
+  auto j = test::arm5_joints(Arm5::default_d0, Arm5::default_h, Arm5::default_d1, Arm5::default_d2, Arm5::default_d3, scale);
+  std::mt19937_64 g(seed);
+  test::perturb(j, eps, eps, scale, g);
+  return test::urdf_text(j, "gripper");
+}
+
+bool same_q(const double* a, const double* b, double tol) {
+  for (int j = 0; j < 5; ++j)
+    if (std::abs(numeric::wrap_angle(a[j] - b[j])) > tol) return false;
+  return true;
+}
+
+Vec3 col(const double* T, int c) { return Vec3(T[c], T[4 + c], T[8 + c]); }
+
+// The smallest singular value of the position + plane Jacobian at q (rows: tip velocity / L,
+// the rates of z . n and y . n), from the chain's frame Jacobian.
+double plane_sigma_min(const Chain& chain, const double* q, const Vec3& n, double L) {
+  ChainData data(chain);
+  double J[30], T[16];
+  frame_jacobian(chain, data, q, 5, J);
+  tip_pose(chain, q, 5, T);
+  const Vec3 y = col(T, 1), z = col(T, 2);
+  Eigen::Matrix<double, 5, 5> A;
+  for (int j = 0; j < 5; ++j) {
+    const Vec3 w(J[15 + j], J[20 + j], J[25 + j]);
+    A(0, j) = J[j] / L, A(1, j) = J[5 + j] / L, A(2, j) = J[10 + j] / L;
+    A(3, j) = w.dot(z.cross(n)), A(4, j) = w.dot(y.cross(n));
+  }
+  return Eigen::JacobiSVD<Eigen::Matrix<double, 5, 5>>(A).singularValues()[4];
+}
+
+TEST(IkFittedPlane, NominalArmChainGivesArm5PlaneAndPositionBranches) {
+  const Arm5 arm;
+  const FittedArm5 fit(arm.chain());
+  test::rng().seed(7);
+  for (int i = 0; i < 60; ++i) {
+    double q[5], T[16];
+    for (int j = 0; j < 5; ++j) q[j] = test::uniform(arm.lower()[j], arm.upper()[j]);
+    arm.fk(q, T);
+    const Vec3 pt = col(T, 3), n = col(T, 0), lt = col(T, 2);
+    Arm5Result ref;
+    FittedArm5Result r;
+    arm.ik_position_plane(pt, n, ref);
+    fit.ik_position_plane(pt, n, r);
+    ASSERT_EQ(r.count, ref.count) << i;
+    EXPECT_EQ(r.converged, ref.count) << i;
+    for (int k = 0; k < r.count; ++k) {
+      EXPECT_EQ(r.branch[k] & 15u, ref.branch[k] & 15u);  // the root number (bits 4..) may differ at 1e-16
+      EXPECT_TRUE(same_q(r.q[k].data(), ref.q[k].data(), 1e-9)) << i << " " << arm5_label(ref.branch[k]);
+    }
+    arm.ik_position(pt, ref);
+    fit.ik_position(pt, r);
+    ASSERT_EQ(r.count, ref.count);
+    EXPECT_EQ(r.converged, ref.count);
+    for (int k = 0; k < r.count; ++k) EXPECT_TRUE(same_q(r.q[k].data(), ref.q[k].data(), 1e-12));
+    arm.ik_direction_plane(pt, lt, n, ref);
+    fit.ik_direction_plane(pt, lt, n, r);
+    EXPECT_EQ(r.converged, ref.count);
+  }
+}
+
+struct Tally {
+  int targets = 0, nominal = 0, converged = 0, lost = 0, missed = 0, unseeded = 0;
+};
+
+// Position + plane targets of random q* on one perturbed arm: every converged branch on the
+// chain's FK (tool point, x along +-n), q* found unless ill-conditioned (then a lost branch).
+void run_plane(const FittedArm5& fit, const Chain& chain, double scale, Tally& t, std::vector<std::array<double, 5>>& ans) {
+  const Arm5& nom = fit.nominal();
+  for (int i = 0; i < 25; ++i) {
+    std::array<double, 5> qs;
+    for (int j = 0; j < 5; ++j) qs[j] = test::uniform(nom.lower()[j], nom.upper()[j]);
+    double T[16], N[16], F[16];
+    tip_pose(chain, qs.data(), 5, T);
+    nom.fk(qs.data(), N);
+    const Vec3 pt = col(T, 3), n = col(T, 0);
+    Arm5Result ref;
+    nom.ik_position_plane(col(N, 3), col(N, 0), ref);
+    FittedArm5Result r;
+    fit.ik_position_plane(pt, n, r);
+    ++t.targets, t.nominal += ref.count, t.converged += r.converged, t.lost += r.lost;
+    bool found = false;
+    for (int k = 0; k < r.count; ++k) {
+      if (r.status[k] != BranchStatus::converged) continue;
+      found = found || same_q(r.q[k].data(), qs.data(), 1e-8);
+      tip_pose(chain, r.q[k].data(), 5, F);
+      const double dp = (col(F, 3) - pt).norm();
+      ASSERT_LE(dp, 1e-10 * scale) << arm5_label(r.branch[k]);
+      ASSERT_NEAR(r.position_residual[k], dp, 1e-12 * scale);
+      const Vec3 x = col(F, 0);
+      const double ang = std::atan2(x.cross(n).norm(), std::abs(x.dot(n)));
+      ASSERT_LE(ang, 1e-10) << arm5_label(r.branch[k]);
+      ASSERT_NEAR(r.orientation_residual[k], ang, 1e-12);
+      ASSERT_LE(std::abs(col(F, 2).dot(n)), 1e-10);  // the tool direction lies in the plane
+      ans.push_back(r.q[k]);
+    }
+    if (!found) {
+      // q* may be missed (i) where the Jacobian is ill-conditioned, with a lost (or duplicate)
+      // branch reported,
+      // or (ii) unseeded: near a fold of the (96-101) condition a nominal root pair at the real
+      // target is complex (fewer nominal branches than at the nominal target).
+      bool reported = false;
+      for (int k = 0; k < r.count; ++k) reported = reported || r.status[k] != BranchStatus::converged;
+      const bool ill = reported && plane_sigma_min(chain, qs.data(), n, fit.report().size) < 0.05;
+      const bool unseeded = r.count < ref.count;
+      t.missed += ill || unseeded, t.unseeded += unseeded && !ill;
+      found = ill || unseeded;
+    }
+    if (!found) {
+      std::cout << "sigma " << plane_sigma_min(chain, qs.data(), n, fit.report().size) << " q*";
+      for (double v : qs) std::cout << " " << v;
+      std::cout << "\nnominal at the nominal target " << ref.count << ", verdict " << reach_name(r.reach) << "\n";
+      for (int k = 0; k < r.count; ++k) {
+        std::cout << arm5_label(r.branch[k]) << " " << to_string(r.status[k]) << " it " << r.iterations[k] << " res "
+                  << r.position_residual[k] << " " << r.orientation_residual[k] << " q";
+        for (double v : r.q[k]) std::cout << " " << v;
+        std::cout << "\n";
+      }
+    }
+    ASSERT_TRUE(found) << "q* not among the converged branches, target " << i << " nominal " << ref.count;
+  }
+}
+
+// Position-only targets: every converged branch reaches p_t on the chain's FK.
+void run_position(const FittedArm5& fit, const Chain& chain, double scale, Tally& t, std::vector<std::array<double, 5>>& ans) {
+  const Arm5& nom = fit.nominal();
+  for (int i = 0; i < 25; ++i) {
+    std::array<double, 5> qs;
+    for (int j = 0; j < 5; ++j) qs[j] = test::uniform(nom.lower()[j], nom.upper()[j]);
+    double T[16], F[16];
+    tip_pose(chain, qs.data(), 5, T);
+    Arm5Result ref;
+    nom.ik_position(col(T, 3), ref);
+    FittedArm5Result r;
+    fit.ik_position(col(T, 3), r);
+    ASSERT_EQ(r.count, ref.count);
+    ++t.targets, t.nominal += ref.count, t.converged += r.converged, t.lost += r.lost;
+    for (int k = 0; k < r.count; ++k) {
+      if (r.status[k] != BranchStatus::converged) continue;
+      tip_pose(chain, r.q[k].data(), 5, F);
+      ASSERT_LE((col(F, 3) - col(T, 3)).norm(), 1e-10 * scale);
+      ASSERT_EQ(r.orientation_residual[k], 0.0);
+      ans.push_back(r.q[k]);
+    }
+  }
+}
+
+TEST(IkFittedPlane, PerturbedArmPlaneAndPositionTargetsOnTheExactChainInMetresAndMillimetres) {
+  for (double eps : {1e-4, 1e-3, 1e-2}) {
+    Tally plane, position;
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      std::vector<std::array<double, 5>> answers[2];
+      for (int s = 0; s < 2; ++s) {
+        const double scale = s ? 1000.0 : 1.0;
+        const Chain chain = chain_from_urdf_string(perturbed_arm(eps, seed, scale));
+        const FittedArm5 fit(chain);
+        Tally a, b;
+        test::rng().seed(seed);  // the same targets at both scales
+        run_plane(fit, chain, scale, s ? a : plane, answers[s]);
+        if (HasFatalFailure()) return;
+        run_position(fit, chain, scale, s ? b : position, answers[s]);
+        if (HasFatalFailure()) return;
+      }
+      ASSERT_EQ(answers[0].size(), answers[1].size()) << "eps " << eps << " seed " << seed;
+      for (std::size_t k = 0; k < answers[0].size(); ++k) EXPECT_TRUE(same_q(answers[0][k].data(), answers[1][k].data(), 1e-9));
+    }
+    std::cout << "eps " << eps << "  position + plane: " << plane.targets << " targets, nominal " << plane.nominal
+              << " branches, converged " << plane.converged << ", lost " << plane.lost << ", q* missed (ill-conditioned, lost reported, or unseeded) "
+              << plane.missed << " (of which not seeded " << plane.unseeded << ")\n           position: nominal " << position.nominal << ", converged "
+              << position.converged << ", lost " << position.lost << "\n";
+    EXPECT_GE(plane.converged, 0.8 * plane.nominal);
+    // Measured: q* missed at 3, 6, 17 of 75 targets at 1e-4, 1e-3, 1e-2, nearly all unseeded.
+    EXPECT_LE(plane.missed, (eps < 5e-3 ? 0.1 : 0.3) * plane.targets);
+    EXPECT_GE(position.converged, 0.95 * position.nominal);
+  }
+}
+
+TEST(IkFittedPlane, BadPlaneTargetsAreRefused) {
+  const FittedArm5 fit(Arm5().chain());
+  FittedArm5Result r;
+  EXPECT_THROW(fit.ik_position_plane(Vec3(0.1, 0.3, 0.1), Vec3(0, 0, 0), r), std::invalid_argument);
+  EXPECT_THROW(fit.ik_position_plane(Vec3(NAN, 0.3, 0.1), Vec3(1, 0, 0), r), std::invalid_argument);
+  EXPECT_THROW(fit.ik_position(Vec3(0.1, INFINITY, 0.1), r), std::invalid_argument);
+  EXPECT_THROW(fit.ik_direction_plane(Vec3(0.1, 0.3, 0.1), Vec3(0, 1, 0), Vec3(0, 1, 0), r), std::invalid_argument);
+  PolishOptions o;
+  o.max_iterations = -1;
+  EXPECT_THROW(fit.ik_position(Vec3(0.1, 0.3, 0.1), r, o), std::invalid_argument);
+}
+
+}  // namespace
