@@ -598,10 +598,22 @@ class FittedArm5Core:
         """
         Polished branches of an oriented tool line (position (3,), direction (3,)); the tuple of ik_pose.
         """
+    def ik_direction_plane(self, position: typing.Any, direction: typing.Any, plane: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Polished branches of a tool line with a gripper plane (normal (3,) or [n, d] (4,)); the tuple of ik_pose.
+        """
+    def ik_plane(self, position: typing.Any, plane: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Polished branches of a position with a gripper plane (normal (3,) or [n, d] (4,)), eqs 96-101; the tuple of ik_pose.
+        """
     def ik_pose(self, pose: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
         """
         Polished branches of a pose (4,4): (reach, reason, q, labels, within_limits, status, position residual,
         orientation residual, iterations).
+        """
+    def ik_position(self, position: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+        """
+        Polished branches of a position alone (least squares, minimum-norm steps); the tuple of ik_pose.
         """
     @property
     def chain(self) -> Chain:
