@@ -36,6 +36,8 @@ from typing import Optional
 import numpy as np
 
 from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore, reach_reasons, reach_verdicts
+from ._core import Chain as _CoreChain
+from ._core import chain_in_nominal_frame
 
 __all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
            "FitReport", "PolishedBranches"]
@@ -343,19 +345,29 @@ class _Fitted:
 
     _Core = None
 
-    def __init__(self, chain, max_angle=0.05, max_offset_rel=0.05):
+    def __init__(self, chain, max_angle=0.05, max_offset_rel=0.05, base_pose=None):
+        """``base_pose`` (4,4), rigid: the nominal frame's pose in the chain's base frame
+        (x_chain = base_pose x_nominal, e.g. a z-up URDF); the chain is re-expressed in the
+        nominal frame (``chain``, :meth:`fk` and the ik targets are then in that frame)."""
+        if base_pose is not None:
+            chain = chain_in_nominal_frame(chain, base_pose)
         self._core = self._Core(chain, max_angle, max_offset_rel)
 
     @classmethod
-    def from_urdf(cls, path, tip="", base="", max_angle=0.05, max_offset_rel=0.05):
-        """Fit the model to the chain of a URDF file (base and tip links as :meth:`cgakin.Chain.from_urdf`)."""
+    def from_urdf(cls, path, tip="", base="", max_angle=0.05, max_offset_rel=0.05, base_pose=None):
+        """Fit the model to the chain of a URDF file (base and tip links as :meth:`cgakin.Chain.from_urdf`;
+        ``base_pose`` as in the constructor)."""
+        if base_pose is not None:
+            return cls(_CoreChain.from_urdf(str(path), tip, base), max_angle, max_offset_rel, base_pose)
         self = cls.__new__(cls)
         self._core = cls._Core.from_urdf(str(path), tip, base, max_angle, max_offset_rel)
         return self
 
     @classmethod
-    def from_urdf_string(cls, xml, tip="", base="", max_angle=0.05, max_offset_rel=0.05):
+    def from_urdf_string(cls, xml, tip="", base="", max_angle=0.05, max_offset_rel=0.05, base_pose=None):
         """As :meth:`from_urdf`, from the URDF text."""
+        if base_pose is not None:
+            return cls(_CoreChain.from_urdf_string(xml, tip, base), max_angle, max_offset_rel, base_pose)
         self = cls.__new__(cls)
         self._core = cls._Core.from_urdf_string(xml, tip, base, max_angle, max_offset_rel)
         return self
@@ -383,7 +395,7 @@ class FittedArm5(_Fitted):
 
     ``FittedArm5(chain)``, ``FittedArm5.from_urdf(path)`` or ``.from_urdf_string(xml)``.  The
     chain's base frame is the nominal arm's world frame (y up, the base axis through the
-    origin), its joints in the paper's order with the nominal zero angles.  The nominal
+    origin; else pass ``base_pose``, the nominal frame's pose in the chain's base frame), its joints in the paper's order with the nominal zero angles.  The nominal
     (d0, h, d1, d2, d3) are the least-squares fit of the nominal joint points to the chain's
     axis lines; ``report`` says how far each axis is.  A chain farther than ``max_angle``
     rad or ``max_offset_rel`` times the arm's size from the fit, or of another family (not 5

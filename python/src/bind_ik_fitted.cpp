@@ -225,4 +225,12 @@ void wrap_ik_fitted(py::module_& m) {
       }, py::arg("target"), CGAKIN_POLISH_ARGS,
          "Both branches fixating target (3,), polished on the exact chain; the tuple of FittedArm5Core.ik_pose.");
   common<FittedPanTilt>(h);
+  m.def("chain_in_nominal_frame", [](const ChainPtr& chain, const py::object& Bo) {
+    darray B = checked(Bo, "base_pose");
+    if (B.ndim() != 2 || B.shape(0) != 4 || B.shape(1) != 4)
+      throw std::invalid_argument("base_pose: expected shape (4,4), got " + shape_str(B));
+    return std::make_shared<Chain>(chain_in_nominal_frame(*chain, B.data()));
+  }, py::arg("chain"), py::arg("base_pose"),
+        "The chain re-expressed in the nominal frame: base_pose (4,4) rigid, the nominal frame's pose in the chain's base "
+        "frame (x_chain = base_pose x_nominal).");
 }

@@ -205,6 +205,43 @@ TEST(IkFittedPlane, PerturbedArmPlaneAndPositionTargetsOnTheExactChainInMetresAn
   }
 }
 
+TEST(IkFittedPlane, ZUpUrdfFitsAfterItsBaseTransform) {
+  // The URDF turns the first joint frame by roll pi/2 (e2 -> e3): the base axis is the URDF's z.
+  const double B[16] = {1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1};  // columns e1, e3, -e2
+  for (double scale : {1.0, 1000.0}) {
+    auto j = test::arm5_joints(0.125, 0.1, 0.2, 0.15, 0.08, scale);
+    j[0].rpy = {M_PI / 2, 0, 0};
+    const Chain zup = chain_from_urdf_string(test::urdf_text(j, "gripper"));
+    EXPECT_THROW((void)FittedArm5(zup), std::invalid_argument);  // the z axis is not the nominal y
+    const FittedArm5 fit(chain_in_nominal_frame(zup, B));
+    EXPECT_LT(fit.report().max_angle, 1e-15);
+    EXPECT_LT(fit.report().max_offset, 1e-15 * scale);
+    EXPECT_NEAR(fit.nominal().d1(), 0.2 * scale, 1e-15 * scale);
+    const Arm5 arm(0.125 * scale, 0.1 * scale, 0.2 * scale, 0.15 * scale, 0.08 * scale);
+    for (int i = 0; i < 20; ++i) {
+      double q[5], T[16], Z[16], F[16];
+      for (int k = 0; k < 5; ++k) q[k] = test::uniform(-1.5, 1.5);
+      arm.fk(q, T);
+      fit.fk(q, F);
+      tip_pose(zup, q, 5, Z);  // the URDF's own frame: Z = B T
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+          double bt = 0;
+          for (int k = 0; k < 4; ++k) bt += B[4 * r + k] * T[4 * k + c];
+          EXPECT_NEAR(Z[4 * r + c], bt, 1e-12 * scale);
+          EXPECT_NEAR(F[4 * r + c], T[4 * r + c], 1e-12 * scale);
+        }
+      FittedArm5Result res;
+      fit.ik_pose(T, res);
+      bool found = false;
+      for (int k = 0; k < res.count; ++k) found = found || (res.status[k] == BranchStatus::converged && same_q(res.q[k].data(), q, 1e-8));
+      EXPECT_TRUE(found);
+    }
+  }
+  const double bad[16] = {2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  EXPECT_THROW((void)chain_in_nominal_frame(Arm5().chain(), bad), std::invalid_argument);
+}
+
 TEST(IkFittedPlane, BadPlaneTargetsAreRefused) {
   const FittedArm5 fit(Arm5().chain());
   FittedArm5Result r;

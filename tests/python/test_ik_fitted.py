@@ -262,6 +262,28 @@ def test_perturbed_arm_plane_and_position_targets_on_the_chain_and_in_pinocchio(
     assert t["pos_converged"] >= 0.95 * t["pos_nominal"], t
 
 
+def test_z_up_urdf_fits_with_its_base_pose_and_agrees_with_pinocchio(rng):
+    B = np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])  # columns e1, e3, -e2
+    for scale in (1.0, 1000.0):
+        j = _arm_joints(scale)
+        j[0][3] = [PI / 2, 0, 0]  # the first joint frame turned e2 -> e3: a z-up URDF
+        xml = _urdf(j, "gripper")
+        with pytest.raises(ValueError, match="not of the Arm5 family"):
+            FittedArm5.from_urdf_string(xml)
+        fit, pin = FittedArm5.from_urdf_string(xml, base_pose=B), _Pin(xml, "gripper")
+        assert fit.report.max_angle < 1e-15 and fit.report.max_offset < 1e-15 * scale
+        arm = Arm5(**{k: v * scale for k, v in ARM.items()})
+        for _ in range(10):
+            q = rng.uniform(-1.5, 1.5, 5)
+            np.testing.assert_allclose(B @ fit.fk(q), pin.fk(q), rtol=0, atol=1e-12 * scale)
+            np.testing.assert_allclose(fit.fk(q), arm.fk(q), rtol=0, atol=1e-12 * scale)
+            r = fit.ik(fit.fk(q))
+            assert any(_wrapped_close(s, q, 1e-8) for s in r.solutions)
+        pickle.loads(pickle.dumps(fit)).fk(q)  # the re-expressed chain pickles
+    with pytest.raises(ValueError, match=r"base_pose: expected shape \(4,4\)"):
+        FittedArm5(Arm5().chain(), base_pose=np.eye(3))
+
+
 @pytest.mark.parametrize("eps", [1e-4, 1e-3, 1e-2])
 def test_perturbed_head_fixates_on_the_chain_and_in_pinocchio(eps):
     for seed in (1, 2):

@@ -214,6 +214,16 @@ const char* to_string(BranchStatus s) noexcept {
   return "?";
 }
 
+Chain chain_in_nominal_frame(const Chain& chain, const double base[16]) {
+  const Motor inv = kin::motor_from_matrix(base).reverse();  // validates: finite, rigid, last row 0 0 0 1
+  std::vector<Joint> joints = chain.joints();
+  for (Joint& j : joints) {
+    j.axis = kin::transform_line(inv, j.axis);
+    j.home_frame = inv * j.home_frame;
+  }
+  return Chain(std::move(joints), inv * chain.home_tip(), chain.base_name(), chain.tip_name());
+}
+
 FittedArm5::FittedArm5(const Chain& chain, const FitTolerance& tol)
     : chain_(std::make_shared<const Chain>(chain)), report_(), tol_(tol), nominal_(fit_arm5(chain, tol, report_)),
       extended_(nominal_) {

@@ -13,7 +13,8 @@
 // Frame.  The chain's base frame is the nominal model's world frame (y up, base / pan
 // axis l_y through the origin, home pose as in arm5.hpp / pan_tilt.hpp): the fit does
 // not search for a base placement; a tilted or shifted base axis shows as the first
-// axis's deviation.  Joint order and zero angles are the nominal model's.
+// axis's deviation.  A chain in another frame (e.g. a z-up URDF) is first re-expressed by
+// chain_in_nominal_frame with the user's rigid base transform.  Joint order and zero angles are the nominal model's.
 //
 // The fit (least squares, linear).  Each nominal joint line passes through a nominal
 // point x_j(params) that is linear in the parameters: Arm5: origin, p0 = (r0, h, 0),
@@ -100,6 +101,15 @@ struct PolishOptions {
   /// off the target's is another pose's solution (status other_plane), not polished further.
   double plane_tol = 1e-7;
 };
+
+/// The chain re-expressed in the nominal model's world frame: `base` (row-major 4x4, rigid)
+/// is the pose of the nominal frame (y up, the base / pan axis through its origin) in the
+/// chain's base frame, x_chain = base x_nominal; every axis line, joint frame and the home tip
+/// are mapped by base^-1 (names, limits and mimic data kept).  E.g. a z-up URDF whose base
+/// axis is its z: base = [[1,0,0,0],[0,0,-1,0],[0,1,0,0],[0,0,0,1]] (columns e1, e3, -e2).
+/// Fit the result; its fk and the ik targets are then in the nominal frame.  Throws
+/// std::invalid_argument for a non-finite or non-rigid base (kinematics' motor_from_matrix).
+[[nodiscard]] Chain chain_in_nominal_frame(const Chain& chain, const double base[16]);
 
 /// What became of one nominal branch on the exact chain.
 enum class BranchStatus : unsigned char {
