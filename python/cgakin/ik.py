@@ -36,6 +36,8 @@ from typing import Optional
 import numpy as np
 
 from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore, reach_reasons, reach_verdicts
+from ._core import Chain as _CoreChain
+from ._core import chain_in_nominal_frame
 
 __all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
            "FitReport", "PolishedBranches"]
@@ -343,19 +345,29 @@ class _Fitted:
 
     _Core = None
 
-    def __init__(self, chain, max_angle=0.05, max_offset_rel=0.05):
+    def __init__(self, chain, max_angle=0.05, max_offset_rel=0.05, base_pose=None):
+        """``base_pose`` (4,4), rigid: the nominal frame's pose in the chain's base frame
+        (x_chain = base_pose x_nominal, e.g. a z-up URDF); the chain is re-expressed in the
+        nominal frame (``chain``, :meth:`fk` and the ik targets are then in that frame)."""
+        if base_pose is not None:
+            chain = chain_in_nominal_frame(chain, base_pose)
         self._core = self._Core(chain, max_angle, max_offset_rel)
 
     @classmethod
-    def from_urdf(cls, path, tip="", base="", max_angle=0.05, max_offset_rel=0.05):
-        """Fit the model to the chain of a URDF file (base and tip links as :meth:`cgakin.Chain.from_urdf`)."""
+    def from_urdf(cls, path, tip="", base="", max_angle=0.05, max_offset_rel=0.05, base_pose=None):
+        """Fit the model to the chain of a URDF file (base and tip links as :meth:`cgakin.Chain.from_urdf`;
+        ``base_pose`` as in the constructor)."""
+        if base_pose is not None:
+            return cls(_CoreChain.from_urdf(str(path), tip, base), max_angle, max_offset_rel, base_pose)
         self = cls.__new__(cls)
         self._core = cls._Core.from_urdf(str(path), tip, base, max_angle, max_offset_rel)
         return self
 
     @classmethod
-    def from_urdf_string(cls, xml, tip="", base="", max_angle=0.05, max_offset_rel=0.05):
+    def from_urdf_string(cls, xml, tip="", base="", max_angle=0.05, max_offset_rel=0.05, base_pose=None):
         """As :meth:`from_urdf`, from the URDF text."""
+        if base_pose is not None:
+            return cls(_CoreChain.from_urdf_string(xml, tip, base), max_angle, max_offset_rel, base_pose)
         self = cls.__new__(cls)
         self._core = cls._Core.from_urdf_string(xml, tip, base, max_angle, max_offset_rel)
         return self
@@ -383,7 +395,7 @@ class FittedArm5(_Fitted):
 
     ``FittedArm5(chain)``, ``FittedArm5.from_urdf(path)`` or ``.from_urdf_string(xml)``.  The
     chain's base frame is the nominal arm's world frame (y up, the base axis through the
-    origin), its joints in the paper's order with the nominal zero angles.  The nominal
+    origin; else pass ``base_pose``, the nominal frame's pose in the chain's base frame), its joints in the paper's order with the nominal zero angles.  The nominal
     (d0, h, d1, d2, d3) are the least-squares fit of the nominal joint points to the chain's
     axis lines; ``report`` says how far each axis is.  A chain farther than ``max_angle``
     rad or ``max_offset_rel`` times the arm's size from the fit, or of another family (not 5
@@ -403,9 +415,12 @@ class FittedArm5(_Fitted):
         r = self.report
         return f"FittedArm5({self.nominal!r}, max angle {r.max_angle:.3g} rad, max offset {r.max_offset:.3g})"
 
-    def ik(self, target, direction=None, *, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
+    def ik(self, target, direction=None, *, plane=None, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
            plane_tol=1e-7) -> PolishedBranches:
         """Every closed-form branch of the nominal arm, polished on the exact chain.
+
+        The target kinds of :meth:`Arm5.ik`, each with its own residual (``direction`` is the
+        second positional argument here, ``plane`` keyword-only):
 
         * ``target`` (4,4) pose: the tool-line branches (``Arm5.ik(..., match_plane=False)``)
           polished on position and tool axis; those whose gripper plane is then within
@@ -415,6 +430,15 @@ class FittedArm5(_Fitted):
           generically reaches the tool line with another gripper plane.
         * ``target`` (3,) with ``direction`` (3,): the oriented tool line, the near-point
           branches (as ``Arm5.ik(target, direction=...)`` with only P_n2's near point).
+        * ``target`` (3,) with ``direction`` and ``plane`` (normal (3,) or [n, d] (4,)): the
+          pose with z = direction, x = the normal made orthogonal to it (as :meth:`Arm5.ik`).
+        * ``target`` (3,) with ``plane`` only (eqs 96-101, the tool direction in the plane
+          free): the branches of ``Arm5.ik(target, plane=...)`` polished on the tool point
+          and on the tool and wrist axes lying in the plane (5 rows); orientation residual:
+          the angle between the gripper plane's normal (x) and +-n.
+        * ``target`` (3,) alone (touching a point): the branches of the nominal default
+          wrist point polished on the position alone, by minimum-norm least-squares steps;
+          orientation residual 0.
 
         Damped Gauss-Newton (at most ``max_iterations`` steps, initial damping ``damping``);
         converged when the position residual is <= ``tol_rel`` times the arm's size and the
@@ -422,13 +446,18 @@ class FittedArm5(_Fitted):
         """
         opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol)
         if np.shape(target) == (4, 4):
-            if direction is not None:
-                raise ValueError("a (4,4) pose target carries its own direction")
+            if direction is not None or plane is not None:
+                raise ValueError("a (4,4) pose target carries its own plane and direction")
             return _polished(self._core.ik_pose(target, *opts))
-        if np.shape(target) != (3,) or direction is None:
-            raise ValueError(f"target: expected a pose (4,4), or a position (3,) with a direction; got shape "
-                             f"{np.shape(target)}, direction {'given' if direction is not None else 'missing'}")
-        return _polished(self._core.ik_direction(target, direction, *opts))
+        if np.shape(target) != (3,):
+            raise ValueError(f"target: expected a pose (4,4), or a position (3,); got shape {np.shape(target)}")
+        if direction is not None and plane is not None:
+            return _polished(self._core.ik_direction_plane(target, direction, plane, *opts))
+        if direction is not None:
+            return _polished(self._core.ik_direction(target, direction, *opts))
+        if plane is not None:
+            return _polished(self._core.ik_plane(target, plane, *opts))
+        return _polished(self._core.ik_position(target, *opts))
 
     def ik_batch(self, poses, *, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9, plane_tol=1e-7):
         """Polished IK of N poses (N,4,4), GIL released: a dict with ``q`` (N,8,5) (NaN where

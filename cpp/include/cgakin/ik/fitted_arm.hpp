@@ -13,7 +13,8 @@
 // Frame.  The chain's base frame is the nominal model's world frame (y up, base / pan
 // axis l_y through the origin, home pose as in arm5.hpp / pan_tilt.hpp): the fit does
 // not search for a base placement; a tilted or shifted base axis shows as the first
-// axis's deviation.  Joint order and zero angles are the nominal model's.
+// axis's deviation.  A chain in another frame (e.g. a z-up URDF) is first re-expressed by
+// chain_in_nominal_frame with the user's rigid base transform.  Joint order and zero angles are the nominal model's.
 //
 // The fit (least squares, linear).  Each nominal joint line passes through a nominal
 // point x_j(params) that is linear in the parameters: Arm5: origin, p0 = (r0, h, 0),
@@ -37,6 +38,10 @@
 // (size = d0 + d1 + d2 + d3 for the arm, |h| + d2 for the head, of the fitted model),
 // and the fitted parameters make a valid nominal model (d1, d2, d3 > 0; r0 >= 0 and
 // d2 >= 0 within the offset bound, else clamped to 0).
+//
+// Target kinds: every kind Arm5 accepts -- pose, oriented tool line, tool line with gripper
+// plane (as a pose), position + gripper plane (96-101, 5 rows for 5 joints) and position
+// only (3 rows: least squares on the target's constraints, minimum-norm steps).
 //
 // Polishing.  Residuals are dimensionless: position rows divided by the model's size,
 // orientation rows are sines.  A step solves (J^T J + lambda 1) dq = -J^T r in fixed
@@ -96,6 +101,15 @@ struct PolishOptions {
   /// off the target's is another pose's solution (status other_plane), not polished further.
   double plane_tol = 1e-7;
 };
+
+/// The chain re-expressed in the nominal model's world frame: `base` (row-major 4x4, rigid)
+/// is the pose of the nominal frame (y up, the base / pan axis through its origin) in the
+/// chain's base frame, x_chain = base x_nominal; every axis line, joint frame and the home tip
+/// are mapped by base^-1 (names, limits and mimic data kept).  E.g. a z-up URDF whose base
+/// axis is its z: base = [[1,0,0,0],[0,0,-1,0],[0,1,0,0],[0,0,0,1]] (columns e1, e3, -e2).
+/// Fit the result; its fk and the ik targets are then in the nominal frame.  Throws
+/// std::invalid_argument for a non-finite or non-rigid base (kinematics' motor_from_matrix).
+[[nodiscard]] Chain chain_in_nominal_frame(const Chain& chain, const double base[16]);
 
 /// What became of one nominal branch on the exact chain.
 enum class BranchStatus : unsigned char {
@@ -168,6 +182,23 @@ class FittedArm5 {
   /// axis and l_t.  Throws std::invalid_argument as Arm5::ik_direction.
   void ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, FittedArm5Result& out,
                     const PolishOptions& options = {}) const;
+  /// A tool line with a gripper plane (Arm5::ik_direction_plane): solved as the pose
+  /// x = the normal made orthogonal to lt, z = lt (ik_pose).  Throws std::invalid_argument as
+  /// Arm5::ik_direction_plane.
+  void ik_direction_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, const Eigen::Vector3d& normal,
+                          FittedArm5Result& out, const PolishOptions& options = {}) const;
+  /// Position p_t and gripper plane pi_t of normal n, the tool direction in it free (the
+  /// 5-DOF case, eqs 96-101): every branch of Arm5::ik_position_plane (with
+  /// options.plane_tol) polished on 5 rows: (p - p_t) / L, z . n and y . n (tool axis and
+  /// wrist axis in pi_t).  Orientation residual: the angle between the gripper plane's
+  /// normal x and +-n.  Throws std::invalid_argument as Arm5::ik_position_plane.
+  void ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& normal, FittedArm5Result& out,
+                         const PolishOptions& options = {}) const;
+  /// Position only (Arm5::ik_position, touching a point): each branch of the nominal
+  /// default wrist point polished on the 3 position rows alone, with minimum-norm steps
+  /// (dq = -J^T (J J^T + lambda 1)^-1 r): the least change of the seed's orientation.
+  /// Orientation residual: 0 (no orientation is asked).  Throws as Arm5::ik_position.
+  void ik_position(const Eigen::Vector3d& pt, FittedArm5Result& out, const PolishOptions& options = {}) const;
 
  private:
   std::shared_ptr<const Chain> chain_;
