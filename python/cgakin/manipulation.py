@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._arrays import real_array
+from ._arrays import count, real_array
 from ._core import manipulation as _m
 
 __all__ = [
@@ -265,7 +265,7 @@ class GraspController:
     def run(self, z_t, q0, rho, max_steps: int = 60) -> GraspRun:
         """The loop in pure geometry (fk -> gripper circle -> step -> IK) until converged,
         unreachable, or max_steps; GIL released."""
-        status, steps, q = self._core.run(z_t, real_array(q0, "q0"), float(rho), int(max_steps))
+        status, steps, q = self._core.run(z_t, real_array(q0, "q0"), float(rho), count(max_steps, "max_steps"))
         return GraspRun(status, [_step(s) for s in steps], q)
 
 

@@ -34,10 +34,13 @@ from __future__ import annotations
 import json
 import math
 import os
+import zipfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from ._arrays import count as _count, real_array
 
 __all__ = ["CapabilityMap", "capability_map", "fibonacci_directions", "load_map", "estimate_bytes"]
 
@@ -53,12 +56,7 @@ _VERDICTS = ("unreachable", "tangent", "circle", "sphere", "singular_base_axis")
 def fibonacci_directions(n: int) -> np.ndarray:
     """n unit vectors (n,3) evenly covering the sphere (Fibonacci lattice: equal-area
     latitude bands z_i = 1 - (2i+1)/n, longitudes stepped by the golden angle)."""
-    try:
-        n = int(n)
-    except (OverflowError, TypeError, ValueError):
-        raise ValueError(f"directions: expected an integer count >= 1, got {n!r}") from None
-    if n < 1:
-        raise ValueError(f"directions: expected a count >= 1, got {n}")
+    n = _count(n, "directions (a count)", 1)
     i = np.arange(n, dtype=float)
     z = 1.0 - (2.0 * i + 1.0) / n
     r = np.sqrt(np.maximum(0.0, 1.0 - z * z))
@@ -95,7 +93,7 @@ def _available_bytes() -> int:
 def estimate_bytes(voxels: int, workers: int = 1) -> int:
     """Memory a map of `voxels` voxels needs on this process: its arrays plus the IK
     calls in flight (one per worker thread)."""
-    return int(voxels) * _BYTES_PER_VOXEL + int(workers) * _CALL_PROBLEMS * _BYTES_PER_PROBLEM
+    return _count(voxels, "voxels") * _BYTES_PER_VOXEL + _count(workers, "workers", 1) * _CALL_PROBLEMS * _BYTES_PER_PROBLEM
 
 
 def _size(n: float) -> str:
@@ -190,7 +188,17 @@ def _zarr():
 
 
 def load_map(path: str) -> CapabilityMap:
-    """Read a map written by :meth:`CapabilityMap.save` (.npz or .zarr)."""
+    """Read a map written by :meth:`CapabilityMap.save` (.npz or .zarr).  ValueError naming
+    the path for a missing, empty, truncated or foreign file, or one without a map's keys."""
+    try:
+        return _load_map(path)
+    except (OSError, EOFError, KeyError, TypeError, ValueError, zipfile.BadZipFile) as e:
+        # np.load's own errors said "No data left in file" (EOFError) or suggested allow_pickle
+        raise ValueError(f"capability map file {str(path)!r}: not a readable map written by "
+                         f"CapabilityMap.save ({type(e).__name__}: {e})") from None
+
+
+def _load_map(path):
     if str(path).endswith(".zarr"):
         g = _zarr().open_group(str(path), mode="r")
         meta = json.loads(g.attrs["cgakin_capability_map"])
@@ -220,12 +228,14 @@ def _centres(origin, voxel, shape, start, stop) -> np.ndarray:
 
 def _grid(bounds, voxel):
     try:
+        if isinstance(voxel, (str, bytes, np.str_)):
+            raise TypeError  # float("0.1") would parse it silently
         v = float(voxel)
     except (TypeError, ValueError):
         raise ValueError(f"voxel: expected a positive length, got {voxel!r}") from None
     if not (math.isfinite(v) and v > 0.0):
         raise ValueError(f"voxel: expected a positive finite length, got {voxel!r}")
-    b = np.asarray(bounds, dtype=float)
+    b = real_array(bounds, "bounds")
     if b.shape != (2, 3):
         raise ValueError(f"bounds: expected [(xmin, ymin, zmin), (xmax, ymax, zmax)] of shape (2,3), got shape {b.shape}")
     if not np.all(np.isfinite(b)):
@@ -337,7 +347,7 @@ def _block_chain(chain, c, spec, start):
 def _directions(directions) -> np.ndarray:
     if np.ndim(directions) == 0:
         return fibonacci_directions(directions)
-    dirs = np.asarray(directions, dtype=float)
+    dirs = real_array(directions, "directions")
     if dirs.ndim != 2 or dirs.shape[1] != 3 or len(dirs) == 0 or not np.all(np.isfinite(dirs)):
         raise ValueError(f"directions: expected a count or finite unit vectors (D,3), got shape {dirs.shape}")
     nrm = np.linalg.norm(dirs, axis=1)
@@ -384,7 +394,7 @@ def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None
     kind = _robot_kind(robot)
     origin, v, shape = _grid(bounds, voxel)
     nvox = shape[0] * shape[1] * shape[2]
-    workers = int(workers or os.cpu_count() or 1)
+    workers = _count(workers or os.cpu_count() or 1, "workers", 1)
     need = estimate_bytes(nvox, 1 if client is not None else workers)
     limit = int(max_bytes) if max_bytes is not None else _available_bytes() // 2
     if need > limit:
@@ -393,9 +403,7 @@ def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None
                          f"{_size(need)} ({_BYTES_PER_VOXEL} B per voxel plus the IK calls in flight), more than "
                          f"max_bytes = {_size(limit)}; use a coarser voxel or smaller bounds")
     dirs = _directions(directions)
-    rolls = int(rolls)
-    if rolls < 1:
-        raise ValueError(f"rolls: expected >= 1, got {rolls}")
+    rolls = _count(rolls, "rolls", 1)
     if kind == "arm5":
         mode, method = "tool line", "closed-form"
     elif kind == "pantilt":

@@ -4,7 +4,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "bind.hpp"
 #include "cgakin/algebra/motor.hpp"
@@ -183,6 +186,10 @@ blade names, Multivector(array of 32) from coefficients.
   m.def("log_motor", &cgakin::log_motor, py::arg("M"), "log of a unit rigid motor: exp(log_motor(M)) == M.");
   m.def("apply", [](const Multivector& V, const Multivector& X) { return cgakin::apply(V, X); }, py::arg("V"), py::arg("X"), "Versor action V >> X.");
   m.def("allclose", [](const Multivector& a, const Multivector& b, double rtol, double atol) {
+          // a NaN or negative tolerance answered False for equal arguments (a wrong answer, silently)
+          if (!(std::isfinite(rtol) && rtol >= 0.0 && std::isfinite(atol) && atol >= 0.0))
+            throw std::invalid_argument("allclose: expected finite tolerances >= 0, got rtol = " + std::to_string(rtol) +
+                                        ", atol = " + std::to_string(atol));
           return cgakin::isclose(a, b, rtol, atol); }, py::arg("a"), py::arg("b"), py::arg("rtol") = 1e-9, py::arg("atol") = 1e-12,
         "True if |a_k - b_k| <= atol + rtol * max(max|a_k|, max|b_k|) for all 32 coefficients (a.isclose(b)).");
 

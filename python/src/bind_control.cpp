@@ -196,6 +196,9 @@ void wrap_ibvs_and_loop(py::module_& m) {
       .def("feature_jacobian", [](const IbvsController& c, const py::object& q, int camera, const py::object& uv,
                                   double Z) {
             if (camera != 0 && camera != 1) throw std::invalid_argument("camera: expected 0 (left) or 1 (right)");
+            // as step(): a NaN depth gave a NaN Jacobian, a negative one a point behind the camera
+            if (!(std::isfinite(Z) && Z > 0))
+              throw std::invalid_argument("depth: expected a finite depth > 0, got " + std::to_string(Z));
             double LJ[4];
             c.feature_jacobian(vec(q, 2, "q").data(), camera, vec(uv, 2, "uv").data(), Z, LJ);
             return rowmajor(LJ, 2, 2);
@@ -262,6 +265,10 @@ void wrap_visual_jacobian(py::module_& m) {
   m.def("camera_lines", [](const Camera& c) { auto L = camera_lines(c); return py::make_tuple(L[0], L[1]); },
         py::arg("camera"), "(L_x, L_y) = (pi1 ^ pi3, pi2 ^ pi3) (eqs 109-110).");
   m.def("image_velocity", [](const Camera& c, const Multivector& X, const Multivector& Xd) {
+        // X must be a conformal point (a vector): a mixed-grade X was answered silently
+        if (X.grades() != 0b10u)
+          throw std::invalid_argument("image_velocity: X: expected a conformal point (a vector), got grades mask " +
+                                      std::to_string(X.grades()));
         const Eigen::Vector2d s = image_velocity(c, X, Xd);
         py::array_t<double> a(2);
         a.mutable_at(0) = s[0], a.mutable_at(1) = s[1];

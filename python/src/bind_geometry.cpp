@@ -128,7 +128,15 @@ void wrap_geometry(py::module_& m) {
           return cgakin::scale_lengths(X, s); }, py::arg("X"), py::arg("s"), "The dilation x -> s x of a blade (outermorphism).");
   m.def("_meet", [](const Multivector& A, const Multivector& B) { return meet_tuple(cgakin::meet(A, B)); });
   m.def("_meet3", [](const Multivector& A, const Multivector& B, const Multivector& C) { return meet_tuple(cgakin::meet(A, B, C)); });
-  m.def("join", &cgakin::join, py::arg("A"), py::arg("B"), "Join of OPNS entities: A ^ B (ValueError if zero).");
+  m.def("join", [](const Multivector& A, const Multivector& B) {
+          // entities are blades of one grade; a mixed-grade argument was joined silently
+          for (const Multivector* X : {&A, &B}) {
+            const unsigned g = X->grades();
+            if (g == 0 || (g & (g - 1)) != 0)
+              throw std::invalid_argument(std::string("join: ") + (X == &A ? "A" : "B") +
+                                          " is not an entity of one grade (grades mask " + std::to_string(g) + ")");
+          }
+          return cgakin::join(A, B); }, py::arg("A"), py::arg("B"), "Join of OPNS entities: A ^ B (ValueError if zero).");
   m.def("sphere_of", [](const Multivector& X, const std::string& form) { return cgakin::sphere_of(X, form_of(form)); },
         py::arg("X"), py::arg("form") = "ipns", "Sphere of a circle / point pair: s = z pi^-1 (32), z*/(z* ^ einf) (162).");
   m.def("point_distance", [](const py::object& a, const py::object& b) {
@@ -174,7 +182,10 @@ void wrap_geometry(py::module_& m) {
         py::arg("center"), py::arg("factor"), "Dilator about a centre.");
   m.def("motor_product", [](const std::vector<Multivector>& Ms) {
           std::vector<cgakin::Motor> v;
-          for (const auto& M : Ms) v.push_back(to_motor(M));
+          for (const auto& M : Ms) {
+            if (!(M.max_abs() > 0)) throw std::invalid_argument("motor_product: a motor is zero (expected unit motors)");
+            v.push_back(to_motor(M));
+          }
           return cgakin::motor_product(v).to_multivector(); }, py::arg("motors"), "M1 M2 ... Mn (eq 58).");
   m.def("motor_to_matrix", [](const py::object& obj) -> py::array_t<double> {
           if (py::isinstance<Multivector>(obj)) return mat4(cgakin::motor_to_matrix(to_motor(py::cast<const Multivector&>(obj))));

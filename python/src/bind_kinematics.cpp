@@ -33,6 +33,25 @@ using namespace cgakin;
 using namespace cgakin::py_util;
 
 namespace {
+inline bool accept_any(PyObject*) { return true; }
+
+// A joint vector argument: any Python object, converted and checked by to_darray (which
+// rejects complex, string and object dtypes instead of casting them as py::array_t<double>
+// would), but shown to the stub generator as a float64 array-like rather than typing.Any.
+class JointArray : public py::object {
+ public:
+  PYBIND11_OBJECT_DEFAULT(JointArray, py::object, accept_any)
+};
+}  // namespace
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<JointArray> {
+  static constexpr auto name = const_name("typing.Annotated[numpy.typing.ArrayLike, numpy.float64]");
+};
+}  // namespace pybind11::detail
+
+namespace {
 
 using ChainPtr = std::shared_ptr<Chain>;  // Chain has only const members: immutable anyway
 
@@ -127,8 +146,8 @@ double* out_array(const py::object& out, std::initializer_list<Py_intptr_t> shap
   throw std::invalid_argument("out: expected a writeable C-contiguous float64 array of shape " + want + "), got " + got);
 }
 
-py::object fk_single(const Chain& c, const py::object& q, const py::object& out);
-py::object jac_single(const Chain& c, const py::object& q, const py::object& out);
+py::object fk_single(const Chain& c, const JointArray& q, const py::object& out);
+py::object jac_single(const Chain& c, const JointArray& q, const py::object& out);
 
 /// A batch result: the caller's preallocated `out` (checked: writeable,
 /// C-contiguous float64 of exactly `shape`) or a new array.  Reusing `out`
@@ -173,7 +192,7 @@ py::object jac_impl(const Chain& c, const darray& q, const py::object& out = py:
   return J;
 }
 
-py::object fk_single(const Chain& c, const py::object& q, const py::object& out) {
+py::object fk_single(const Chain& c, const JointArray& q, const py::object& out) {
   const double* qp = direct_q(c, q);
   if (!qp) {
     if (!out.is_none()) {
@@ -195,7 +214,7 @@ py::object fk_single(const Chain& c, const py::object& q, const py::object& out)
   return result;
 }
 
-py::object jac_single(const Chain& c, const py::object& q, const py::object& out) {
+py::object jac_single(const Chain& c, const JointArray& q, const py::object& out) {
   const py::ssize_t n = static_cast<py::ssize_t>(c.dof());
   const double* qp = direct_q(c, q);
   darray keep;
@@ -443,7 +462,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
                              "Tip pose (4,4) at q = 0 in the base frame (the home tip frame).")
       .def("fk", &fk_single, py::arg("q"), py::arg("out") = py::none(),
            "Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.")
-      .def("fk_batch", [](const Chain& ch, const py::object& q_in, const py::object& out) {
+      .def("fk_batch", [](const Chain& ch, const JointArray& q_in, const py::object& out) {
         const darray q = to_darray(q_in, "q");
         if (q.ndim() != 2) throw std::invalid_argument("Q: expected shape (N," + std::to_string(ch.dof()) + "), got " + shape_str(q));
         return fk_impl(ch, q, out); }, py::arg("Q"), py::arg("out") = py::none(),
@@ -451,12 +470,12 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
       .def("jacobian", &jac_single, py::arg("q"), py::arg("out") = py::none(),
            "Frame Jacobian (6,dof) [linear; angular] at the tip, world axes (eq 71-73); (N,6,dof) for a batch.\n"
            "out: optional (6,dof) float64 array filled in place.")
-      .def("jacobian_batch", [](const Chain& ch, const py::object& q_in, const py::object& out) {
+      .def("jacobian_batch", [](const Chain& ch, const JointArray& q_in, const py::object& out) {
         const darray q = to_darray(q_in, "q");
         if (q.ndim() != 2) throw std::invalid_argument("Q: expected shape (N," + std::to_string(ch.dof()) + "), got " + shape_str(q));
         return jac_impl(ch, q, out); }, py::arg("Q"), py::arg("out") = py::none(),
            "Frame Jacobians (N,6,dof) of Q (N,dof); releases the GIL.\nout: optional (N,6,dof) float64 array filled in place.")
-      .def("point_jacobian", [](const Chain& ch, const py::object& q_in, const py::object& x_tip) {
+      .def("point_jacobian", [](const Chain& ch, const JointArray& q_in, const py::object& x_tip) {
         const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         darray x = to_darray(x_tip, "x_tip");
@@ -469,11 +488,11 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         point_jacobian(ch, data, Eigen::Vector3d(x.data()[0], x.data()[1], x.data()[2]), J.mutable_data());
         return J; }, py::arg("q"), py::arg("x_tip"),
            "Point Jacobian (3,dof) of the point x_tip (tip-frame coordinates): columns x' . L'_j (eq 72-73).")
-      .def("tip_motor", [](const Chain& ch, const py::object& q_in) {
+      .def("tip_motor", [](const Chain& ch, const JointArray& q_in) {
         const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         return tip_motor_unchecked(ch, q.data()).to_multivector(); }, py::arg("q"), "Tip motor M(q) as a Multivector (eq 58).")
-      .def("lines", [](const Chain& ch, const py::object& q_in) {
+      .def("lines", [](const Chain& ch, const JointArray& q_in) {
         const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         ChainData& data = local_data(ch);
@@ -481,7 +500,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         std::vector<Multivector> v;
         for (std::size_t j = 0; j < ch.n_axes(); ++j) v.push_back(line_mv(data.lines[j]));
         return v; }, py::arg("q"), "The moved axis lines L'_j (eq 71) at q, as Multivectors.")
-      .def("joint_poses", [](const Chain& ch, const py::object& q_in) {
+      .def("joint_poses", [](const Chain& ch, const JointArray& q_in) {
         const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         ChainData& data = local_data(ch);
@@ -491,7 +510,7 @@ prismatic joint only the direction counts.  tip: the (4,4) home pose of the tip 
         py::array_t<double> T({static_cast<py::ssize_t>(ch.n_axes()), py::ssize_t(4), py::ssize_t(4)});
         for (std::size_t j = 0; j < ch.n_axes(); ++j) kin::motor_to_matrix(oMj[j], T.mutable_data() + 16 * j);
         return T; }, py::arg("q"), "World pose (dof,4,4) of every joint frame at q (joint motion included).")
-      .def("transform", [](const Chain& ch, const py::object& q_in, const Multivector& X) {
+      .def("transform", [](const Chain& ch, const JointArray& q_in, const Multivector& X) {
         const darray q = to_darray(q_in, "q");
         if (joint_batch(ch, q) >= 0) throw std::invalid_argument("q: expected shape (" + std::to_string(ch.dof()) + ",), got " + shape_str(q));
         return apply(tip_motor_unchecked(ch, q.data()).to_multivector(), X); }, py::arg("q"), py::arg("X"),

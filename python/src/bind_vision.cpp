@@ -1,4 +1,7 @@
 // Python bindings of the vision layer (cgakin._core.vision, re-exported by cgakin.vision).
+#include <cmath>
+#include <string>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -142,13 +145,52 @@ py::dict truth_dict(const GroundTruth& g) {
   return d;
 }
 
+// A colour channel is a grey level 0..255: anything else was silently saturated by OpenCV.
+double colour_level(double v) {
+  if (!(v >= 0.0 && v <= 255.0))
+    throw std::invalid_argument("color: expected grey levels in 0..255, got " + std::to_string(v));
+  return v;
+}
+
 cv::Scalar colour(const py::handle& c) {
-  if (py::isinstance<py::int_>(c) || py::isinstance<py::float_>(c)) return cv::Scalar::all(py::cast<double>(c));
+  if (py::isinstance<py::int_>(c) || py::isinstance<py::float_>(c))
+    return cv::Scalar::all(colour_level(py::cast<double>(c)));
   darray a = to_darray(c, "color");
   std::vector<double> t(a.data(), a.data() + a.size());
+  for (double v : t) colour_level(v);
   if (t.size() == 1) return cv::Scalar::all(t[0]);
   if (t.size() != 3) throw std::invalid_argument("color: expected a grey level or (B, G, R)");
   return {t[0], t[1], t[2]};
+}
+
+// Scene sizes: finite and > 0 (a NaN or negative radius drew nothing, silently).
+double scene_size(double v, const char* what) {
+  if (!(std::isfinite(v) && v > 0.0))
+    throw std::invalid_argument(std::string(what) + ": expected a finite value > 0, got " + std::to_string(v));
+  return v;
+}
+
+Eigen::Vector3d scene_sizes(const py::object& h, const char* what) {
+  Eigen::Vector3d v = to_vec3(h, what);
+  for (int i = 0; i < 3; ++i) scene_size(v[i], what);
+  return v;
+}
+
+Eigen::Vector3d nonzero_vec3(const py::object& h, const char* what) {
+  Eigen::Vector3d v = to_vec3(h, what);
+  if (!(v.norm() > 0.0)) throw std::invalid_argument(std::string(what) + ": expected a non-zero vector, got (0, 0, 0)");
+  return v;
+}
+
+cv::Matx33d scene_rotation(const py::object& R) {
+  if (R.is_none()) return cv::Matx33d::eye();
+  const cv::Matx33d M = to_matx<3, 3>(R, "rotation");
+  const double err = cv::norm(M.t() * M - cv::Matx33d::eye(), cv::NORM_INF);
+  if (!(err <= 1e-6 && cv::determinant(M) > 0))
+    throw std::invalid_argument("rotation: expected a rotation matrix (R^T R = I within 1e-6, det +1), got "
+                                "max |R^T R - I| = " + std::to_string(err) + ", det = " +
+                                std::to_string(cv::determinant(M)));
+  return M;
 }
 
 }  // namespace
@@ -362,8 +404,13 @@ void wrap_vision(py::module_& parent) {
           if (grey) cv::cvtColor(f, g, cv::COLOR_BGR2GRAY); else g = f;
           frames.append(to_numpy(g));
         }
+        // a file that opens (OpenCV's image-sequence backend opens any name) but decodes to no
+        // frame is not a video: an empty list said "a video of no frames" silently
+        if (frames.empty() && max_frames != 0)
+          throw std::invalid_argument("read_video: no frame could be decoded from '" + p + "'");
         return frames;
-      }, py::arg("path"), py::arg("grey") = true, py::arg("max_frames") = -1, "Frames of a video (cv::VideoCapture) as a list.");
+      }, py::arg("path"), py::arg("grey") = true, py::arg("max_frames") = -1,
+      "Frames of a video (cv::VideoCapture) as a list; ValueError if the file cannot be opened or decodes to no frame.");
   m.def("find_chessboard", [](const py::array& img, std::pair<int, int> board, int win) -> py::object {
         const cv::Mat v = image_view(img, "image");
         const ChessboardCorners c = find_chessboard(v, {board.first, board.second}, win);
@@ -505,8 +552,10 @@ void wrap_vision(py::module_& parent) {
                                 double contrast, double base, std::uint64_t seed) {
             s.background.enabled = enabled;
             s.background.origin = to_vec3(origin, "origin");
-            s.background.axis_u = to_vec3(u, "axis_u");
-            s.background.axis_v = to_vec3(v, "axis_v");
+            s.background.axis_u = nonzero_vec3(u, "axis_u");
+            s.background.axis_v = nonzero_vec3(v, "axis_v");
+            colour_level(contrast);
+            colour_level(base);
             s.background.contrast = contrast;
             s.background.base = base;
             s.background.seed = seed;
@@ -517,24 +566,23 @@ void wrap_vision(py::module_& parent) {
           "(height), world coordinates; contrast and base are grey levels (amplitude and mean; base is also the "
           "empty background); seed fixes the texture. enabled=False draws only the base grey.")
       .def("add_box", [](Scene& s, const py::object& c, const py::object& h, const py::object& R, const py::object& col) {
-            s.boxes.push_back({to_vec3(c, "center"), to_vec3(h, "half_size"),
-                               R.is_none() ? cv::Matx33d::eye() : to_matx<3, 3>(R, "rotation"), colour(col)});
+            s.boxes.push_back({to_vec3(c, "center"), scene_sizes(h, "half_size"), scene_rotation(R), colour(col)});
           }, py::arg("center"), py::arg("half_size"), py::arg("rotation") = py::none(),
           py::arg("color") = py::make_tuple(40, 140, 220),
           "Add a flat-shaded box: center (3,) and half_size (3,) in world units, rotation (3,3) its axes as "
           "columns (None: world axes), color a grey level or (B, G, R). Its corners are ground-truth kind 1.")
       .def("add_ball", [](Scene& s, const py::object& c, double r, const py::object& col) {
-            s.balls.push_back({to_vec3(c, "center"), r, colour(col)});
+            s.balls.push_back({to_vec3(c, "center"), scene_size(r, "radius"), colour(col)});
           }, py::arg("center"), py::arg("radius"), py::arg("color") = py::make_tuple(60, 200, 60),
           "Add a ball (sphere) of one colour: center (3,), radius in world units; color a grey level or (B, G, R). "
           "Its centre is ground-truth kind 2.")
       .def("add_disc", [](Scene& s, const py::object& c, const py::object& n, double r, const py::object& col) {
-            s.discs.push_back({to_vec3(c, "center"), to_vec3(n, "normal"), r, colour(col)});
+            s.discs.push_back({to_vec3(c, "center"), nonzero_vec3(n, "normal"), scene_size(r, "radius"), colour(col)});
           }, py::arg("center"), py::arg("normal"), py::arg("radius"), py::arg("color") = py::make_tuple(200, 80, 80),
           "Add a flat disc: center (3,), normal (3,), radius in world units; color a grey level or (B, G, R). "
           "Its centre is ground-truth kind 3.")
       .def("add_marker", [](Scene& s, const py::object& p, double r, const py::object& col) {
-            s.markers.push_back({to_vec3(p, "position"), r, colour(col)});
+            s.markers.push_back({to_vec3(p, "position"), scene_size(r, "radius_px"), colour(col)});
           }, py::arg("position"), py::arg("radius_px") = 4.0, py::arg("color") = py::make_tuple(255, 255, 255),
           "Add a point target at position (3,), world coordinates, drawn as a filled image circle of radius_px "
           "pixels; color a grey level or (B, G, R). It is ground-truth kind 0.")

@@ -23,6 +23,9 @@ nan, inf = np.nan, np.inf
 K = np.array([[500.0, 0, 320], [0, 500, 240], [0, 0, 1]])
 
 
+_G = np.zeros((48, 64), np.uint8)
+
+
 def _tracker_bgr_after_grey():
     t = cg.vision.CentroidTracker()
     t.update(np.zeros((8, 8), np.uint8))
@@ -93,6 +96,24 @@ BAD = {
         np.zeros((8, 16), np.uint8)[:, ::2]),
     "CentroidTracker BGR after grey": _tracker_bgr_after_grey,
     "CentroidTracker grey after BGR": _tracker_grey_after_bgr,
+    # issue 14, second pass
+    "StereoRig.calibrate no images": lambda: cg.vision.StereoRig.calibrate([], []),
+    "StereoRig.calibrate 1 left, 2 right": lambda: cg.vision.StereoRig.calibrate([_G], [_G, _G]),
+    "StereoRig.calibrate board never found": lambda: cg.vision.StereoRig.calibrate([_G] * 3, [_G] * 3),
+    "StereoRig.calibrate square NaN": lambda: cg.vision.StereoRig.calibrate([_G] * 3, [_G] * 3, square=nan),
+    "StereoRig.calibrate board 0x6": lambda: cg.vision.StereoRig.calibrate([_G] * 3, [_G] * 3, board=(0, 6)),
+    "StereoRig.calibrate float images": lambda: cg.vision.StereoRig.calibrate([_G * 1.0] * 3, [_G * 1.0] * 3),
+    "GraspController unknown gain": lambda: cg.manipulation.GraspController(cg.Arm5(), bogus=1.0),
+    "GraspController gain above 1": lambda: cg.manipulation.GraspController(cg.Arm5(), translation_gain=1.5),
+    "CentroidTracker weighting unknown": lambda: cg.vision.CentroidTracker(weighting="bogus"),
+    "CentroidTracker background unknown": lambda: cg.vision.CentroidTracker(background="bogus"),
+    "IbvsController.feature_jacobian camera 2": lambda: cg.control.IbvsController(cg.control.StereoHead())
+    .feature_jacobian(np.zeros(2), 2, [320.0, 240.0], 1.0),
+    "circle_frame unknown form": lambda: cg.manipulation.circle_frame(cg.circle([0, 0, 1], [0, 0, 1], 0.1), "bogus"),
+    "capability_map unknown robot": lambda: cg.workspace.capability_map("arm", [(0, 0, 0), (1, 1, 1)], 0.5),
+    "capability_map bounds reversed": lambda: cg.workspace.capability_map(cg.Arm5(), [(1, 1, 1), (0, 0, 0)], 0.5),
+    "capability_map larger than max_bytes": lambda: cg.workspace.capability_map(
+        cg.Arm5(), [(0, 0, 0), (1, 1, 1)], 1e-3, max_bytes=1000, progress=False),
 }
 
 
@@ -147,6 +168,29 @@ Q5 = np.array([0.1, -0.2, 0.3, 0.2, 0.1])
 POSE = ARM.fk(Q5)
 V3, U3 = np.array([0.1, 0.2, 0.3]), np.array([0.0, 0.6, 0.8])
 UV = np.array([[320.0, 240.0], [300.0, 200.0]])
+
+
+FA, FPT = cg.ik.FittedArm5(CHAIN), cg.ik.FittedPanTilt(PT.chain())
+IBVS = cg.control.IbvsController(cg.control.StereoHead())
+PTC = cg.control.PanTiltController(cg.control.StereoHead())
+GRASP = cg.manipulation.GraspController(ARM)
+Z_H = GRASP.gripper_circle_at(Q5, 0.03)[0]
+Z_T = GRASP.gripper_circle_at(Q5 + 0.1, 0.03)[0]
+SMALL_K = np.array([[60.0, 0, 31.5], [0, 60, 23.5], [0, 0, 1]])
+SMALL_RIG = cg.vision.StereoRig(cg.vision.Camera(SMALL_K, image_size=(64, 48)),
+                                cg.vision.Camera(SMALL_K, t=np.array([-0.1, 0, 0]), image_size=(64, 48)))
+SCENE = cg.vision.Scene()
+SCENE.add_ball([0.0, 0.0, 1.0], 0.1)
+MARKERS = np.array([[0.035, 0.0, -0.05], [-0.035, 0.0, -0.05], [0.0, 0.04, -0.05]])
+BOX_CORNERS = np.array([[0.0, 0, 1.0], [0.05, 0, 1.0], [0, 0.05, 1.0], [0, 0, 1.05]])
+CAPMAP_BOUNDS = np.array([[0.0, 0, 0], [0.2, 0.2, 0.2]])
+_mcore = cg._core.manipulation
+
+
+def _loop_core():
+    box = np.eye(4)
+    box[:3, 3] = [0.3, 0.0, 0.1]
+    return _mcore.GraspLoopCore(GRASP._core, np.eye(4), 0.03, box, MARKERS)
 
 
 def _sphere_path():
@@ -239,7 +283,103 @@ SWEEP = {
     "PanTiltController.step": (cg.control.PanTiltController(cg.control.StereoHead()).step,
                                [np.array([0.0, 0.0, 1.0]), np.array([0.1, 0.4, 1.0]), 0.01],
                                {0: "q", 1: "vec", 2: "scalar"}),
-    "fibonacci_directions": (cg.workspace.fibonacci_directions, [10], {0: "scalar"}),
+    "fibonacci_directions": (cg.workspace.fibonacci_directions, [10], {0: "count"}),
+    # --- issue 14, second pass: the entry points the first sweep left out
+    # algebra / geometry entities (Multivector arguments: the zero and a wrong kind)
+    "allclose": (cg.allclose, [cg.up(V3), cg.up(V3), 1e-9, 1e-12], {2: "tol", 3: "tol"}),
+    "down": (cg.down, [cg.up(V3)], {0: "entity"}),
+    "log_motor": (cg.log_motor, [cg.rotor(U3, 0.3)], {0: "entity"}),
+    "motor_to_rt": (cg.motor_to_rt, [cg.rotor(U3, 0.3)], {0: "entity"}),
+    "motor_screw": (cg.motor_screw, [cg.rotor(U3, 0.3) * cg.translator(V3)], {0: "entity"}),
+    "sphere_of": (cg.sphere_of, [cg.circle(V3, U3, 0.5)], {0: "entity"}),
+    "support_point": (cg.support_point, [cg.line(V3, U3)], {0: "entity"}),
+    "closest_points": (cg.closest_points, [cg.line(V3, U3), cg.line(U3, V3)], {0: "entity", 1: "entity"}),
+    "join": (cg.join, [cg.up(V3), cg.up(U3)], {0: "entity"}),
+    "meet": (cg.meet, [cg.sphere(V3, 0.5), cg.plane(U3, 0.3)], {0: "entity"}),
+    "decompose": (cg.decompose, [cg.sphere(V3, 0.5)], {0: "entity"}),
+    "classify": (cg.classify, [cg.sphere(V3, 0.5)], {0: "entity"}),
+    "apply": (cg.apply, [cg.rotor(U3, 0.3), cg.up(V3)], {0: "entity"}),
+    # kinematics: the q argument of every Chain method
+    "Chain.fk_batch": (CHAIN.fk_batch, [np.stack([Q5, Q5])], {0: "pts"}),
+    "Chain.jacobian_batch": (CHAIN.jacobian_batch, [np.stack([Q5, Q5])], {0: "pts"}),
+    "Chain.tip_motor": (CHAIN.tip_motor, [Q5], {0: "q"}),
+    "Chain.lines": (CHAIN.lines, [Q5], {0: "q"}),
+    "Chain.joint_poses": (CHAIN.joint_poses, [Q5], {0: "q"}),
+    "Chain.transform": (CHAIN.transform, [Q5, cg.up(V3)], {0: "q"}),
+    # ik: the fitted models of a real arm
+    "FittedArm5": (cg.ik.FittedArm5, [CHAIN, 0.05, 0.05], {1: "tol", 2: "tol"}),
+    "FittedPanTilt": (cg.ik.FittedPanTilt, [PT.chain(), 0.05, 0.05], {1: "tol", 2: "tol"}),
+    "FittedArm5.fk": (FA.fk, [Q5], {0: "q"}),
+    "FittedArm5.ik pose": (FA.ik, [POSE], {0: "pose"}),
+    "FittedArm5.ik direction": (lambda p, d: FA.ik(p, direction=d), [POSE[:3, 3], POSE[:3, 2]], {0: "vec", 1: "dir"}),
+    "FittedArm5.ik_batch": (FA.ik_batch, [np.stack([POSE, POSE])], {0: "poses"}),
+    "FittedPanTilt.fk": (FPT.fk, [np.array([0.1, 0.2])], {0: "q"}),
+    "FittedPanTilt.ik": (FPT.ik, [np.array([0.3, 0.4, 1.0])], {0: "vec"}),
+    "Arm5.ik_batch poses": (ARM.ik_batch, [np.stack([POSE, POSE])], {0: "poses"}),
+    # vision
+    "Camera.from_projection": (cg.vision.Camera.from_projection, [CAM.P], {0: "pts"}),
+    "StereoRig.from_opencv": (cg.vision.StereoRig.from_opencv, [K, np.zeros(5), K, np.zeros(5), np.eye(3),
+                                                                np.array([-0.1, 0, 0])], {0: "pose3", 4: "rot", 5: "vec"}),
+    "StereoRig.with_pose": (RIG.with_pose, [np.eye(3), V3], {0: "rot", 1: "vec"}),
+    "CentroidTracker": (lambda t, m, lv: cg.vision.CentroidTracker(10, t, m, "mask", "mean", lv), [20.0, 2000.0, 0.0],
+                        {0: "scalar", 1: "scalar", 2: "scalar"}),
+    "StereoCentroidTracker": (lambda t, m: cg.vision.StereoCentroidTracker(RIG, 10, t, m), [20.0, 2000.0],
+                              {0: "scalar", 1: "scalar"}),
+    "StereoCentroidTracker.update": (lambda a, b: cg.vision.StereoCentroidTracker(RIG).update(a, b),
+                                     [np.zeros((8, 8), np.uint8), np.zeros((8, 8), np.uint8)], {0: "image", 1: "image"}),
+    "Scene.add_ball": (lambda c, r, col: cg.vision.Scene().add_ball(c, r, col), [V3 + [0, 0, 1], 0.05, np.array([60.0, 200, 60])],
+                       {0: "vec", 1: "size", 2: "color"}),
+    "Scene.add_box": (lambda c, h, R: cg.vision.Scene().add_box(c, h, R), [V3 + [0, 0, 1], np.array([0.1, 0.1, 0.1]),
+                                                                           np.eye(3)], {0: "vec", 1: "sizes", 2: "rot"}),
+    "Scene.add_disc": (lambda c, n, r: cg.vision.Scene().add_disc(c, n, r), [V3 + [0, 0, 1], U3, 0.1],
+                       {0: "vec", 1: "dir", 2: "size"}),
+    "Scene.add_marker": (lambda p, r: cg.vision.Scene().add_marker(p, r), [V3 + [0, 0, 1], 4.0], {0: "vec", 1: "size"}),
+    "Scene.set_background": (lambda o, u, v, c, b: cg.vision.Scene().set_background(True, o, u, v, c, b),
+                             [np.array([-1.5, -1.2, 3.0]), np.array([3.0, 0, 0]), np.array([0, 2.4, 0]), 50.0, 110.0],
+                             {0: "vec", 1: "dir", 2: "dir", 3: "level", 4: "level"}),
+    "StereoRenderer.render": (lambda b, n: cg.vision.StereoRenderer(SMALL_RIG).render(SCENE, False, b, n), [0.5, 2.0],
+                              {0: "sigma", 1: "sigma"}),
+    # control
+    "IbvsController.step": (lambda q, a, b, da, db, z, dt: IBVS.step(q, a, b, da, db, z, dt),
+                            [np.zeros(2), UV[0], UV[1], UV[1], UV[0], 1.0, 0.01],
+                            {0: "q", 1: "vec", 2: "vec", 3: "vec", 4: "vec", 5: "size", 6: "size"}),
+    "IbvsController.feature_jacobian": (IBVS.feature_jacobian, [np.zeros(2), 0, UV[0], 1.0], {0: "q", 2: "vec", 3: "size"}),
+    "visual_jacobian": (lambda q, p: cg.control.visual_jacobian(CAM, CHAIN, q, p), [Q5, V3 + [0, 0, 1]], {0: "q", 1: "vec"}),
+    "wedge_pinv2": (cg.control.wedge_pinv2, [np.eye(3)[:, :2]], {0: "pts"}),
+    # manipulation
+    "GraspController": (lambda g: cg.manipulation.GraspController(ARM, rotation_gain=g), [0.5], {0: "size"}),
+    "GraspController.step": (GRASP.step, [Z_H, Z_T, Q5], {0: "circle", 1: "circle", 2: "q"}),
+    "GraspController.run": (GRASP.run, [Z_T, Q5, 0.03, 3], {0: "circle", 1: "q", 2: "size", 3: "count"}),
+    "GraspController.gripper_circle_at": (GRASP.gripper_circle_at, [Q5, 0.03], {0: "q", 1: "size"}),
+    "circle_frame": (cg.manipulation.circle_frame, [Z_H], {0: "circle"}),
+    "error_motor": (cg.manipulation.error_motor, [Z_H, Z_T], {0: "circle", 1: "circle"}),
+    "error_motor_construction": (cg.manipulation.error_motor_construction, [Z_H, Z_T], {0: "circle", 1: "circle"}),
+    "GraspLoopCore.step": (lambda a, b, q: _loop_core().step(SMALL_RIG, a, b, q),
+                           [np.zeros((48, 64), np.uint8), np.zeros((48, 64), np.uint8), Q5],
+                           {0: "image", 1: "image", 2: "q"}),
+    "grasp_measure": (lambda a, b, T, c, m: _mcore.grasp_measure(a, b, SMALL_RIG, T, c, m, MARKERS),
+                      [np.zeros((48, 64), np.uint8), np.zeros((48, 64), np.uint8), np.eye(4), BOX_CORNERS,
+                       MARKERS + [0, 0, 1.0]], {0: "image", 1: "image", 2: "pose", 3: "pts", 4: "pts"}),
+    "FixationLoop.iterate": (lambda a, b, q, dt: cg.control.FixationLoop(PTC).iterate(a, b, q, dt),
+                             [np.zeros((48, 64), np.uint8), np.zeros((48, 64), np.uint8), np.array([0.0, 0, 1]), 0.01],
+                             {0: "image", 1: "image", 2: "q", 3: "size"}),
+    "image_velocity": (lambda X: cg.control.image_velocity(CAM, X, cg.e1), [cg.up(V3 + [0, 0, 1])], {0: "entity"}),
+    "camera_lines": (cg.control.camera_lines, [CAM], {}),
+    "motor": (lambda p, d, a: cg.motor(p, d, a), [V3, U3, 0.3], {0: "vec", 1: "dir", 2: "scalar"}),
+    "motor line": (lambda L, a: cg.motor(L, a), [cg.line(V3, U3), 0.3], {0: "entity", 1: "scalar"}),
+    "motor_product": (lambda a: cg.motor_product([cg.rotor(U3, 0.3), a]), [cg.translator(V3)], {0: "entity"}),
+    "reflection": (cg.reflection, [cg.plane(U3, 0.3)], {0: "entity"}),
+    "blade_name": (cg.blade_name, [3], {0: "index"}),
+    "blade_index": (cg.blade_index, ["e12"], {0: "name"}),
+    "detect_corners": (lambda im, ql, d: cg.vision.detect_corners(im, 100, ql, d), [np.zeros((48, 64), np.uint8), 0.01, 10.0],
+                       {0: "image", 1: "size", 2: "tol"}),
+    "find_chessboard": (cg.vision.find_chessboard, [np.zeros((48, 64), np.uint8)], {0: "image"}),
+    # workspace
+    "capability_map": (lambda b, v, r: cg.workspace.capability_map(ARM, b, v, 2, rolls=r, progress=False),
+                       [np.array([[0.0, 0, 0], [0.2, 0.2, 0.2]]), 0.1, 1], {0: "pts", 1: "size", 2: "count"}),
+    "capability_map directions": (lambda d: cg.workspace.capability_map(ARM, CAPMAP_BOUNDS, 0.1, d, progress=False),
+                                  [np.array([[0.0, 0, 1], [0, 1, 0]])], {0: "pts"}),
+    "estimate_bytes": (cg.workspace.estimate_bytes, [1000, 2], {0: "count", 1: "count"}),
 }
 
 
@@ -273,9 +413,56 @@ def _array_probes(a, role):
     return out
 
 
+_ZERO_MV = cg.Multivector(np.zeros(32))
+
+
+def _pose_batch_probes(a):
+    a = np.asarray(a, float)
+    out = {"NaN": a.copy(), "inf": a.copy(), "0-d": np.float64(1.0), "empty": np.zeros((0,)),
+           "(N,4,3)": a[..., :3], "(N,4,5)": np.concatenate([a, a[..., :1]], axis=-1), "(4,4) alone": a[0],
+           "complex": a.astype(complex) + 1j, "string": a.astype(str), "scaled 2x": a.copy(), "sheared": a.copy(),
+           "reflected": a.copy()}
+    out["NaN"][1, 0, 0] = nan
+    out["inf"][1, 2, 3] = inf
+    out["scaled 2x"][1] *= 2.0
+    out["sheared"][1, 0, 1] += 0.1
+    out["reflected"][1, :3, 2] *= -1.0
+    return out
+
+
 def _probes(role, value):
     if role == "scalar":
         return {"NaN": nan, "inf": inf}
+    if role == "size":  # a length, depth, gain: finite and > 0
+        return {"NaN": nan, "inf": inf, "negative": -1.0, "zero": 0.0}
+    if role == "tol":  # a tolerance or distance: finite and >= 0
+        return {"NaN": nan, "inf": inf, "negative": -1.0}
+    if role == "sigma":  # an image blur or noise sigma in px: finite, >= 0 and bounded
+        return {"NaN": nan, "inf": inf, "negative": -1.0, "huge (1e9 px)": 1e9}
+    if role == "index":  # a pybind11 int: a float there is a TypeError (the type), not probed
+        return {"negative": -1, "32": 32}
+    if role == "name":
+        return {"empty": "", "unknown": "e9", "descending": "e21"}
+    if role == "level":  # a grey level 0..255
+        return {"NaN": nan, "inf": inf, "negative": -1.0, "above 255": 256.0}
+    if role == "count":
+        return {"NaN": nan, "inf": inf, "non-integer 2.5": 2.5, "negative": -1, "string": "3"}
+    if role == "entity":
+        return {"zero": _ZERO_MV, "mixed grades": cg.up([0.3, 0.1, 0.2]) + cg.rotor([0.0, 0, 1], 0.3)}
+    if role == "circle":
+        return {"zero": _ZERO_MV, "a sphere": cg.sphere([0.3, 0.1, 0.2], 0.5), "a point": cg.up([0.3, 0.1, 0.2])}
+    if role == "poses":
+        return _pose_batch_probes(value)
+    if role == "color":
+        out = _array_probes(value, "vec")
+        out["above 255"] = np.array([300.0, 0, 0])
+        out["negative"] = np.array([-1.0, 0, 0])
+        return out
+    if role == "sizes":
+        out = _array_probes(value, "vec")
+        out["negative entry"] = value * [1, -1, 1]
+        out["zero entry"] = value * [1, 0, 1]
+        return out
     if role == "image":
         return {"float dtype": np.zeros((8, 8)), "4 channels": np.zeros((8, 8, 4), np.uint8),
                 "0 rows": np.zeros((0, 8), np.uint8)}
@@ -299,8 +486,31 @@ def _pan_tilt_step_without_depth(r):
     assert r.status in cg.control.STATUSES and np.isfinite(r.rates).all()
 
 
+def _kind_is(kind):
+    def check(r):
+        got = r if isinstance(r, str) else r.kind
+        assert got == kind, got
+    return check
+
+
+def _grey_ball(r):
+    assert r is None  # a scalar colour is a documented grey level
+
+
+def _one_direction_map(m):
+    # directions = 1.0 is the documented count 1: one direction per voxel
+    assert m.directions.shape == (1, 3)
+
+
 STATUS = {
     ("Multivector", 0, "0-d"): _is_scalar_one,
+    # classify / decompose are total: the zero and a non-blade have the documented kinds
+    ("classify", 0, "zero"): _kind_is("zero"),
+    ("classify", 0, "mixed grades"): _kind_is("unknown"),
+    ("decompose", 0, "zero"): _kind_is("zero"),
+    ("decompose", 0, "mixed grades"): _kind_is("unknown"),
+    ("Scene.add_ball", 2, "0-d"): _grey_ball,
+    ("capability_map directions", 0, "0-d"): _one_direction_map,
     ("PanTiltController.step", 0, "too few"): _pan_tilt_step_without_depth,
     ("Arm5.ik plane", 1, "too many"): _same_as_plane_with_offset,
 }
@@ -348,3 +558,71 @@ def test_sweep_bad_input(name, arg, probe):
         assert _finite_everywhere(result), f"silent NaN/inf from {name} with {probe}: {result!r}"
         print("returned", result)
     assert len(str(err.value)) >= 15, f"message too short to name the value: {err.value!r}"
+
+
+# ---------------------------------------------------------------- coverage of the public names
+# Every public name of cgakin and of each submodule's __all__ is swept above (SWEEP or BAD,
+# keyed by the name before its first "." or space), probed by the file tests
+# (tests/python/test_bad_input_files.py: FILE_ENTRY_POINTS), or listed here with the reason.
+_RESULT = "a result type: built by the library, its fields are outputs"
+NOT_SWEPT = {
+    **{n: "a constant blade (a Multivector value, no argument)" for n in
+       ("E", "I", "e0", "e1", "e2", "e3", "einf", "em", "ep", "scalar")},
+    **{n: "a constant (status codes / verdict names)" for n in
+       ("OK", "PARALLEL", "BEHIND", "REACH_VERDICTS", "STATUSES")},
+    **{n: _RESULT for n in
+       ("Centroid", "Decomposition", "FitReport", "IkBatch", "IkBranches", "IkResult", "LineClosestPoints", "Meet",
+        "PolishedBranches", "Screw", "StereoTrack", "TriangulationResult", "ControlResult", "CircleFrame",
+        "GraspingCircle", "GripperCircle", "ErrorMotor", "ErrorMotorConstruction", "GraspStep", "GraspRun", "TaskPath",
+        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap")},
+    "StereoCalibration": _RESULT + "; its producer StereoRig.calibrate is probed in BAD",
+    "to_opns": "total: the dual of any multivector is defined (the zero maps to the zero)",
+    "to_ipns": "total: the dual of any multivector is defined (the zero maps to the zero)",
+    "default_camera": "no arguments",
+}
+_MODULES = ("geometry", "kinematics", "ik", "vision", "control", "manipulation", "workspace")
+
+
+def _public_names():
+    import types
+    names = {(n, "cgakin") for n in dir(cg) if not n.startswith("_")
+             and not isinstance(getattr(cg, n), types.ModuleType)}
+    for m in _MODULES:
+        names |= {(n, f"cgakin.{m}") for n in getattr(cg, m).__all__}
+    return names
+
+
+def _swept_names():
+    import re
+    from test_bad_input_files import FILE_ENTRY_POINTS
+    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD)} | set(FILE_ENTRY_POINTS)
+
+
+def test_every_public_name_is_swept_or_listed():
+    """A new public callable (or constant) fails here until it is in the sweep or NOT_SWEPT."""
+    swept = _swept_names()
+    missing = sorted(f"{mod}.{n}" for n, mod in _public_names() if n not in swept and n not in NOT_SWEPT)
+    assert not missing, f"public names neither swept nor listed in NOT_SWEPT: {missing}"
+    public = {n for n, _ in _public_names()}
+    assert not (set(NOT_SWEPT) - public), f"NOT_SWEPT lists names that are not public: {set(NOT_SWEPT) - public}"
+    assert not (set(NOT_SWEPT) & swept), f"swept names also listed as not swept: {set(NOT_SWEPT) & swept}"
+
+
+def test_the_coverage_check_fails_for_a_new_name(monkeypatch):
+    """The check above is not vacuous: a new public function makes it fail."""
+    monkeypatch.setattr(cg.geometry, "__all__", cg.geometry.__all__ + ["brand_new_function"], raising=True)
+    monkeypatch.setattr(cg.geometry, "brand_new_function", lambda x: x, raising=False)
+    with pytest.raises(AssertionError, match="brand_new_function"):
+        test_every_public_name_is_swept_or_listed()
+
+
+def test_chain_joint_arguments_are_typed_in_the_stubs():
+    """The q / Q of every Chain method shows as a float64 array-like in the stubs, not typing.Any."""
+    import pathlib
+    import re
+    stub = (pathlib.Path(cg.__file__).resolve().parent / "_core" / "__init__.pyi").read_text()
+    body = stub.split("class Chain:")[1].split("\nclass ")[0]
+    defs = re.findall(r"def (\w+)\(self, ([qQ]): (typing\.Annotated\[[^\]]*\]|[\w.]+)", body)
+    assert len(defs) >= 9, defs
+    for name, arg, ann in defs:
+        assert ann.strip() == "typing.Annotated[numpy.typing.ArrayLike, numpy.float64]", (name, arg, ann)

@@ -116,11 +116,19 @@ cv::Matx33d read_rotation(const cv::FileStorage& fs, const std::string& key, con
   return read_3x3(fs, key, path);
 }
 
-cv::Size read_size(const cv::FileStorage& fs) {
-  int w = 640, h = 480;
-  if (!fs["image_width"].empty()) w = static_cast<int>(fs["image_width"]);
-  if (!fs["image_height"].empty()) h = static_cast<int>(fs["image_height"]);
-  return {w, h};
+// The image size, 640 x 480 when absent; a present size must be an integer (640.5 or "abc"
+// were silently cast to 640 and 0).
+cv::Size read_size(const cv::FileStorage& fs, const std::string& path) {
+  int wh[2] = {640, 480};
+  const char* keys[2] = {"image_width", "image_height"};
+  for (int i = 0; i < 2; ++i) {
+    const cv::FileNode node = fs[keys[i]];
+    if (node.empty()) continue;
+    if (!node.isInt())
+      throw std::invalid_argument("calibration file '" + path + "': key '" + keys[i] + "' is not an integer");
+    wh[i] = static_cast<int>(node);
+  }
+  return {wh[0], wh[1]};
 }
 
 /// OpenCV's own errors while reading a parsed file (a root that is not a map,
@@ -266,7 +274,7 @@ StereoRig load_stereo_rig_files(const std::string& path, const std::string& extr
   const cv::FileStorage fs = open_read(path);
   const cv::Matx33d M1 = read_3x3(fs, "M1", path), M2 = read_3x3(fs, "M2", path);
   const std::vector<double> D1 = read_vector(fs, "D1", path), D2 = read_vector(fs, "D2", path);
-  const cv::Size size = read_size(fs);
+  const cv::Size size = read_size(fs, path);
   cv::Matx33d R;
   cv::Vec3d T;
   if (extrinsics_path.empty()) {
@@ -295,7 +303,7 @@ Camera load_camera_file(const std::string& path) {
   const cv::FileStorage fs = open_read(path);
   const cv::Matx33d K = read_3x3(fs, "camera_matrix", path);
   const std::vector<double> D = read_vector(fs, "distortion_coefficients", path);
-  const cv::Size size = read_size(fs);
+  const cv::Size size = read_size(fs, path);
   return wrap(path, [&] { return Camera(K, D, cv::Matx33d::eye(), Eigen::Vector3d::Zero(), size); });
 }
 

@@ -1,6 +1,7 @@
 // Corner detection through OpenCV.
 #include "cgakin/vision/features.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -23,9 +24,11 @@ cv::Mat to_grey(const cv::Mat& image, const char* who) {
 
 void detect_corners(const cv::Mat& image, const CornerOptions& o, std::vector<cv::Point2f>& pts) {
   const cv::Mat grey = to_grey(image, "detect_corners");
-  if (o.max_corners < 0 || !(o.quality > 0 && o.quality < 1) || o.min_distance < 0 || o.block_size < 1 ||
+  // negated comparisons: a NaN min_distance passed "< 0" and failed OpenCV's assertion instead
+  if (o.max_corners < 0 || !(o.quality > 0 && o.quality < 1) || !(o.min_distance >= 0 && std::isfinite(o.min_distance)) ||
+      o.block_size < 1 ||
       o.subpix_window < 0)
-    throw std::invalid_argument("detect_corners: expected max_corners >= 0, 0 < quality < 1, min_distance >= 0, "
+    throw std::invalid_argument("detect_corners: expected max_corners >= 0, 0 < quality < 1, finite min_distance >= 0, "
                                 "block_size >= 1, subpix_window >= 0");
   pts.clear();
   cv::goodFeaturesToTrack(grey, pts, o.max_corners, o.quality, o.min_distance, cv::noArray(), o.block_size);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
@@ -225,8 +226,11 @@ cv::Mat StereoRenderer::render_view(const Camera& cam, const cv::Mat& dmap, cons
 }
 
 StereoFrame StereoRenderer::render(const Scene& scene, const RenderOptions& o) const {
-  if (!(o.blur_sigma >= 0) || !(o.noise_sigma >= 0))
-    throw std::invalid_argument("StereoRenderer: blur_sigma and noise_sigma must be >= 0");
+  // Finite and bounded: sigma = inf or 1e9 px overflowed OpenCV's kernel size (an assertion, not a
+  // ValueError), and noise_sigma = inf saturated every pixel silently.
+  if (!(o.blur_sigma >= 0 && o.blur_sigma <= 1000.0) || !(o.noise_sigma >= 0 && o.noise_sigma <= 1000.0))
+    throw std::invalid_argument("StereoRenderer: blur_sigma and noise_sigma must be finite, in [0, 1000] px, got " +
+                                std::to_string(o.blur_sigma) + " and " + std::to_string(o.noise_sigma));
   StereoFrame f;
   f.left = render_view(rig_.left(), map_left_, scene, o, o.seed);
   f.right = render_view(rig_.right(), map_right_, scene, o, o.seed + 1);

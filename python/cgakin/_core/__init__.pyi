@@ -305,11 +305,11 @@ class Chain:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
-    def fk(self, q: typing.Any, out: typing.Any = None) -> typing.Any:
+    def fk(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], out: typing.Any = None) -> typing.Any:
         """
         Tip pose (4,4) for q (dof,), or (N,4,4) for q (N,dof) (eq 58).  out: optional (4,4) float64 array filled in place.
         """
-    def fk_batch(self, Q: typing.Any, out: typing.Any = None) -> typing.Any:
+    def fk_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], out: typing.Any = None) -> typing.Any:
         """
         Tip poses (N,4,4) of Q (N,dof); releases the GIL.
         out: optional (N,4,4) float64 array filled in place.
@@ -320,33 +320,33 @@ class Chain:
         target: pose (4,4); with position_only=True also a point (3,).  Returns an IkResult with
         q, residual, converged, iterations.
         """
-    def jacobian(self, q: typing.Any, out: typing.Any = None) -> typing.Any:
+    def jacobian(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], out: typing.Any = None) -> typing.Any:
         """
         Frame Jacobian (6,dof) [linear; angular] at the tip, world axes (eq 71-73); (N,6,dof) for a batch.
         out: optional (6,dof) float64 array filled in place.
         """
-    def jacobian_batch(self, Q: typing.Any, out: typing.Any = None) -> typing.Any:
+    def jacobian_batch(self, Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], out: typing.Any = None) -> typing.Any:
         """
         Frame Jacobians (N,6,dof) of Q (N,dof); releases the GIL.
         out: optional (N,6,dof) float64 array filled in place.
         """
-    def joint_poses(self, q: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def joint_poses(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
         """
         World pose (dof,4,4) of every joint frame at q (joint motion included).
         """
-    def lines(self, q: typing.Any) -> list[Multivector]:
+    def lines(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> list[Multivector]:
         """
         The moved axis lines L'_j (eq 71) at q, as Multivectors.
         """
-    def point_jacobian(self, q: typing.Any, x_tip: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    def point_jacobian(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], x_tip: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
         Point Jacobian (3,dof) of the point x_tip (tip-frame coordinates): columns x' . L'_j (eq 72-73).
         """
-    def tip_motor(self, q: typing.Any) -> Multivector:
+    def tip_motor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> Multivector:
         """
         Tip motor M(q) as a Multivector (eq 58).
         """
-    def transform(self, q: typing.Any, X: Multivector) -> Multivector:
+    def transform(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], X: Multivector) -> Multivector:
         """
         Image M(q) X ~M(q) of any entity (point, line, plane, sphere, circle) under the chain (eq 58).
         """

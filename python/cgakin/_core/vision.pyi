@@ -435,7 +435,7 @@ def read_image(path: str, grey: bool = True) -> numpy.ndarray:
     """
 def read_video(path: str, grey: bool = True, max_frames: typing.SupportsInt | typing.SupportsIndex = -1) -> list:
     """
-    Frames of a video (cv::VideoCapture) as a list.
+    Frames of a video (cv::VideoCapture) as a list; ValueError if the file cannot be opened or decodes to no frame.
     """
 def save_camera(camera: Camera, path: str, ros: bool = False) -> None:
     """
