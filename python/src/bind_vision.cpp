@@ -1,7 +1,6 @@
 // Python bindings of the vision layer (cgakin._core.vision, re-exported by cgakin.vision).
 #include <cmath>
 #include <string>
-
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -147,9 +146,8 @@ py::dict truth_dict(const GroundTruth& g) {
 
 // A colour channel is a grey level 0..255: anything else was silently saturated by OpenCV.
 double colour_level(double v) {
-  if (!(v >= 0.0 && v <= 255.0))
-    throw std::invalid_argument("color: expected grey levels in 0..255, got " + std::to_string(v));
-  return v;
+  if (v >= 0.0 && v <= 255.0) return v;
+  throw std::invalid_argument("color: expected grey levels in 0..255, got " + std::to_string(v));
 }
 
 cv::Scalar colour(const py::handle& c) {
@@ -165,21 +163,19 @@ cv::Scalar colour(const py::handle& c) {
 
 // Scene sizes: finite and > 0 (a NaN or negative radius drew nothing, silently).
 double scene_size(double v, const char* what) {
-  if (!(std::isfinite(v) && v > 0.0))
-    throw std::invalid_argument(std::string(what) + ": expected a finite value > 0, got " + std::to_string(v));
-  return v;
+  if (std::isfinite(v) && v > 0.0) return v;
+  throw std::invalid_argument(std::string(what) + ": expected a finite value > 0, got " + std::to_string(v));
 }
 
 Eigen::Vector3d scene_sizes(const py::object& h, const char* what) {
-  Eigen::Vector3d v = to_vec3(h, what);
-  for (int i = 0; i < 3; ++i) scene_size(v[i], what);
-  return v;
+  const Eigen::Vector3d v = to_vec3(h, what);
+  return {scene_size(v[0], what), scene_size(v[1], what), scene_size(v[2], what)};
 }
 
 Eigen::Vector3d nonzero_vec3(const py::object& h, const char* what) {
-  Eigen::Vector3d v = to_vec3(h, what);
-  if (!(v.norm() > 0.0)) throw std::invalid_argument(std::string(what) + ": expected a non-zero vector, got (0, 0, 0)");
-  return v;
+  const Eigen::Vector3d v = to_vec3(h, what);
+  if (v.norm() > 0.0) return v;
+  throw std::invalid_argument(std::string(what) + ": expected a non-zero vector, got (0, 0, 0)");
 }
 
 cv::Matx33d scene_rotation(const py::object& R) {
@@ -193,9 +189,6 @@ cv::Matx33d scene_rotation(const py::object& R) {
   return M;
 }
 
-}  // namespace
-
-namespace {
 // Tracker options by name (CentroidTracker's weighting and background model).
 CentroidWeighting tracker_weighting(const std::string& w) {
   if (w == "mask") return CentroidWeighting::mask;
@@ -404,13 +397,12 @@ void wrap_vision(py::module_& parent) {
           if (grey) cv::cvtColor(f, g, cv::COLOR_BGR2GRAY); else g = f;
           frames.append(to_numpy(g));
         }
-        // a file that opens (OpenCV's image-sequence backend opens any name) but decodes to no
-        // frame is not a video: an empty list said "a video of no frames" silently
+        // OpenCV's image-sequence backend opens any file: no decoded frame is not a video (it was [])
         if (frames.empty() && max_frames != 0)
           throw std::invalid_argument("read_video: no frame could be decoded from '" + p + "'");
         return frames;
-      }, py::arg("path"), py::arg("grey") = true, py::arg("max_frames") = -1,
-      "Frames of a video (cv::VideoCapture) as a list; ValueError if the file cannot be opened or decodes to no frame.");
+      }, py::arg("path"), py::arg("grey") = true, py::arg("max_frames") = -1, "Frames of a video (cv::VideoCapture) as a "
+      "list; ValueError if the file cannot be opened or decodes to no frame.");
   m.def("find_chessboard", [](const py::array& img, std::pair<int, int> board, int win) -> py::object {
         const cv::Mat v = image_view(img, "image");
         const ChessboardCorners c = find_chessboard(v, {board.first, board.second}, win);

@@ -1,5 +1,7 @@
 """Bad input at every public entry point (issue 14): a clear ValueError naming the value,
-never a crash, a silent NaN/inf, or a wrong answer presented as right.
+never a crash, a silent NaN/inf, or a wrong answer presented as right.  The loaders' bad
+files: test_bad_input_files.py; the check that every public name is swept or listed, the
+stub types and the experiments' command line: test_bad_input_coverage.py.
 
 The table BAD below is the list of what was tried (one row per probe: layer, entry point,
 the bad input); each must raise ValueError.  GOOD lists inputs that look odd but are
@@ -10,6 +12,17 @@ pose ("unreachable"), exp(1e300 e12) (NaN), up / point of |x| > 1.3e154 (inf
 coefficients), PanTilt.ik of a target whose squared distance overflows (a wrong
 "tangent" verdict), CentroidTracker fed a BGR frame after grey ones (silently
 converted against a grey background).
+Fixed by the second pass (each with its probe below): Scene radii / sizes of NaN or <= 0,
+colours outside 0..255, non-rotation box axes, zero disc normals or background axes (drawn
+wrongly or not at all, silently); StereoRenderer sigmas of inf or 1e9 (an OpenCV assertion,
+or every pixel saturated); detect_corners with a NaN min_distance (an OpenCV assertion);
+IbvsController.feature_jacobian at a NaN or negative depth (NaN / a point behind the
+camera); scaled, sheared or reflected poses in grasp_measure / GraspLoopCore (points moved
+silently); join of a mixed-grade multivector, image_velocity of a non-point, motor_product
+with a zero motor (answered); allclose with a NaN or negative tolerance (False for equal
+arguments); counts of 2.5 or "3" (fibonacci_directions, capability_map rolls,
+estimate_bytes, GraspController.run max_steps: silently truncated or parsed), negative
+max_steps (an empty run); string or complex bounds and directions of capability_map (cast).
 """
 from __future__ import annotations
 
@@ -559,70 +572,3 @@ def test_sweep_bad_input(name, arg, probe):
         print("returned", result)
     assert len(str(err.value)) >= 15, f"message too short to name the value: {err.value!r}"
 
-
-# ---------------------------------------------------------------- coverage of the public names
-# Every public name of cgakin and of each submodule's __all__ is swept above (SWEEP or BAD,
-# keyed by the name before its first "." or space), probed by the file tests
-# (tests/python/test_bad_input_files.py: FILE_ENTRY_POINTS), or listed here with the reason.
-_RESULT = "a result type: built by the library, its fields are outputs"
-NOT_SWEPT = {
-    **{n: "a constant blade (a Multivector value, no argument)" for n in
-       ("E", "I", "e0", "e1", "e2", "e3", "einf", "em", "ep", "scalar")},
-    **{n: "a constant (status codes / verdict names)" for n in
-       ("OK", "PARALLEL", "BEHIND", "REACH_VERDICTS", "STATUSES")},
-    **{n: _RESULT for n in
-       ("Centroid", "Decomposition", "FitReport", "IkBatch", "IkBranches", "IkResult", "LineClosestPoints", "Meet",
-        "PolishedBranches", "Screw", "StereoTrack", "TriangulationResult", "ControlResult", "CircleFrame",
-        "GraspingCircle", "GripperCircle", "ErrorMotor", "ErrorMotorConstruction", "GraspStep", "GraspRun", "TaskPath",
-        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap")},
-    "StereoCalibration": _RESULT + "; its producer StereoRig.calibrate is probed in BAD",
-    "to_opns": "total: the dual of any multivector is defined (the zero maps to the zero)",
-    "to_ipns": "total: the dual of any multivector is defined (the zero maps to the zero)",
-    "default_camera": "no arguments",
-}
-_MODULES = ("geometry", "kinematics", "ik", "vision", "control", "manipulation", "workspace")
-
-
-def _public_names():
-    import types
-    names = {(n, "cgakin") for n in dir(cg) if not n.startswith("_")
-             and not isinstance(getattr(cg, n), types.ModuleType)}
-    for m in _MODULES:
-        names |= {(n, f"cgakin.{m}") for n in getattr(cg, m).__all__}
-    return names
-
-
-def _swept_names():
-    import re
-    from test_bad_input_files import FILE_ENTRY_POINTS
-    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD)} | set(FILE_ENTRY_POINTS)
-
-
-def test_every_public_name_is_swept_or_listed():
-    """A new public callable (or constant) fails here until it is in the sweep or NOT_SWEPT."""
-    swept = _swept_names()
-    missing = sorted(f"{mod}.{n}" for n, mod in _public_names() if n not in swept and n not in NOT_SWEPT)
-    assert not missing, f"public names neither swept nor listed in NOT_SWEPT: {missing}"
-    public = {n for n, _ in _public_names()}
-    assert not (set(NOT_SWEPT) - public), f"NOT_SWEPT lists names that are not public: {set(NOT_SWEPT) - public}"
-    assert not (set(NOT_SWEPT) & swept), f"swept names also listed as not swept: {set(NOT_SWEPT) & swept}"
-
-
-def test_the_coverage_check_fails_for_a_new_name(monkeypatch):
-    """The check above is not vacuous: a new public function makes it fail."""
-    monkeypatch.setattr(cg.geometry, "__all__", cg.geometry.__all__ + ["brand_new_function"], raising=True)
-    monkeypatch.setattr(cg.geometry, "brand_new_function", lambda x: x, raising=False)
-    with pytest.raises(AssertionError, match="brand_new_function"):
-        test_every_public_name_is_swept_or_listed()
-
-
-def test_chain_joint_arguments_are_typed_in_the_stubs():
-    """The q / Q of every Chain method shows as a float64 array-like in the stubs, not typing.Any."""
-    import pathlib
-    import re
-    stub = (pathlib.Path(cg.__file__).resolve().parent / "_core" / "__init__.pyi").read_text()
-    body = stub.split("class Chain:")[1].split("\nclass ")[0]
-    defs = re.findall(r"def (\w+)\(self, ([qQ]): (typing\.Annotated\[[^\]]*\]|[\w.]+)", body)
-    assert len(defs) >= 9, defs
-    for name, arg, ann in defs:
-        assert ann.strip() == "typing.Annotated[numpy.typing.ArrayLike, numpy.float64]", (name, arg, ann)

@@ -18,6 +18,7 @@ The ``--sim`` option of the experiments runner is not used (no simulator is invo
 from __future__ import annotations
 
 import json
+import math
 import os
 import time
 
@@ -97,6 +98,14 @@ def _figures(m, arm, p, out):
 
 
 def run(args, sim_factory=None) -> dict:
+    # checked before the map is computed: --voxel nan said "cannot convert float NaN to integer",
+    # --samples -1 "negative dimensions are not allowed" after the whole map
+    if not (math.isfinite(args.voxel) and args.voxel > 0):
+        raise ValueError(f"--voxel: expected a finite voxel edge > 0 (m), got {args.voxel}")
+    if args.samples < 1:
+        raise ValueError(f"--samples: expected a count >= 1, got {args.samples}")
+    if args.dask < 0:
+        raise ValueError(f"--dask: expected a worker count >= 0, got {args.dask}")
     arm = Arm5()
     bounds = _bounds(arm, args.voxel)
     t0 = time.perf_counter()
