@@ -316,8 +316,8 @@ Eigen::Matrix4d pose4(const py::handle& obj, const char* what) {
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   const double row = (T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff();
   if (!(err <= 1e-6 && row <= 1e-6 && R.determinant() > 0))
-    throw std::invalid_argument(std::string(what) + ": expected a rigid transform (R^T R = I, det R = +1, last row "
-                                "(0, 0, 0, 1), tolerance 1e-6), got max |R^T R - I| = " + std::to_string(err) +
+    throw std::invalid_argument(std::string(what) + ": expected a rigid pose (R^T R = I, det R = +1, last row "
+                                "(0, 0, 0, 1), tolerance 1e-6; as GraspLoopModel), got max |R^T R - I| = " + std::to_string(err) +
                                 ", det R = " + std::to_string(R.determinant()) + ", last row off by " +
                                 std::to_string(row));
   return T;
