@@ -29,12 +29,7 @@ namespace {
 using namespace cgakin;
 using Vec3 = Eigen::Vector3d;
 
-std::string perturbed_arm(double eps, unsigned seed, double scale) {
-  auto j = test::arm5_joints(Arm5::default_d0, Arm5::default_h, Arm5::default_d1, Arm5::default_d2, Arm5::default_d3, scale);
-  std::mt19937_64 g(seed);
-  test::perturb(j, eps, eps, scale, g);
-  return test::urdf_text(j, "gripper");
-}
+std::string perturbed_arm(double eps, unsigned seed, double scale) { return test::perturbed_arm5_urdf(eps, seed, scale); }
 
 std::string perturbed_head(double eps, unsigned seed, double scale) {
   auto j = test::pan_tilt_joints(PanTilt::default_h, PanTilt::default_d2, scale);
@@ -57,11 +52,7 @@ double rot_angle(const double* T, const double* U, bool up_to_xy_sign) {
   return best;
 }
 
-bool same_q(const double* a, const double* b, int n, double tol) {
-  for (int j = 0; j < n; ++j)
-    if (std::abs(numeric::wrap_angle(a[j] - b[j])) > tol) return false;
-  return true;
-}
+using test::same_q;
 
 TEST(IkFitted, NominalArmChainFitsExactlyAndGivesArm5Branches) {
   const Arm5 arm;

@@ -27,18 +27,9 @@ namespace {
 using namespace cgakin;
 using Vec3 = Eigen::Vector3d;
 
-std::string perturbed_arm(double eps, unsigned seed, double scale) {
-  auto j = test::arm5_joints(Arm5::default_d0, Arm5::default_h, Arm5::default_d1, Arm5::default_d2, Arm5::default_d3, scale);
-  std::mt19937_64 g(seed);
-  test::perturb(j, eps, eps, scale, g);
-  return test::urdf_text(j, "gripper");
-}
+std::string perturbed_arm(double eps, unsigned seed, double scale) { return test::perturbed_arm5_urdf(eps, seed, scale); }
 
-bool same_q(const double* a, const double* b, double tol) {
-  for (int j = 0; j < 5; ++j)
-    if (std::abs(numeric::wrap_angle(a[j] - b[j])) > tol) return false;
-  return true;
-}
+bool same_q(const double* a, const double* b, double tol) { return test::same_q(a, b, 5, tol); }
 
 Vec3 col(const double* T, int c) { return Vec3(T[c], T[4 + c], T[8 + c]); }
 

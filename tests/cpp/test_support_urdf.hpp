@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "cgakin/ik/arm5.hpp"
+#include "cgakin/numeric/angles.hpp"
+
 namespace cgakin::test {
 
 struct UrdfJoint {
@@ -76,6 +79,22 @@ inline std::vector<UrdfJoint> pan_tilt_joints(double h, double d2, double scale 
   return {{"pan", "revolute", {0, 0, 0}, {0, 0, 0}, {0, 1, 0}, -pi, pi},
           {"tilt", "revolute", {0, h * scale, 0}, {0, 0, 0}, {1, 0, 0}, -pi / 2, pi / 2},
           {"camera", "fixed", {0, d2 * scale, 0}, {0, 0, pi}, {1, 0, 0}}};
+}
+
+/// URDF text of the default Arm5, scaled, every joint perturbed by eps (rad and scale * m)
+/// with the generator seeded by seed.
+inline std::string perturbed_arm5_urdf(double eps, unsigned seed, double scale) {
+  auto j = arm5_joints(Arm5::default_d0, Arm5::default_h, Arm5::default_d1, Arm5::default_d2, Arm5::default_d3, scale);
+  std::mt19937_64 g(seed);
+  perturb(j, eps, eps, scale, g);
+  return urdf_text(j, "gripper");
+}
+
+/// Whether the first n joint angles of a and b agree to tol (rad), modulo 2 pi.
+inline bool same_q(const double* a, const double* b, int n, double tol) {
+  for (int j = 0; j < n; ++j)
+    if (std::abs(numeric::wrap_angle(a[j] - b[j])) > tol) return false;
+  return true;
 }
 
 }  // namespace cgakin::test
