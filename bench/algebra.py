@@ -31,7 +31,8 @@ def main():
         (0.1 * cgakin.e1 + 0.7 * cgakin.e2 - 0.4 * cgakin.e3) ^ cgakin.einf
     )
 
-    A, Bm = cgakin.Multivector(a_arr), cgakin.Multivector(b_arr)
+    # the peers store the orthonormal basis (e+, e-): the same multivectors through from_orthonormal
+    A, Bm = cgakin.Multivector.from_orthonormal(a_arr), cgakin.Multivector.from_orthonormal(b_arr)
     M, X = cgakin.exp(B), cgakin.up(x)
     results = {"geometric product (32 x 32)": {}, "motor sandwich M X ~M": {}}
     results["geometric product (32 x 32)"]["cgakin"] = per_call(lambda: A * Bm)
@@ -43,8 +44,8 @@ def main():
         alg = kingdon.Algebra(4, 1)
         ka = alg.multivector(values=a_arr, keys=tuple(range(32)))
         kb = alg.multivector(values=b_arr, keys=tuple(range(32)))
-        kM = alg.multivector(values=M.to_array(), keys=tuple(range(32))).filter()
-        kX = alg.multivector(values=X.to_array(), keys=tuple(range(32))).filter()
+        kM = alg.multivector(values=M.to_orthonormal(), keys=tuple(range(32))).filter()
+        kX = alg.multivector(values=X.to_orthonormal(), keys=tuple(range(32))).filter()
         results["geometric product (32 x 32)"]["kingdon"] = per_call(lambda: ka * kb, number=2000)
         results["motor sandwich M X ~M"]["kingdon"] = per_call(lambda: kM >> kX, number=2000)
     except ImportError:
@@ -54,9 +55,9 @@ def main():
 
         layout, _ = clifford.Cl(4, 1)
         ca, cb, cM, cX = (clifford.MultiVector(layout, _to_clifford_order(layout, v))
-                          for v in (a_arr, b_arr, M.to_array(), X.to_array()))
+                          for v in (a_arr, b_arr, M.to_orthonormal(), X.to_orthonormal()))
         # same inputs, same answer: check before timing
-        assert np.allclose((ca * cb).value, _to_clifford_order(layout, (A * Bm).to_array()))
+        assert np.allclose((ca * cb).value, _to_clifford_order(layout, (A * Bm).to_orthonormal()))
         results["geometric product (32 x 32)"]["clifford"] = per_call(lambda: ca * cb, number=2000)
         results["motor sandwich M X ~M"]["clifford"] = per_call(lambda: cM * cX * ~cM, number=2000)
     except ImportError:

@@ -8,18 +8,25 @@ The output is committed.  ``tests/python/test_codegen.py`` regenerates it
 into a temporary folder and checks that nothing changed (the Sophus habit),
 so the tables below are the single source of the kernels.
 
-Conventions (docs/design.md section 2): blade k of the 32 coefficients is the
-bitmask k over (e1, e2, e3, e+, e-), factors in ascending order; e_i^2 = 1,
-e+^2 = 1, e-^2 = -1.  e0 = (e- - e+)/2, einf = e- + e+.
+Conventions (docs/design.md section 2): blade k of the 32 stored coefficients
+is the outer product of the null-basis vectors (e1, e2, e3, e0, einf) whose
+bits are set in k, factors in ascending order (bit 3 = e0, bit 4 = einf): index
+24 is e0 ^ einf, index 31 is e1 ^ e2 ^ e3 ^ e0 ^ einf.  The products are
+expanded exactly (Fractions) through the orthonormal basis (e1, e2, e3, e+, e-),
+e_i^2 = e+^2 = 1, e-^2 = -1, e0 = (e- - e+)/2, einf = e- + e+, and projected
+back onto the stored blades; the coefficients of the kernels are integers
+because the Gram matrix of the null basis is (e0 . einf = -1).  Storing e0 and
+einf directly (not e+, e-) keeps each coefficient homogeneous in length, so a
+sphere's centre at 1e6 is not cancelled by its einf part (issue 14).
 
 Two families are generated:
 
 * dense products on the 32 coefficients (geometric, outer, left and right
-  contraction, scalar product), one output line per blade;
+  contraction, regressive, scalar product), one output line per blade;
 * typed kernels on small coefficient sets, written in a basis that need not
   be made of orthonormal blades:
     - motor  (8):  1, e12, e13, e23, e1inf, e2inf, e3inf, e123inf
-    - vector (5):  e1, e2, e3, e+, e-             (grade-1 storage order)
+    - vector (5):  e1, e2, e3, e0, einf           (grade-1 storage order)
     - bivector (10): the grade-2 blades in storage order
   Products are expanded exactly with rational coefficients; a sandwich
   M X ~M is expanded in two stages through an intermediate in orthonormal
@@ -34,7 +41,6 @@ from pathlib import Path
 N = 5
 DIM = 1 << N
 METRIC = [1, 1, 1, 1, -1]
-NAMES = ["1", "e1", "e2", "e3", "ep", "em"]
 
 
 def popcount(x: int) -> int:
@@ -61,9 +67,10 @@ def blade_gp(a: int, b: int) -> tuple[int, int]:
 
 
 def blade_name(k: int) -> str:
+    """Name of stored blade k: factors 1, 2, 3, o (e0), i (einf), e.g. 'e12', 'e1i', 'eoi'."""
     if k == 0:
         return "1"
-    return "e" + "".join(["1", "2", "3", "p", "m"][i] for i in range(N) if k >> i & 1)
+    return "e" + "".join(["1", "2", "3", "o", "i"][i] for i in range(N) if k >> i & 1)
 
 
 # --- products as filters on blade pairs -------------------------------------
@@ -90,14 +97,111 @@ def keep_sp(a, b):
 PRODUCTS = {"gp": keep_gp, "op": keep_op, "lc": keep_lc, "rc": keep_rc}
 
 
-def dense_kernel(name: str, keep) -> str:
-    rows: list[list[tuple[int, int, int]]] = [[] for _ in range(DIM)]
+def ortho_product(x: list[Fraction], y: list[Fraction], keep) -> list[Fraction]:
+    """Product of two 32-vectors in orthonormal coordinates, blade pairs filtered by keep."""
+    r = [Fraction(0)] * DIM
     for a in range(DIM):
+        if x[a] == 0:
+            continue
         for b in range(DIM):
-            if not keep(a, b):
+            if y[b] == 0 or not keep(a, b):
                 continue
             s, k = blade_gp(a, b)
-            rows[k].append((s, a, b))
+            r[k] += s * x[a] * y[b]
+    return r
+
+
+def complement(a: int) -> tuple[int, int]:
+    """Right complement of orthonormal blade a: (sign, c) with a ^ (sign e_c) = +I (metric-free)."""
+    c = (DIM - 1) ^ a
+    return reorder_sign(a, c), c
+
+
+def ortho_regressive(x: list[Fraction], y: list[Fraction]) -> list[Fraction]:
+    """a v b = comp^-1(comp(a) ^ comp(b)) in orthonormal coordinates (no I^-1 used)."""
+    r = [Fraction(0)] * DIM
+    for a in range(DIM):
+        if x[a] == 0:
+            continue
+        sa, ca = complement(a)
+        for b in range(DIM):
+            if y[b] == 0:
+                continue
+            sb, cb = complement(b)
+            if ca & cb:
+                continue
+            so = reorder_sign(ca, cb)
+            k = (DIM - 1) ^ (ca | cb)     # comp^-1(e_w) = s e_k with comp(e_k) = s e_w
+            sk, _ = complement(k)
+            r[k] += sa * sb * so * sk * x[a] * y[b]
+    return r
+
+
+def _ortho_vectors() -> list[list[Fraction]]:
+    """e1, e2, e3, e0, einf in orthonormal coordinates (bits 0..4 of the stored blades)."""
+    v = [[Fraction(0)] * DIM for _ in range(N)]
+    for i in range(3):
+        v[i][1 << i] = Fraction(1)
+    v[3][8], v[3][16] = Fraction(-1, 2), Fraction(1, 2)   # e0 = (e- - e+)/2
+    v[4][8], v[4][16] = Fraction(1), Fraction(1)          # einf = e- + e+
+    return v
+
+
+def _storage_basis() -> list[list[Fraction]]:
+    """Stored blade k as a 32-vector in orthonormal coordinates: the ascending outer product of its factors."""
+    vecs = _ortho_vectors()
+    basis = []
+    for k in range(DIM):
+        x = [Fraction(0)] * DIM
+        x[0] = Fraction(1)
+        for i in range(N):
+            if k >> i & 1:
+                x = ortho_product(x, vecs[i], keep_op)
+        basis.append(x)
+    return basis
+
+
+STORAGE = _storage_basis()
+
+
+def _invert(basis: list[list[Fraction]]) -> list[list[Fraction]]:
+    """P with P[i] . (orthonormal coordinates) = stored coefficient i (exact inverse of the square basis)."""
+    n = len(basis)
+    aug = [[basis[j][i] for j in range(n)] + [Fraction(int(i == j)) for j in range(n)] for i in range(n)]
+    for c in range(n):
+        p = next(r for r in range(c, n) if aug[r][c] != 0)
+        aug[c], aug[p] = aug[p], aug[c]
+        piv = aug[c][c]
+        aug[c] = [v / piv for v in aug[c]]
+        for r in range(n):
+            if r != c and aug[r][c] != 0:
+                f = aug[r][c]
+                aug[r] = [v - f * w for v, w in zip(aug[r], aug[c])]
+    return [row[n:] for row in aug]
+
+
+TO_STORAGE = _invert(STORAGE)
+
+
+def to_storage(x: list[Fraction]) -> list[Fraction]:
+    nz = [(j, v) for j, v in enumerate(x) if v != 0]
+    return [sum((TO_STORAGE[i][j] * v for j, v in nz), Fraction(0)) for i in range(DIM)]
+
+
+def storage_table(product) -> list[list[tuple[Fraction, int, int]]]:
+    """Per stored output blade k, the terms (coefficient, i, j) of a[i] b[j] for a bilinear product."""
+    rows: list[list[tuple[Fraction, int, int]]] = [[] for _ in range(DIM)]
+    for i in range(DIM):
+        for j in range(DIM):
+            r = to_storage(product(STORAGE[i], STORAGE[j]))
+            for k in range(DIM):
+                if r[k] != 0:
+                    rows[k].append((r[k], i, j))
+    return rows
+
+
+def dense_kernel(name: str, keep) -> str:
+    rows = storage_table(lambda x, y: ortho_product(x, y, keep))
     out = [f"// {name}: r = a {name} b over all 32 coefficients.",
            f"inline void {name}_dense(const double* CGAKIN_RESTRICT a, const double* CGAKIN_RESTRICT b,",
            f"                          double* CGAKIN_RESTRICT r) noexcept {{"]
@@ -105,48 +209,30 @@ def dense_kernel(name: str, keep) -> str:
         if not terms:
             out.append(f"  r[{k}] = 0.0;")
             continue
-        expr = _sum_expr([(Fraction(s), f"a[{a}]*b[{b}]") for s, a, b in terms])
+        expr = _sum_expr([(c, f"a[{a}]*b[{b}]") for c, a, b in terms])
         out.append(f"  r[{k}] = {expr};  // {blade_name(k)}")
     out.append("}")
     return "\n".join(out)
 
 
-def complement(a: int) -> tuple[int, int]:
-    """Right complement of blade a: (sign, c) with c = ~a and a ^ (sign e_c) = +I (metric-free)."""
-    c = (DIM - 1) ^ a
-    return reorder_sign(a, c), c
-
-
 def rp_kernel() -> str:
     """Regressive product a v b = comp^-1(comp(a) ^ comp(b)), metric-free (no I^-1 used)."""
-    rows: list[list[tuple[int, int, int]]] = [[] for _ in range(DIM)]
-    for a in range(DIM):
-        sa, ca = complement(a)
-        for b in range(DIM):
-            sb, cb = complement(b)
-            if ca & cb:
-                continue
-            so = reorder_sign(ca, cb)
-            w = ca | cb                   # comp(a) ^ comp(b) = sa sb so e_w
-            k = (DIM - 1) ^ w             # comp^-1(e_w) = s e_k with comp(e_k) = s e_w
-            sk, _ = complement(k)
-            rows[k].append((sa * sb * so * sk, a, b))
+    rows = storage_table(ortho_regressive)
     out = ["// rp: regressive product a v b = comp^-1(comp(a) ^ comp(b)) with the metric-free right",
-           "// complement (a ^ comp(a) = I); it is the meet of outer-product-form blades (eq 25).",
+           "// complement of the orthonormal blades (a ^ comp(a) = I = e1 e2 e3 e+ e-); it is the meet",
+           "// of outer-product-form blades (eq 25).",
            "inline void rp_dense(const double* CGAKIN_RESTRICT a, const double* CGAKIN_RESTRICT b,",
            "                     double* CGAKIN_RESTRICT r) noexcept {"]
     for k, terms in enumerate(rows):
-        expr = _sum_expr([(Fraction(s), f"a[{a}]*b[{b}]") for s, a, b in terms]) if terms else "0.0"
+        expr = _sum_expr([(c, f"a[{a}]*b[{b}]") for c, a, b in terms]) if terms else "0.0"
         out.append(f"  r[{k}] = {expr};  // {blade_name(k)}")
     out.append("}")
     return "\n".join(out)
 
 
 def sp_kernel() -> str:
-    terms = []
-    for a in range(DIM):
-        s, k = blade_gp(a, a)
-        terms.append((Fraction(s), f"a[{a}]*b[{a}]"))
+    rows = storage_table(lambda x, y: ortho_product(x, y, keep_sp))
+    terms = [(c, f"a[{a}]*b[{b}]") for c, a, b in rows[0]]
     return ("// scalar product <a b>_0.\n"
             "inline double sp_dense(const double* CGAKIN_RESTRICT a, const double* CGAKIN_RESTRICT b) noexcept {\n"
             f"  return {_sum_expr(terms)};\n}}")
@@ -226,9 +312,9 @@ MOTOR_BASIS = [
     ("e3inf", wedge_einf(E3)),
     ("e123inf", wedge_einf(E1 | E2 | E3)),
 ]
-VECTOR_BASIS = [(blade_name(k), blade32(k)) for k in (E1, E2, E3, EP, EM)]
+VECTOR_BASIS = [(blade_name(k), STORAGE[k]) for k in (1, 2, 4, 8, 16)]
 BIVECTOR_BLADES = [k for k in range(DIM) if popcount(k) == 2]
-BIVECTOR_BASIS = [(blade_name(k), blade32(k)) for k in BIVECTOR_BLADES]
+BIVECTOR_BASIS = [(blade_name(k), STORAGE[k]) for k in BIVECTOR_BLADES]
 # A Euclidean point with weight 1 and no einf part: x + e0.  The einf part of
 # a point is invariant under rigid motors (M einf ~M = einf), so the Euclidean
 # image of up(x) only needs x + e0.
@@ -366,7 +452,7 @@ def generate() -> dict[str, str]:
     motor_doc = ("Motor coefficients: " + ", ".join(n for n, _ in MOTOR_BASIS))
     typed = [
         "// " + motor_doc,
-        "// Vector coefficients: e1, e2, e3, ep, em.  Bivector coefficients: "
+        "// Vector coefficients: e1, e2, e3, eo (e0), ei (einf).  Bivector coefficients: "
         + ", ".join(n for n, _ in BIVECTOR_BASIS) + ".",
         kernel_product("motor_mul", "r = a b for motors a, b (8 coefficients each).",
                        typed_input("a", MOTOR_BASIS), typed_input("b", MOTOR_BASIS), MOTOR_BASIS),

@@ -6,7 +6,9 @@ Conventions (binding everywhere):
 * orthonormal basis e1, e2, e3, e+ (``ep``), e- (``em``); e+^2 = 1, e-^2 = -1;
 * null vectors e0 = (e- - e+)/2 (origin), einf = e- + e+ (infinity);
   E = einf ^ e0 = e+ e-; I = e1 e2 e3 e+ e-, I^2 = -1;
-* 32 coefficients in bitmask order (bit 0 = e1 ... bit 4 = e-);
+* 32 coefficients in bitmask order over the null basis (bit 0 = e1, bit 1 = e2,
+  bit 2 = e3, bit 3 = e0, bit 4 = einf; blade names 'e12', 'e1i', 'eoi');
+  ``to_orthonormal()`` / ``from_orthonormal()`` convert to e+, e- coordinates;
 * conformal point X = x + 1/2 x^2 einf + e0 (eq 9);
 * ``|`` is the left contraction (the paper's inner product).
 """

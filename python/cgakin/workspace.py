@@ -271,7 +271,8 @@ def _robot_params(robot, kind) -> dict:
         return dict(type="PanTilt", h=robot.h, d2=robot.d2, lower=list(core.lower), upper=list(core.upper))
     return dict(type="Chain", dof=robot.dof, base=robot.base, tip=robot.tip, joint_names=list(robot.joint_names),
                 joint_types=list(robot.joint_types), lower=robot.lower.tolist(), upper=robot.upper.tolist(),
-                home_lines=[L.to_array().tolist() for L in robot.home_lines], home_pose=robot.home_pose.tolist())
+                home_lines=[L.to_array().tolist() for L in robot.home_lines], home_lines_basis="null: e1 e2 e3 e0 einf",
+                home_pose=robot.home_pose.tolist())
 
 
 # ----------------------------------------------------------------------------- the block kernels

@@ -66,10 +66,15 @@ void wrap_algebra(py::module_& m) {
   py::class_<Multivector> mv(m, "Multivector", R"doc(
 A multivector of the conformal geometric algebra G(4,1) (paper section 2).
 
-Coefficients are stored in bitmask order over the orthonormal basis
-(e1, e2, e3, e+, e-): coefficient k belongs to the blade whose bits are set in
-k, factors ascending (index 3 = e12, 24 = e+-).  Blade names: '1', 'e1', 'e2',
-'e3', 'ep' (e+), 'em' (e-), 'e12', 'e1p', ..., 'e123pm'.
+Coefficients are stored in bitmask order over the null basis
+(e1, e2, e3, e0, einf): coefficient k belongs to the outer product of the
+vectors whose bits are set in k, factors ascending (index 3 = e12, 8 = e0,
+16 = einf, 17 = e1 ^ einf, 24 = e0 ^ einf = -E).  Blade names: factors 1, 2, 3,
+o (e0), i (einf): '1', 'e1', 'e2', 'e3', 'eo', 'ei', 'e12', 'e1o', 'e1i', ...,
+'e123oi' ('e0' and 'einf' are accepted too).  Every coefficient is homogeneous
+in length, so entities far from the origin keep full relative precision.
+to_orthonormal() / from_orthonormal() give the coefficients over
+(e1, e2, e3, e+, e-) for oracles written in that basis.
 
 Operators
     a * b    geometric product
@@ -89,10 +94,23 @@ blade names, Multivector(array of 32) from coefficients.
   mv.def(py::init<>())
       .def(py::init([](const py::object& o) { return from_any(o); }), py::arg("value"))
       .def_static("from_array", [](const py::object& o) { return from_any(o); }, py::arg("coefficients"),
-                  "From 32 coefficients in bitmask order (docs/design.md section 2).")
+                  "From 32 coefficients in bitmask order over the null basis (docs/design.md section 2).")
+      .def_static("from_orthonormal", [](const py::object& o) {
+            darray a = to_darray(o, "Multivector.from_orthonormal");
+            if (a.ndim() != 1 || a.shape(0) != 32)
+              throw std::invalid_argument("Multivector.from_orthonormal: expected 32 coefficients of shape (32,), got " +
+                                          shape_str(a));
+            return cgakin::from_orthonormal(a.data()); }, py::arg("coefficients"),
+          "From 32 coefficients in bitmask order over the orthonormal basis (e1, e2, e3, e+, e-), "
+          "e.g. from kingdon's Algebra(4, 1).")
+      .def("to_orthonormal", [](const Multivector& X) {
+            py::array_t<double> a(32);
+            cgakin::to_orthonormal(X, a.mutable_data());
+            return a; },
+          "The 32 coefficients in bitmask order over the orthonormal basis (e1, e2, e3, e+, e-), a new (32,) array.")
       .def_static("blade", [](const std::string& name) { return Multivector::basis_blade(cgakin::blade_index(name)); },
                   py::arg("name"), "The unit blade of the given name, e.g. Multivector.blade('e12').")
-      .def("to_array", &coeffs_array, "The 32 coefficients in bitmask order, a new (32,) array.")
+      .def("to_array", &coeffs_array, "The 32 coefficients in bitmask order (null basis), a new (32,) array.")
       .def("grade", &Multivector::grade, py::arg("k"), "Grade projection <X>_k.")
       .def("grades", [](const Multivector& X, double tol) {
             std::vector<int> g;
@@ -155,10 +173,15 @@ blade names, Multivector(array of 32) from coefficients.
       .def("__ne__", [](const Multivector& a, double s) { return a != Multivector(s); }, py::is_operator())
       .def("__copy__", [](const Multivector& a) { return a; })
       .def("__deepcopy__", [](const Multivector& a, const py::object&) { return a; }, py::arg("memo"))
-      .def(py::pickle([](const Multivector& X) { return py::make_tuple(coeffs_array(X)); },
+      // State (coefficients, "null"); a 1-tuple is a pickle of the former orthonormal storage.
+      .def(py::pickle([](const Multivector& X) { return py::make_tuple(coeffs_array(X), "null"); },
                       [](const py::tuple& t) {
+                        if (t.size() == 2 && py::cast<std::string>(t[1]) == "null") return from_any(t[0]);
                         if (t.size() != 1) throw std::invalid_argument("Multivector: bad pickle state");
-                        return from_any(t[0]);
+                        darray a = to_darray(t[0], "Multivector pickle");
+                        if (a.ndim() != 1 || a.shape(0) != 32)
+                          throw std::invalid_argument("Multivector: bad pickle state of shape " + shape_str(a));
+                        return cgakin::from_orthonormal(a.data());
                       }));
   mv.attr("__hash__") = py::none();
   // numpy scalars and arrays defer to Multivector's reflected operators
@@ -177,7 +200,7 @@ blade names, Multivector(array of 32) from coefficients.
   m.attr("I") = cgakin::basis::I;
 
   m.def("blade_name", &cgakin::blade_name, py::arg("index"),
-        "Name of the blade with bitmask index 0..31: '1', 'e1', 'e12', 'e1p', 'e123pm', ... (p = e+, m = e-). "
+        "Name of the blade with bitmask index 0..31: '1', 'e1', 'e12', 'eo', 'e1i', 'e123oi', ... (o = e0, i = einf). "
         "ValueError outside [0, 32).");
   m.def("blade_index", &cgakin::blade_index, py::arg("name"),
         "Bitmask index (0..31) of a blade name, the inverse of blade_name. ValueError for an unknown name.");

@@ -53,7 +53,7 @@ TEST(Points, InnerProductIsMinusHalfSquaredDistance) {
     for (int i = 0; i < 3; ++i) d2 += (x[i] - y[i]) * (x[i] - y[i]);
     EXPECT_NEAR((X | Y).scalar(), -0.5 * d2, 1e-12 * (1 + d2));
     EXPECT_NEAR((X * X).max_abs(), 0.0, 1e-12 * (1 + d2));  // null
-    EXPECT_NEAR((X | basis::einf).scalar(), -1.0, 1e-15 * (1 + d2 + X[blade::em]));
+    EXPECT_EQ((X | basis::einf).scalar(), -1.0);  // exact: e0 and einf are stored blades (null basis)
     double back[3];
     down(X, back);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], x[i], 1e-14);

@@ -1,19 +1,25 @@
-"""Converters between cgakin.Multivector and kingdon multivectors (same bitmask keys)."""
+"""Converters between cgakin.Multivector and kingdon multivectors.
+
+kingdon's Algebra(4, 1) works over the orthonormal basis e1..e4 (+1), e5 (-1), i.e.
+e1, e2, e3, e+, e-; cgakin stores the null basis (e1, e2, e3, e0, einf), so the
+coefficients go through Multivector.to_orthonormal / from_orthonormal.
+"""
 import numpy as np
 
 import cgakin
 
 
 def to_kingdon(alg, X):
-    return alg.multivector(values=X.to_array(), keys=tuple(range(32)))
+    return alg.multivector(values=X.to_orthonormal(), keys=tuple(range(32)))
 
 
 def from_kingdon(x):
+    """The null-basis coefficients (cgakin's storage) of a kingdon multivector."""
     out = np.zeros(32)
     vals = np.asarray(x.values(), dtype=float) if len(x.keys()) else []
     for k, v in zip(x.keys(), vals):
         out[k] += float(v)
-    return out
+    return cgakin.Multivector.from_orthonormal(out).to_array()
 
 
 def rel_err(a, b):

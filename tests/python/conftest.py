@@ -14,6 +14,7 @@ def rng():
 
 @pytest.fixture(scope="session")
 def kalg():
-    kingdon = pytest.importorskip("kingdon")
-    # e1..e4 square to +1, e5 to -1: e4 = e+, e5 = e-, keys are the same bitmasks.
+    import kingdon  # the oracle: its tests fail (never skip) when it is missing
+    # e1..e4 square to +1, e5 to -1: e4 = e+, e5 = e-; cgakin stores the null basis and
+    # converts with to_orthonormal / from_orthonormal (_oracle.py).
     return kingdon.Algebra(4, 1)

@@ -77,7 +77,7 @@ def left_matrix(kalg, X):
     for j in range(32):
         ej = np.zeros(32)
         ej[j] = 1.0
-        cols.append(from_kingdon(kx * kalg.multivector(values=ej, keys=tuple(range(32)))))
+        cols.append(from_kingdon(kx * to_kingdon(kalg, Multivector(ej))))  # stored blade j
     return np.array(cols).T
 
 
@@ -138,8 +138,8 @@ def test_up_down_vectorized(rng):
     ref = np.zeros((1000, 32))
     h = 0.5 * np.sum(x * x, axis=1)
     ref[:, [1, 2, 4]] = x
-    ref[:, 8] = h - 0.5  # e+ part of h einf + e0
-    ref[:, 16] = h + 0.5  # e- part
+    ref[:, 8] = 1.0  # e0 (stored blade 8, null basis)
+    ref[:, 16] = h  # einf
     assert np.allclose(U, ref, rtol=0, atol=1e-14)
     assert np.allclose(cgakin.down(U), x, atol=1e-13)
     assert np.allclose(cgakin.down(3.0 * U), x, atol=1e-13)  # weight-normalized
@@ -189,10 +189,10 @@ def expm_oracle(kalg, B):
 @pytest.mark.parametrize("kind", ["rotation", "translation", "screw", "dilation", "boost", "mixed"])
 def test_exp_matches_matrix_exponential(kalg, kind):
     rng = np.random.default_rng(["rotation", "translation", "screw", "dilation", "boost", "mixed"].index(kind))
-    blades = {
-        "rotation": ["e12", "e13", "e23"],
-        "dilation": ["epm"],
-        "boost": ["e1p", "e2m", "e3p"],
+    blades = {  # orthonormal 2-blades (e+ e- = E, e_i e+-): written as products, not stored names
+        "rotation": [e1 ^ e2, e1 ^ e3, e2 ^ e3],
+        "dilation": [cgakin.ep ^ cgakin.em],
+        "boost": [e1 ^ cgakin.ep, e2 ^ cgakin.em, e3 ^ cgakin.ep],
         "mixed": None,
     }
     for _ in range(40):
@@ -205,7 +205,9 @@ def test_exp_matches_matrix_exponential(kalg, kind):
         elif blades[kind] is None:
             B = Multivector(rng.standard_normal(32)).grade(2)
         else:
-            B = Multivector({k: rng.uniform(-2, 2) for k in blades[kind]})
+            B = Multivector()
+            for b in blades[kind]:
+                B = B + rng.uniform(-2, 2) * b
         ref = expm_oracle(kalg, B)
         got = cgakin.exp(B).to_array()
         assert rel_err(got, ref) < 1e-12, (kind, str(B))
@@ -275,8 +277,8 @@ def test_reflection_of_a_point_in_a_plane():
 
 # ----------------------------------------------------------------- Python API
 def test_str_repr_and_pickle(rng):
-    X = Multivector({"1": 1.0, "e12": 3.0, "e1p": -0.5})
-    assert str(X) == "1 + 3 e12 - 0.5 e1p"
+    X = Multivector({"1": 1.0, "e12": 3.0, "e1i": -0.5})
+    assert str(X) == "1 + 3 e12 - 0.5 e1i"
     assert str(Multivector()) == "0"
     for Y in random_mvs(rng, 20) + [X]:
         assert eval(repr(Y), {"Multivector": Multivector}) == Y

@@ -42,11 +42,10 @@ ROBOTS = {
 
 @pytest.fixture(scope="module", params=sorted(ROBOTS))
 def robot(request):
-    pin = pytest.importorskip("pinocchio", reason="Pinocchio (pin) is the test oracle")
+    import pinocchio as pin  # the oracle: a missing oracle fails the test, never skips it
     rel, tip = ROBOTS[request.param]
     path = _erd_path(rel)
-    if path is None:
-        pytest.skip(f"example-robot-data's {rel} not found (pip install example-robot-data)")
+    assert path is not None, f"example-robot-data's {rel} not found (pip install example-robot-data)"
     chain = Chain.from_urdf(str(path), tip=tip)
     model = pin.buildModelFromUrdf(str(path))
     return request.param, chain, model, pin
@@ -176,8 +175,7 @@ def test_dh_of_ur5_matches_its_urdf(rng):
     """UR5's published standard DH table against example-robot-data's URDF:
     same tip position, and the same orientation up to the fixed ee_link offset."""
     path = _erd_path(ROBOTS["ur5"][0])
-    if path is None:
-        pytest.skip("example-robot-data's UR5 not found")
+    assert path is not None, "example-robot-data's UR5 not found (pip install example-robot-data)"
     d1, a2, a3, d4, d5, d6 = 0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823
     h = np.pi / 2
     dh = Chain.from_dh([[0, h, d1, 0], [a2, 0, 0, 0], [a3, 0, 0, 0], [0, h, d4, 0], [0, -h, d5, 0], [0, 0, d6, 0]])
@@ -261,7 +259,7 @@ def test_bad_input_raises_clear_errors(tmp_path):
     with pytest.raises(ValueError, match=r"\(n,4\)"):
         Chain.from_dh([[0, 0, 0]])
     with pytest.raises(ValueError, match="not a line"):
-        Chain.from_lines([Multivector({"e12": 1.0, "e1p": 1.0, "e1m": 1.0, "e3p": 0.5, "e3m": 0.5})])
+        Chain.from_lines([Multivector({"e12": 1.0, "e1i": 1.0, "e3i": 0.5})])  # moment not normal to e3
     with pytest.raises(ValueError, match=r"shape \(4,4\)"):
         chain.ik(np.eye(3))
 

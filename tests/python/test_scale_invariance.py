@@ -18,20 +18,14 @@ SCALES = (1e-3, 1.0, 1e3, 1e6)
 
 
 def rel(scale):
-    """Relative agreement of lengths after scaling: 1e-8, plus the rounding of the e+/e-
-    storage, which keeps the e0 weight of a blade of size l to ~eps l^2 only (and the
-    einf weight to eps / l^2): 1e-7 at scales 1e-3 .. 1e3, 0.1 at 1e6 (README, Reliability)."""
-    return 1e-8 + 1e-13 * max(scale, 1 / scale) ** 2
+    """Relative agreement of lengths after scaling: 1e-8 at every scale.  The null-basis
+    storage keeps every coefficient to relative rounding (docs/design.md section 2); with
+    e+/e- storage the e0 weight of an entity of size l kept only ~eps l^2 (0.1 at 1e6)."""
+    return 1e-8
 
 
 REL = 1e-8
-
-# Known limit (README, Reliability): at scale 1e6 (coordinates ~3e6 in the storage's unit)
-# the e+/e- storage keeps the e0 weight of an entity to ~eps l^2 ~ 1e-3 only, and no single
-# tolerance floor separates the rounding of the flat tests from the tangent decision there.
-# These geometry tests are expected to fail at 1e6 (strict: they must be revisited if they pass).
-GEOMETRY_SCALES = (1e-3, 1.0, 1e3, pytest.param(1e6, marks=pytest.mark.xfail(
-    strict=True, reason="e+/e- storage rounding ~eps l^2 at l ~ 3e6 (README, Reliability)")))
+GEOMETRY_SCALES = SCALES
 
 
 def _unit(v):

@@ -63,10 +63,10 @@ Multivector exp_series(const Multivector& B) {
 }
 
 bool is_rigid_bivector(const Multivector& B, double tol) {
-  // e_i ^ einf = e_i+ + e_i-: equal e+ and e- parts, and no E = e+- part.
-  const int i_plus[3] = {9, 10, 12}, i_minus[3] = {17, 18, 20};
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(B[i_plus[i]] - B[i_minus[i]]) > tol) return false;
+  // span{e12, e13, e23, e_i ^ einf}: no e_i ^ e0 part and no e0 ^ einf (E) part.
+  const int i_zero[3] = {9, 10, 12};
+  for (int k : i_zero)
+    if (std::abs(B[k]) > tol) return false;
   return std::abs(B[24]) <= tol;
 }
 
@@ -79,28 +79,27 @@ Multivector Motor::to_multivector() const noexcept {
   X[3] = c[1];
   X[5] = c[2];
   X[6] = c[3];
-  // e_i inf = e_i+ + e_i-, e123inf = e123+ + e123-
-  X[9] = X[17] = c[4];
-  X[10] = X[18] = c[5];
-  X[12] = X[20] = c[6];
-  X[15] = X[23] = c[7];
+  // e_i ^ einf and e123 ^ einf are stored blades 17, 18, 20, 23
+  X[17] = c[4];
+  X[18] = c[5];
+  X[20] = c[6];
+  X[23] = c[7];
   return X;
 }
 
 bool exact_motor(const Multivector& X, Motor& m) noexcept {
-  static constexpr int others[] = {1, 2, 4, 7, 8, 11, 13, 14, 16, 19, 21, 22, 24, 25, 26, 27, 28, 29, 30, 31};
+  static constexpr int others[] = {1,  2,  4,  7,  8,  9,  10, 11, 12, 13, 14, 15,
+                                   16, 19, 21, 22, 24, 25, 26, 27, 28, 29, 30, 31};
   for (int k : others)
     if (X[k] != 0.0) return false;
-  if (X[9] != X[17] || X[10] != X[18] || X[12] != X[20] || X[15] != X[23]) return false;
-  m.c = {X[0], X[3], X[5], X[6], X[9], X[10], X[12], X[15]};
+  m.c = {X[0], X[3], X[5], X[6], X[17], X[18], X[20], X[23]};
   return true;
 }
 
 Motor Motor::from_multivector(const Multivector& X) {
   if (!X.is_finite()) throw std::invalid_argument("motor: non-finite coefficients: " + X.str());
   Motor m;
-  m.c = {X[0], X[3], X[5], X[6], 0.5 * (X[9] + X[17]), 0.5 * (X[10] + X[18]), 0.5 * (X[12] + X[20]),
-         0.5 * (X[15] + X[23])};
+  m.c = {X[0], X[3], X[5], X[6], X[17], X[18], X[20], X[23]};
   const Multivector back = m.to_multivector();
   const double tol = 1e-9 * std::max(1.0, X.max_abs());
   if ((X - back).max_abs() > tol)
@@ -139,23 +138,22 @@ Bivector Bivector::from_multivector(const Multivector& X) {
   return b;
 }
 
-// Bivector order: e12, e13, e23, e1+, e2+, e3+, e1-, e2-, e3-, e+-
+// Bivector order: e12, e13, e23, e1o, e2o, e3o, e1i, e2i, e3i, eoi (o = e0, i = einf)
 LineBivector LineBivector::from_bivector(const Bivector& b) {
   double scale = 0;
   for (double v : b.c) scale = std::max(scale, std::abs(v));
   const double tol = 1e-9 * std::max(1.0, scale);
   for (int i = 0; i < 3; ++i)
-    if (std::abs(b.c[3 + i] - b.c[6 + i]) > tol)
-      throw std::invalid_argument("not a line/motion bivector: it has an e0 part (e_i+ != e_i-)");
-  if (std::abs(b.c[9]) > tol) throw std::invalid_argument("not a line/motion bivector: it has an E = e+- part");
+    if (std::abs(b.c[3 + i]) > tol) throw std::invalid_argument("not a line/motion bivector: it has an e_i ^ e0 part");
+  if (std::abs(b.c[9]) > tol) throw std::invalid_argument("not a line/motion bivector: it has an E = e0 ^ einf part");
   LineBivector L;
-  L.c = {b.c[0], b.c[1], b.c[2], 0.5 * (b.c[3] + b.c[6]), 0.5 * (b.c[4] + b.c[7]), 0.5 * (b.c[5] + b.c[8])};
+  L.c = {b.c[0], b.c[1], b.c[2], b.c[6], b.c[7], b.c[8]};
   return L;
 }
 
 Bivector LineBivector::to_bivector() const noexcept {
   Bivector b;
-  b.c = {c[0], c[1], c[2], c[3], c[4], c[5], c[3], c[4], c[5], 0.0};
+  b.c = {c[0], c[1], c[2], 0.0, 0.0, 0.0, c[3], c[4], c[5], 0.0};
   return b;
 }
 

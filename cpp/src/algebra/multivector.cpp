@@ -131,7 +131,7 @@ std::string blade_name(int k) {
   if (k < 0 || k >= Multivector::size)
     throw std::invalid_argument("blade index must be in [0, 32), got " + std::to_string(k));
   if (k == 0) return "1";
-  static const char* names[5] = {"1", "2", "3", "p", "m"};
+  static const char* names[5] = {"1", "2", "3", "o", "i"};
   std::string s = "e";
   for (int i = 0; i < 5; ++i)
     if (k >> i & 1) s += names[i];
@@ -139,10 +139,48 @@ std::string blade_name(int k) {
 }
 
 int blade_index(const std::string& name) {
+  if (name == "e0") return blade::e0;
+  if (name == "einf") return blade::einf;
   for (int k = 0; k < Multivector::size; ++k)
     if (blade_name(k) == name) return k;
+  const bool orthonormal = name.size() > 1 && name[0] == 'e' && name.find_first_of("pm") != std::string::npos;
   throw std::invalid_argument("unknown blade name '" + name +
-                              "': expected '1' or 'e' followed by ascending factors from 1,2,3,p,m (e.g. 'e12', 'e3pm')");
+                              "': expected '1' or 'e' followed by ascending factors from 1,2,3,o,i "
+                              "(o = e0, i = einf; e.g. 'e12', 'e1i', 'eoi')" +
+                              (orthonormal ? "; e+ / e- blades are not stored blades: use ep, em and the products, "
+                                             "or from_orthonormal"
+                                           : ""));
+}
+
+// Stored blade A ^ N (A Euclidean, N of e0 / einf) in orthonormal coordinates, from (5)-(6):
+//   A ^ e0 = (A e- - A e+)/2,  A ^ einf = A e- + A e+,  A ^ e0 ^ einf = A ^ (e- ^ e+) = -A e+-.
+// The orthonormal bitmask keeps bits 0-2 and uses bit 3 = e+, bit 4 = e-.
+void to_orthonormal(const Multivector& X, double out[32]) noexcept {
+  for (int k = 0; k < 32; ++k) out[k] = 0.0;
+  for (int A = 0; A < 8; ++A) {
+    const double x = X[A], o = X[A | blade::e0], i = X[A | blade::einf], oi = X[A | blade::e0inf];
+    out[A] += x;
+    out[A | 8] += i - 0.5 * o;
+    out[A | 16] += i + 0.5 * o;
+    out[A | 24] -= oi;
+  }
+}
+
+// Inverse, from e+ = einf/2 - e0, e- = einf/2 + e0, e+ ^ e- = -(e0 ^ einf).
+Multivector from_orthonormal(const double* p) {
+  for (int k = 0; k < 32; ++k)
+    if (!std::isfinite(p[k]))
+      throw std::invalid_argument("orthonormal coefficient " + std::to_string(k) + " is not finite: " +
+                                  fmt_double(p[k], 17));
+  Multivector X;
+  for (int A = 0; A < 8; ++A) {
+    const double x = p[A], ep = p[A | 8], em = p[A | 16], pm = p[A | 24];
+    X[A] = x;
+    X[A | blade::e0] = em - ep;
+    X[A | blade::einf] = 0.5 * (ep + em);
+    X[A | blade::e0inf] = -pm;
+  }
+  return X;
 }
 
 std::string Multivector::str(int precision) const {
@@ -215,9 +253,9 @@ Multivector up(double x, double y, double z) {
   X[blade::e1] = x;
   X[blade::e2] = y;
   X[blade::e3] = z;
-  // x + h einf + e0 = x + h (e- + e+) + (e- - e+)/2
-  X[blade::ep] = h - 0.5;
-  X[blade::em] = h + 0.5;
+  // x + h einf + e0, stored as such (null basis)
+  X[blade::e0] = 1.0;
+  X[blade::einf] = h;
   return X;
 }
 
@@ -233,9 +271,12 @@ void down(const Multivector& X, double out[3]) {
   const double scale = X.max_abs();
   if ((X.grades(1e-12 * scale) & ~2u) != 0)
     throw std::domain_error("down: expected a conformal point (a vector), got " + X.str());
-  // weight -X . einf = X[e-] - X[e+]
-  const double w = X[blade::em] - X[blade::ep];
-  if (!(std::abs(w) > 1e-12 * scale))
+  // weight -X . einf = the e0 coefficient.  It is stored on its own (null basis), so a
+  // plane's is exactly zero after rigid motions and meets of flats; no tolerance relative
+  // to the einf part (that would reject every point beyond ~1e6 of the origin).
+  const double w = X[blade::e0];
+  if (w == 0.0 || !std::isfinite(X[blade::e1] / w) || !std::isfinite(X[blade::e2] / w) ||
+      !std::isfinite(X[blade::e3] / w))
     throw std::domain_error("down: the vector has zero weight (-X . einf = 0): it is a plane or a point at infinity: " +
                             X.str());
   out[0] = X[blade::e1] / w;

@@ -12,7 +12,8 @@ namespace cgakin {
 namespace {
 
 // Storage indices of the grade-2 blades (bitmask order, multivector.hpp).
-constexpr int k12 = 3, k13 = 5, k23 = 6, k1p = 9, k2p = 10, k3p = 12, k1m = 17, k2m = 18, k3m = 20, kpm = 24;
+// e_i ^ e0 = 9, 10, 12; e_i ^ einf = 17, 18, 20; e0 ^ einf = 24 (null basis).
+constexpr int k12 = 3, k13 = 5, k23 = 6, k1o = 9, k2o = 10, k3o = 12, k1i = 17, k2i = 18, k3i = 20, koi = 24;
 
 void require_finite(const Eigen::Vector3d& v, const char* fn, const char* what) {
   if (!v.allFinite()) throw std::invalid_argument(std::string(fn) + ": " + what + " is not finite");
@@ -29,16 +30,16 @@ CircleFrame circle_frame(const Multivector& zin, Form form) {
     if (blade_grade(k) != 2 && std::abs(z[k]) > 1e-9 * scale)
       throw std::invalid_argument("circle_frame: expected a bivector (an IPNS circle), got grade " +
                                   std::to_string(blade_grade(k)) + " parts");
-  // a^e0 + b^einf with a_i = M_i - P_i, b_i = (M_i + P_i)/2 (P: e_i+, M: e_i- coefficients).
-  const Eigen::Vector3d a(z[k1m] - z[k1p], z[k2m] - z[k2p], z[k3m] - z[k3p]);
-  const Eigen::Vector3d b(0.5 * (z[k1m] + z[k1p]), 0.5 * (z[k2m] + z[k2p]), 0.5 * (z[k3m] + z[k3p]));
+  // a ^ e0 + b ^ einf: the stored e_i ^ e0 and e_i ^ einf coefficients.
+  const Eigen::Vector3d a(z[k1o], z[k2o], z[k3o]);
+  const Eigen::Vector3d b(z[k1i], z[k2i], z[k3i]);
   const double w = a.norm();  // s ^ pi has a = -n: |a| is the weight
   if (!(w > 1e-12 * scale))
     throw std::invalid_argument("circle_frame: the blade has no e0 part: a flat (line), not a circle");
   const double iw = 1.0 / w;
   CircleFrame f;
   f.normal = -a * iw;
-  const double delta = -z[kpm] * iw;                               // n . c  (e0^einf = -e+-)
+  const double delta = z[koi] * iw;                                // n . c  (the e0 ^ einf part)
   const Eigen::Vector3d cxn(z[k23] * iw, -z[k13] * iw, z[k12] * iw);  // c x n from c ^ n
   f.center = f.normal.cross(cxn) + delta * f.normal;
   const Eigen::Vector3d bw = b * iw;

@@ -60,15 +60,15 @@ Family family_of(Kind k) noexcept {
 
 namespace {
 
-constexpr int e1 = blade::e1, e2 = blade::e2, e3 = blade::e3, ep = blade::ep, em = blade::em;
+constexpr int e1 = blade::e1, e2 = blade::e2, e3 = blade::e3, eo = blade::e0, ei = blade::einf;
 
 Eigen::Vector3d euclid(const Multivector& v) { return {v[e1], v[e2], v[e3]}; }
 
 /// Null-basis coefficients of a vector v = alpha e0 + v_E + beta einf.
 void null_coords(const Multivector& v, double& alpha, double& beta) {
-  // e0 = (e- - e+)/2, einf = e- + e+  =>  v+ = beta - alpha/2, v- = beta + alpha/2
-  alpha = v[em] - v[ep];
-  beta = 0.5 * (v[em] + v[ep]);
+  // stored directly (null basis)
+  alpha = v[eo];
+  beta = v[ei];
 }
 
 Decomposition finish(Decomposition d) {
@@ -113,9 +113,10 @@ Decomposition read_vector(const Multivector& v, const ClassifyTolerance& tol) {
 
 /// Direction u and moment m of an OPNS line D = w ((p ^ u) ^ einf + u ^ E) (eq 28).
 void line_coords(const Multivector& D, Eigen::Vector3d& u, Eigen::Vector3d& m) {
-  u = {D[e1 | ep | em], D[e2 | ep | em], D[e3 | ep | em]};
-  // (p ^ u) ^ einf = sum_ij (p^u)_ij (e_ij+ + e_ij-);  m = p x u
-  m = {D[e2 | e3 | em], -D[e1 | e3 | em], D[e1 | e2 | em]};
+  // u ^ E = -u ^ e0 ^ einf
+  u = {-D[e1 | eo | ei], -D[e2 | eo | ei], -D[e3 | eo | ei]};
+  // (p ^ u) ^ einf = sum_ij (p^u)_ij e_ij ^ einf;  m = p x u
+  m = {D[e2 | e3 | ei], -D[e1 | e3 | ei], D[e1 | e2 | ei]};
 }
 
 /// An OPNS round (grade 2 or 3) or flat or free blade.
@@ -130,19 +131,19 @@ Decomposition read_direct(const Multivector& D, int grade, const ClassifyToleran
       d.kind = Kind::free;
       // grade 2: u ^ einf;  grade 3: B ^ einf (direction of a plane: the normal of B)
       if (grade == 2) {
-        d.direction = {D[e1 | ep], D[e2 | ep], D[e3 | ep]};
+        d.direction = {D[e1 | ei], D[e2 | ei], D[e3 | ei]};
       } else {
-        d.direction = {D[e2 | e3 | ep], -D[e1 | e3 | ep], D[e1 | e2 | ep]};
+        d.direction = {D[e2 | e3 | ei], -D[e1 | e3 | ei], D[e1 | e2 | ei]};
       }
       d.weight = d.direction.norm();
       if (d.weight > 0) d.direction /= d.weight;
       return finish(d);
     }
     if (grade == 2) {
-      // flat point D = w (x ^ einf - E): x_i = D[e_i+] / -D[+-]
+      // flat point D = w (x ^ einf - E) = w (x ^ einf + e0 ^ einf): x_i = D[e_i ^ einf] / D[e0 ^ einf]
       d.kind = Kind::flat_point;
-      d.weight = -D[ep | em];
-      d.location = Eigen::Vector3d(D[e1 | ep], D[e2 | ep], D[e3 | ep]) / d.weight;
+      d.weight = D[eo | ei];
+      d.location = Eigen::Vector3d(D[e1 | ei], D[e2 | ei], D[e3 | ei]) / d.weight;
       d.center = d.location;
       return finish(d);
     }
@@ -215,9 +216,9 @@ double weight_of(Kind k, const Multivector& D, int gd) {
   Eigen::Vector3d u, m;
   switch (k) {
     case Kind::free:
-      return gd == 2 ? Eigen::Vector3d(D[e1 | ep], D[e2 | ep], D[e3 | ep]).norm()
-                     : Eigen::Vector3d(D[e2 | e3 | ep], -D[e1 | e3 | ep], D[e1 | e2 | ep]).norm();
-    case Kind::flat_point: return -D[ep | em];
+      return gd == 2 ? Eigen::Vector3d(D[e1 | ei], D[e2 | ei], D[e3 | ei]).norm()
+                     : Eigen::Vector3d(D[e2 | e3 | ei], -D[e1 | e3 | ei], D[e1 | e2 | ei]).norm();
+    case Kind::flat_point: return D[eo | ei];
     case Kind::line: line_coords(D, u, m); return u.norm();
     case Kind::unknown: case Kind::zero: return 0.0;
     default: break;  // rounds and tangents: the weight of the carrier flat
@@ -246,25 +247,22 @@ int bit_count(int b) { return (b & 1) + ((b >> 1) & 1) + ((b >> 2) & 1); }
 
 double entity_length_scale(const Multivector& X) noexcept {
   // A coefficient defines a class only if it is meaningful: above the rounding of the
-  // blade's largest coefficient (the noise of the products that made the blade), and,
-  // for the e0 / einf coefficients of one Euclidean blade (stored together in e+ and e-),
-  // above the rounding of its partner.  So rounding-level coefficients (a line through
-  // the origin built with a 1e-17 offset, a point at 1e-292 whose einf part underflowed)
-  // give no length scale, while small exact ones (a sphere of radius 1e-6) do.
+  // blade's largest coefficient (the noise of the products that made the blade).  So
+  // rounding-level coefficients (a line through the origin built with a 1e-17 offset)
+  // give no length scale, while small exact ones (a sphere of radius 1e-6) do.  Each
+  // stored coefficient has its own dimension (null basis), none is shared.
   constexpr double meaningful = 16.0 * 2.220446049250313e-16;
   const double floor = meaningful * X.max_abs();
   double M[6] = {0, 0, 0, 0, 0, 0};
-  auto count = [&](int k, double v, double partner) {
-    if (std::abs(v) > floor && std::abs(v) > meaningful * std::abs(partner)) M[k] = std::max(M[k], std::abs(v));
+  auto count = [&](int k, double v) {
+    if (std::abs(v) > floor) M[k] = std::max(M[k], std::abs(v));
   };
   for (int B = 0; B < 8; ++B) {  // the Euclidean part of the blade
     const int j = bit_count(B);
-    const double al = X[B], be = X[B | ep], ga = X[B | em], E = X[B | ep | em];
-    const double a = 0.5 * (be + ga), b = ga - be;  // einf and e0 coefficients (e+- = einf/2 -+ e0)
-    count(j, al, 0.0);
-    count(j + 2, E, 0.0);
-    count(j + 2, a, b);
-    count(j, b, a);
+    count(j, X[B]);
+    count(j, X[B | eo]);
+    count(j + 2, X[B | ei]);
+    count(j + 2, X[B | eo | ei]);
   }
   int k0 = 0;
   while (k0 < 6 && !(M[k0] > 0.0)) ++k0;
@@ -275,25 +273,15 @@ double entity_length_scale(const Multivector& X) noexcept {
   return std::isfinite(l) ? l : 0.0;
 }
 
-double storage_rounding(double l) noexcept {
-  if (!(l > 0.0)) return 0.0;
-  const double r = std::max(l * l, 1.0 / (l * l));
-  return 2.220446049250313e-16 * r;
-}
-
-double storage_rounding_e0(double l) noexcept { return l > 1.0 ? storage_rounding(l) : 0.0; }
-
 Multivector scale_lengths(const Multivector& X, double s) noexcept {
   Multivector Y = X;
   for (int B = 0; B < 8; ++B) {
     const int j = bit_count(B);
     const double lo = std::pow(s, j), hi = lo * s * s;
-    const double be = X[B | ep], ga = X[B | em];
-    const double a = 0.5 * (be + ga) * hi, b = (ga - be) * lo;
     Y[B] = X[B] * lo;
-    Y[B | ep | em] = X[B | ep | em] * hi;
-    Y[B | ep] = a - 0.5 * b;
-    Y[B | em] = a + 0.5 * b;
+    Y[B | eo] = X[B | eo] * lo;
+    Y[B | ei] = X[B | ei] * hi;
+    Y[B | eo | ei] = X[B | eo | ei] * hi;
   }
   return Y;
 }
@@ -321,11 +309,6 @@ Decomposition decompose(const Multivector& X, Form form, ClassifyTolerance tol) 
   // (docs/design.md: verdicts independent of the unit), its lengths scaled back after.
   const Multivector Xg = X.grade(g) * (1.0 / scale);
   const double l0 = entity_length_scale(Xg), l = l0 > 0.0 ? l0 : 1.0;
-  // The tolerances cannot be finer than the rounding of the e+/e- storage at this scale:
-  // the flat tests read e0 parts (the lesser of a pair only for l > 1), the point /
-  // tangent decision r^2 ~ 0 reads both.
-  tol.flat = std::max(tol.flat, 64.0 * storage_rounding_e0(l0));  // zero tests of noisy products: a margin
-  tol.radius = std::max(tol.radius, storage_rounding(l0));        // the tangent decision: the rounding itself
   Multivector Y = scale_lengths(Xg, 1.0 / l);
   Y = Y * (1.0 / Y.max_abs());
   const Multivector D = form == Form::ipns ? to_opns(Y) : Y;

@@ -99,12 +99,9 @@ Multivector line(const Eigen::Vector3d& p, const Eigen::Vector3d& direction) {
   L[blade::e1 | blade::e2] = u[2];
   L[blade::e1 | blade::e3] = -u[1];
   L[blade::e2 | blade::e3] = u[0];
-  // moment part m ^ einf = m_i (e_i+ + e_i-)
+  // moment part m ^ einf = m_i e_i ^ einf (stored blades)
   const int e[3] = {blade::e1, blade::e2, blade::e3};
-  for (int i = 0; i < 3; ++i) {
-    L[e[i] | blade::ep] = m[i];
-    L[e[i] | blade::em] = m[i];
-  }
+  for (int i = 0; i < 3; ++i) L[e[i] | blade::einf] = m[i];
   return L;
 }
 

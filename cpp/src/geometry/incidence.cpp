@@ -52,31 +52,43 @@ Verdict verdict_of(Kind k) {
   }
 }
 
-/// The blades dilated by one common factor to unit length scale, each of unit size: their
-/// outer product is zero below a unit-free tolerance (the same in metres and millimetres).
-/// Also the storage rounding at that scale (storage_rounding), the floor of the test.
-double unit_wedge_size(std::initializer_list<const Multivector*> blades, double* rounding = nullptr) {
+/// The blades dilated by one common factor to unit length scale, each of unit size, and
+/// their outer product W: zero below a unit-free tolerance (the same in metres and
+/// millimetres).  (The null-basis storage keeps every coefficient to relative rounding at
+/// any scale, so the tolerance needs no scale-dependent floor.)
+Multivector unit_wedge(std::initializer_list<const Multivector*> blades) {
   double l = 0.0;
   for (const Multivector* X : blades) l = std::max(l, entity_length_scale(*X));
-  if (rounding) *rounding = 64.0 * storage_rounding(l);
   if (!(l > 0.0)) l = 1.0;
   Multivector W(1.0);
   for (const Multivector* X : blades) {
-    if (!(X->max_abs() > 0.0)) return 0.0;  // a zero blade: the outer product is zero
+    if (!(X->max_abs() > 0.0)) return Multivector();  // a zero blade: the outer product is zero
     const Multivector Y = scale_lengths(*X * (1.0 / X->max_abs()), 1.0 / l);  // normalized first: no overflow
     W = W ^ (Y * (1.0 / Y.max_abs()));
   }
-  return W.max_abs();
+  return W;
 }
 
-Meet classify_meet(const Multivector& blade, double unit_size, double rounding, const ClassifyTolerance& tol) {
+/// The meet blade with the coefficients that are rounding in the unit-scale wedge W set to
+/// zero.  W's terms are all of size ~1, so its rounding is ~eps; the raw blade's small
+/// coefficients can be rounding of terms much larger than the blade (two parallel planes:
+/// their e_ij parts cancel to ~1e-17 while the e_i ^ einf parts are the planes' offset).
+/// The dilation is diagonal on the stored blades, so the zero pattern carries over.
+Multivector clean_meet(Multivector blade, const Multivector& W) {
+  const double floor = 64.0 * 2.220446049250313e-16 * W.max_abs();
+  for (int k = 0; k < Multivector::size; ++k)
+    if (std::abs(W[k]) <= floor) blade[k] = 0.0;
+  return blade;
+}
+
+Meet classify_meet(const Multivector& blade, const Multivector& W, const ClassifyTolerance& tol) {
   Meet r;
-  if (unit_size <= std::max(1e-12, rounding)) {
+  if (W.max_abs() <= 1e-12) {
     r.blade = Multivector();
     r.kind = Kind::zero;
   } else {
-    r.blade = blade;
-    r.kind = decompose(blade, Form::ipns, tol).kind;
+    r.blade = clean_meet(blade, W);
+    r.kind = decompose(r.blade, Form::ipns, tol).kind;
   }
   r.verdict = verdict_of(r.kind);
   return r;
@@ -113,23 +125,18 @@ Meet meet(const Multivector& A, const Multivector& B, ClassifyTolerance tol) {
   if (ga + gb > 3)
     throw std::invalid_argument("meet: grades " + std::to_string(ga) + " and " + std::to_string(gb) +
                                 " (IPNS) add up to more than 3; expected spheres, planes, circles, lines and their meets");
-  double rounding = 0.0;
-  const double size = unit_wedge_size({&A, &B}, &rounding);
-  return classify_meet(A ^ B, size, rounding, tol);
+  return classify_meet(A ^ B, unit_wedge({&A, &B}), tol);
 }
 
 Meet meet(const Multivector& A, const Multivector& B, const Multivector& C, ClassifyTolerance tol) {
   const int ga = single_grade(A, "meet", "A"), gb = single_grade(B, "meet", "B"), gc = single_grade(C, "meet", "C");
   if (ga + gb + gc > 3) throw std::invalid_argument("meet: the three grades add up to more than 3");
-  double rounding = 0.0;
-  const double size = unit_wedge_size({&A, &B, &C}, &rounding);
-  return classify_meet(A ^ B ^ C, size, rounding, tol);
+  return classify_meet(A ^ B ^ C, unit_wedge({&A, &B, &C}), tol);
 }
 
 Multivector join(const Multivector& A, const Multivector& B) {
   const Multivector J = A ^ B;
-  double rounding = 0.0;
-  if (!(J.max_abs() > 0.0) || !(unit_wedge_size({&A, &B}, &rounding) > std::max(1e-12, rounding)))
+  if (!(J.max_abs() > 0.0) || !(unit_wedge({&A, &B}).max_abs() > 1e-12))
     throw std::domain_error("join: the outer product is zero; the entities share a point or are dependent");
   return J;
 }

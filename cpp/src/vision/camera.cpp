@@ -215,14 +215,14 @@ void line_plucker(const Multivector& L, Eigen::Vector3d& d, Eigen::Vector3d& m) 
   const Multivector rest = L - L.grade(3);
   const double tol = 1e-9 * scale;
   if (rest.max_abs() > tol) throw std::invalid_argument("line_plucker: expected a grade-3 OPNS line");
-  // d ^ E: coefficient of e_i e+ e-.
-  d[0] = L[e1 | ep | em];
-  d[1] = L[e2 | ep | em];
-  d[2] = L[e3 | ep | em];
-  // (c ^ d) ^ einf = (c ^ d) e+ + (c ^ d) e-: equal coefficients on e_ij e+ and e_ij e-.
-  const double b12 = L[e1 | e2 | ep], b13 = L[e1 | e3 | ep], b23 = L[e2 | e3 | ep];
-  if (std::abs(b12 - L[e1 | e2 | em]) > tol || std::abs(b13 - L[e1 | e3 | em]) > tol ||
-      std::abs(b23 - L[e2 | e3 | em]) > tol || std::abs(L[e1 | e2 | e3]) > tol)
+  // up(c) ^ up(c + d) ^ einf = d ^ E + (c ^ d) ^ einf, and d ^ E = -d ^ e0 ^ einf (null basis).
+  d[0] = -L[e1 | e0 | einf];
+  d[1] = -L[e2 | e0 | einf];
+  d[2] = -L[e3 | e0 | einf];
+  // (c ^ d) ^ einf: the e_ij ^ einf coefficients; a line has no e_ij ^ e0 and no e123 part.
+  const double b12 = L[e1 | e2 | einf], b13 = L[e1 | e3 | einf], b23 = L[e2 | e3 | einf];
+  if (std::abs(L[e1 | e2 | e0]) > tol || std::abs(L[e1 | e3 | e0]) > tol || std::abs(L[e2 | e3 | e0]) > tol ||
+      std::abs(L[e1 | e2 | e3]) > tol)
     throw std::invalid_argument("line_plucker: not a line up(a) ^ up(b) ^ einf (its moment part is not c ^ d ^ einf)");
   // c ^ d = m3 e12 - m2 e13 + m1 e23 with m = c x d.
   m[0] = b23;

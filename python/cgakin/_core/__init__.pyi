@@ -14,10 +14,15 @@ class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
     
-    Coefficients are stored in bitmask order over the orthonormal basis
-    (e1, e2, e3, e+, e-): coefficient k belongs to the blade whose bits are set in
-    k, factors ascending (index 3 = e12, 24 = e+-).  Blade names: '1', 'e1', 'e2',
-    'e3', 'ep' (e+), 'em' (e-), 'e12', 'e1p', ..., 'e123pm'.
+    Coefficients are stored in bitmask order over the null basis
+    (e1, e2, e3, e0, einf): coefficient k belongs to the outer product of the
+    vectors whose bits are set in k, factors ascending (index 3 = e12, 8 = e0,
+    16 = einf, 17 = e1 ^ einf, 24 = e0 ^ einf = -E).  Blade names: factors 1, 2, 3,
+    o (e0), i (einf): '1', 'e1', 'e2', 'e3', 'eo', 'ei', 'e12', 'e1o', 'e1i', ...,
+    'e123oi' ('e0' and 'einf' are accepted too).  Every coefficient is homogeneous
+    in length, so entities far from the origin keep full relative precision.
+    to_orthonormal() / from_orthonormal() give the coefficients over
+    (e1, e2, e3, e+, e-) for oracles written in that basis.
     
     Operators
         a * b    geometric product
@@ -44,7 +49,12 @@ class Multivector:
     @staticmethod
     def from_array(coefficients: typing.Any) -> Multivector:
         """
-        From 32 coefficients in bitmask order (docs/design.md section 2).
+        From 32 coefficients in bitmask order over the null basis (docs/design.md section 2).
+        """
+    @staticmethod
+    def from_orthonormal(coefficients: typing.Any) -> Multivector:
+        """
+        From 32 coefficients in bitmask order over the orthonormal basis (e1, e2, e3, e+, e-), e.g. from kingdon's Algebra(4, 1).
         """
     @typing.overload
     def __add__(self, arg0: Multivector) -> Multivector:
@@ -66,7 +76,7 @@ class Multivector:
         ...
     def __getitem__(self, arg0: typing.Any) -> float:
         ...
-    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64]]:
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], str]:
         ...
     @typing.overload
     def __init__(self) -> None:
@@ -208,7 +218,11 @@ class Multivector:
         """
     def to_array(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        The 32 coefficients in bitmask order, a new (32,) array.
+        The 32 coefficients in bitmask order (null basis), a new (32,) array.
+        """
+    def to_orthonormal(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The 32 coefficients in bitmask order over the orthonormal basis (e1, e2, e3, e+, e-), a new (32,) array.
         """
     def undual(self) -> Multivector:
         """
@@ -725,7 +739,7 @@ def blade_index(name: str) -> int:
     """
 def blade_name(index: typing.SupportsInt | typing.SupportsIndex) -> str:
     """
-    Name of the blade with bitmask index 0..31: '1', 'e1', 'e12', 'e1p', 'e123pm', ... (p = e+, m = e-). ValueError outside [0, 32).
+    Name of the blade with bitmask index 0..31: '1', 'e1', 'e12', 'eo', 'e1i', 'e123oi', ... (o = e0, i = einf). ValueError outside [0, 32).
     """
 def chain_in_nominal_frame(chain: Chain, base_pose: typing.Any) -> Chain:
     """

@@ -3,9 +3,9 @@
 // Coefficient orders (also in generated/motor_kernels.hpp):
 //   Motor    (8):  1, e12, e13, e23, e1inf, e2inf, e3inf, e123inf
 //                  (null-basis coordinates: e_i inf = e_i ^ einf)
-//   Vector   (5):  e1, e2, e3, e+, e-        (grade-1 storage order)
-//   Bivector (10): e12, e13, e23, e1+, e2+, e3+, e1-, e2-, e3-, e+-
-//                  (grade-2 storage order, i.e. ascending bitmask)
+//   Vector   (5):  e1, e2, e3, e0, einf      (grade-1 storage order)
+//   Bivector (10): e12, e13, e23, e1o, e2o, e3o, e1i, e2i, e3i, eoi
+//                  (grade-2 storage order, i.e. ascending bitmask; o = e0, i = einf)
 //
 // A motor M = exp(-theta/2 L) of a unit line L (eq 57) acts as X' = M X ~M
 // (eq 56, 58).  All functions here are allocation-free and noexcept unless
@@ -53,12 +53,12 @@ struct Motor {
   }
 };
 
-/// If X lies exactly in the motor subspace (no other blade, e_i+ == e_i-
-/// parts), store its coefficients in m and return true.  Cheap: used to route
+/// If X lies exactly in the motor subspace (no other stored blade), store its
+/// coefficients in m and return true.  Cheap: used to route
 /// Multivector versor actions to the typed kernels.
 [[nodiscard]] bool exact_motor(const Multivector& X, Motor& m) noexcept;
 
-/// Grade-1 element in storage order e1, e2, e3, e+, e-.
+/// Grade-1 element in storage order e1, e2, e3, e0, einf.
 struct Vector {
   std::array<double, 5> c{};
   [[nodiscard]] Multivector to_multivector() const noexcept;

@@ -1,12 +1,21 @@
 // The conformal geometric algebra G(4,1): the Multivector type and its products.
 //
 // Paper: section 2, eqs (1)-(10).  Conventions (docs/design.md section 2):
-//   * orthonormal basis e1, e2, e3, e+, e- with e_i^2 = e+^2 = 1, e-^2 = -1 (2)-(4);
-//   * e0 = (e- - e+)/2 and einf = e- + e+ (5)-(6), so e0^2 = einf^2 = 0 and
+//   * the metric: orthonormal e1, e2, e3, e+, e- with e_i^2 = e+^2 = 1, e-^2 = -1
+//     (2)-(4); e0 = (e- - e+)/2 and einf = e- + e+ (5)-(6), so e0^2 = einf^2 = 0 and
 //     einf . e0 = -1 (7); E = einf ^ e0 = e+ e- (8); I = e1 e2 e3 e+ e-, I^2 = -1;
-//   * storage: 32 coefficients, coefficient k belongs to the blade whose bitmask
-//     is k (bit 0 = e1, bit 1 = e2, bit 2 = e3, bit 3 = e+, bit 4 = e-), factors
-//     in ascending order: index 3 is e12, index 24 is e+-;
+//   * storage: 32 coefficients over the NULL basis, coefficient k belongs to the
+//     blade whose bitmask is k (bit 0 = e1, bit 1 = e2, bit 2 = e3, bit 3 = e0,
+//     bit 4 = einf), the outer product of its factors in ascending order: index 3
+//     is e12, index 17 is e1 ^ einf, index 24 is e0 ^ einf = -E, index 31 is
+//     e1 ^ e2 ^ e3 ^ e0 ^ einf = -I.  Why not e+, e-: a round of size l has an e0
+//     part ~1 and an einf part ~l^2; stored in e+ and e- they share the same two
+//     coefficients and the e0 part keeps only ~eps l^2 (1e-3 at l ~ 3e6).  In the
+//     null basis every coefficient is homogeneous in length (eo: l^0, e_i: l^1,
+//     einf: l^2 per Euclidean factor), so rounding is relative at any scale;
+//   * blade names: factors 1, 2, 3, o (e0), i (einf): 'e12', 'e1o', 'e3i', 'eoi';
+//     to_orthonormal / from_orthonormal convert to and from e+, e- coordinates
+//     (for oracles such as kingdon's G(4,1));
 //   * the paper's inner product "." of a vector with a blade is the LEFT
 //     contraction, operator|.
 //
@@ -28,14 +37,16 @@ namespace cgakin {
 
 /// Bitmasks of the basis vectors.
 namespace blade {
-/// Blade k has bit i set for each basis vector i it contains: scalar 0, e1 1, e2 2, e3 4.
+/// Blade k has bit i set for each basis vector i it contains: scalar 0, e1 1, e2 2, e3 4,
+/// e0 8, einf 16 (the null basis, header comment).
 inline constexpr int scalar = 0;
 inline constexpr int e1 = 1;
 inline constexpr int e2 = 2;
 inline constexpr int e3 = 4;
-inline constexpr int ep = 8;   ///< e+
-inline constexpr int em = 16;  ///< e-
-inline constexpr int I = 31;   ///< e1 e2 e3 e+ e-
+inline constexpr int e0 = 8;     ///< e0, the origin
+inline constexpr int einf = 16;  ///< einf, the point at infinity
+inline constexpr int e0inf = 24;  ///< e0 ^ einf = -E
+inline constexpr int pseudo = 31;  ///< e1 ^ e2 ^ e3 ^ e0 ^ einf = -I
 }  // namespace blade
 
 /// Grade (number of vector factors) of the blade with bitmask k.
@@ -57,8 +68,8 @@ class Multivector {
   explicit constexpr Multivector(double s) noexcept : c_{} { c_[0] = s; }
   explicit constexpr Multivector(const Coeffs& c) noexcept : c_(c) {}
 
-  /// From 32 coefficients in bitmask order.  Throws std::invalid_argument if
-  /// any coefficient is NaN or infinite.
+  /// From 32 coefficients in bitmask order (null basis).  Throws
+  /// std::invalid_argument if any coefficient is NaN or infinite.
   static Multivector from_array(const double* coefficients);
   /// The unit blade with bitmask k (0 <= k < 32); throws std::invalid_argument otherwise.
   static Multivector basis_blade(int k);
@@ -126,7 +137,7 @@ class Multivector {
     return *this;
   }
 
-  /// Human-readable form, e.g. "1 + 3 e12 - 0.5 e1p"; blades e1, e2, e3, ep (e+), em (e-).
+  /// Human-readable form, e.g. "1 + 3 e12 - 0.5 e1i"; factors 1, 2, 3, o (e0), i (einf).
   [[nodiscard]] std::string str(int precision = 6) const;
 
   friend bool operator==(const Multivector& a, const Multivector& b) noexcept { return a.c_ == b.c_; }
@@ -136,10 +147,19 @@ class Multivector {
   Coeffs c_;
 };
 
-/// Name of blade k ("1", "e1", "e12", "e1p", "e123pm", ...).
+/// Name of blade k ("1", "e1", "e12", "e1o", "e1i", "eoi", "e123oi", ...).
 [[nodiscard]] std::string blade_name(int k);
-/// Inverse of blade_name; throws std::invalid_argument for an unknown name.
+/// Inverse of blade_name (also "e0" for "eo" and "einf" for "ei"); throws
+/// std::invalid_argument for an unknown name, saying that e+ / e- blades are not
+/// stored ones.
 [[nodiscard]] int blade_index(const std::string& name);
+
+/// The 32 coefficients of X over the orthonormal blades (bitmask over e1, e2, e3,
+/// e+, e-, ascending), e.g. for an oracle written in that basis.  Exact but for the
+/// rounding of the halves: e0 = (e- - e+)/2 mixes an entity's e0 and einf parts.
+void to_orthonormal(const Multivector& X, double out[32]) noexcept;
+/// Inverse of to_orthonormal; throws std::invalid_argument for a non-finite coefficient.
+[[nodiscard]] Multivector from_orthonormal(const double* coefficients);
 
 // ---------------------------------------------------------------- products
 /// Geometric product (eq 1).
@@ -213,20 +233,22 @@ class Multivector {
 namespace basis {
 /// The scalar 1.
 inline constexpr Multivector one{1.0};
-/// The orthonormal basis vectors e1, e2, e3, e+ (e+^2 = 1), e- (e-^2 = -1).
+/// The Euclidean basis vectors e1, e2, e3.
 inline constexpr Multivector e1 = Multivector::blades2(blade::e1, 1.0);
 inline constexpr Multivector e2 = Multivector::blades2(blade::e2, 1.0);
 inline constexpr Multivector e3 = Multivector::blades2(blade::e3, 1.0);
-inline constexpr Multivector ep = Multivector::blades2(blade::ep, 1.0);
-inline constexpr Multivector em = Multivector::blades2(blade::em, 1.0);
-/// e0 = (e- - e+)/2, the origin (eq 5).
-inline constexpr Multivector e0 = Multivector::blades2(blade::em, 0.5, blade::ep, -0.5);
-/// einf = e- + e+, the point at infinity (eq 6).
-inline constexpr Multivector einf = Multivector::blades2(blade::em, 1.0, blade::ep, 1.0);
-/// E = einf ^ e0 = e+ e- (eq 8).
-inline constexpr Multivector E = Multivector::blades2(blade::ep | blade::em, 1.0);
-/// I = e1 e2 e3 e+ e-.
-inline constexpr Multivector I = Multivector::blades2(blade::I, 1.0);
+/// e0, the origin (eq 5): a stored basis vector.
+inline constexpr Multivector e0 = Multivector::blades2(blade::e0, 1.0);
+/// einf, the point at infinity (eq 6): a stored basis vector.
+inline constexpr Multivector einf = Multivector::blades2(blade::einf, 1.0);
+/// e+ = einf/2 - e0 (e+^2 = 1), from (5)-(6).
+inline constexpr Multivector ep = Multivector::blades2(blade::einf, 0.5, blade::e0, -1.0);
+/// e- = einf/2 + e0 (e-^2 = -1), from (5)-(6).
+inline constexpr Multivector em = Multivector::blades2(blade::einf, 0.5, blade::e0, 1.0);
+/// E = einf ^ e0 = e+ e- (eq 8) = -(e0 ^ einf).
+inline constexpr Multivector E = Multivector::blades2(blade::e0inf, -1.0);
+/// I = e1 e2 e3 e+ e- = -(e1 ^ e2 ^ e3 ^ e0 ^ einf).
+inline constexpr Multivector I = Multivector::blades2(blade::pseudo, -1.0);
 }  // namespace basis
 
 // ---------------------------------------------------------------- exp / log
@@ -253,7 +275,8 @@ inline constexpr Multivector I = Multivector::blades2(blade::I, 1.0);
 /// Euclidean point of a conformal point: x = X_E / (-X . einf), the weight-
 /// normalized Euclidean part.  For a dual sphere (a non-null vector) this is
 /// its centre.  Throws std::domain_error if X is not a vector or its weight
-/// -X . einf is zero (a plane, einf itself).
+/// -X . einf (the e0 coefficient) is zero (a plane, einf itself) or so small
+/// that the point overflows.
 [[nodiscard]] Eigen::Vector3d down(const Multivector& X);
 /// Raw-array form of down (3 doubles), for array-based callers; Eigen::Vector3d
 /// is the API type (docs/design.md section 2).

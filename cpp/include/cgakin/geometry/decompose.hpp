@@ -97,22 +97,10 @@ struct ClassifyTolerance {
 /// dimension j + 2a (up(x) = e0 + x + 1/2 x^2 einf); l is the largest
 /// (M_k / M_k0)^(1 / (k - k0)) over the classes k above the lowest nonzero one
 /// k0, M_k the largest meaningful coefficient of dimension k.  Meaningful: above
-/// 16 eps times the blade's largest coefficient and, for the e0 and einf
-/// coefficients of one Euclidean blade (which share the e+/e- storage), above 16 eps
-/// times its partner; rounding-level coefficients define no class.  0 if the blade
+/// 16 eps times the blade's largest coefficient; rounding-level coefficients
+/// define no class.  0 if the blade
 /// has a single class (it has no length scale: dilations only multiply it) or is zero.
 [[nodiscard]] double entity_length_scale(const Multivector& X) noexcept;
-/// The relative rounding of a blade of length scale l (in the storage's unit) read at
-/// unit scale: eps max(l^2, 1/l^2).  The e0 and einf parts of one Euclidean blade
-/// share the e+/e- coefficients, so the lesser of them (e0 for l >> 1, einf for l << 1)
-/// is stored to eps times the greater only: a blade of size 1e6 (e.g. a kilometre in
-/// millimetres) keeps ~1e-4 of its e0 weight.  decompose and meet never use a tolerance
-/// finer than this; 0 for l = 0 (no length scale).
-[[nodiscard]] double storage_rounding(double l) noexcept;
-/// The part of storage_rounding(l) that affects e0 coefficients (the lesser of the
-/// pair only for l > 1): storage_rounding(l) for l > 1, else 0.  The flat tests
-/// (einf ^ D = 0, the e0 weight of a vector) read e0 parts only.
-[[nodiscard]] double storage_rounding_e0(double l) noexcept;
 /// The outermorphism of e0 -> e0, e_i -> s e_i, einf -> s^2 einf: the dilation
 /// x -> s x of the entity, exactly in either form (scale_lengths(up(x), s) ==
 /// up(s x); spheres, planes and the blades wedged from them go to the dilated

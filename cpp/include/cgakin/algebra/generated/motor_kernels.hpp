@@ -17,7 +17,7 @@ namespace cgakin::generated {
 
 // Motor coefficients: 1, e12, e13, e23, e1inf, e2inf, e3inf, e123inf
 
-// Vector coefficients: e1, e2, e3, ep, em.  Bivector coefficients: e12, e13, e23, e1p, e2p, e3p, e1m, e2m, e3m, epm.
+// Vector coefficients: e1, e2, e3, eo (e0), ei (einf).  Bivector coefficients: e12, e13, e23, e1o, e2o, e3o, e1i, e2i, e3i, eoi.
 
 // r = a b for motors a, b (8 coefficients each).
 inline void motor_mul(const double* CGAKIN_RESTRICT a, const double* CGAKIN_RESTRICT b,
@@ -35,58 +35,58 @@ inline void motor_mul(const double* CGAKIN_RESTRICT a, const double* CGAKIN_REST
 // r = m x ~m, m a motor (8), x a vector (5), r a vector (5).
 inline void motor_apply_vector(const double* CGAKIN_RESTRICT m, const double* CGAKIN_RESTRICT x,
                  double* CGAKIN_RESTRICT r) noexcept {
-  const double t1 = m[0]*x[0] + m[1]*x[1] + m[2]*x[2] + m[4]*x[3] - m[4]*x[4];
-  const double t2 = m[0]*x[1] - m[1]*x[0] + m[3]*x[2] + m[5]*x[3] - m[5]*x[4];
-  const double t4 = m[0]*x[2] - m[2]*x[0] - m[3]*x[1] + m[6]*x[3] - m[6]*x[4];
-  const double t7 = m[1]*x[2] - m[2]*x[1] + m[3]*x[0] + m[7]*x[3] - m[7]*x[4];
-  const double t8 = m[0]*x[3] - m[4]*x[0] - m[5]*x[1] - m[6]*x[2];
-  const double t11 = m[1]*x[3] - m[4]*x[1] + m[5]*x[0] - m[7]*x[2];
-  const double t13 = m[2]*x[3] - m[4]*x[2] + m[6]*x[0] + m[7]*x[1];
-  const double t14 = m[3]*x[3] - m[5]*x[2] + m[6]*x[1] - m[7]*x[0];
-  const double t16 = m[0]*x[4] - m[4]*x[0] - m[5]*x[1] - m[6]*x[2];
-  const double t19 = m[1]*x[4] - m[4]*x[1] + m[5]*x[0] - m[7]*x[2];
-  const double t21 = m[2]*x[4] - m[4]*x[2] + m[6]*x[0] + m[7]*x[1];
-  const double t22 = m[3]*x[4] - m[5]*x[2] + m[6]*x[1] - m[7]*x[0];
-  const double t25 = -m[4]*x[3] + m[4]*x[4];
-  const double t26 = -m[5]*x[3] + m[5]*x[4];
-  const double t28 = -m[6]*x[3] + m[6]*x[4];
-  const double t31 = -m[7]*x[3] + m[7]*x[4];
+  const double t1 = m[0]*x[0] + m[1]*x[1] + m[2]*x[2] - m[4]*x[3];
+  const double t2 = m[0]*x[1] - m[1]*x[0] + m[3]*x[2] - m[5]*x[3];
+  const double t4 = m[0]*x[2] - m[2]*x[0] - m[3]*x[1] - m[6]*x[3];
+  const double t7 = m[1]*x[2] - m[2]*x[1] + m[3]*x[0] - m[7]*x[3];
+  const double t8 = -(1.0/2.0)*m[0]*x[3] + m[0]*x[4] - m[4]*x[0] - m[5]*x[1] - m[6]*x[2];
+  const double t11 = -(1.0/2.0)*m[1]*x[3] + m[1]*x[4] - m[4]*x[1] + m[5]*x[0] - m[7]*x[2];
+  const double t13 = -(1.0/2.0)*m[2]*x[3] + m[2]*x[4] - m[4]*x[2] + m[6]*x[0] + m[7]*x[1];
+  const double t14 = -(1.0/2.0)*m[3]*x[3] + m[3]*x[4] - m[5]*x[2] + m[6]*x[1] - m[7]*x[0];
+  const double t16 = (1.0/2.0)*m[0]*x[3] + m[0]*x[4] - m[4]*x[0] - m[5]*x[1] - m[6]*x[2];
+  const double t19 = (1.0/2.0)*m[1]*x[3] + m[1]*x[4] - m[4]*x[1] + m[5]*x[0] - m[7]*x[2];
+  const double t21 = (1.0/2.0)*m[2]*x[3] + m[2]*x[4] - m[4]*x[2] + m[6]*x[0] + m[7]*x[1];
+  const double t22 = (1.0/2.0)*m[3]*x[3] + m[3]*x[4] - m[5]*x[2] + m[6]*x[1] - m[7]*x[0];
+  const double t25 = m[4]*x[3];
+  const double t26 = m[5]*x[3];
+  const double t28 = m[6]*x[3];
+  const double t31 = m[7]*x[3];
   r[0] = t1*m[0] + t11*m[5] + t13*m[6] + t14*m[7] - t16*m[4] - t19*m[5] + t2*m[1] - t21*m[6] - t22*m[7] + t4*m[2] + t7*m[3] + t8*m[4];  // e1
   r[1] = -t1*m[1] - t11*m[4] - t13*m[7] + t14*m[6] - t16*m[5] + t19*m[4] + t2*m[0] + t21*m[7] - t22*m[6] + t4*m[3] - t7*m[2] + t8*m[5];  // e2
   r[2] = -t1*m[2] + t11*m[7] - t13*m[4] - t14*m[5] - t16*m[6] - t19*m[7] - t2*m[3] + t21*m[4] + t22*m[5] + t4*m[0] + t7*m[1] + t8*m[6];  // e3
-  r[3] = -t1*m[4] + t11*m[1] + t13*m[2] + t14*m[3] - t2*m[5] + t25*m[4] + t26*m[5] + t28*m[6] + t31*m[7] - t4*m[6] - t7*m[7] + t8*m[0];  // ep
-  r[4] = -t1*m[4] + t16*m[0] + t19*m[1] - t2*m[5] + t21*m[2] + t22*m[3] + t25*m[4] + t26*m[5] + t28*m[6] + t31*m[7] - t4*m[6] - t7*m[7];  // em
+  r[3] = -t11*m[1] - t13*m[2] - t14*m[3] + t16*m[0] + t19*m[1] + t21*m[2] + t22*m[3] - t8*m[0];  // eo
+  r[4] = -t1*m[4] + (1.0/2.0)*t11*m[1] + (1.0/2.0)*t13*m[2] + (1.0/2.0)*t14*m[3] + (1.0/2.0)*t16*m[0] + (1.0/2.0)*t19*m[1] - t2*m[5] + (1.0/2.0)*t21*m[2] + (1.0/2.0)*t22*m[3] + t25*m[4] + t26*m[5] + t28*m[6] + t31*m[7] - t4*m[6] - t7*m[7] + (1.0/2.0)*t8*m[0];  // ei
 }
 
 // r = m x ~m, m a motor (8), x a bivector (10), r a bivector (10).
 inline void motor_apply_bivector(const double* CGAKIN_RESTRICT m, const double* CGAKIN_RESTRICT x,
                  double* CGAKIN_RESTRICT r) noexcept {
-  const double t0 = -m[1]*x[0] - m[2]*x[1] - m[3]*x[2] - m[4]*x[3] + m[4]*x[6] - m[5]*x[4] + m[5]*x[7] - m[6]*x[5] + m[6]*x[8];
-  const double t3 = m[0]*x[0] - m[2]*x[2] + m[3]*x[1] - m[4]*x[4] + m[4]*x[7] + m[5]*x[3] - m[5]*x[6] - m[7]*x[5] + m[7]*x[8];
-  const double t5 = m[0]*x[1] + m[1]*x[2] - m[3]*x[0] - m[4]*x[5] + m[4]*x[8] + m[6]*x[3] - m[6]*x[6] + m[7]*x[4] - m[7]*x[7];
-  const double t6 = m[0]*x[2] - m[1]*x[1] + m[2]*x[0] - m[5]*x[5] + m[5]*x[8] + m[6]*x[4] - m[6]*x[7] - m[7]*x[3] + m[7]*x[6];
-  const double t9 = m[0]*x[3] + m[1]*x[4] + m[2]*x[5] + m[4]*x[9] - m[5]*x[0] - m[6]*x[1] - m[7]*x[2];
-  const double t10 = m[0]*x[4] - m[1]*x[3] + m[3]*x[5] + m[4]*x[0] + m[5]*x[9] - m[6]*x[2] + m[7]*x[1];
-  const double t12 = m[0]*x[5] - m[2]*x[3] - m[3]*x[4] + m[4]*x[1] + m[5]*x[2] + m[6]*x[9] - m[7]*x[0];
-  const double t15 = m[1]*x[5] - m[2]*x[4] + m[3]*x[3] + m[4]*x[2] - m[5]*x[1] + m[6]*x[0] + m[7]*x[9];
-  const double t17 = m[0]*x[6] + m[1]*x[7] + m[2]*x[8] + m[4]*x[9] - m[5]*x[0] - m[6]*x[1] - m[7]*x[2];
-  const double t18 = m[0]*x[7] - m[1]*x[6] + m[3]*x[8] + m[4]*x[0] + m[5]*x[9] - m[6]*x[2] + m[7]*x[1];
-  const double t20 = m[0]*x[8] - m[2]*x[6] - m[3]*x[7] + m[4]*x[1] + m[5]*x[2] + m[6]*x[9] - m[7]*x[0];
-  const double t23 = m[1]*x[8] - m[2]*x[7] + m[3]*x[6] + m[4]*x[2] - m[5]*x[1] + m[6]*x[0] + m[7]*x[9];
-  const double t24 = m[0]*x[9] + m[4]*x[3] - m[4]*x[6] + m[5]*x[4] - m[5]*x[7] + m[6]*x[5] - m[6]*x[8];
-  const double t27 = m[1]*x[9] + m[4]*x[4] - m[4]*x[7] - m[5]*x[3] + m[5]*x[6] + m[7]*x[5] - m[7]*x[8];
-  const double t29 = m[2]*x[9] + m[4]*x[5] - m[4]*x[8] - m[6]*x[3] + m[6]*x[6] - m[7]*x[4] + m[7]*x[7];
-  const double t30 = m[3]*x[9] + m[5]*x[5] - m[5]*x[8] - m[6]*x[4] + m[6]*x[7] + m[7]*x[3] - m[7]*x[6];
+  const double t0 = -m[1]*x[0] - m[2]*x[1] - m[3]*x[2] + m[4]*x[3] + m[5]*x[4] + m[6]*x[5];
+  const double t3 = m[0]*x[0] - m[2]*x[2] + m[3]*x[1] + m[4]*x[4] - m[5]*x[3] + m[7]*x[5];
+  const double t5 = m[0]*x[1] + m[1]*x[2] - m[3]*x[0] + m[4]*x[5] - m[6]*x[3] - m[7]*x[4];
+  const double t6 = m[0]*x[2] - m[1]*x[1] + m[2]*x[0] + m[5]*x[5] - m[6]*x[4] + m[7]*x[3];
+  const double t9 = -(1.0/2.0)*m[0]*x[3] + m[0]*x[6] - (1.0/2.0)*m[1]*x[4] + m[1]*x[7] - (1.0/2.0)*m[2]*x[5] + m[2]*x[8] - m[4]*x[9] - m[5]*x[0] - m[6]*x[1] - m[7]*x[2];
+  const double t10 = -(1.0/2.0)*m[0]*x[4] + m[0]*x[7] + (1.0/2.0)*m[1]*x[3] - m[1]*x[6] - (1.0/2.0)*m[3]*x[5] + m[3]*x[8] + m[4]*x[0] - m[5]*x[9] - m[6]*x[2] + m[7]*x[1];
+  const double t12 = -(1.0/2.0)*m[0]*x[5] + m[0]*x[8] + (1.0/2.0)*m[2]*x[3] - m[2]*x[6] + (1.0/2.0)*m[3]*x[4] - m[3]*x[7] + m[4]*x[1] + m[5]*x[2] - m[6]*x[9] - m[7]*x[0];
+  const double t15 = -(1.0/2.0)*m[1]*x[5] + m[1]*x[8] + (1.0/2.0)*m[2]*x[4] - m[2]*x[7] - (1.0/2.0)*m[3]*x[3] + m[3]*x[6] + m[4]*x[2] - m[5]*x[1] + m[6]*x[0] - m[7]*x[9];
+  const double t17 = (1.0/2.0)*m[0]*x[3] + m[0]*x[6] + (1.0/2.0)*m[1]*x[4] + m[1]*x[7] + (1.0/2.0)*m[2]*x[5] + m[2]*x[8] - m[4]*x[9] - m[5]*x[0] - m[6]*x[1] - m[7]*x[2];
+  const double t18 = (1.0/2.0)*m[0]*x[4] + m[0]*x[7] - (1.0/2.0)*m[1]*x[3] - m[1]*x[6] + (1.0/2.0)*m[3]*x[5] + m[3]*x[8] + m[4]*x[0] - m[5]*x[9] - m[6]*x[2] + m[7]*x[1];
+  const double t20 = (1.0/2.0)*m[0]*x[5] + m[0]*x[8] - (1.0/2.0)*m[2]*x[3] - m[2]*x[6] - (1.0/2.0)*m[3]*x[4] - m[3]*x[7] + m[4]*x[1] + m[5]*x[2] - m[6]*x[9] - m[7]*x[0];
+  const double t23 = (1.0/2.0)*m[1]*x[5] + m[1]*x[8] - (1.0/2.0)*m[2]*x[4] - m[2]*x[7] + (1.0/2.0)*m[3]*x[3] + m[3]*x[6] + m[4]*x[2] - m[5]*x[1] + m[6]*x[0] - m[7]*x[9];
+  const double t24 = -m[0]*x[9] - m[4]*x[3] - m[5]*x[4] - m[6]*x[5];
+  const double t27 = -m[1]*x[9] - m[4]*x[4] + m[5]*x[3] - m[7]*x[5];
+  const double t29 = -m[2]*x[9] - m[4]*x[5] + m[6]*x[3] + m[7]*x[4];
+  const double t30 = -m[3]*x[9] - m[5]*x[5] + m[6]*x[4] - m[7]*x[3];
   r[0] = -t0*m[1] - t10*m[4] - t12*m[7] + t15*m[6] - t17*m[5] + t18*m[4] + t20*m[7] - t23*m[6] + t3*m[0] + t5*m[3] - t6*m[2] + t9*m[5];  // e12
   r[1] = -t0*m[2] + t10*m[7] - t12*m[4] - t15*m[5] - t17*m[6] - t18*m[7] + t20*m[4] + t23*m[5] - t3*m[3] + t5*m[0] + t6*m[1] + t9*m[6];  // e13
   r[2] = -t0*m[3] + t10*m[6] - t12*m[5] + t15*m[4] + t17*m[7] - t18*m[6] + t20*m[5] - t23*m[4] + t3*m[2] - t5*m[1] + t6*m[0] - t9*m[7];  // e23
-  r[3] = -t0*m[4] + t10*m[1] + t12*m[2] + t15*m[3] + t24*m[4] + t27*m[5] + t29*m[6] - t3*m[5] + t30*m[7] - t5*m[6] - t6*m[7] + t9*m[0];  // e1p
-  r[4] = -t0*m[5] + t10*m[0] + t12*m[3] - t15*m[2] + t24*m[5] - t27*m[4] - t29*m[7] + t3*m[4] + t30*m[6] + t5*m[7] - t6*m[6] - t9*m[1];  // e2p
-  r[5] = -t0*m[6] - t10*m[3] + t12*m[0] + t15*m[1] + t24*m[6] + t27*m[7] - t29*m[4] - t3*m[7] - t30*m[5] + t5*m[4] + t6*m[5] - t9*m[2];  // e3p
-  r[6] = -t0*m[4] + t17*m[0] + t18*m[1] + t20*m[2] + t23*m[3] + t24*m[4] + t27*m[5] + t29*m[6] - t3*m[5] + t30*m[7] - t5*m[6] - t6*m[7];  // e1m
-  r[7] = -t0*m[5] - t17*m[1] + t18*m[0] + t20*m[3] - t23*m[2] + t24*m[5] - t27*m[4] - t29*m[7] + t3*m[4] + t30*m[6] + t5*m[7] - t6*m[6];  // e2m
-  r[8] = -t0*m[6] - t17*m[2] - t18*m[3] + t20*m[0] + t23*m[1] + t24*m[6] + t27*m[7] - t29*m[4] - t3*m[7] - t30*m[5] + t5*m[4] + t6*m[5];  // e3m
-  r[9] = t10*m[5] + t12*m[6] + t15*m[7] - t17*m[4] - t18*m[5] - t20*m[6] - t23*m[7] + t24*m[0] + t27*m[1] + t29*m[2] + t30*m[3] + t9*m[4];  // epm
+  r[3] = -t10*m[1] - t12*m[2] - t15*m[3] + t17*m[0] + t18*m[1] + t20*m[2] + t23*m[3] - t9*m[0];  // e1o
+  r[4] = -t10*m[0] - t12*m[3] + t15*m[2] - t17*m[1] + t18*m[0] + t20*m[3] - t23*m[2] + t9*m[1];  // e2o
+  r[5] = t10*m[3] - t12*m[0] - t15*m[1] - t17*m[2] - t18*m[3] + t20*m[0] + t23*m[1] + t9*m[2];  // e3o
+  r[6] = -t0*m[4] + (1.0/2.0)*t10*m[1] + (1.0/2.0)*t12*m[2] + (1.0/2.0)*t15*m[3] + (1.0/2.0)*t17*m[0] + (1.0/2.0)*t18*m[1] + (1.0/2.0)*t20*m[2] + (1.0/2.0)*t23*m[3] + t24*m[4] + t27*m[5] + t29*m[6] - t3*m[5] + t30*m[7] - t5*m[6] - t6*m[7] + (1.0/2.0)*t9*m[0];  // e1i
+  r[7] = -t0*m[5] + (1.0/2.0)*t10*m[0] + (1.0/2.0)*t12*m[3] - (1.0/2.0)*t15*m[2] - (1.0/2.0)*t17*m[1] + (1.0/2.0)*t18*m[0] + (1.0/2.0)*t20*m[3] - (1.0/2.0)*t23*m[2] + t24*m[5] - t27*m[4] - t29*m[7] + t3*m[4] + t30*m[6] + t5*m[7] - t6*m[6] - (1.0/2.0)*t9*m[1];  // e2i
+  r[8] = -t0*m[6] - (1.0/2.0)*t10*m[3] + (1.0/2.0)*t12*m[0] + (1.0/2.0)*t15*m[1] - (1.0/2.0)*t17*m[2] - (1.0/2.0)*t18*m[3] + (1.0/2.0)*t20*m[0] + (1.0/2.0)*t23*m[1] + t24*m[6] + t27*m[7] - t29*m[4] - t3*m[7] - t30*m[5] + t5*m[4] + t6*m[5] - (1.0/2.0)*t9*m[2];  // e3i
+  r[9] = -t10*m[5] - t12*m[6] - t15*m[7] + t17*m[4] + t18*m[5] + t20*m[6] + t23*m[7] - t24*m[0] - t27*m[1] - t29*m[2] - t30*m[3] - t9*m[4];  // eoi
 }
 
 // Euclidean part of m (x + s e0) ~m: x = (x1,x2,x3,s); r (3) is the image of x/s times s for a unit rigid motor m.
