@@ -80,6 +80,41 @@ TEST(VisionIO, MissingKeysAndFilesAreClearErrors) {
   EXPECT_THROW((void)load_camera(bad), std::invalid_argument);
 }
 
+// Fuzz findings (tests/fuzz/regressions/calibration): OpenCV 4.6's XML parser segfaults
+// on a text that ends after an attribute's '=', and FileStorage stops at a NUL byte.  Every
+// prefix of a valid XML file loads or is a clear error (cuts after `type_id=` crashed), and a
+// NUL byte is an error rather than a silently truncated read.
+TEST(VisionIO, TruncatedXmlAndNulBytesAreClearErrors) {
+  const Camera cam = vtest::sample_like_rig(true).left();
+  const std::string p = tmp("whole.xml"), cut = tmp("cut.xml");
+  save_camera(cam, p);
+  std::ifstream in(p, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_DOUBLE_EQ(load_camera(p).K().val[0], cam.K().val[0]);
+  int cuts_after_equals = 0;
+  for (std::size_t n = 1; n < text.size(); ++n) {
+    std::ofstream(cut, std::ios::binary) << text.substr(0, n);
+    try {
+      (void)load_camera(cut);
+    } catch (const std::invalid_argument& e) {
+      if (text[n - 1] == '=') {
+        ++cuts_after_equals;
+        EXPECT_NE(std::string(e.what()).find("closing tag"), std::string::npos) << e.what();
+      }
+    }
+  }
+  EXPECT_GE(cuts_after_equals, 3);  // `<?xml version=` and two `type_id=`
+  // The whole file, then a NUL byte and anything: OpenCV alone reads the valid prefix.
+  std::ofstream(cut, std::ios::binary) << text << std::string(1, '\0') << "junk";
+  try {
+    (void)load_camera(cut);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("NUL byte at offset " + std::to_string(text.size())), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(VisionIO, ReadsOpenCVsLeftIntrinsics) {
   CGAKIN_REQUIRE_SAMPLES();
   const std::string p = vtest::samples_dir() + "/left_intrinsics.yml";

@@ -27,10 +27,21 @@ cv::FileStorage open_read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument("cannot open calibration file '" + path + "'");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // FileStorage reads the text up to its first NUL byte: a file with one would be read
+  // silently truncated (fuzz finding).
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw std::invalid_argument("cannot parse calibration file '" + path + "': NUL byte at offset " +
+                                std::to_string(nul) + " (not a text file)");
   // OpenCV's YAML reader wants its "%YAML:1.0" directive; plain YAML (ROS
   // camera_info) gets one prepended.  XML and JSON are detected by their first character.
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   const bool markup = first != std::string::npos && (text[first] == '<' || text[first] == '{');
+  // OpenCV 4.6's XML parser dereferences a null pointer when the text ends inside a tag
+  // after an attribute's '=' (`<?xml version=`, any prefix of a valid file cut there; fuzz
+  // finding, tests/fuzz/regressions/calibration).  A well-formed XML file ends with '>'.
+  if (markup && text[first] == '<' && text[text.find_last_not_of(" \t\r\n")] != '>')
+    throw std::invalid_argument("cannot parse calibration file '" + path +
+                                "': XML that does not end with a closing tag '>' (truncated?)");
   if (!markup && text.rfind("%YAML", 0) != 0) text = "%YAML:1.0\n---\n" + text;
   cv::FileStorage fs;
   try {
