@@ -152,7 +152,8 @@ void BM_FittedArm5_IkDirection_Polished(benchmark::State& st) {
 BENCHMARK(BM_FittedArm5_IkDirection_Polished);
 
 // The same arm, a position with a gripper plane (eqs 96-101): the nominal roots, each
-// polished on the tool point and the tool and wrist axes in the plane.
+// polished on the tool point and the tool and wrist axes in the plane, then the extra seeds
+// (fold, corrected-target, reach-extended, partner and twin seeds).
 void BM_FittedArm5_IkPositionPlane_Polished(benchmark::State& st) {
   const FittedArm5 fit(perturbed_arm_chain(7));
   std::mt19937_64 g(42);

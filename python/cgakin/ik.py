@@ -301,7 +301,10 @@ class PolishedBranches:
     (``"lost"``, ``"duplicate"``; for a pose also ``"other_plane"``: the tool line is reached
     with another gripper plane), ``lost_position_residual`` and ``lost_orientation_residual``
     of their last iterate.  ``reach`` / ``reason``: the nominal solver's verdict;
-    ``nominal_count`` its number of branches (= ``len(self) + len(self.lost_labels)``).
+    ``nominal_count`` the number of entries (= ``len(self) + len(self.lost_labels)``): the
+    nominal solver's branches, and for position + plane targets also the solutions found
+    from extra seeds (fold, corrected-target, reach-extended and wrist-twin seeds; kept only
+    when converged onto a new solution).
     """
 
     reach: str
@@ -320,7 +323,7 @@ class PolishedBranches:
 
     @property
     def nominal_count(self) -> int:
-        """The number of nominal branches polished (solutions and lost ones)."""
+        """The number of entries: the polished seeds (solutions and lost ones), see the class."""
         return len(self.labels) + len(self.lost_labels)
 
     def __len__(self) -> int:

@@ -3,8 +3,8 @@
 // Truths: the perturbed chain is a URDF written by the test from the documented geometry
 // (test_support_urdf.hpp); every converged branch is checked by that chain's own forward
 // kinematics (tip_pose) on the target's constraints; the generating configuration q* must be
-// among the converged branches where the target's Jacobian is well conditioned (else a lost
-// branch must be reported); on the exact nominal chain the result is Arm5's own branches.
+// among the converged branches (position + plane: on every target; tool line with a plane
+// and position only as before); on the exact nominal chain the result is Arm5's own branches.
 // Scales: metres and millimetres (the same draws: equal angles).
 #include <gtest/gtest.h>
 
@@ -81,11 +81,13 @@ TEST(IkFittedPlane, NominalArmChainGivesArm5PlaneAndPositionBranches) {
 }
 
 struct Tally {
-  int targets = 0, nominal = 0, converged = 0, lost = 0, missed = 0, unseeded = 0;
+  int targets = 0, nominal = 0, converged = 0, lost = 0, missed = 0, extra = 0, extra_solutions = 0;
 };
 
 // Position + plane targets of random q* on one perturbed arm: every converged branch on the
-// chain's FK (tool point, x along +-n), q* found unless ill-conditioned (then a lost branch).
+// chain's FK (tool point, x along +-n), no solution twice, the extra seeds' entries all
+// solutions, and q* found on every target (near folds of the nominal (96-101) condition,
+// where the nominal arm at the real target has fewer roots, through the extra seeds).
 void run_plane(const FittedArm5& fit, const Chain& chain, double scale, Tally& t, std::vector<std::array<double, 5>>& ans) {
   const Arm5& nom = fit.nominal();
   for (int i = 0; i < 25; ++i) {
@@ -115,18 +117,15 @@ void run_plane(const FittedArm5& fit, const Chain& chain, double scale, Tally& t
       ASSERT_LE(std::abs(col(F, 2).dot(n)), 1e-10);  // the tool direction lies in the plane
       ans.push_back(r.q[k]);
     }
-    if (!found) {
-      // q* may be missed (i) where the Jacobian is ill-conditioned, with a lost (or duplicate)
-      // branch reported,
-      // or (ii) unseeded: near a fold of the (96-101) condition a nominal root pair at the real
-      // target is complex (fewer nominal branches than at the nominal target).
-      bool reported = false;
-      for (int k = 0; k < r.count; ++k) reported = reported || r.status[k] != BranchStatus::converged;
-      const bool ill = reported && plane_sigma_min(chain, qs.data(), n, fit.report().size) < 0.05;
-      const bool unseeded = r.count < ref.count;
-      t.missed += ill || unseeded, t.unseeded += unseeded && !ill;
-      found = ill || unseeded;
-    }
+    for (int k = r.seeded; k < r.count; ++k) ASSERT_EQ(r.status[k], BranchStatus::converged);  // extras: solutions only
+    for (int k = 0; k < r.count; ++k)  // duplicates merged: no solution twice
+      for (int e = 0; e < k && r.status[k] == BranchStatus::converged; ++e)
+        ASSERT_FALSE(r.status[e] == BranchStatus::converged && same_q(r.q[k].data(), r.q[e].data(), 1e-7)) << i << " " << k << " " << e;
+    t.missed += !found;
+    bool seeded = false;  // q* the polish of a nominal seed, or found only from an extra seed
+    for (int k = 0; k < r.seeded; ++k) seeded = seeded || (r.status[k] == BranchStatus::converged && same_q(r.q[k].data(), qs.data(), 1e-8));
+    t.extra += found && !seeded;
+    t.extra_solutions += r.count - r.seeded;
     if (!found) {
       std::cout << "sigma " << plane_sigma_min(chain, qs.data(), n, fit.report().size) << " q*";
       for (double v : qs) std::cout << " " << v;
@@ -186,12 +185,12 @@ TEST(IkFittedPlane, PerturbedArmPlaneAndPositionTargetsOnTheExactChainInMetresAn
       for (std::size_t k = 0; k < answers[0].size(); ++k) EXPECT_TRUE(same_q(answers[0][k].data(), answers[1][k].data(), 1e-9));
     }
     std::cout << "eps " << eps << "  position + plane: " << plane.targets << " targets, nominal " << plane.nominal
-              << " branches, converged " << plane.converged << ", lost " << plane.lost << ", q* missed (ill-conditioned, lost reported, or unseeded) "
-              << plane.missed << " (of which not seeded " << plane.unseeded << ")\n           position: nominal " << position.nominal << ", converged "
-              << position.converged << ", lost " << position.lost << "\n";
-    EXPECT_GE(plane.converged, 0.8 * plane.nominal);
-    // Measured: q* missed at 3, 6, 17 of 75 targets at 1e-4, 1e-3, 1e-2, nearly all unseeded.
-    EXPECT_LE(plane.missed, (eps < 5e-3 ? 0.1 : 0.3) * plane.targets);
+              << " branches, converged " << plane.converged << " (of which from extra seeds " << plane.extra_solutions
+              << "), lost " << plane.lost << ", q* missed " << plane.missed << ", q* found from an extra seed only "
+              << plane.extra << "\n           position: nominal " << position.nominal << ", converged " << position.converged
+              << ", lost " << position.lost << "\n";
+    EXPECT_GE(plane.converged, 0.9 * plane.nominal);
+    EXPECT_EQ(plane.missed, 0);  // ASSERTed per target in run_plane
     EXPECT_GE(position.converged, 0.95 * position.nominal);
   }
 }

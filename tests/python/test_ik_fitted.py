@@ -219,7 +219,7 @@ def _plane_sigma_min(chain, q, n, L):
 
 @pytest.mark.parametrize("eps", [1e-4, 1e-3, 1e-2])
 def test_perturbed_arm_plane_and_position_targets_on_the_chain_and_in_pinocchio(eps):
-    t = dict(targets=0, nominal=0, converged=0, missed=0, pos_nominal=0, pos_converged=0)
+    t = dict(targets=0, nominal=0, converged=0, pos_nominal=0, pos_converged=0)
     for seed in (1, 2):
         sols = []
         for scale in (1.0, 1000.0):
@@ -234,12 +234,12 @@ def test_perturbed_arm_plane_and_position_targets_on_the_chain_and_in_pinocchio(
                 t["targets"] += 1
                 t["nominal"] += n_ref
                 t["converged"] += len(r)
-                if not any(_wrapped_close(q, qs, 1e-8) for q in r.solutions):
-                    # ill-conditioned with its seed reported lost or duplicate, or unseeded: near
-                    # a fold of the (96-101) condition the nominal root pair at the real target is complex
-                    ill = _plane_sigma_min(chain, qs, n, fit.report.size) < 0.05 and len(r.lost_status) > 0
-                    assert ill or r.nominal_count < n_ref, (_plane_sigma_min(chain, qs, n, fit.report.size), r)
-                    t["missed"] += 1
+                # q* found on every target, also near a fold of the (96-101) condition where the
+                # nominal root pair at the real target is complex (found from the extra seeds)
+                assert any(_wrapped_close(q, qs, 1e-8) for q in r.solutions), (
+                    _plane_sigma_min(chain, qs, n, fit.report.size), r)
+                for a in range(len(r)):  # no solution twice
+                    assert not any(_wrapped_close(r.solutions[a], r.solutions[b], 1e-7) for b in range(a))
                 for q in r.solutions:
                     for F in (chain.fk(q), pin.fk(q)):
                         x = F[:3, 0]
@@ -258,7 +258,7 @@ def test_perturbed_arm_plane_and_position_targets_on_the_chain_and_in_pinocchio(
         for a, b in zip(*sols):
             assert _wrapped_close(a, b, 1e-9)
     print(eps, t)
-    assert t["converged"] >= 0.8 * t["nominal"] and t["missed"] <= (0.1 if eps < 5e-3 else 0.3) * t["targets"], t
+    assert t["converged"] >= 0.9 * t["nominal"], t
     assert t["pos_converged"] >= 0.95 * t["pos_nominal"], t
 
 

@@ -3,12 +3,14 @@
 // from the line Jacobian (eqs 71-73), the Levenberg-Marquardt loop (fixed size, no
 // allocation) and the per-branch bookkeeping.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "cgakin/ik/fitted_arm.hpp"
 #include "cgakin/ik/tolerances.hpp"
+#include "fitted_detail.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/frames.hpp"
 #include "cgakin/numeric/angles.hpp"
@@ -289,7 +291,150 @@ void polish_arm(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, 
     for (int k = 0; k < seeds.count && !seen; ++k) seen = seeds.branch[k] == more.branch[m];
     if (!seen) polish_arm_branch(chain, T, kind, L, more.q[m], more.branch[m], out.count++, out, o);
   }
+  out.seeded = out.count;
   finish(chain, out);
+}
+
+// Extra seeds (not branches of the nominal arm at the target: fold, reach-extended,
+// corrected-target and twin seeds): each is polished with 3 x the iterations and kept only if
+// it converges onto a new solution (labelled with its seed's bits and the next root number); with `mirror`, from a converged one q1 of seed q0 the
+// reflection q0 + (q0 - q1) is tried as well (near a fold the two roots of a pair lie on
+// either side of the fold point).  Then finish again.
+void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const Arm5Result& extra, bool mirror,
+                  int& roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
+  PolishOptions o3 = o;
+  o3.max_iterations = 3 * o.max_iterations;
+  auto keep = [&](const std::array<double, 5>& seed, unsigned bits) {
+    const int k = out.count;
+    if (k >= FittedArm5Result::max_solutions) return;
+    polish_arm_branch(chain, T, kind, L, seed, bits, k, out, o3);
+    if (out.status[k] != BranchStatus::converged) return;
+    for (int e = 0; e < k; ++e) {
+      if (out.status[e] != BranchStatus::converged) continue;
+      bool same = true;
+      for (int j = 0; j < 5 && same; ++j)
+        same = std::abs(numeric::wrap_angle(out.q[k][j] - out.q[e][j])) <= ik_tol::polished_duplicate_rad;
+      if (same) return;
+    }
+    out.branch[k] = (bits & 15u) | (static_cast<unsigned>(++roots) << 4);  // a root number of its own
+    ++out.count;
+  };
+  for (int m = 0; m < extra.count; ++m) {
+    const int k = out.count;
+    keep(extra.q[m], extra.branch[m]);  // converged, kept or a duplicate: slot k holds it
+    if (!mirror || k >= FittedArm5Result::max_solutions || out.status[k] != BranchStatus::converged) continue;
+    const std::array<double, 5> q1 = out.q[k];
+    std::array<double, 5> reflected;
+    for (int j = 0; j < 5; ++j) reflected[j] = extra.q[m][j] + numeric::wrap_angle(extra.q[m][j] - q1[j]);
+    keep(reflected, extra.branch[m]);
+  }
+  finish(chain, out);
+}
+
+// The rigid correction C = N(q) R(q)^-1 from the chain's tip pose R(q) to the nominal arm's
+// N(q), applied to the plane target (p, n): the target the nominal arm must reach for the
+// chain to reach (p, n) near q.  Its nominal roots seed the chain's roots near q (a fixed
+// point step of "nominal solve, correct"; near a fold of (96-101) the corrected target's root
+// pair is real where the uncorrected one is complex).
+void corrected_plane_target(const Chain& chain, const Arm5& nominal, const double* q, const ArmTarget& T, Vec3& p,
+                            Vec3& n) noexcept {
+  TipJacobian<5> f;
+  tip_jacobian<5>(chain, q, f, false);
+  double P[16];
+  nominal.fk(q, P);
+  Mat3 RN;
+  RN << P[0], P[1], P[2], P[4], P[5], P[6], P[8], P[9], P[10];
+  const Mat3 Rc = RN * f.R.transpose();
+  p = Rc * (T.p - f.p) + Vec3(P[3], P[7], P[11]);
+  n = Rc * T.a;
+}
+
+// The fold partner of a solution q1 of a position + plane target: where the Jacobian J = U S V^T
+// of the 5 rows is nearly singular (sigma_min < 0.1, a near-double root), the second root of the
+// pair lies along v = v_min at s* = -2 sigma_min / (u_min . r_vv) (the quadratic model
+// r(q1 + s v) = s sigma u + s^2 r_vv / 2 projected on u; r_vv by central differences), closer
+// than 0.5 rad.  Returns false where no partner is predicted.
+bool fold_partner(const Chain& chain, const ArmTarget& T, double L, const std::array<double, 5>& q1,
+                  std::array<double, 5>& seed) noexcept {
+  Eigen::Matrix<double, 5, 1> r, rp, rm;
+  Eigen::Matrix<double, 5, 5> J;
+  plane_residual<5>(chain, T, L, q1.data(), r, &J);
+  // v_min and sigma_min by inverse iteration on J^T J (a few LDLT solves; converges fast where
+  // sigma_min is well below the next singular value, the case of interest)
+  Eigen::Matrix<double, 5, 5> H = J.transpose() * J;
+  H.diagonal().array() += 1e-14;
+  const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(H);
+  Eigen::Matrix<double, 5, 1> v = Eigen::Matrix<double, 5, 1>::Constant(1.0 / std::sqrt(5.0));
+  for (int it = 0; it < 4; ++it) v = ldlt.solve(v).normalized();
+  if (!v.allFinite()) return false;
+  const Eigen::Matrix<double, 5, 1> Jv = J * v;
+  const double sigma = Jv.norm();
+  if (!(sigma < 0.1) || !(sigma > 0.0)) return false;
+  const Eigen::Matrix<double, 5, 1> u = Jv / sigma;
+  constexpr double h = 1e-3;
+  std::array<double, 5> qp = q1, qm = q1;
+  for (int j = 0; j < 5; ++j) qp[j] += h * v[j], qm[j] -= h * v[j];
+  plane_residual<5>(chain, T, L, qp.data(), rp, nullptr);
+  plane_residual<5>(chain, T, L, qm.data(), rm, nullptr);
+  const double curvature = u.dot(rp + rm - 2.0 * r) / (h * h);
+  const double s = -2.0 * sigma / curvature;  // u . J v = sigma
+  if (!(std::abs(s) < 0.5) || !(std::abs(s) > 10 * h)) return false;
+  for (int j = 0; j < 5; ++j) seed[j] = q1[j] + s * v[j];
+  return true;
+}
+
+// The extra seeds of a position + plane target, after the nominal branches (see the header):
+// the nominal roots at the corrected target of each lost branch, the fold seeds of the
+// nominal condition within `depth` (with reflections), the reach-extended arm's roots, and
+// the wrist twin (theta_4 + pi, -theta_5) of every solution found.
+void polish_plane_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T, double L,
+                         double depth, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
+  // roots: the largest root number so far; every kept extra entry takes the next one
+  auto corrected = [&](const std::array<double, 5>& q) {
+    Vec3 p, n;
+    corrected_plane_target(chain, nominal, q.data(), T, p, n);
+    Arm5Result s;
+    try {
+      nominal.ik_position_plane(p, n, s, o.plane_tol);
+    } catch (const std::exception&) {
+      return;  // not expected: the corrected target is finite and n a unit vector
+    }
+    polish_extra(chain, T, ArmKind::plane, L, s, false, roots, out, o);
+  };
+  const int count0 = out.count;
+  for (int k = 0; k < count0; ++k)
+    if (out.status[k] == BranchStatus::lost) corrected(out.q[k]);
+  Arm5Result seeds, one;
+  seeds.count = 0;
+  ik_detail::plane_fold_seeds(nominal, T.p.data(), T.a.data(), depth, roots, seeds);
+  for (int m = 0; m < seeds.count; ++m) {  // a fold seed that gives no new solution: correct it
+    one.count = 1;
+    one.q[0] = seeds.q[m], one.branch[0] = seeds.branch[m];
+    const int before = out.count;
+    polish_extra(chain, T, ArmKind::plane, L, one, true, roots, out, o);
+    if (out.count == before) corrected(seeds.q[m]);
+  }
+  try {  // the reach-extended arm's roots (all of them: a nearby arm's roots are seeds too)
+    extended.ik_position_plane(T.p, T.a, seeds, o.plane_tol);
+    polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
+  } catch (const std::exception&) {
+  }
+  for (int k = 0; k < out.count; ++k) {  // the entries added here are examined in turn
+    std::array<double, 5> partner;
+    if (out.status[k] != BranchStatus::converged || !fold_partner(chain, T, L, out.q[k], partner)) continue;
+    seeds.count = 1;
+    seeds.q[0] = partner, seeds.branch[0] = out.branch[k];
+    polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
+  }
+  seeds.count = 0;
+  for (int k = out.seeded; k < out.count && seeds.count < Arm5Result::max_solutions; ++k) {
+    if (out.status[k] != BranchStatus::converged) continue;  // (the nominal seeds come in twins)
+    std::array<double, 5> twin = out.q[k];
+    twin[3] += pi, twin[4] = -twin[4];
+    seeds.q[seeds.count] = twin;
+    seeds.branch[seeds.count++] = out.branch[k] ^ arm5_branch::wrist_neg;
+  }
+  polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
 }
 
 // Two unit vectors orthogonal to the unit z (and to each other).
@@ -359,6 +504,17 @@ void FittedArm5::ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vecto
   T.p = pt;
   T.a = normal.normalized();
   polish_arm(*chain_, T, ArmKind::plane, report_.size, seeds, none, out, o);
+  // The fold depth: how far out of pi_t (sine) the chain's deviation can move the wrist axis,
+  // with a margin of 5 (a tilt of max_angle, an offset of max_offset over the shortest link).
+  const Arm5& a = nominal_;
+  const double depth = std::min(0.5, 5.0 * (report_.max_angle + report_.max_offset / std::min({a.d1(), a.d2(), a.d3()})));
+  int roots = 0;
+  for (int k = 0; k < seeds.count; ++k) roots = std::max(roots, static_cast<int>(seeds.branch[k] >> 4));
+  polish_plane_extras(*chain_, nominal_, extended_, T, report_.size, depth, roots, out, o);
+  if (out.reach == Reach::unreachable && out.converged > 0) {  // solutions from extra seeds only
+    out.reach = nominal_.reachability(pt, &out.reason);
+    if (out.reach == Reach::unreachable) out.reach = Reach::tangent, out.reason = ReachReason::touches_outer_sphere;
+  }
 }
 
 void FittedArm5::ik_position(const Eigen::Vector3d& pt, FittedArm5Result& out, const PolishOptions& o) const {
@@ -378,7 +534,7 @@ void FittedPanTilt::ik(const Eigen::Vector3d& pt, FittedPanTiltResult& out, cons
   check_options(o);
   PanTiltResult seeds;
   nominal_.ik(pt, seeds);  // checks the input
-  out.reach = seeds.reach, out.reason = seeds.reason, out.count = seeds.count;
+  out.reach = seeds.reach, out.reason = seeds.reason, out.count = out.seeded = seeds.count;
   // Rows: (p_t - c) . x / D, (p_t - c) . y / D, D = |p_t - c| (the sines of the angle of the
   // optical axis to p_t - c).  d((p_t - c) . x) = -v . x + w . (x x (p_t - c)); the
   // derivative of 1/D multiplies a residual that vanishes at the solution and is left out.

@@ -58,6 +58,27 @@
 // imaginary): the nominal solver drops that branch.  Where it gives fewer than 8
 // branches, the missing labels are seeded from the same arm with d1 and d2 stretched by
 // a factor 1 + rho (rho from the fit's deviations, at most 0.1).
+//
+// Extra seeds of position + plane targets.  The (96-101) condition has folds: where two roots
+// of a shoulder / elbow combination nearly meet, the chain's deviation can make a root pair
+// real that is complex for the nominal arm at the same target (or the reverse), so the
+// nominal solver gives no seed for it.  After the nominal branches, ik_position_plane also
+// polishes (each with 3 x max_iterations, kept only if it converges onto a new solution, so
+// every entry beyond `seeded` is a solution and none is repeated):
+//   * corrected targets: for each lost branch q, the target moved by the rigid correction
+//     N(q) R(q)^-1 from the chain's tip pose to the nominal arm's, and its nominal roots;
+//   * fold seeds: the local minima of |g_c| (the wrist axis's sine out of pi_t on the wrist
+//     circle z_t, eq 97-98) that do not cross zero but lie within a depth set by the fit's
+//     deviations (larger near l_y, where an offset turns the arm plane by offset / rho), and
+//     the ends of a combination's existence (straight elbows): steps 2-5 there, the reflection
+//     q0 + (q0 - q1) of the solution q1 each converges to, and, where one gives no new
+//     solution, its corrected target's nominal roots;
+//   * the reach-extended arm's roots;
+//   * fold partners: where a solution's Jacobian is nearly singular (sigma_min < 0.1), the
+//     second root of the pair predicted along v_min from the quadratic model;
+//   * the wrist twin (theta_4 + pi, -theta_5) of every solution from an extra seed.
+// Where only extra seeds give solutions, the verdict is the position's (tangent if p_t lies
+// just beyond the nominal reach).
 #pragma once
 
 #include "cgakin/algebra/layer.hpp"
@@ -130,8 +151,9 @@ struct PolishedResult {
   static constexpr int max_solutions = Max;
   Reach reach = Reach::unreachable;      ///< the nominal solver's verdict at the target
   ReachReason reason = ReachReason::none;
-  int count = 0;      ///< branches of the nominal solver (all polished)
-  int converged = 0;  ///< of which converged
+  int count = 0;      ///< entries: the `seeded` polished seeds, then the solutions from extra seeds
+  int seeded = 0;     ///< the nominal solver's branches (and reach-extended ones), all reported
+  int converged = 0;  ///< of all entries, converged
   int lost = 0;       ///< of which lost (status lost)
   std::array<std::array<double, Dof>, Max> q{};     ///< polished (or last) joint vectors, rad
   std::array<unsigned, Max> branch{};               ///< the nominal branch bits
@@ -190,8 +212,10 @@ class FittedArm5 {
   /// Position p_t and gripper plane pi_t of normal n, the tool direction in it free (the
   /// 5-DOF case, eqs 96-101): every branch of Arm5::ik_position_plane (with
   /// options.plane_tol) polished on 5 rows: (p - p_t) / L, z . n and y . n (tool axis and
-  /// wrist axis in pi_t).  Orientation residual: the angle between the gripper plane's
-  /// normal x and +-n.  Throws std::invalid_argument as Arm5::ik_position_plane.
+  /// wrist axis in pi_t), then the solutions from the extra seeds (see the header comment;
+  /// entries from out.seeded on, each with a root number of its own).  Orientation residual:
+  /// the angle between the gripper plane's normal x and +-n.  Throws std::invalid_argument as
+  /// Arm5::ik_position_plane.
   void ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& normal, FittedArm5Result& out,
                          const PolishOptions& options = {}) const;
   /// Position only (Arm5::ik_position, touching a point): each branch of the nominal
