@@ -462,12 +462,35 @@ class FittedArm5(_Fitted):
             return _polished(self._core.ik_plane(target, plane, *opts))
         return _polished(self._core.ik_position(target, *opts))
 
-    def ik_batch(self, poses, *, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9, plane_tol=1e-7):
-        """Polished IK of N poses (N,4,4), GIL released: a dict with ``q`` (N,8,5) (NaN where
-        a slot has no nominal branch), ``status`` (N,8) (-1 no branch, 0 converged, 1 lost,
-        2 duplicate, 3 other_plane), ``within_limits``, ``position_residual``,
-        ``orientation_residual`` (N,8) and the 8 slot ``labels`` of a pose target."""
-        return self._core.ik_batch(poses, max_iterations, tol_rel, tol_rad, damping, plane_tol)
+    def ik_batch(self, targets, *, plane=None, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
+                 plane_tol=1e-7) -> dict:
+        """Polished IK of N targets at once, GIL released, as :meth:`ik` (same options): a dict
+        of arrays, entry for entry the single calls' answers.
+
+        * ``targets`` (N,4,4) poses, or (N,3) positions alone: the 8 slots of a pose target
+          (``labels``; slot k holds the first solution with that label, else the last seed):
+          ``q`` (N,8,5) (NaN where a slot has no nominal branch), ``status`` (N,8) (-1 no
+          branch, 0 converged, 1 lost, 2 duplicate, 3 other_plane), ``within_limits``,
+          ``position_residual``, ``orientation_residual`` (N,8), ``branch`` (N,8) the label
+          bits and ``count`` (N,) the filled slots.
+        * ``targets`` (N,3) positions with ``plane`` (N,3) normals or (N,4) [n, d] (eqs
+          96-101): every entry of ``ik(target, plane=...)`` in its order, K = 32 per target:
+          ``q`` (N,32,5), ``status``, ``within_limits``, the residuals and ``branch`` (N,32)
+          (the label bits, the root number in bits 4..), ``count`` (N,) the entries (the
+          solutions are those with status 0).
+        """
+        opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol)
+        shape = np.shape(targets)
+        if len(shape) == 3:
+            if plane is not None:
+                raise ValueError("a batch of (4,4) pose targets carries its own planes")
+            return self._core.ik_batch(targets, *opts)
+        if len(shape) != 2 or shape[1] != 3:
+            raise ValueError("targets: expected poses (N,4,4), or positions (N,3) (with plane: normals (N,3) or "
+                             f"[n, d] (N,4)); got shape {shape}")
+        if plane is not None:
+            return self._core.ik_plane_batch(targets, plane, *opts)
+        return self._core.ik_position_batch(targets, *opts)
 
 
 class FittedPanTilt(_Fitted):

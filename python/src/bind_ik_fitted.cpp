@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -89,46 +90,141 @@ py::object fk_any(const Model& model, const py::object& qo) {
   return out;
 }
 
-// IK of N poses (N,4,4), GIL released: the 8 pose slots (arm5_branch::pose_slot), status code
-// -1 where the nominal solver gave no branch of that slot (else the BranchStatus value).
+// The output arrays of a batch of N targets with K entries each, filled without allocation
+// (GIL released): q (N,K,5) NaN where an entry is empty, status (N,K) -1 there (else the
+// BranchStatus value), within_limits, position / orientation residuals, branch (N,K) label
+// bits, count (N,) entries per target.
+struct FittedBatch {
+  py::ssize_t n;
+  int K;
+  py::array_t<double> q, pr, orr;
+  py::array_t<int> status, count;
+  py::array_t<bool> inside;
+  py::array_t<unsigned> bits;
+  double *qp, *pp, *op;
+  int *sp, *cp;
+  bool* ip;
+  unsigned* bp;
+  FittedBatch(py::ssize_t n_, int K_)
+      : n(n_), K(K_), q({n_, py::ssize_t(K_), py::ssize_t(5)}), pr({n_, py::ssize_t(K_)}), orr({n_, py::ssize_t(K_)}),
+        status({n_, py::ssize_t(K_)}), count(n_), inside({n_, py::ssize_t(K_)}), bits({n_, py::ssize_t(K_)}),
+        qp(q.mutable_data()), pp(pr.mutable_data()), op(orr.mutable_data()), sp(status.mutable_data()),
+        cp(count.mutable_data()), ip(inside.mutable_data()), bp(bits.mutable_data()) {}
+  void clear(py::ssize_t i) noexcept {
+    cp[i] = 0;
+    for (int k = 0; k < K; ++k) {
+      const py::ssize_t e = K * i + k;
+      sp[e] = -1, ip[e] = false, pp[e] = op[e] = NAN, bp[e] = 0;
+      for (int j = 0; j < 5; ++j) qp[e * 5 + j] = NAN;
+    }
+  }
+  // Entry m of r into entry k of target i.
+  void put(py::ssize_t i, int k, const FittedArm5Result& r, int m) noexcept {
+    const py::ssize_t e = K * i + k;
+    sp[e] = static_cast<int>(r.status[m]), ip[e] = r.within_limits[m], bp[e] = r.branch[m];
+    pp[e] = r.position_residual[m], op[e] = r.orientation_residual[m];
+    for (int j = 0; j < 5; ++j) qp[e * 5 + j] = r.q[m][j];
+    ++cp[i];
+  }
+  // The 8 pose slots (arm5_branch::pose_slot), keeping the first solution of a slot.
+  void put_slots(py::ssize_t i, const FittedArm5Result& r) noexcept {
+    for (int m = 0; m < r.count; ++m) {
+      const int k = arm5_branch::pose_slot(r.branch[m]);
+      if (sp[K * i + k] == static_cast<int>(BranchStatus::converged)) continue;
+      if (sp[K * i + k] >= 0) --cp[i];
+      put(i, k, r, m);
+    }
+  }
+  py::dict dict() const {
+    py::dict d;
+    d["q"] = q, d["status"] = status, d["within_limits"] = inside, d["position_residual"] = pr;
+    d["orientation_residual"] = orr, d["branch"] = bits, d["count"] = count;
+    return d;
+  }
+};
+
+// The labels of the 8 pose slots.
+std::vector<std::string> slot_labels() {
+  std::vector<std::string> labels;
+  for (int k = 0; k < arm5_branch::pose_slots; ++k) labels.push_back(arm5_label(arm5_branch::pose_slot_bits(k)));
+  return labels;
+}
+
+// Runs one call per target with the GIL released; a bad target's std::invalid_argument is
+// re-raised naming its index (the unwinding re-acquires the GIL).
+template <class Call>
+void run_batch(py::ssize_t n, Call&& call) {
+  py::gil_scoped_release release;
+  py::ssize_t i = 0;
+  try {
+    for (; i < n; ++i) call(i);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("target " + std::to_string(i) + ": " + e.what());
+  }
+}
+
+// IK of N poses (N,4,4), GIL released: the 8 pose slots (arm5_branch::pose_slot).
 py::dict arm_batch(const FittedArm5& fit, const py::object& To, const PolishOptions& o) {
   darray T = checked(To, "target poses");
   if (T.ndim() != 3 || T.shape(1) != 4 || T.shape(2) != 4)
     throw std::invalid_argument("target poses: expected shape (N,4,4), got " + shape_str(T));
-  const py::ssize_t n = T.shape(0);
-  constexpr int K = arm5_branch::pose_slots;
-  py::array_t<double> sol({n, py::ssize_t(K), py::ssize_t(5)}), pr({n, py::ssize_t(K)}), orr({n, py::ssize_t(K)});
-  py::array_t<int> status({n, py::ssize_t(K)});
-  py::array_t<bool> inside({n, py::ssize_t(K)});
+  FittedBatch B(T.shape(0), arm5_branch::pose_slots);
   const double* tp = T.data();
-  double *sp = sol.mutable_data(), *pp = pr.mutable_data(), *op = orr.mutable_data();
-  int* st = status.mutable_data();
-  bool* ip = inside.mutable_data();
-  {
-    py::gil_scoped_release release;  // a bad pose throws; unwinding re-acquires the GIL
-    FittedArm5Result r;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      fit.ik_pose(tp + 16 * i, r, o);
-      for (int k = 0; k < K; ++k) {
-        st[K * i + k] = -1, ip[K * i + k] = false, pp[K * i + k] = op[K * i + k] = NAN;
-        for (int j = 0; j < 5; ++j) sp[(K * i + k) * 5 + j] = NAN;
-      }
-      for (int m = 0; m < r.count; ++m) {
-        const int k = arm5_branch::pose_slot(r.branch[m]);
-        if (st[K * i + k] == static_cast<int>(BranchStatus::converged)) continue;  // keep the first solution of a slot
-        st[K * i + k] = static_cast<int>(r.status[m]);
-        ip[K * i + k] = r.within_limits[m];
-        pp[K * i + k] = r.position_residual[m], op[K * i + k] = r.orientation_residual[m];
-        for (int j = 0; j < 5; ++j) sp[(K * i + k) * 5 + j] = r.q[m][j];
-      }
-    }
-  }
-  std::vector<std::string> labels;
-  for (int k = 0; k < K; ++k) labels.push_back(arm5_label(arm5_branch::pose_slot_bits(k)));
-  py::dict d;
-  d["q"] = sol, d["status"] = status, d["within_limits"] = inside, d["position_residual"] = pr;
-  d["orientation_residual"] = orr, d["labels"] = labels;
+  FittedArm5Result r;
+  run_batch(B.n, [&](py::ssize_t i) {
+    fit.ik_pose(tp + 16 * i, r, o);
+    B.clear(i);
+    B.put_slots(i, r);
+  });
+  py::dict d = B.dict();
+  d["labels"] = slot_labels();
   return d;
+}
+
+// The (N,3) positions of a batch.
+darray positions_of(const py::object& po) {
+  darray P = checked(po, "target positions");
+  if (P.ndim() != 2 || P.shape(1) != 3)
+    throw std::invalid_argument("target positions: expected shape (N,3), got " + shape_str(P));
+  return P;
+}
+
+// IK of N positions (N,3) alone, GIL released: the 8 slots of the default wrist point's
+// branches (shoulder, elbow, wrist sign: arm5_branch::pose_slot).
+py::dict position_batch(const FittedArm5& fit, const py::object& po, const PolishOptions& o) {
+  const darray P = positions_of(po);
+  FittedBatch B(P.shape(0), arm5_branch::pose_slots);
+  const double* pp = P.data();
+  FittedArm5Result r;
+  run_batch(B.n, [&](py::ssize_t i) {
+    fit.ik_position(Eigen::Vector3d(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]), r, o);
+    B.clear(i);
+    B.put_slots(i, r);
+  });
+  py::dict d = B.dict();
+  d["labels"] = slot_labels();
+  return d;
+}
+
+// IK of N positions (N,3) with gripper planes (N,3) normals or (N,4) [n, d], GIL released:
+// every entry of the single call in its order (up to FittedArm5Result::max_solutions).
+py::dict plane_batch(const FittedArm5& fit, const py::object& po, const py::object& no, const PolishOptions& o) {
+  const darray P = positions_of(po);
+  darray N = checked(no, "planes");
+  if (N.ndim() != 2 || N.shape(0) != P.shape(0) || (N.shape(1) != 3 && N.shape(1) != 4))
+    throw std::invalid_argument("planes: expected shape (N,3) normals or (N,4) [n, d] with N = " +
+                                std::to_string(P.shape(0)) + " (the positions'), got " + shape_str(N));
+  FittedBatch B(P.shape(0), FittedArm5Result::max_solutions);
+  const double *pp = P.data(), *np_ = N.data();
+  const py::ssize_t w = N.shape(1);
+  FittedArm5Result r;
+  run_batch(B.n, [&](py::ssize_t i) {
+    fit.ik_position_plane(Eigen::Vector3d(pp[3 * i], pp[3 * i + 1], pp[3 * i + 2]),
+                          Eigen::Vector3d(np_[w * i], np_[w * i + 1], np_[w * i + 2]), r, o);
+    B.clear(i);
+    for (int m = 0; m < r.count; ++m) B.put(i, m, r, m);
+  });
+  return B.dict();
 }
 
 #define CGAKIN_POLISH_ARGS                                                                                    \
@@ -211,7 +307,16 @@ void wrap_ik_fitted(py::module_& m) {
       .def("ik_batch", [](const FittedArm5& f, const py::object& To, int it, double tr, double ta, double d, double pt) {
         return arm_batch(f, To, options(it, tr, ta, d, pt));
       }, py::arg("poses"), CGAKIN_POLISH_ARGS,
-         "Polished IK of N poses (N,4,4) in the 8 pose slots, GIL released: a dict of arrays.");
+         "Polished IK of N poses (N,4,4) in the 8 pose slots, GIL released: a dict of arrays.")
+      .def("ik_position_batch", [](const FittedArm5& f, const py::object& Po, int it, double tr, double ta, double d,
+                                   double pt) { return position_batch(f, Po, options(it, tr, ta, d, pt)); },
+           py::arg("positions"), CGAKIN_POLISH_ARGS,
+           "Polished IK of N positions (N,3) alone in the 8 slots of ik_batch, GIL released: a dict of arrays.")
+      .def("ik_plane_batch", [](const FittedArm5& f, const py::object& Po, const py::object& No, int it, double tr,
+                                double ta, double d, double pt) { return plane_batch(f, Po, No, options(it, tr, ta, d, pt)); },
+           py::arg("positions"), py::arg("planes"), CGAKIN_POLISH_ARGS,
+           "Polished IK of N positions (N,3) with gripper planes (N,3) or (N,4), GIL released: every entry of ik_plane\n"
+           "in order (at most 32 per target), a dict of arrays.");
   common<FittedArm5>(a);
 
   py::class_<FittedPanTilt> h(m, "FittedPanTiltCore", "Compiled core of cgakin.ik.FittedPanTilt (use that class).");

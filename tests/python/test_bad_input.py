@@ -51,6 +51,12 @@ def _tracker_grey_after_bgr():
     t.update(np.zeros((8, 8), np.uint8))
 
 
+def _FA():
+    return cg.ik.FittedArm5(cg.Arm5().chain())
+
+
+_P2 = np.array([[0.1, 0.3, 0.1], [0.15, 0.25, 0.05]])
+
 BAD = {
     # algebra
     "Multivector 31 coefficients": lambda: cg.Multivector(np.zeros(31)),
@@ -95,6 +101,15 @@ BAD = {
     "Arm5.ik NaN position": lambda: cg.Arm5().ik(np.array([nan, 0, 0])),
     "Arm5.ik zero plane normal": lambda: cg.Arm5().ik(np.array([0.1, 0.2, 0.1]), plane=[0, 0, 0]),
     "Arm5.ik wrong shape": lambda: cg.Arm5().ik(np.zeros(5)),
+    "FittedArm5.ik_batch planes (N,2)": lambda: _FA().ik_batch(_P2, plane=np.ones((2, 2))),
+    "FittedArm5.ik_batch planes (N,5)": lambda: _FA().ik_batch(_P2, plane=np.ones((2, 5))),
+    "FittedArm5.ik_batch planes of another N": lambda: _FA().ik_batch(_P2, plane=np.ones((3, 3))),
+    "FittedArm5.ik_batch plane (3,) for (N,3) positions": lambda: _FA().ik_batch(_P2, plane=np.ones(3)),
+    "FittedArm5.ik_batch NaN plane": lambda: _FA().ik_batch(_P2, plane=np.array([[1.0, 0, 0], [nan, 0, 0]])),
+    "FittedArm5.ik_batch zero plane normal": lambda: _FA().ik_batch(_P2, plane=np.array([[1.0, 0, 0], [0.0, 0, 0]])),
+    "FittedArm5.ik_batch complex planes": lambda: _FA().ik_batch(_P2, plane=np.ones((2, 3)) + 1j),
+    "FittedArm5.ik_batch poses with planes": lambda: _FA().ik_batch(np.stack([np.eye(4)] * 2), plane=np.ones((2, 3))),
+    "FittedArm5.ik_batch (N,4) positions": lambda: _FA().ik_batch(np.ones((2, 4))),
     "PanTilt.ik NaN": lambda: cg.PanTilt().ik([nan, 0, 0]),
     "PanTilt.ik squared distance overflows": lambda: cg.PanTilt().ik([1e300, 0, 1e300]),
     # vision
@@ -326,6 +341,9 @@ SWEEP = {
     "FittedArm5.ik pose": (FA.ik, [POSE], {0: "pose"}),
     "FittedArm5.ik direction": (lambda p, d: FA.ik(p, direction=d), [POSE[:3, 3], POSE[:3, 2]], {0: "vec", 1: "dir"}),
     "FittedArm5.ik_batch": (FA.ik_batch, [np.stack([POSE, POSE])], {0: "poses"}),
+    "FittedArm5.ik_batch positions": (FA.ik_batch, [np.stack([POSE[:3, 3]] * 2)], {0: "pts"}),
+    "FittedArm5.ik_batch plane": (lambda p: FA.ik_batch(p, plane=np.stack([POSE[:3, 0]] * 2)), [np.stack([POSE[:3, 3]] * 2)],
+                                  {0: "pts"}),
     "FittedPanTilt.fk": (FPT.fk, [np.array([0.1, 0.2])], {0: "q"}),
     "FittedPanTilt.ik": (FPT.ik, [np.array([0.3, 0.4, 1.0])], {0: "vec"}),
     "Arm5.ik_batch poses": (ARM.ik_batch, [np.stack([POSE, POSE])], {0: "poses"}),

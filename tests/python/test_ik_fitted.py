@@ -378,6 +378,62 @@ def test_pickle_and_batch_agree_with_single_calls():
     assert isinstance(fit.chain, cgakin.Chain)
 
 
+def test_plane_and_position_batches_equal_single_calls_and_check_shapes():
+    """ik_batch of (N,3) positions, with and without planes: entry for entry the single calls'
+    answers, bit for bit (the same polish, in the same order), for a 1e-2 arm; bad shapes
+    raise ValueError naming the shape."""
+    from cgakin.ik import _label_bits
+
+    fit = FittedArm5.from_urdf_string(_urdf(_perturb(_arm_joints(), 1e-2, 1, 6), "gripper"))
+    Q = np.random.default_rng(6).uniform(*fit.nominal.limits, size=(40, 5))
+    T = fit.fk(Q)
+    P, Nrm = T[:, :3, 3], T[:, :3, 0]
+    b = fit.ik_batch(P, plane=Nrm)
+    assert b["q"].shape == (40, 32, 5) and b["status"].shape == (40, 32) and b["count"].shape == (40,)
+    b4 = fit.ik_batch(P, plane=np.hstack([Nrm, np.ones((40, 1))]))  # [n, d]: only n is used
+    for key in ("q", "status", "branch", "count"):
+        np.testing.assert_array_equal(b4[key], b[key])
+    found = 0
+    for i in range(40):
+        _, _, q, labels, ok, status, pr, orr, _ = fit._core.ik_plane(P[i], Nrm[i])
+        k = int(b["count"][i])
+        assert k == len(labels) and np.all(b["status"][i, k:] == -1) and np.isnan(b["q"][i, k:]).all()
+        np.testing.assert_array_equal(b["q"][i, :k], q)
+        np.testing.assert_array_equal(b["position_residual"][i, :k], pr)
+        np.testing.assert_array_equal(b["orientation_residual"][i, :k], orr)
+        np.testing.assert_array_equal(b["within_limits"][i, :k], ok)
+        assert list(status) == [["converged", "lost", "duplicate", "other_plane"][c] for c in b["status"][i, :k]]
+        for lab, bits in zip(labels, b["branch"][i, :k]):  # label bits, the root number in bits 4..
+            assert bits == _label_bits(lab) | (int(lab.split("#")[1]) << 4)
+        found += any(_wrapped_close(qq, Q[i], 1e-8) for qq in b["q"][i][b["status"][i] == 0])
+        r = fit.ik(P[i], plane=Nrm[i])
+        np.testing.assert_array_equal(r.solutions, b["q"][i][b["status"][i] == 0])
+    assert found == 40  # q* on every target (the extra seeds, as the single call)
+    bp = fit.ik_batch(P)
+    assert bp["q"].shape == (40, 8, 5) and len(bp["labels"]) == 8
+    for i in range(40):
+        r = fit.ik(P[i])
+        assert len(r) == int(np.sum(bp["status"][i] == 0))
+        for lab, q in zip(r.labels, r.solutions):
+            np.testing.assert_array_equal(bp["q"][i, bp["labels"].index(lab)], q)
+            assert np.linalg.norm(fit.chain.fk(q)[:3, 3] - P[i]) <= 1e-10
+    assert fit.ik_batch(np.zeros((0, 3)), plane=np.zeros((0, 3)))["q"].shape == (0, 32, 5)
+    with pytest.raises(ValueError, match=r"got shape \(40, 2\)"):
+        fit.ik_batch(P[:, :2])
+    with pytest.raises(ValueError, match=r"got shape \(3,\)"):
+        fit.ik_batch(P[0], plane=Nrm[0])
+    with pytest.raises(ValueError, match=r"planes: expected shape \(N,3\) normals or \(N,4\) .* N = 40 .* got \(40,2\)"):
+        fit.ik_batch(P, plane=Nrm[:, :2])
+    with pytest.raises(ValueError, match=r"N = 40 .* got \(5,3\)"):
+        fit.ik_batch(P, plane=Nrm[:5])
+    with pytest.raises(ValueError, match=r"target positions: expected shape \(N,3\), got \(2,4\)"):
+        fit._core.ik_position_batch(np.ones((2, 4)))
+    bad = Nrm.copy()
+    bad[7] = 0.0
+    with pytest.raises(ValueError, match=r"target 7: plane normal"):
+        fit.ik_batch(P, plane=bad)
+
+
 def test_one_fitted_arm_shared_by_eight_threads_answers_as_serial():
     """The fitted model is immutable: the GIL-released batch and single calls from 8 threads
     at once give the serial answers bit for bit."""
@@ -387,12 +443,17 @@ def test_one_fitted_arm_shared_by_eight_threads_answers_as_serial():
     T = fit.fk(np.random.default_rng(4).uniform(*fit.nominal.limits, size=(200, 5)))
     serial = fit.ik_batch(T)
     single = [fit.ik(t).solutions for t in T[:20]]
+    plane = fit.ik_batch(T[:40, :3, 3], plane=T[:40, :3, 0])  # the GIL-released plane batch too
     with ThreadPoolExecutor(8) as pool:
         batches = list(pool.map(lambda _: fit.ik_batch(T), range(8)))
         singles = list(pool.map(lambda _: [fit.ik(t).solutions for t in T[:20]], range(8)))
+        planes = list(pool.map(lambda _: fit.ik_batch(T[:40, :3, 3], plane=T[:40, :3, 0]), range(8)))
     for b in batches:
         np.testing.assert_array_equal(b["q"], serial["q"])
         np.testing.assert_array_equal(b["status"], serial["status"])
+    for b in planes:
+        np.testing.assert_array_equal(b["q"], plane["q"])
+        np.testing.assert_array_equal(b["branch"], plane["branch"])
     for s in singles:
         for a, b in zip(s, single):
             np.testing.assert_array_equal(a, b)

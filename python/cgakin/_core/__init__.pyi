@@ -606,6 +606,11 @@ class FittedArm5Core:
         """
         Polished branches of a position with a gripper plane (normal (3,) or [n, d] (4,)), eqs 96-101; the tuple of ik_pose.
         """
+    def ik_plane_batch(self, positions: typing.Any, planes: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+        """
+        Polished IK of N positions (N,3) with gripper planes (N,3) or (N,4), GIL released: every entry of ik_plane
+        in order (at most 32 per target), a dict of arrays.
+        """
     def ik_pose(self, pose: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
         """
         Polished branches of a pose (4,4): (reach, reason, q, labels, within_limits, status, position residual,
@@ -614,6 +619,10 @@ class FittedArm5Core:
     def ik_position(self, position: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
         """
         Polished branches of a position alone (least squares, minimum-norm steps); the tuple of ik_pose.
+        """
+    def ik_position_batch(self, positions: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+        """
+        Polished IK of N positions (N,3) alone in the 8 slots of ik_batch, GIL released: a dict of arrays.
         """
     @property
     def chain(self) -> Chain:
