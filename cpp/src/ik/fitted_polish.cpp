@@ -296,10 +296,11 @@ void polish_arm(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, 
 }
 
 // Extra seeds (not branches of the nominal arm at the target: fold, reach-extended,
-// corrected-target and twin seeds): each is polished with 3 x the iterations and kept only if
-// it converges onto a new solution (labelled with its seed's bits and the next root number); with `mirror`, from a converged one q1 of seed q0 the
-// reflection q0 + (q0 - q1) is tried as well (near a fold the two roots of a pair lie on
-// either side of the fold point).  Then finish again.
+// corrected-target, partner and twin seeds): each is polished with 3 x the iterations and kept
+// only if it converges onto a new solution (labelled with its seed's bits and the next root
+// number, ++roots); with `mirror`, from a converged one q1 of seed q0 the reflection
+// q0 + (q0 - q1) is tried as well (near a fold the two roots of a pair lie on either side of
+// the fold point).  Then finish again.
 void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const Arm5Result& extra, bool mirror,
                   int& roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
   PolishOptions o3 = o;
@@ -384,12 +385,13 @@ bool fold_partner(const Chain& chain, const ArmTarget& T, double L, const std::a
 }
 
 // The extra seeds of a position + plane target, after the nominal branches (see the header):
-// the nominal roots at the corrected target of each lost branch, the fold seeds of the
-// nominal condition within `depth` (with reflections), the reach-extended arm's roots, and
-// the wrist twin (theta_4 + pi, -theta_5) of every solution found.
+// the nominal roots at the corrected target of each lost branch; the fold seeds of the
+// nominal condition within `depth` (with reflections, and the corrected target of each that
+// gives no new solution); the reach-extended arm's roots; the fold partner of every solution;
+// the wrist twin (theta_4 + pi, -theta_5) of every solution from an extra seed.  `roots`: the
+// largest root number so far (every kept entry takes the next one).
 void polish_plane_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T, double L,
                          double depth, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
-  // roots: the largest root number so far; every kept extra entry takes the next one
   auto corrected = [&](const std::array<double, 5>& q) {
     Vec3 p, n;
     corrected_plane_target(chain, nominal, q.data(), T, p, n);
