@@ -152,8 +152,8 @@ void BM_FittedArm5_IkDirection_Polished(benchmark::State& st) {
 BENCHMARK(BM_FittedArm5_IkDirection_Polished);
 
 // The same arm, a position with a gripper plane (eqs 96-101): the nominal roots, each
-// polished on the tool point and the tool and wrist axes in the plane, then the extra seeds
-// (fold, corrected-target, reach-extended, partner and twin seeds).
+// polished on the tool point and the tool and wrist axes in the plane, then (arg 1) the extra
+// seeds (fold, corrected-target, reach-extended, partner and twin seeds) or (arg 0) not.
 void BM_FittedArm5_IkPositionPlane_Polished(benchmark::State& st) {
   const FittedArm5 fit(perturbed_arm_chain(7));
   std::mt19937_64 g(42);
@@ -164,15 +164,17 @@ void BM_FittedArm5_IkPositionPlane_Polished(benchmark::State& st) {
       q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
     fit.fk(q, P.data());
   }
+  PolishOptions o;
+  o.extra_seeds = st.range(0) != 0;
   FittedArm5Result r;
   size_t i = 0;
   for (auto _ : st) {
     const auto& P = T[i++ & 255];
-    fit.ik_position_plane(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[0], P[4], P[8]), r);
+    fit.ik_position_plane(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[0], P[4], P[8]), r, o);
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_FittedArm5_IkPositionPlane_Polished);
+BENCHMARK(BM_FittedArm5_IkPositionPlane_Polished)->ArgName("extra_seeds")->Arg(1)->Arg(0);
 
 void BM_PanTilt_Ik(benchmark::State& st) {
   const PanTilt head;

@@ -330,6 +330,13 @@ class PolishedBranches:
         return len(self.labels)
 
 
+def _flag(value, name: str) -> bool:
+    """A boolean option, strictly (a string such as "no" would otherwise read as True)."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name}: expected True or False, got {value!r}")
+    return bool(value)
+
+
 def _polished(answer) -> PolishedBranches:
     reach, reason, q, labels, ok, status, pr, orr, it = answer
     good = np.array([s == "converged" for s in status], dtype=bool)
@@ -419,7 +426,7 @@ class FittedArm5(_Fitted):
         return f"FittedArm5({self.nominal!r}, max angle {r.max_angle:.3g} rad, max offset {r.max_offset:.3g})"
 
     def ik(self, target, direction=None, *, plane=None, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
-           plane_tol=1e-7) -> PolishedBranches:
+           plane_tol=1e-7, extra_seeds=True) -> PolishedBranches:
         """Every closed-form branch of the nominal arm, polished on the exact chain.
 
         The target kinds of :meth:`Arm5.ik`, each with its own residual (``direction`` is the
@@ -445,9 +452,14 @@ class FittedArm5(_Fitted):
 
         Damped Gauss-Newton (at most ``max_iterations`` steps, initial damping ``damping``);
         converged when the position residual is <= ``tol_rel`` times the arm's size and the
-        orientation residual <= ``tol_rad``.  Returns :class:`PolishedBranches`.
+        orientation residual <= ``tol_rad``.  Position + plane targets also polish extra
+        seeds (the nominal condition's folds, the reach-extended arm, corrected targets, fold
+        partners, wrist twins), kept only when they converge onto a new solution: they find
+        the chain's roots that have no nominal branch nearby, at about 5x the time;
+        ``extra_seeds=False`` polishes the nominal branches only.  Returns
+        :class:`PolishedBranches`.
         """
-        opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol)
+        opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol, _flag(extra_seeds, "extra_seeds"))
         if np.shape(target) == (4, 4):
             if direction is not None or plane is not None:
                 raise ValueError("a (4,4) pose target carries its own plane and direction")
@@ -463,7 +475,7 @@ class FittedArm5(_Fitted):
         return _polished(self._core.ik_position(target, *opts))
 
     def ik_batch(self, targets, *, plane=None, max_iterations=10, tol_rel=1e-12, tol_rad=1e-12, damping=1e-9,
-                 plane_tol=1e-7) -> dict:
+                 plane_tol=1e-7, extra_seeds=True) -> dict:
         """Polished IK of N targets at once, GIL released, as :meth:`ik` (same options): a dict
         of arrays, entry for entry the single calls' answers.
 
@@ -479,7 +491,7 @@ class FittedArm5(_Fitted):
           (the label bits, the root number in bits 4..), ``count`` (N,) the entries (the
           solutions are those with status 0).
         """
-        opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol)
+        opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol, _flag(extra_seeds, "extra_seeds"))
         shape = np.shape(targets)
         if len(shape) == 3:
             if plane is not None:
@@ -519,4 +531,4 @@ class FittedPanTilt(_Fitted):
         passes through ``target`` (3,), the target in front.  Residuals: the distance of the
         target from the optical axis and the angle between the axis and the target's
         direction; converged when the angle is <= ``tol_rad``."""
-        return _polished(self._core.ik(target, max_iterations, 1e-12, tol_rad, damping, 1e-7))
+        return _polished(self._core.ik(target, max_iterations, 1e-12, tol_rad, damping, 1e-7, False))

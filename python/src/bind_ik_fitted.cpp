@@ -37,9 +37,11 @@ py::dict report_dict(const FitReport& r) {
   return d;
 }
 
-PolishOptions options(int max_iterations, double tol_rel, double tol_rad, double damping, double plane_tol) {
+PolishOptions options(int max_iterations, double tol_rel, double tol_rad, double damping, double plane_tol,
+                      bool extra_seeds) {
   PolishOptions o;
   o.max_iterations = max_iterations, o.tol_rel = tol_rel, o.tol_rad = tol_rad, o.damping = damping, o.plane_tol = plane_tol;
+  o.extra_seeds = extra_seeds;
   return o;
 }
 
@@ -229,7 +231,7 @@ py::dict plane_batch(const FittedArm5& fit, const py::object& po, const py::obje
 
 #define CGAKIN_POLISH_ARGS                                                                                    \
   py::arg("max_iterations") = 10, py::arg("tol_rel") = 1e-12, py::arg("tol_rad") = 1e-12, py::arg("damping") = 1e-9, \
-      py::arg("plane_tol") = 1e-7
+      py::arg("plane_tol") = 1e-7, py::arg("extra_seeds") = true
 
 template <class Fitted, class Cls>
 void common(Cls& c) {
@@ -266,54 +268,54 @@ void wrap_ik_fitted(py::module_& m) {
   a.def(py::init([](const ChainPtr& chain, double ma, double mo) { return FittedArm5(*chain, fit_tol(ma, mo)); }),
         py::arg("chain"), py::arg("max_angle") = 0.05, py::arg("max_offset_rel") = 0.05)
       .def("fk", &fk_any<FittedArm5, 5>, py::arg("q"), "The exact chain's tip pose(s): (5,) -> (4,4), (N,5) -> (N,4,4).")
-      .def("ik_pose", [](const FittedArm5& f, const py::object& To, int it, double tr, double ta, double d, double pt) {
+      .def("ik_pose", [](const FittedArm5& f, const py::object& To, int it, double tr, double ta, double d, double pt, bool ex) {
         darray T = checked(To, "target pose");
         if (T.ndim() != 2 || T.shape(0) != 4 || T.shape(1) != 4)
           throw std::invalid_argument("target pose: expected shape (4,4), got " + shape_str(T));
         FittedArm5Result r;
-        f.ik_pose(T.data(), r, options(it, tr, ta, d, pt));
+        f.ik_pose(T.data(), r, options(it, tr, ta, d, pt, ex));
         return result_tuple(r, arm5_label);
       }, py::arg("pose"), CGAKIN_POLISH_ARGS,
          "Polished branches of a pose (4,4): (reach, reason, q, labels, within_limits, status, position residual,\n"
          "orientation residual, iterations).")
       .def("ik_direction", [](const FittedArm5& f, const py::object& po, const py::object& lo, int it, double tr, double ta,
-                              double d, double pt) {
+                              double d, double pt, bool ex) {
         FittedArm5Result r;
-        f.ik_direction(vec3(po, "target position"), vec3(lo, "direction"), r, options(it, tr, ta, d, pt));
+        f.ik_direction(vec3(po, "target position"), vec3(lo, "direction"), r, options(it, tr, ta, d, pt, ex));
         return result_tuple(r, arm5_label);
       }, py::arg("position"), py::arg("direction"), CGAKIN_POLISH_ARGS,
          "Polished branches of an oriented tool line (position (3,), direction (3,)); the tuple of ik_pose.")
       .def("ik_direction_plane", [](const FittedArm5& f, const py::object& po, const py::object& lo, const py::object& no,
-                                    int it, double tr, double ta, double d, double pt) {
+                                    int it, double tr, double ta, double d, double pt, bool ex) {
         FittedArm5Result r;
         f.ik_direction_plane(vec3(po, "target position"), vec3(lo, "direction"), plane_normal(no), r,
-                             options(it, tr, ta, d, pt));
+                             options(it, tr, ta, d, pt, ex));
         return result_tuple(r, arm5_label);
       }, py::arg("position"), py::arg("direction"), py::arg("plane"), CGAKIN_POLISH_ARGS,
          "Polished branches of a tool line with a gripper plane (normal (3,) or [n, d] (4,)); the tuple of ik_pose.")
       .def("ik_plane", [](const FittedArm5& f, const py::object& po, const py::object& no, int it, double tr, double ta,
-                          double d, double pt) {
+                          double d, double pt, bool ex) {
         FittedArm5Result r;
-        f.ik_position_plane(vec3(po, "target position"), plane_normal(no), r, options(it, tr, ta, d, pt));
+        f.ik_position_plane(vec3(po, "target position"), plane_normal(no), r, options(it, tr, ta, d, pt, ex));
         return result_tuple(r, arm5_label);
       }, py::arg("position"), py::arg("plane"), CGAKIN_POLISH_ARGS,
          "Polished branches of a position with a gripper plane (normal (3,) or [n, d] (4,)), eqs 96-101; the tuple of ik_pose.")
-      .def("ik_position", [](const FittedArm5& f, const py::object& po, int it, double tr, double ta, double d, double pt) {
+      .def("ik_position", [](const FittedArm5& f, const py::object& po, int it, double tr, double ta, double d, double pt, bool ex) {
         FittedArm5Result r;
-        f.ik_position(vec3(po, "target position"), r, options(it, tr, ta, d, pt));
+        f.ik_position(vec3(po, "target position"), r, options(it, tr, ta, d, pt, ex));
         return result_tuple(r, arm5_label);
       }, py::arg("position"), CGAKIN_POLISH_ARGS,
          "Polished branches of a position alone (least squares, minimum-norm steps); the tuple of ik_pose.")
-      .def("ik_batch", [](const FittedArm5& f, const py::object& To, int it, double tr, double ta, double d, double pt) {
-        return arm_batch(f, To, options(it, tr, ta, d, pt));
+      .def("ik_batch", [](const FittedArm5& f, const py::object& To, int it, double tr, double ta, double d, double pt, bool ex) {
+        return arm_batch(f, To, options(it, tr, ta, d, pt, ex));
       }, py::arg("poses"), CGAKIN_POLISH_ARGS,
          "Polished IK of N poses (N,4,4) in the 8 pose slots, GIL released: a dict of arrays.")
       .def("ik_position_batch", [](const FittedArm5& f, const py::object& Po, int it, double tr, double ta, double d,
-                                   double pt) { return position_batch(f, Po, options(it, tr, ta, d, pt)); },
+                                   double pt, bool ex) { return position_batch(f, Po, options(it, tr, ta, d, pt, ex)); },
            py::arg("positions"), CGAKIN_POLISH_ARGS,
            "Polished IK of N positions (N,3) alone in the 8 slots of ik_batch, GIL released: a dict of arrays.")
       .def("ik_plane_batch", [](const FittedArm5& f, const py::object& Po, const py::object& No, int it, double tr,
-                                double ta, double d, double pt) { return plane_batch(f, Po, No, options(it, tr, ta, d, pt)); },
+                                double ta, double d, double pt, bool ex) { return plane_batch(f, Po, No, options(it, tr, ta, d, pt, ex)); },
            py::arg("positions"), py::arg("planes"), CGAKIN_POLISH_ARGS,
            "Polished IK of N positions (N,3) with gripper planes (N,3) or (N,4), GIL released: every entry of ik_plane\n"
            "in order (at most 32 per target), a dict of arrays.");
@@ -323,9 +325,9 @@ void wrap_ik_fitted(py::module_& m) {
   h.def(py::init([](const ChainPtr& chain, double ma, double mo) { return FittedPanTilt(*chain, fit_tol(ma, mo)); }),
         py::arg("chain"), py::arg("max_angle") = 0.05, py::arg("max_offset_rel") = 0.05)
       .def("fk", &fk_any<FittedPanTilt, 2>, py::arg("q"), "The exact chain's camera pose(s): (2,) -> (4,4), (N,2) -> (N,4,4).")
-      .def("ik", [](const FittedPanTilt& f, const py::object& po, int it, double tr, double ta, double d, double pt) {
+      .def("ik", [](const FittedPanTilt& f, const py::object& po, int it, double tr, double ta, double d, double pt, bool ex) {
         FittedPanTiltResult r;
-        f.ik(vec3(po, "target"), r, options(it, tr, ta, d, pt));
+        f.ik(vec3(po, "target"), r, options(it, tr, ta, d, pt, ex));
         return result_tuple(r, head_label);
       }, py::arg("target"), CGAKIN_POLISH_ARGS,
          "Both branches fixating target (3,), polished on the exact chain; the tuple of FittedArm5Core.ik_pose.");

@@ -467,3 +467,37 @@ def test_compiled_cores_pickle_through_chain_and_bounds():
         assert copy.max_angle == core.max_angle and copy.max_offset_rel == core.max_offset_rel
         np.testing.assert_array_equal(copy.report["offset"], core.report["offset"])
         np.testing.assert_array_equal(copy.chain.fk(np.zeros(copy.chain.dof)), core.chain.fk(np.zeros(core.chain.dof)))
+
+
+def test_extra_seeds_off_polishes_the_nominal_branches_only():
+    """extra_seeds=False: exactly one entry per branch of the nominal arm at the target (the
+    polish of that seed, the same q as with the extra seeds on); the extra seeds only add
+    solutions, each on the chain (FK truth).  The batch agrees with the single calls."""
+    fit = FittedArm5.from_urdf_string(_urdf(_perturb(_arm_joints(), 1e-2, 1, 3), "gripper"))
+    nom, chain = fit.nominal, fit.chain
+    Q = np.random.default_rng(3).uniform(*nom.limits, size=(25, 5))
+    added = 0
+    for qs in Q:
+        T = chain.fk(qs)
+        p, n = T[:3, 3], T[:3, 0]
+        off, on = fit.ik(p, plane=n, extra_seeds=False), fit.ik(p, plane=n)
+        assert off.nominal_count == len(nom.ik(p, plane=n).labels)
+        assert set(map(tuple, np.round(off.solutions, 12))) <= set(map(tuple, np.round(on.solutions, 12)))
+        added += len(on) - len(off)
+        for q in on.solutions:
+            F = chain.fk(q)
+            assert np.linalg.norm(F[:3, 3] - p) <= 1e-10 and abs(F[:3, 2] @ n) <= 1e-10
+    assert added > 0  # at 1e-2 some roots of the chain have no nominal branch nearby
+    T5 = chain.fk(Q[:5])
+    b = fit.ik_batch(T5[:, :3, 3], plane=T5[:, :3, 0], extra_seeds=False)
+    for i in range(5):
+        assert int(b["count"][i]) == fit.ik(T5[i, :3, 3], plane=T5[i, :3, 0], extra_seeds=False).nominal_count
+
+
+def test_extra_seeds_must_be_a_bool():
+    fit = FittedArm5.from_urdf_string(_urdf(_perturb(_arm_joints(), 1e-3, 1, 3), "gripper"))
+    for bad in ("no", 0, None):
+        with pytest.raises(ValueError, match="extra_seeds: expected True or False"):
+            fit.ik([0.3, 0.2, 0.1], plane=[1.0, 0, 0], extra_seeds=bad)
+        with pytest.raises(ValueError, match="extra_seeds"):
+            fit.ik_batch(np.zeros((2, 3)), plane=np.tile([1.0, 0, 0], (2, 1)), extra_seeds=bad)

@@ -512,7 +512,7 @@ void FittedArm5::ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vecto
   const double depth = std::min(0.5, 5.0 * (report_.max_angle + report_.max_offset / std::min({a.d1(), a.d2(), a.d3()})));
   int roots = 0;
   for (int k = 0; k < seeds.count; ++k) roots = std::max(roots, static_cast<int>(seeds.branch[k] >> 4));
-  polish_plane_extras(*chain_, nominal_, extended_, T, report_.size, depth, roots, out, o);
+  if (o.extra_seeds) polish_plane_extras(*chain_, nominal_, extended_, T, report_.size, depth, roots, out, o);
   if (out.reach == Reach::unreachable && out.converged > 0) {  // solutions from extra seeds only
     out.reach = nominal_.reachability(pt, &out.reason);
     if (out.reach == Reach::unreachable) out.reach = Reach::tangent, out.reason = ReachReason::touches_outer_sphere;

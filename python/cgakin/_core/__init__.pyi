@@ -604,37 +604,37 @@ class FittedArm5Core:
         """
         The exact chain's tip pose(s): (5,) -> (4,4), (N,5) -> (N,4,4).
         """
-    def ik_batch(self, poses: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+    def ik_batch(self, poses: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> dict:
         """
         Polished IK of N poses (N,4,4) in the 8 pose slots, GIL released: a dict of arrays.
         """
-    def ik_direction(self, position: typing.Any, direction: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+    def ik_direction(self, position: typing.Any, direction: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> tuple:
         """
         Polished branches of an oriented tool line (position (3,), direction (3,)); the tuple of ik_pose.
         """
-    def ik_direction_plane(self, position: typing.Any, direction: typing.Any, plane: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+    def ik_direction_plane(self, position: typing.Any, direction: typing.Any, plane: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> tuple:
         """
         Polished branches of a tool line with a gripper plane (normal (3,) or [n, d] (4,)); the tuple of ik_pose.
         """
-    def ik_plane(self, position: typing.Any, plane: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+    def ik_plane(self, position: typing.Any, plane: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> tuple:
         """
         Polished branches of a position with a gripper plane (normal (3,) or [n, d] (4,)), eqs 96-101; the tuple of ik_pose.
         """
-    def ik_plane_batch(self, positions: typing.Any, planes: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+    def ik_plane_batch(self, positions: typing.Any, planes: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> dict:
         """
         Polished IK of N positions (N,3) with gripper planes (N,3) or (N,4), GIL released: every entry of ik_plane
         in order (at most 32 per target), a dict of arrays.
         """
-    def ik_pose(self, pose: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+    def ik_pose(self, pose: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> tuple:
         """
         Polished branches of a pose (4,4): (reach, reason, q, labels, within_limits, status, position residual,
         orientation residual, iterations).
         """
-    def ik_position(self, position: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+    def ik_position(self, position: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> tuple:
         """
         Polished branches of a position alone (least squares, minimum-norm steps); the tuple of ik_pose.
         """
-    def ik_position_batch(self, positions: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> dict:
+    def ik_position_batch(self, positions: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> dict:
         """
         Polished IK of N positions (N,3) alone in the 8 slots of ik_batch, GIL released: a dict of arrays.
         """
@@ -687,7 +687,7 @@ class FittedPanTiltCore:
         """
         The exact chain's camera pose(s): (2,) -> (4,4), (N,2) -> (N,4,4).
         """
-    def ik(self, target: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07) -> tuple:
+    def ik(self, target: typing.Any, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10, tol_rel: typing.SupportsFloat | typing.SupportsIndex = 1e-12, tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-12, damping: typing.SupportsFloat | typing.SupportsIndex = 1e-09, plane_tol: typing.SupportsFloat | typing.SupportsIndex = 1e-07, extra_seeds: bool = True) -> tuple:
         """
         Both branches fixating target (3,), polished on the exact chain; the tuple of FittedArm5Core.ik_pose.
         """

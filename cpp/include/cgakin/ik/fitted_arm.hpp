@@ -121,6 +121,10 @@ struct PolishOptions {
   /// Pose targets: a polished tool-line branch whose gripper plane is more than this (rad)
   /// off the target's is another pose's solution (status other_plane), not polished further.
   double plane_tol = 1e-7;
+  /// Position + plane targets: also polish the extra seeds (fold, reach-extended, corrected
+  /// target, fold partner, wrist twin) that find the chain's roots with no nominal branch
+  /// nearby; about 5x the time of the nominal branches alone (README, bench_ik).
+  bool extra_seeds = true;
 };
 
 /// The chain re-expressed in the nominal model's world frame: `base` (row-major 4x4, rigid)
