@@ -164,10 +164,10 @@ def _storage_basis() -> list[list[Fraction]]:
 STORAGE = _storage_basis()
 
 
-def _invert(basis: list[list[Fraction]]) -> list[list[Fraction]]:
-    """P with P[i] . (orthonormal coordinates) = stored coefficient i (exact inverse of the square basis)."""
-    n = len(basis)
-    aug = [[basis[j][i] for j in range(n)] + [Fraction(int(i == j)) for j in range(n)] for i in range(n)]
+def inverse(m: list[list[Fraction]]) -> list[list[Fraction]]:
+    """Exact inverse of a square matrix of Fractions (Gauss-Jordan)."""
+    n = len(m)
+    aug = [row[:] + [Fraction(int(i == j)) for j in range(n)] for i, row in enumerate(m)]
     for c in range(n):
         p = next(r for r in range(c, n) if aug[r][c] != 0)
         aug[c], aug[p] = aug[p], aug[c]
@@ -180,7 +180,9 @@ def _invert(basis: list[list[Fraction]]) -> list[list[Fraction]]:
     return [row[n:] for row in aug]
 
 
-TO_STORAGE = _invert(STORAGE)
+# P with P[i] . (orthonormal coordinates) = stored coefficient i: the inverse of the matrix
+# whose columns are the stored blades.
+TO_STORAGE = inverse([[STORAGE[k][j] for k in range(DIM)] for j in range(DIM)])
 
 
 def to_storage(x: list[Fraction]) -> list[Fraction]:
@@ -326,18 +328,7 @@ def left_inverse(basis: list[list[Fraction]]) -> list[list[Fraction]]:
     """Exact (B^T B)^-1 B^T for the 32 x n matrix B of basis columns."""
     n = len(basis)
     g = [[sum(basis[i][k] * basis[j][k] for k in range(DIM)) for j in range(n)] for i in range(n)]
-    # invert g by Gauss-Jordan on Fractions
-    aug = [row[:] + [Fraction(int(i == j)) for j in range(n)] for i, row in enumerate(g)]
-    for c in range(n):
-        p = next(r for r in range(c, n) if aug[r][c] != 0)
-        aug[c], aug[p] = aug[p], aug[c]
-        piv = aug[c][c]
-        aug[c] = [v / piv for v in aug[c]]
-        for r in range(n):
-            if r != c and aug[r][c] != 0:
-                f = aug[r][c]
-                aug[r] = [v - f * w for v, w in zip(aug[r], aug[c])]
-    ginv = [row[n:] for row in aug]
+    ginv = inverse(g)
     return [[sum(ginv[i][j] * basis[j][k] for j in range(n)) for k in range(DIM)] for i in range(n)]
 
 
