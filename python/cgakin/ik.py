@@ -37,10 +37,10 @@ import numpy as np
 
 from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore, reach_reasons, reach_verdicts
 from ._core import Chain as _CoreChain
-from ._core import chain_in_nominal_frame
+from ._core import arm5_base_pose, chain_in_nominal_frame, pan_tilt_base_pose
 
 __all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
-           "FitReport", "PolishedBranches"]
+           "FitReport", "PolishedBranches", "arm5_base_pose", "pan_tilt_base_pose"]
 
 #: Verdict names in the order of the integer codes (``IkBatch.reach_code``).
 REACH_VERDICTS = tuple(reach_verdicts())
@@ -354,23 +354,35 @@ class _Fitted:
     """Shared construction and accessors of :class:`FittedArm5` / :class:`FittedPanTilt`."""
 
     _Core = None
+    _auto_pose = None  # the C++ placement of base_pose="auto" (arm5_base_pose / pan_tilt_base_pose)
 
     def __init__(self, chain, max_angle=0.05, max_offset_rel=0.05, base_pose=None):
         """``base_pose`` (4,4), rigid: the nominal frame's pose in the chain's base frame
         (x_chain = base_pose x_nominal, e.g. a z-up URDF); the chain is re-expressed in the
-        nominal frame (``chain``, :meth:`fk` and the ik targets are then in that frame)."""
+        nominal frame (``chain``, :meth:`fk` and the ik targets are then in that frame).
+        ``base_pose="auto"`` derives it from the chain's first two axes (y along the base /
+        pan axis, the azimuth from the second axis, the origin at the foot of their common
+        perpendicular, so the fitted h is ~0: see ``cgakin.ik.arm5_base_pose``); the pose used
+        is :attr:`base_pose`."""
+        if isinstance(base_pose, str):
+            if base_pose != "auto":
+                raise ValueError(f"base_pose: expected a (4,4) rigid pose, None or 'auto', got {base_pose!r}")
+            base_pose = type(self)._auto_pose(chain)
         if base_pose is not None:
             chain = chain_in_nominal_frame(chain, base_pose)
+            base_pose = np.array(base_pose, dtype=float)
         self._core = self._Core(chain, max_angle, max_offset_rel)
+        self._base_pose = base_pose
 
     @classmethod
     def from_urdf(cls, path, tip="", base="", max_angle=0.05, max_offset_rel=0.05, base_pose=None):
         """Fit the model to the chain of a URDF file (base and tip links as :meth:`cgakin.Chain.from_urdf`;
-        ``base_pose`` as in the constructor)."""
+        ``base_pose`` as in the constructor, e.g. ``"auto"``)."""
         if base_pose is not None:
             return cls(_CoreChain.from_urdf(str(path), tip, base), max_angle, max_offset_rel, base_pose)
         self = cls.__new__(cls)
         self._core = cls._Core.from_urdf(str(path), tip, base, max_angle, max_offset_rel)
+        self._base_pose = None
         return self
 
     @classmethod
@@ -380,7 +392,14 @@ class _Fitted:
             return cls(_CoreChain.from_urdf_string(xml, tip, base), max_angle, max_offset_rel, base_pose)
         self = cls.__new__(cls)
         self._core = cls._Core.from_urdf_string(xml, tip, base, max_angle, max_offset_rel)
+        self._base_pose = None
         return self
+
+    @property
+    def base_pose(self) -> np.ndarray:
+        """(4,4): the nominal frame's pose in the original chain's base frame (the given or the
+        ``"auto"`` one; the identity without ``base_pose``)."""
+        return np.eye(4) if self._base_pose is None else self._base_pose.copy()
 
     @property
     def chain(self):
@@ -397,7 +416,7 @@ class _Fitted:
         return self._core.fk(q)
 
     def __reduce__(self):
-        return (type(self), (self.chain, self._core.max_angle, self._core.max_offset_rel))
+        return (type(self), (self.chain, self._core.max_angle, self._core.max_offset_rel), {"_base_pose": self._base_pose})
 
 
 class FittedArm5(_Fitted):
@@ -405,7 +424,8 @@ class FittedArm5(_Fitted):
 
     ``FittedArm5(chain)``, ``FittedArm5.from_urdf(path)`` or ``.from_urdf_string(xml)``.  The
     chain's base frame is the nominal arm's world frame (y up, the base axis through the
-    origin; else pass ``base_pose``, the nominal frame's pose in the chain's base frame), its joints in the paper's order with the nominal zero angles.  The nominal
+    origin; else pass ``base_pose``, the nominal frame's pose in the chain's base frame, or
+    ``base_pose="auto"`` to derive it from the chain's axes), its joints in the paper's order with the nominal zero angles.  The nominal
     (d0, h, d1, d2, d3) are the least-squares fit of the nominal joint points to the chain's
     axis lines; ``report`` says how far each axis is.  A chain farther than ``max_angle``
     rad or ``max_offset_rel`` times the arm's size from the fit, or of another family (not 5
@@ -413,6 +433,7 @@ class FittedArm5(_Fitted):
     """
 
     _Core = FittedArm5Core
+    _auto_pose = staticmethod(arm5_base_pose)
 
     @property
     def nominal(self) -> Arm5:
@@ -514,6 +535,7 @@ class FittedPanTilt(_Fitted):
     """
 
     _Core = FittedPanTiltCore
+    _auto_pose = staticmethod(pan_tilt_base_pose)
 
     @property
     def nominal(self) -> PanTilt:

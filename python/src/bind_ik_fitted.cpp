@@ -340,4 +340,19 @@ void wrap_ik_fitted(py::module_& m) {
   }, py::arg("chain"), py::arg("base_pose"),
         "The chain re-expressed in the nominal frame: base_pose (4,4) rigid, the nominal frame's pose in the chain's base "
         "frame (x_chain = base_pose x_nominal).");
+  m.def("arm5_base_pose", [](const ChainPtr& chain) {
+    py::array_t<double> B({4, 4});
+    arm5_base_pose(*chain, B.mutable_data());
+    return B;
+  }, py::arg("chain"),
+        "The nominal Arm5 frame (4,4) derived from the chain's first two axes (base_pose='auto'): y along joint 1's "
+        "axis, z = -joint 2's axis made orthogonal to y, the origin at the foot of their common perpendicular on "
+        "joint 1's axis (fitted h ~ 0, d0 = r0).");
+  m.def("pan_tilt_base_pose", [](const ChainPtr& chain) {
+    py::array_t<double> B({4, 4});
+    pan_tilt_base_pose(*chain, B.mutable_data());
+    return B;
+  }, py::arg("chain"),
+        "The nominal PanTilt frame (4,4) derived from the chain's two axes (base_pose='auto'): y along the pan axis, "
+        "x = the tilt axis made orthogonal to y, the origin at the tilt centre (fitted h ~ 0).");
 }

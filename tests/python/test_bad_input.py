@@ -142,6 +142,10 @@ BAD = {
     "capability_map bounds reversed": lambda: cg.workspace.capability_map(cg.Arm5(), [(1, 1, 1), (0, 0, 0)], 0.5),
     "capability_map larger than max_bytes": lambda: cg.workspace.capability_map(
         cg.Arm5(), [(0, 0, 0), (1, 1, 1)], 1e-3, max_bytes=1000, progress=False),
+    "arm5_base_pose of a head chain": lambda: cg.ik.arm5_base_pose(cg.PanTilt().chain()),
+    "pan_tilt_base_pose of an arm chain": lambda: cg.ik.pan_tilt_base_pose(cg.Arm5().chain()),
+    "FittedArm5 base_pose unknown string": lambda: cg.ik.FittedArm5(cg.Arm5().chain(), base_pose="automatic"),
+    "FittedPanTilt base_pose unknown string": lambda: cg.ik.FittedPanTilt(cg.PanTilt().chain(), base_pose="bogus"),
 }
 
 

@@ -202,6 +202,31 @@ PanTilt fit_pan_tilt(const Chain& chain, const FitTolerance& tol, FitReport& rep
   return head;
 }
 
+// The base pose of the "auto" placement (fitted_arm.hpp, arm5_base_pose): y along joint 1's
+// axis, `second` (joint 2's axis direction up to `sign`) made orthogonal to y as the column
+// `col` (0: x, 2: z), the origin at the foot on axis 1 of the common perpendicular of axes 1, 2.
+void base_pose_from_axes(const Chain& chain, int col, double sign, const char* family, double base[16]) {
+  const AxisLine l1 = axis_line(chain.axes()[0]), l2 = axis_line(chain.axes()[1]);
+  const Vec3 y = l1.n;
+  const Vec3 w = sign * (l2.n - y * y.dot(l2.n));
+  const double s = w.norm();  // the sine of the angle between the axes
+  if (!(s > 1e-9))
+    throw std::invalid_argument(std::string(family) + " base_pose auto: joint 2 ('" + chain.joint(1).name +
+                                "') axis is parallel to joint 1 ('" + chain.joint(0).name + "') axis (sine " + fmt(s) +
+                                "): no azimuth of the nominal frame; not of the " + family + " family");
+  const Vec3 c = w / s;
+  const Vec3 x = col == 0 ? c : y.cross(c), z = col == 0 ? c.cross(y) : c;
+  // Closest points of a1 + t n1 and a2 + u n2: t = (b e - d) / (1 - b^2), b = n1.n2,
+  // d = n1.(a1 - a2), e = n2.(a1 - a2); 1 - b^2 = s^2 > 0.
+  const Vec3 r = l1.a - l2.a;
+  const double b = y.dot(l2.n), t = (b * l2.n.dot(r) - y.dot(r)) / (s * s);
+  const Vec3 o = l1.a + t * y;
+  Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> B(base);
+  B.setZero();
+  B.block<3, 1>(0, 0) = x, B.block<3, 1>(0, 1) = y, B.block<3, 1>(0, 2) = z, B.block<3, 1>(0, 3) = o;
+  B(3, 3) = 1.0;
+}
+
 }  // namespace
 
 const char* to_string(BranchStatus s) noexcept {
@@ -222,6 +247,16 @@ Chain chain_in_nominal_frame(const Chain& chain, const double base[16]) {
     j.home_frame = inv * j.home_frame;
   }
   return Chain(std::move(joints), inv * chain.home_tip(), chain.base_name(), chain.tip_name());
+}
+
+void arm5_base_pose(const Chain& chain, double base[16]) {
+  require_family_shape(chain, 5, "Arm5");
+  base_pose_from_axes(chain, 2, -1.0, "Arm5", base);  // z = -n2: L2 = p0 - t e3 at home
+}
+
+void pan_tilt_base_pose(const Chain& chain, double base[16]) {
+  require_family_shape(chain, 2, "PanTilt");
+  base_pose_from_axes(chain, 0, 1.0, "PanTilt", base);  // x = n2: the tilt axis is +x at home
 }
 
 FittedArm5::FittedArm5(const Chain& chain, const FitTolerance& tol)

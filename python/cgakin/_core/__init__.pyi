@@ -9,7 +9,7 @@ import typing
 from . import vision
 from . import control
 from . import manipulation
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'allclose', 'apply', 'arm5_base_pose', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'pan_tilt_base_pose', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -742,6 +742,10 @@ def apply(V: Multivector, X: Multivector) -> Multivector:
     """
     Versor action V >> X.
     """
+def arm5_base_pose(chain: Chain) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The nominal Arm5 frame (4,4) derived from the chain's first two axes (base_pose='auto'): y along joint 1's axis, z = -joint 2's axis made orthogonal to y, the origin at the foot of their common perpendicular on joint 1's axis (fitted h ~ 0, d0 = r0).
+    """
 def blade_index(name: str) -> int:
     """
     Bitmask index (0..31) of a blade name, the inverse of blade_name. ValueError for an unknown name.
@@ -830,6 +834,10 @@ def motor_to_matrix(M: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
 def motor_to_rt(M: Multivector) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
     """
     (R (3,3), t (3,)) of a unit motor: x' = R x + t.
+    """
+def pan_tilt_base_pose(chain: Chain) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The nominal PanTilt frame (4,4) derived from the chain's two axes (base_pose='auto'): y along the pan axis, x = the tilt axis made orthogonal to y, the origin at the tilt centre (fitted h ~ 0).
     """
 def plane(normal: typing.Any, distance: typing.SupportsFloat | typing.SupportsIndex) -> Multivector:
     """

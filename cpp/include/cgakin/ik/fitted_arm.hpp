@@ -14,7 +14,8 @@
 // axis l_y through the origin, home pose as in arm5.hpp / pan_tilt.hpp): the fit does
 // not search for a base placement; a tilted or shifted base axis shows as the first
 // axis's deviation.  A chain in another frame (e.g. a z-up URDF) is first re-expressed by
-// chain_in_nominal_frame with the user's rigid base transform.  Joint order and zero angles are the nominal model's.
+// chain_in_nominal_frame with the user's rigid base transform, or with the one that
+// arm5_base_pose / pan_tilt_base_pose derive from the chain's first two axes.  Joint order and zero angles are the nominal model's.
 //
 // The fit (least squares, linear).  Each nominal joint line passes through a nominal
 // point x_j(params) that is linear in the parameters: Arm5: origin, p0 = (r0, h, 0),
@@ -135,6 +136,30 @@ struct PolishOptions {
 /// Fit the result; its fk and the ik targets are then in the nominal frame.  Throws
 /// std::invalid_argument for a non-finite or non-rigid base (kinematics' motor_from_matrix).
 [[nodiscard]] Chain chain_in_nominal_frame(const Chain& chain, const double base[16]);
+
+/// The nominal Arm5 frame found from the chain's own geometry (Python base_pose="auto"):
+/// `base` (row-major 4x4, rigid, as chain_in_nominal_frame takes it) with y = the direction of
+/// joint 1's axis (the base turns about +y, right-handed, eq 77), z = minus joint 2's axis
+/// direction made orthogonal to y (the shoulder turns about -z at home), x = y x z (the arm
+/// plane at home is then the xy-plane), and the origin at the foot on joint 1's axis of the
+/// common perpendicular with joint 2's axis.  The lines fix every coordinate but the origin's
+/// position along the base axis: d0 and h enter the nominal model only through the shoulder
+/// point p0 = (r0, h, 0), so any origin on the axis fits equally well (h shifts with it).
+/// The foot is the one point of the axis defined by the lines alone (it does not depend on
+/// where the chain's root frame is), so the fit of a chain moved by any rigid transform is the
+/// same; the fitted h is then ~0 and d0 = r0.  Joint 1's deviation is 0 by construction.
+/// Throws std::invalid_argument for a chain not of 5 revolute joints (as the fit) or whose
+/// first two axes are parallel (no azimuth).
+void arm5_base_pose(const Chain& chain, double base[16]);
+
+/// The nominal PanTilt frame found from the chain's own geometry (Python base_pose="auto"), as
+/// arm5_base_pose: y = the pan axis's direction, x = the tilt axis's direction made orthogonal
+/// to y (the tilt turns about +x at home), z = x x y, the origin at the tilt centre (the foot on
+/// the pan axis of the common perpendicular with the tilt axis; the fitted h is then ~0 and the
+/// size is d2, so a head whose camera centre is its tilt centre has no length to fit and is
+/// refused by the fit).  Throws std::invalid_argument for a chain not of 2 revolute joints or
+/// with parallel axes.
+void pan_tilt_base_pose(const Chain& chain, double base[16]);
 
 /// What became of one nominal branch on the exact chain.
 enum class BranchStatus : unsigned char {
