@@ -106,6 +106,7 @@ TEST(IkFitted, NominalArmUrdfWrittenByTheTestFitsToRounding) {
 
 struct Tally {
   int targets = 0, nominal = 0, converged = 0, lost = 0, duplicate = 0, other_plane = 0, missed = 0;
+  int extra = 0, only_extra = 0;  // solutions from extra seeds; targets whose q* is one of them
 };
 
 // The smallest singular value of the tool-line Jacobian at q (rows: tip velocity / L and
@@ -148,13 +149,36 @@ void run_perturbed_arm(const FittedArm5& fit, const Chain& chain, double scale, 
         nom.ik_direction(Vec3(N[3], N[7], N[11]), Vec3(N[2], N[6], N[10]), ref, false);
         fit.ik_direction(pt, lt, r);
       }
+      // extra_seeds off: the nominal (and reach-extended) seeds only, polished as with them on
+      FittedArm5Result r0;
+      PolishOptions off;
+      off.extra_seeds = false;
+      if (kind)
+        fit.ik_pose(T, r0, off);
+      else
+        fit.ik_direction(pt, lt, r0, off);
+      ASSERT_EQ(r0.count, r0.seeded);
+      ASSERT_EQ(r0.seeded, r.seeded);
+      for (int k = 0; k < r.seeded; ++k) {
+        ASSERT_EQ(r0.status[k], r.status[k]);
+        ASSERT_EQ(r0.branch[k], r.branch[k]);
+        ASSERT_TRUE(same_q(r0.q[k].data(), r.q[k].data(), 5, 0.0));
+      }
       ++t.targets, t.nominal += ref.count, t.converged += r.converged, t.lost += r.lost;
-      bool found = false;
+      t.extra += r.count - r.seeded;
+      bool found = false, found_nominal = false;
       for (int k = 0; k < r.count; ++k) {
         t.duplicate += r.status[k] == BranchStatus::duplicate;
         t.other_plane += r.status[k] == BranchStatus::other_plane;
+        // every entry from an extra seed is a solution, and none is another's repeat
+        if (k >= r.seeded) ASSERT_EQ(r.status[k], BranchStatus::converged) << "extra entry " << k;
         if (r.status[k] != BranchStatus::converged) continue;
-        found = found || same_q(r.q[k].data(), qs.data(), 5, 1e-8);
+        for (int e = 0; e < k; ++e)
+          ASSERT_FALSE(r.status[e] == BranchStatus::converged && same_q(r.q[e].data(), r.q[k].data(), 5, 1e-7))
+              << "entries " << e << " and " << k << " are one solution";
+        const bool is_qs = same_q(r.q[k].data(), qs.data(), 5, 1e-8);
+        found = found || is_qs;
+        found_nominal = found_nominal || (is_qs && k < r.seeded);
         tip_pose(chain, r.q[k].data(), 5, F);
         const double dp = std::sqrt(std::pow(F[3] - T[3], 2) + std::pow(F[7] - T[7], 2) + std::pow(F[11] - T[11], 2));
         ASSERT_LE(dp, 1e-10 * scale) << "branch " << arm5_label(r.branch[k]);
@@ -166,18 +190,13 @@ void run_perturbed_arm(const FittedArm5& fit, const Chain& chain, double scale, 
         ASSERT_NEAR(r.orientation_residual[k], ang, 1e-12);
         if (answers) answers->push_back(r.q[k]);
       }
-      // q* must be found where the tool-line Jacobian is well conditioned; near a singular
-      // configuration (p2 near the base axis, a straight wrist) the nominal seed can lie
-      // outside Gauss-Newton's basin: q*'s branch must then be reported lost.
-      const double sigma = tool_line_sigma_min(chain, qs.data(), fit.report().size);
-      if (!found && sigma < 0.05) {
-        ++t.missed;
-        bool reported = false;
-        for (int k = 0; k < r.count; ++k) reported = reported || r.status[k] == BranchStatus::lost;
-        ASSERT_TRUE(reported) << "q* missed without a lost branch";
-        found = true;
-      }
+      // q* must be found on every target.  Near a singular configuration (p2 near the base
+      // axis, a straight elbow or wrist) the nominal seed can lie outside Gauss-Newton's basin
+      // (its branch reported lost): there the extra seeds find q*.
+      t.only_extra += found && !found_nominal;
       if (!found) {
+        ++t.missed;
+        const double sigma = tool_line_sigma_min(chain, qs.data(), fit.report().size);
         std::cout << "sigma " << sigma << " max angle " << fit.report().max_angle << " scale " << scale << " q* =";
         for (double v : qs) std::cout << " " << v;
         std::cout << "\nnominal verdict " << reach_name(ref.reach) << " count " << ref.count << "\n";
@@ -189,6 +208,10 @@ void run_perturbed_arm(const FittedArm5& fit, const Chain& chain, double scale, 
         }
       }
       ASSERT_TRUE(found) << "q* not among the converged branches, kind " << kind << " target " << i;
+      if (!found_nominal) {  // found only from an extra seed: ill-conditioned, its nominal branch lost
+        EXPECT_LT(tool_line_sigma_min(chain, qs.data(), fit.report().size), 0.05) << "kind " << kind << " target " << i;
+        EXPECT_GT(r.lost, 0) << "kind " << kind << " target " << i;
+      }
     }
   }
 }
@@ -221,16 +244,20 @@ TEST(IkFitted, PerturbedArmBranchesReachTheTargetOnTheExactChainInMetresAndMilli
     }
     std::cout << "eps " << eps << "  tool line: " << line.targets << " targets, nominal " << line.nominal
               << " branches, converged " << line.converged << ", lost " << line.lost << ", duplicate "
-              << line.duplicate << ", q* missed (ill-conditioned, lost reported) " << line.missed
-              << "\n           pose: nominal " << pose.nominal << ", converged " << pose.converged
-              << ", lost " << pose.lost << ", other plane " << pose.other_plane << ", q* missed " << pose.missed << "\n";
+              << line.duplicate << ", from extra seeds " << line.extra << ", q* found only from an extra seed "
+              << line.only_extra << "\n           pose: nominal " << pose.nominal << ", converged " << pose.converged
+              << ", lost " << pose.lost << ", other plane " << pose.other_plane << ", from extra seeds " << pose.extra
+              << ", q* only from an extra seed " << pose.only_extra << "\n";
     // The tool line (5 equations, 5 joints): the nominal branch count carries over up to the
     // branches lost near singular configurations; a pose: only q* and its exact twins.
-    // Measured (10 steps): 98.7 %, 96.5 %, 92.3 % of the nominal count at 1e-4, 1e-3, 1e-2;
-    // the lost ones are reported (and q* is missed only where ill-conditioned, see above).
+    // Measured (10 steps): of the nominal seeds 98.7 %, 96.5 %, 92.3 % of the nominal count
+    // converge at 1e-4, 1e-3, 1e-2 (the lost ones reported); the extra seeds add 4, 12, 11
+    // solutions, among them q* on the 2, 2, 5 targets (ill-conditioned) whose q* no nominal
+    // seed reaches.
     EXPECT_GE(line.converged, 0.9 * line.nominal);
-    EXPECT_LE(line.missed, 0.1 * line.targets);
-    EXPECT_GE(pose.converged, pose.targets - pose.missed);
+    EXPECT_EQ(line.missed, 0);
+    EXPECT_EQ(pose.missed, 0);
+    EXPECT_GE(pose.converged, pose.targets);
   }
 }
 

@@ -1,9 +1,49 @@
 // Private helpers of the fitted models (cgakin/ik/fitted_arm.hpp; not installed, not API).
 #pragma once
 
+#include <Eigen/Core>
+#include <array>
+
 #include "cgakin/ik/arm5.hpp"
+#include "cgakin/ik/fitted_arm.hpp"
 
 namespace cgakin::ik_detail {
+
+/// The target of an Arm5 polish: p_T, the unit tool axis z_T with a, b orthogonal to it
+/// (for a pose: x_T, y_T; for position + plane: a = the plane's unit normal).
+struct ArmTarget {
+  Eigen::Vector3d p, z, a, b;
+};
+
+/// The target kinds of FittedArm5 (see fitted_arm.hpp): tool line, pose, position + gripper
+/// plane, position only.
+enum class ArmKind : unsigned char { line, pose, plane, position };
+
+/// Polishes the extra seeds `extra` (fitted_polish.cpp): each with 3 x the iterations, kept
+/// only if it converges onto a new solution (the next root number, ++roots); with `mirror`
+/// also the reflection of each converged seed through it.  No allocation.
+void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const Arm5Result& extra, bool mirror,
+                  int& roots, FittedArm5Result& out, const PolishOptions& o) noexcept;
+
+/// The fold partner of a solution q1 (kind plane: the 5 rows of position + plane; line or
+/// pose: the 5 rows of the tool line): where the Jacobian is nearly singular, the second root
+/// of the pair predicted from the quadratic model (fitted_polish.cpp).  False where none is.
+bool fold_partner(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const std::array<double, 5>& q1,
+                  std::array<double, 5>& seed) noexcept;
+
+/// The rigid correction C = N(q) R(q)^-1 from the chain's tip pose R(q) to the nominal arm's
+/// N(q), applied to the target T: the point p = C(T.p), and the rotated directions a = C(T.a)
+/// (the plane normal of a position + plane target) and z = C(T.z) (the tool axis of a tool
+/// line): the target the nominal arm must reach for the chain to reach T near q
+/// (fitted_line_seeds.cpp).
+void corrected_target(const Chain& chain, const Arm5& nominal, const double* q, const ArmTarget& T, Eigen::Vector3d& p,
+                      Eigen::Vector3d& a, Eigen::Vector3d& z) noexcept;
+
+/// The extra seeds of a tool-line (kind line) or pose (kind pose) target after its nominal
+/// branches (see fitted_arm.hpp, fitted_line_seeds.cpp); `roots`: the largest root number so
+/// far.  No allocation.
+void polish_line_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T,
+                        ArmKind kind, double L, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept;
 
 /// The fold seeds of a position + gripper-plane target (eqs 96-101) for a chain within
 /// `depth` of the nominal `arm` (depth: the sine of the wrist axis's tilt out of pi_t that the

@@ -23,6 +23,8 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using numeric::pi;
 using numeric::two_pi;
+using ik_detail::ArmKind;
+using ik_detail::ArmTarget;
 
 /// The tip frame (columns x, y, z), its origin and the columns (linear, angular) of the
 /// frame Jacobian at the tip: column j = (n'_j x p + m'_j ; n'_j), L'_j = (n'_j, m'_j) the
@@ -164,12 +166,6 @@ void check_options(const PolishOptions& o) {
                                 "must hold (finite)");
 }
 
-/// The target of an Arm5 polish: p_T, the unit tool axis z_T with a, b orthogonal to it
-/// (for a pose: x_T, y_T), and whether the gripper plane (x_T) is part of the residual.
-struct ArmTarget {
-  Vec3 p, z, a, b;
-};
-
 // Rows: (p - p_T) / L (3), z . a, z . b (tool axis), and with Rows = 6 also y . x_T
 // (the wrist axis in the target's gripper plane).  Measure: |p - p_T|; the angle of z to
 // z_T (Rows = 5) or the rotation angle of the frame to the target's up to the sign of x
@@ -202,10 +198,6 @@ Measure arm_residual(const Chain& chain, const ArmTarget& T, double L, const dou
   }
   return m;
 }
-
-/// The target kinds of FittedArm5 (see the header): tool line, pose, position + gripper plane
-/// (T.a = the plane's unit normal), position only.
-enum class ArmKind : unsigned char { line, pose, plane, position };
 
 // Position + gripper plane (96-101), rows (p - p_T) / L (3), z . n, y . n: the tool axis and
 // the wrist axis in pi_t (x along +-n).  Position only: the first 3 rows.  Measure: |p - p_T|
@@ -295,6 +287,10 @@ void polish_arm(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, 
   finish(chain, out);
 }
 
+}  // namespace
+
+namespace ik_detail {
+
 // Extra seeds (not branches of the nominal arm at the target: fold, reach-extended,
 // corrected-target, partner and twin seeds): each is polished with 3 x the iterations and kept
 // only if it converges onto a new solution (labelled with its seed's bits and the next root
@@ -332,34 +328,20 @@ void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L
   finish(chain, out);
 }
 
-// The rigid correction C = N(q) R(q)^-1 from the chain's tip pose R(q) to the nominal arm's
-// N(q), applied to the plane target (p, n): the target the nominal arm must reach for the
-// chain to reach (p, n) near q.  Its nominal roots seed the chain's roots near q (a fixed
-// point step of "nominal solve, correct"; near a fold of (96-101) the corrected target's root
-// pair is real where the uncorrected one is complex).
-void corrected_plane_target(const Chain& chain, const Arm5& nominal, const double* q, const ArmTarget& T, Vec3& p,
-                            Vec3& n) noexcept {
-  TipJacobian<5> f;
-  tip_jacobian<5>(chain, q, f, false);
-  double P[16];
-  nominal.fk(q, P);
-  Mat3 RN;
-  RN << P[0], P[1], P[2], P[4], P[5], P[6], P[8], P[9], P[10];
-  const Mat3 Rc = RN * f.R.transpose();
-  p = Rc * (T.p - f.p) + Vec3(P[3], P[7], P[11]);
-  n = Rc * T.a;
-}
-
-// The fold partner of a solution q1 of a position + plane target: where the Jacobian J = U S V^T
-// of the 5 rows is nearly singular (sigma_min < 0.1, a near-double root), the second root of the
+// The fold partner of a solution q1 of a position + plane or tool-line target: where the
+// Jacobian J = U S V^T of the 5 rows (plane_residual<5> or arm_residual<5>) is nearly singular (sigma_min < 0.1, a near-double root), the second root of the
 // pair lies along v = v_min at s* = -2 sigma_min / (u_min . r_vv) (the quadratic model
 // r(q1 + s v) = s sigma u + s^2 r_vv / 2 projected on u; r_vv by central differences), closer
 // than 0.5 rad.  Returns false where no partner is predicted.
-bool fold_partner(const Chain& chain, const ArmTarget& T, double L, const std::array<double, 5>& q1,
+bool fold_partner(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const std::array<double, 5>& q1,
                   std::array<double, 5>& seed) noexcept {
   Eigen::Matrix<double, 5, 1> r, rp, rm;
   Eigen::Matrix<double, 5, 5> J;
-  plane_residual<5>(chain, T, L, q1.data(), r, &J);
+  auto res = [&](const double* q, Eigen::Matrix<double, 5, 1>& rr, Eigen::Matrix<double, 5, 5>* JJ) {
+    if (kind == ArmKind::plane) return plane_residual<5>(chain, T, L, q, rr, JJ);
+    return arm_residual<5>(chain, T, L, q, rr, JJ);  // the tool line (a pose's first rows)
+  };
+  res(q1.data(), r, &J);
   // v_min and sigma_min by inverse iteration on J^T J (a few LDLT solves; converges fast where
   // sigma_min is well below the next singular value, the case of interest)
   Eigen::Matrix<double, 5, 5> H = J.transpose() * J;
@@ -375,14 +357,18 @@ bool fold_partner(const Chain& chain, const ArmTarget& T, double L, const std::a
   constexpr double h = 1e-3;
   std::array<double, 5> qp = q1, qm = q1;
   for (int j = 0; j < 5; ++j) qp[j] += h * v[j], qm[j] -= h * v[j];
-  plane_residual<5>(chain, T, L, qp.data(), rp, nullptr);
-  plane_residual<5>(chain, T, L, qm.data(), rm, nullptr);
+  res(qp.data(), rp, nullptr);
+  res(qm.data(), rm, nullptr);
   const double curvature = u.dot(rp + rm - 2.0 * r) / (h * h);
   const double s = -2.0 * sigma / curvature;  // u . J v = sigma
   if (!(std::abs(s) < 0.5) || !(std::abs(s) > 10 * h)) return false;
   for (int j = 0; j < 5; ++j) seed[j] = q1[j] + s * v[j];
   return true;
 }
+
+}  // namespace ik_detail
+
+namespace {
 
 // The extra seeds of a position + plane target, after the nominal branches (see the header):
 // the nominal roots at the corrected target of each lost branch; the fold seeds of the
@@ -393,15 +379,15 @@ bool fold_partner(const Chain& chain, const ArmTarget& T, double L, const std::a
 void polish_plane_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T, double L,
                          double depth, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
   auto corrected = [&](const std::array<double, 5>& q) {
-    Vec3 p, n;
-    corrected_plane_target(chain, nominal, q.data(), T, p, n);
+    Vec3 p, n, z;
+    ik_detail::corrected_target(chain, nominal, q.data(), T, p, n, z);
     Arm5Result s;
     try {
       nominal.ik_position_plane(p, n, s, o.plane_tol);
     } catch (const std::exception&) {
       return;  // not expected: the corrected target is finite and n a unit vector
     }
-    polish_extra(chain, T, ArmKind::plane, L, s, false, roots, out, o);
+    ik_detail::polish_extra(chain, T, ArmKind::plane, L, s, false, roots, out, o);
   };
   const int count0 = out.count;
   for (int k = 0; k < count0; ++k)
@@ -413,20 +399,22 @@ void polish_plane_extras(const Chain& chain, const Arm5& nominal, const Arm5& ex
     one.count = 1;
     one.q[0] = seeds.q[m], one.branch[0] = seeds.branch[m];
     const int before = out.count;
-    polish_extra(chain, T, ArmKind::plane, L, one, true, roots, out, o);
+    ik_detail::polish_extra(chain, T, ArmKind::plane, L, one, true, roots, out, o);
     if (out.count == before) corrected(seeds.q[m]);
   }
   try {  // the reach-extended arm's roots (all of them: a nearby arm's roots are seeds too)
     extended.ik_position_plane(T.p, T.a, seeds, o.plane_tol);
-    polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
+    ik_detail::polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
   } catch (const std::exception&) {
   }
   for (int k = 0; k < out.count; ++k) {  // the entries added here are examined in turn
     std::array<double, 5> partner;
-    if (out.status[k] != BranchStatus::converged || !fold_partner(chain, T, L, out.q[k], partner)) continue;
+    if (out.status[k] != BranchStatus::converged ||
+        !ik_detail::fold_partner(chain, T, ArmKind::plane, L, out.q[k], partner))
+      continue;
     seeds.count = 1;
     seeds.q[0] = partner, seeds.branch[0] = out.branch[k];
-    polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
+    ik_detail::polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
   }
   seeds.count = 0;
   for (int k = out.seeded; k < out.count && seeds.count < Arm5Result::max_solutions; ++k) {
@@ -436,7 +424,7 @@ void polish_plane_extras(const Chain& chain, const Arm5& nominal, const Arm5& ex
     seeds.q[seeds.count] = twin;
     seeds.branch[seeds.count++] = out.branch[k] ^ arm5_branch::wrist_neg;
   }
-  polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
+  ik_detail::polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
 }
 
 // Two unit vectors orthogonal to the unit z (and to each other).
@@ -472,6 +460,7 @@ void FittedArm5::ik_pose(const double pose[16], FittedArm5Result& out, const Pol
   nominal_.ik_pose(pose, seeds, false);
   if (seeds.count < arm5_branch::pose_slots) extended_.ik_pose(pose, more, false);
   polish_arm(*chain_, T, ArmKind::pose, report_.size, seeds, more, out, o);
+  if (o.extra_seeds) ik_detail::polish_line_extras(*chain_, nominal_, extended_, T, ArmKind::pose, report_.size, 0, out, o);
 }
 
 void FittedArm5::ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, FittedArm5Result& out,
@@ -485,6 +474,7 @@ void FittedArm5::ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& 
   T.z = lt.normalized();
   complete_basis(T.z, T.a, T.b);
   polish_arm(*chain_, T, ArmKind::line, report_.size, seeds, more, out, o);
+  if (o.extra_seeds) ik_detail::polish_line_extras(*chain_, nominal_, extended_, T, ArmKind::line, report_.size, 0, out, o);
 }
 
 void FittedArm5::ik_direction_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, const Eigen::Vector3d& normal,

@@ -1,0 +1,80 @@
+// The extra seeds of FittedArm5's tool-line and pose targets (see cgakin/ik/fitted_arm.hpp):
+// after the nominal branches, seeds for the chain's roots that no nominal branch lies near
+// (a lost branch's root moved by the chain's deviation, a root just beyond the nominal reach,
+// the partner of a near-double root), each kept only if it converges onto a new solution.
+// Also the rigid tip correction shared with the position + plane extras.
+#include <Eigen/Dense>
+#include <exception>
+
+#include "cgakin/kinematics/forward.hpp"
+#include "cgakin/kinematics/frames.hpp"
+#include "cgakin/numeric/angles.hpp"
+#include "fitted_detail.hpp"
+
+namespace cgakin::ik_detail {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+void corrected_target(const Chain& chain, const Arm5& nominal, const double* q, const ArmTarget& T, Vec3& p, Vec3& a,
+                      Vec3& z) noexcept {
+  double C[16], P[16];
+  kin::motor_to_matrix(tip_motor_unchecked(chain, q), C);
+  nominal.fk(q, P);
+  Mat3 RC, RN;
+  RC << C[0], C[1], C[2], C[4], C[5], C[6], C[8], C[9], C[10];
+  RN << P[0], P[1], P[2], P[4], P[5], P[6], P[8], P[9], P[10];
+  const Mat3 Rc = RN * RC.transpose();
+  p = Rc * (T.p - Vec3(C[3], C[7], C[11])) + Vec3(P[3], P[7], P[11]);
+  a = Rc * T.a;
+  z = Rc * T.z;
+}
+
+// Tool line (l_t through p_t) or pose, after the nominal branches: the nominal near-point
+// roots at the corrected target of each lost branch (a fixed-point step of "nominal solve,
+// correct": where the chain's deviation moves a root out of the nominal seed's Gauss-Newton
+// basin, near a singular configuration, the corrected target's root lies next to the chain's);
+// the reach-extended arm's roots (all of them; those of labels the nominal arm gave as well);
+// the fold partner of every solution of the tool line whose Jacobian there is nearly singular; the wrist
+// twin (theta_4 + pi, -theta_5) of every solution from an extra seed.  A pose polishes each on
+// the tool line, then on the whole pose (polish_extra keeps converged pose solutions only).
+void polish_line_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T,
+                        ArmKind kind, double L, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
+  Arm5Result seeds;
+  auto roots_of = [&](const Arm5& arm, const Vec3& p, const Vec3& z) {
+    try {
+      arm.ik_direction(p, z, seeds, false);
+    } catch (const std::exception&) {
+      return;  // not expected: p is finite and z a unit vector
+    }
+    polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
+  };
+  const int count0 = out.count;
+  for (int k = 0; k < count0; ++k) {
+    if (out.status[k] != BranchStatus::lost) continue;
+    Vec3 p, a, z;
+    corrected_target(chain, nominal, out.q[k].data(), T, p, a, z);
+    roots_of(nominal, p, z);
+  }
+  roots_of(extended, T.p, T.z);
+  for (int k = 0; k < out.count; ++k) {  // the entries added here are examined in turn
+    std::array<double, 5> partner;
+    // (a pose's other_plane entries are solutions of its tool line: their partners count too)
+    const bool on_line = out.status[k] == BranchStatus::converged || out.status[k] == BranchStatus::other_plane;
+    if (!on_line || !fold_partner(chain, T, kind, L, out.q[k], partner)) continue;
+    seeds.count = 1;
+    seeds.q[0] = partner, seeds.branch[0] = out.branch[k];
+    polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
+  }
+  seeds.count = 0;
+  for (int k = out.seeded; k < out.count && seeds.count < Arm5Result::max_solutions; ++k) {
+    if (out.status[k] != BranchStatus::converged) continue;  // (the nominal seeds come in twins)
+    std::array<double, 5> twin = out.q[k];
+    twin[3] += numeric::pi, twin[4] = -twin[4];
+    seeds.q[seeds.count] = twin;
+    seeds.branch[seeds.count++] = out.branch[k] ^ arm5_branch::wrist_neg;
+  }
+  polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
+}
+
+}  // namespace cgakin::ik_detail
