@@ -28,8 +28,9 @@ void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L
 /// The fold partner of a solution q1 (kind plane: the 5 rows of position + plane; line or
 /// pose: the 5 rows of the tool line): where the Jacobian is nearly singular, the second root
 /// of the pair predicted from the quadratic model (fitted_polish.cpp).  False where none is.
+/// `sigma_min` (if given): the Jacobian's smallest singular value at q1 (NaN if not found).
 bool fold_partner(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const std::array<double, 5>& q1,
-                  std::array<double, 5>& seed) noexcept;
+                  std::array<double, 5>& seed, double* sigma_min = nullptr) noexcept;
 
 /// The rigid correction C = N(q) R(q)^-1 from the chain's tip pose R(q) to the nominal arm's
 /// N(q), applied to the target T: the point p = C(T.p), and the rotated directions a = C(T.a)

@@ -4,6 +4,7 @@
 // the partner of a near-double root), each kept only if it converges onto a new solution.
 // Also the rigid tip correction shared with the position + plane extras.
 #include <Eigen/Dense>
+#include <cmath>
 #include <exception>
 
 #include "cgakin/kinematics/forward.hpp"
@@ -34,12 +35,19 @@ void corrected_target(const Chain& chain, const Arm5& nominal, const double* q, 
 // roots at the corrected target of each lost branch (a fixed-point step of "nominal solve,
 // correct": where the chain's deviation moves a root out of the nominal seed's Gauss-Newton
 // basin, near a singular configuration, the corrected target's root lies next to the chain's);
-// the reach-extended arm's roots (all of them; those of labels the nominal arm gave as well);
-// the fold partner of every solution of the tool line whose Jacobian there is nearly singular; the wrist
-// twin (theta_4 + pi, -theta_5) of every solution from an extra seed.  A pose polishes each on
-// the tool line, then on the whole pose (polish_extra keeps converged pose solutions only).
-void polish_line_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T,
-                        ArmKind kind, double L, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
+// the reach-extended arm's roots (all of them); for every solution of the tool line, the fold
+// partner where its Jacobian is nearly singular (sigma_min < 0.1), and for such a nominal
+// solution also the roots at its corrected target and the rings of a nearly straight wrist
+// (|theta_5| < 0.2: theta_4 + j pi / 3) and of a wrist point near l_y (rho(p2) < 0.2 L:
+// theta_1 + j pi / 3), where the chain can have roots all around the ring that the nominal
+// arm's pair does not seed; the wrist twin (theta_4 + pi, -theta_5) of every solution from an
+// extra seed.  A pose: these seeds of its tool line, each polished on the tool line and kept
+// if new (the pose's other_plane entries count as known), then every new one polished on the
+// pose (a tool-line root with another gripper plane can lie next to the pose's).
+namespace {
+
+void line_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T, ArmKind kind,
+                 double L, int& roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
   Arm5Result seeds;
   auto roots_of = [&](const Arm5& arm, const Vec3& p, const Vec3& z) {
     try {
@@ -59,12 +67,39 @@ void polish_line_extras(const Chain& chain, const Arm5& nominal, const Arm5& ext
   roots_of(extended, T.p, T.z);
   for (int k = 0; k < out.count; ++k) {  // the entries added here are examined in turn
     std::array<double, 5> partner;
+    double sigma = NAN;
     // (a pose's other_plane entries are solutions of its tool line: their partners count too)
     const bool on_line = out.status[k] == BranchStatus::converged || out.status[k] == BranchStatus::other_plane;
-    if (!on_line || !fold_partner(chain, T, kind, L, out.q[k], partner)) continue;
-    seeds.count = 1;
-    seeds.q[0] = partner, seeds.branch[0] = out.branch[k];
-    polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
+    if (!on_line) continue;
+    const std::array<double, 5> qk = out.q[k];
+    const unsigned bits = out.branch[k];
+    if (fold_partner(chain, T, kind, L, qk, partner, &sigma)) {
+      seeds.count = 1;
+      seeds.q[0] = partner, seeds.branch[0] = bits;
+      polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
+    }
+    if (!(sigma < 0.1) || k >= count0) continue;
+    // An ill-conditioned nominal solution: the nominal roots at its corrected target, and,
+    // with a nearly straight wrist (theta_5 ~ 0, where theta_4 turns the tool axis about
+    // itself), the ring theta_4 + j pi / 3.
+    Vec3 p, a, z;
+    corrected_target(chain, nominal, qk.data(), T, p, a, z);
+    roots_of(nominal, p, z);
+    // ... and with the wrist point p2 near the base axis l_y (where theta_1 turns p2 about
+    // itself), the ring theta_1 + j pi / 3.
+    double P[16];
+    nominal.fk(qk.data(), P);
+    const double rho = std::hypot(P[3] - nominal.d3() * P[2], P[11] - nominal.d3() * P[10]);
+    for (int joint : {3, 0}) {
+      if (joint == 3 ? !(std::abs(qk[4]) < 0.2) : !(rho < 0.2 * L)) continue;
+      seeds.count = 0;
+      for (int j = 1; j < 6; ++j) {
+        seeds.q[seeds.count] = qk;
+        seeds.q[seeds.count][joint] += j * numeric::pi / 3;
+        seeds.branch[seeds.count++] = bits;
+      }
+      polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
+    }
   }
   seeds.count = 0;
   for (int k = out.seeded; k < out.count && seeds.count < Arm5Result::max_solutions; ++k) {
@@ -73,6 +108,29 @@ void polish_line_extras(const Chain& chain, const Arm5& nominal, const Arm5& ext
     twin[3] += numeric::pi, twin[4] = -twin[4];
     seeds.q[seeds.count] = twin;
     seeds.branch[seeds.count++] = out.branch[k] ^ arm5_branch::wrist_neg;
+  }
+  polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
+}
+
+}  // namespace
+
+void polish_line_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T,
+                        ArmKind kind, double L, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept {
+  if (kind != ArmKind::pose) {
+    line_extras(chain, nominal, extended, T, kind, L, roots, out, o);
+    return;
+  }
+  // A pose: the new solutions of its tool line (and their wrist twins), each polished on the pose.
+  FittedArm5Result line = out;
+  for (int k = 0; k < line.count; ++k)
+    if (line.status[k] == BranchStatus::other_plane) line.status[k] = BranchStatus::converged;
+  int line_roots = roots;
+  line_extras(chain, nominal, extended, T, ArmKind::line, L, line_roots, line, o);
+  Arm5Result seeds;
+  seeds.count = 0;
+  for (int k = out.count; k < line.count && seeds.count < Arm5Result::max_solutions; ++k) {
+    seeds.q[seeds.count] = line.q[k];
+    seeds.branch[seeds.count++] = line.branch[k] & 15u;
   }
   polish_extra(chain, T, kind, L, seeds, false, roots, out, o);
 }

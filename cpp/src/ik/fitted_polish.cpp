@@ -334,7 +334,7 @@ void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L
 // r(q1 + s v) = s sigma u + s^2 r_vv / 2 projected on u; r_vv by central differences), closer
 // than 0.5 rad.  Returns false where no partner is predicted.
 bool fold_partner(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const std::array<double, 5>& q1,
-                  std::array<double, 5>& seed) noexcept {
+                  std::array<double, 5>& seed, double* sigma_min) noexcept {
   Eigen::Matrix<double, 5, 1> r, rp, rm;
   Eigen::Matrix<double, 5, 5> J;
   auto res = [&](const double* q, Eigen::Matrix<double, 5, 1>& rr, Eigen::Matrix<double, 5, 5>* JJ) {
@@ -349,9 +349,11 @@ bool fold_partner(const Chain& chain, const ArmTarget& T, ArmKind kind, double L
   const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(H);
   Eigen::Matrix<double, 5, 1> v = Eigen::Matrix<double, 5, 1>::Constant(1.0 / std::sqrt(5.0));
   for (int it = 0; it < 4; ++it) v = ldlt.solve(v).normalized();
+  if (sigma_min) *sigma_min = NAN;
   if (!v.allFinite()) return false;
   const Eigen::Matrix<double, 5, 1> Jv = J * v;
   const double sigma = Jv.norm();
+  if (sigma_min) *sigma_min = sigma;
   if (!(sigma < 0.1) || !(sigma > 0.0)) return false;
   const Eigen::Matrix<double, 5, 1> u = Jv / sigma;
   constexpr double h = 1e-3;
