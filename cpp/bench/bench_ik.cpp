@@ -110,7 +110,8 @@ Chain perturbed_arm_chain(std::uint64_t seed) {
 }
 
 // Polished IK on a calibrated arm: the nominal tool-line branches, each polished by
-// Gauss-Newton on the exact chain (then the gripper plane), targets from the chain's FK.
+// Gauss-Newton on the exact chain (then the gripper plane), targets from the chain's FK; then
+// (arg 1) the extra seeds of the tool line or (arg 0) not.
 void BM_FittedArm5_IkPose_Polished(benchmark::State& st) {
   const FittedArm5 fit(perturbed_arm_chain(7));
   std::mt19937_64 g(42);
@@ -121,16 +122,20 @@ void BM_FittedArm5_IkPose_Polished(benchmark::State& st) {
       q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
     fit.fk(q, P.data());
   }
+  PolishOptions o;
+  o.extra_seeds = st.range(0) != 0;
   FittedArm5Result r;
   size_t i = 0;
   for (auto _ : st) {
-    fit.ik_pose(T[i++ & 1023].data(), r);
+    fit.ik_pose(T[i++ & 1023].data(), r, o);
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_FittedArm5_IkPose_Polished);
+BENCHMARK(BM_FittedArm5_IkPose_Polished)->ArgName("extra_seeds")->Arg(1)->Arg(0);
 
-// The same arm, an oriented tool line (position + tool axis): up to 8 polished branches.
+// The same arm, an oriented tool line (position + tool axis): up to 8 polished branches, then
+// (arg 1) the extra seeds (corrected-target, reach-extended, partner, ring and twin seeds) or
+// (arg 0) not.
 void BM_FittedArm5_IkDirection_Polished(benchmark::State& st) {
   const FittedArm5 fit(perturbed_arm_chain(7));
   std::mt19937_64 g(42);
@@ -141,15 +146,17 @@ void BM_FittedArm5_IkDirection_Polished(benchmark::State& st) {
       q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
     fit.fk(q, P.data());
   }
+  PolishOptions o;
+  o.extra_seeds = st.range(0) != 0;
   FittedArm5Result r;
   size_t i = 0;
   for (auto _ : st) {
     const auto& P = T[i++ & 1023];
-    fit.ik_direction(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[2], P[6], P[10]), r);
+    fit.ik_direction(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[2], P[6], P[10]), r, o);
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_FittedArm5_IkDirection_Polished);
+BENCHMARK(BM_FittedArm5_IkDirection_Polished)->ArgName("extra_seeds")->Arg(1)->Arg(0);
 
 // The same arm, a position with a gripper plane (eqs 96-101): the nominal roots, each
 // polished on the tool point and the tool and wrist axes in the plane, then (arg 1) the extra

@@ -41,10 +41,12 @@ void corrected_target(const Chain& chain, const Arm5& nominal, const double* q, 
                       Eigen::Vector3d& a, Eigen::Vector3d& z) noexcept;
 
 /// The extra seeds of a tool-line (kind line) or pose (kind pose) target after its nominal
-/// branches (see fitted_arm.hpp, fitted_line_seeds.cpp); `roots`: the largest root number so
-/// far.  No allocation.
+/// branches (see fitted_arm.hpp, fitted_line_seeds.cpp); `depth`: how far (sine, and relative
+/// to L) the chain's deviation reaches, as plane_fold_seeds'; `roots`: the largest root number
+/// so far.  No allocation.
 void polish_line_extras(const Chain& chain, const Arm5& nominal, const Arm5& extended, const ArmTarget& T,
-                        ArmKind kind, double L, int roots, FittedArm5Result& out, const PolishOptions& o) noexcept;
+                        ArmKind kind, double L, double depth, int roots, FittedArm5Result& out,
+                        const PolishOptions& o) noexcept;
 
 /// The fold seeds of a position + gripper-plane target (eqs 96-101) for a chain within
 /// `depth` of the nominal `arm` (depth: the sine of the wrist axis's tilt out of pi_t that the

@@ -329,8 +329,8 @@ void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L
 }
 
 // The fold partner of a solution q1 of a position + plane or tool-line target: where the
-// Jacobian J = U S V^T of the 5 rows (plane_residual<5> or arm_residual<5>) is nearly singular (sigma_min < 0.1, a near-double root), the second root of the
-// pair lies along v = v_min at s* = -2 sigma_min / (u_min . r_vv) (the quadratic model
+// Jacobian J = U S V^T of the 5 rows (plane_residual<5> or arm_residual<5>) is nearly singular
+// (sigma_min < 0.1, a near-double root), the second root of the pair lies along v = v_min at s* = -2 sigma_min / (u_min . r_vv) (the quadratic model
 // r(q1 + s v) = s sigma u + s^2 r_vv / 2 projected on u; r_vv by central differences), closer
 // than 0.5 rad.  Returns false where no partner is predicted.
 bool fold_partner(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const std::array<double, 5>& q1,
@@ -429,6 +429,12 @@ void polish_plane_extras(const Chain& chain, const Arm5& nominal, const Arm5& ex
   ik_detail::polish_extra(chain, T, ArmKind::plane, L, seeds, false, roots, out, o);
 }
 
+// The fold depth: how far out of its nominal place (sine) the chain's deviation can move an
+// axis, with a margin of 5 (a tilt of max_angle, an offset of max_offset over the shortest link).
+double fold_depth(const FitReport& f, const Arm5& a) noexcept {
+  return std::min(0.5, 5.0 * (f.max_angle + f.max_offset / std::min({a.d1(), a.d2(), a.d3()})));
+}
+
 // Two unit vectors orthogonal to the unit z (and to each other).
 void complete_basis(const Vec3& z, Vec3& a, Vec3& b) noexcept {
   a = (std::abs(z[0]) < 0.9 ? Vec3::UnitX() : Vec3::UnitY());
@@ -462,7 +468,8 @@ void FittedArm5::ik_pose(const double pose[16], FittedArm5Result& out, const Pol
   nominal_.ik_pose(pose, seeds, false);
   if (seeds.count < arm5_branch::pose_slots) extended_.ik_pose(pose, more, false);
   polish_arm(*chain_, T, ArmKind::pose, report_.size, seeds, more, out, o);
-  if (o.extra_seeds) ik_detail::polish_line_extras(*chain_, nominal_, extended_, T, ArmKind::pose, report_.size, 0, out, o);
+  if (o.extra_seeds) ik_detail::polish_line_extras(*chain_, nominal_, extended_, T, ArmKind::pose, report_.size,
+                                                  fold_depth(report_, nominal_), 0, out, o);
 }
 
 void FittedArm5::ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, FittedArm5Result& out,
@@ -476,7 +483,8 @@ void FittedArm5::ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& 
   T.z = lt.normalized();
   complete_basis(T.z, T.a, T.b);
   polish_arm(*chain_, T, ArmKind::line, report_.size, seeds, more, out, o);
-  if (o.extra_seeds) ik_detail::polish_line_extras(*chain_, nominal_, extended_, T, ArmKind::line, report_.size, 0, out, o);
+  if (o.extra_seeds) ik_detail::polish_line_extras(*chain_, nominal_, extended_, T, ArmKind::line, report_.size,
+                                                  fold_depth(report_, nominal_), 0, out, o);
 }
 
 void FittedArm5::ik_direction_plane(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, const Eigen::Vector3d& normal,
@@ -498,10 +506,7 @@ void FittedArm5::ik_position_plane(const Eigen::Vector3d& pt, const Eigen::Vecto
   T.p = pt;
   T.a = normal.normalized();
   polish_arm(*chain_, T, ArmKind::plane, report_.size, seeds, none, out, o);
-  // The fold depth: how far out of pi_t (sine) the chain's deviation can move the wrist axis,
-  // with a margin of 5 (a tilt of max_angle, an offset of max_offset over the shortest link).
-  const Arm5& a = nominal_;
-  const double depth = std::min(0.5, 5.0 * (report_.max_angle + report_.max_offset / std::min({a.d1(), a.d2(), a.d3()})));
+  const double depth = fold_depth(report_, nominal_);  // how far out of pi_t the wrist axis can move
   int roots = 0;
   for (int k = 0; k < seeds.count; ++k) roots = std::max(roots, static_cast<int>(seeds.branch[k] >> 4));
   if (o.extra_seeds) polish_plane_extras(*chain_, nominal_, extended_, T, report_.size, depth, roots, out, o);
