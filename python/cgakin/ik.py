@@ -302,9 +302,10 @@ class PolishedBranches:
     with another gripper plane), ``lost_position_residual`` and ``lost_orientation_residual``
     of their last iterate.  ``reach`` / ``reason``: the nominal solver's verdict;
     ``nominal_count`` the number of entries (= ``len(self) + len(self.lost_labels)``): the
-    nominal solver's branches, and for position + plane targets also the solutions found
-    from extra seeds (fold, corrected-target, reach-extended and wrist-twin seeds; kept only
-    when converged onto a new solution).
+    nominal solver's branches, and also the solutions found from extra seeds (position +
+    plane: fold, corrected-target, reach-extended, fold-partner and wrist-twin seeds; tool
+    line and pose: corrected-target, reach-extended, fold-partner, ring and wrist-twin seeds;
+    kept only when converged onto a new solution).
     """
 
     reach: str
@@ -452,11 +453,13 @@ class FittedArm5(_Fitted):
 
         Damped Gauss-Newton (at most ``max_iterations`` steps, initial damping ``damping``);
         converged when the position residual is <= ``tol_rel`` times the arm's size and the
-        orientation residual <= ``tol_rad``.  Position + plane targets also polish extra
-        seeds (the nominal condition's folds, the reach-extended arm, corrected targets, fold
-        partners, wrist twins), kept only when they converge onto a new solution: they find
-        the chain's roots that have no nominal branch nearby, at about 5x the time;
-        ``extra_seeds=False`` polishes the nominal branches only.  Returns
+        orientation residual <= ``tol_rad``.  Position + plane, tool-line and pose targets
+        also polish extra seeds (position + plane: the nominal condition's folds; all: the
+        reach-extended arm, corrected targets, fold partners, wrist twins; tool line and pose:
+        the rings of a nearly straight wrist or of a wrist point near the base axis), kept
+        only when they converge onto a new solution: they find the chain's roots that have no
+        nominal branch nearby, at about 5-6x the time; ``extra_seeds=False`` polishes the
+        nominal branches only.  Returns
         :class:`PolishedBranches`.
         """
         opts = (max_iterations, tol_rel, tol_rad, damping, plane_tol, _flag(extra_seeds, "extra_seeds"))

@@ -149,11 +149,18 @@ def _check_arm(fit, xml, scale, rng, tally):
             t["converged"] += len(r)
             for s in r.lost_status:
                 t[s] += 1
-            assert r.nominal_count == len(r) + len(r.lost_labels)
-            if not any(_wrapped_close(q, qs, 1e-8) for q in r.solutions):
-                # only near a singular configuration, and then reported lost
+            off = fit.ik(T, extra_seeds=False) if kind == "pose" else fit.ik(T[:3, 3], T[:3, 2], extra_seeds=False)
+            assert off.labels == r.labels[:len(off)] and off.lost_labels == r.lost_labels  # the nominal entries
+            np.testing.assert_array_equal(off.solutions, r.solutions[:len(off)])
+            # q* found on every target: near a singular configuration (its nominal branch lost,
+            # reported) from the extra seeds
+            if not any(_wrapped_close(q, qs, 1e-8) for q in off.solutions):
                 assert _tool_line_sigma_min(chain, qs, fit.report.size) < 0.05 and "lost" in r.lost_status, (kind, r)
+                t["only_extra"] += 1
+            if not any(_wrapped_close(q, qs, 1e-8) for q in r.solutions):
                 t["missed"] += 1
+            for a in range(len(r)):  # no solution twice
+                assert not any(_wrapped_close(r.solutions[a], r.solutions[b], 1e-7) for b in range(a)), (kind, r)
             for q, pr, orr in zip(r.solutions, r.position_residual, r.orientation_residual):
                 for F in (chain.fk(q), pin.fk(q)):
                     dp, ang = _pose_error(T, F, True)
@@ -167,7 +174,7 @@ def _check_arm(fit, xml, scale, rng, tally):
 
 @pytest.mark.parametrize("eps", [1e-4, 1e-3, 1e-2])
 def test_perturbed_arm_branches_reach_the_target_on_the_chain_and_in_pinocchio(eps):
-    tally = {k: dict(targets=0, nominal=0, converged=0, lost=0, duplicate=0, other_plane=0, missed=0)
+    tally = {k: dict(targets=0, nominal=0, converged=0, lost=0, duplicate=0, other_plane=0, missed=0, only_extra=0)
              for k in ("line", "pose")}
     for seed in (1, 2):
         sols = []
@@ -186,10 +193,10 @@ def test_perturbed_arm_branches_reach_the_target_on_the_chain_and_in_pinocchio(e
     line, pose = tally["line"], tally["pose"]
     print(eps, tally)
     # a tool line (5 equations, 5 joints) keeps the nominal count up to the lost branches
-    # (reported); a pose has q* (and exact twins only)
+    # (reported); a pose has q* (and exact twins only); q* on every target
     assert line["converged"] >= 0.9 * line["nominal"], line
-    assert pose["converged"] >= pose["targets"] - pose["missed"], pose
-    assert line["missed"] <= 0.1 * line["targets"]
+    assert pose["converged"] >= pose["targets"], pose
+    assert line["missed"] == 0 and pose["missed"] == 0, tally
 
 
 def test_nominal_arm_chain_gives_arm5_plane_and_position_branches(rng):

@@ -330,9 +330,9 @@ void polish_extra(const Chain& chain, const ArmTarget& T, ArmKind kind, double L
 
 // The fold partner of a solution q1 of a position + plane or tool-line target: where the
 // Jacobian J = U S V^T of the 5 rows (plane_residual<5> or arm_residual<5>) is nearly singular
-// (sigma_min < 0.1, a near-double root), the second root of the pair lies along v = v_min at s* = -2 sigma_min / (u_min . r_vv) (the quadratic model
-// r(q1 + s v) = s sigma u + s^2 r_vv / 2 projected on u; r_vv by central differences), closer
-// than 0.5 rad.  Returns false where no partner is predicted.
+// (sigma_min < 0.1, a near-double root), the second root of the pair lies along v = v_min at
+// s* = -2 sigma_min / (u_min . r_vv) (the quadratic model r(q1 + s v) = s sigma u + s^2 r_vv / 2
+// projected on u; r_vv by central differences), closer than 0.5 rad.  Returns false where no partner is predicted.
 bool fold_partner(const Chain& chain, const ArmTarget& T, ArmKind kind, double L, const std::array<double, 5>& q1,
                   std::array<double, 5>& seed, double* sigma_min) noexcept {
   Eigen::Matrix<double, 5, 1> r, rp, rm;

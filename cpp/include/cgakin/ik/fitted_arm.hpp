@@ -79,6 +79,23 @@
 //   * the wrist twin (theta_4 + pi, -theta_5) of every solution from an extra seed.
 // Where only extra seeds give solutions, the verdict is the position's (tangent if p_t lies
 // just beyond the nominal reach).
+//
+// Extra seeds of tool-line and pose targets.  Near a singular configuration of the tool line
+// (a straight elbow or wrist, the wrist point near l_y) a nominal seed can lie outside
+// Gauss-Newton's basin of the chain's root, or the chain has roots the nominal pair does not
+// seed.  After the nominal branches, ik_direction and ik_pose also polish (kept only if they
+// converge onto a new solution, as above; fitted_line_seeds.cpp):
+//   * corrected targets: for each lost branch, the nominal roots at the target moved by
+//     N(q) R(q)^-1;
+//   * the reach-extended arm's roots;
+//   * fold partners of every solution of the tool line (sigma_min < 0.1, as above), and for a
+//     nominal one with sigma_min < 0.05 the root of its label at its corrected target and the
+//     rings theta_4 + j pi / 3 (|theta_5| < r) and theta_1 + j pi / 3 (rho(p2) < r L),
+//     j = 1..5, r = min(0.2, the fold depth);
+//   * the wrist twin of every solution from an extra seed.
+// A pose takes these seeds of its tool line (its other_plane entries count as known roots),
+// keeps the new roots of the tool line, and polishes each on the pose.  The verdict stays the
+// nominal solver's.
 #pragma once
 
 #include "cgakin/algebra/layer.hpp"
@@ -121,9 +138,9 @@ struct PolishOptions {
   /// Pose targets: a polished tool-line branch whose gripper plane is more than this (rad)
   /// off the target's is another pose's solution (status other_plane), not polished further.
   double plane_tol = 1e-7;
-  /// Position + plane targets: also polish the extra seeds (fold, reach-extended, corrected
-  /// target, fold partner, wrist twin) that find the chain's roots with no nominal branch
-  /// nearby; about 5x the time of the nominal branches alone (README, bench_ik).
+  /// Position + plane, tool-line and pose targets: also polish the extra seeds (see the
+  /// header comment) that find the chain's roots with no nominal branch nearby; about 5-6x
+  /// the time of the nominal branches alone (README, bench_ik).
   bool extra_seeds = true;
 };
 
@@ -199,13 +216,15 @@ class FittedArm5 {
   /// tool axis (5 rows);
   /// those whose gripper plane is then within options.plane_tol of the target's (x = +-n)
   /// are polished on the whole pose (6 rows: position, tool axis, wrist axis . x), the
-  /// others get status other_plane.  Orientation residual: the rotation angle between the
+  /// others get status other_plane; then the solutions from the extra seeds (see the header
+  /// comment; entries from out.seeded on).  Orientation residual: the rotation angle between the
   /// frames, up to the sign of x and y.  Throws std::invalid_argument for a non-finite
   /// pose or one whose rotation is not orthonormal within 1e-6.
   void ik_pose(const double pose[16], FittedArm5Result& out, const PolishOptions& options = {}) const;
   /// An oriented tool line (p_t, l_t): the near-point branches of Arm5::ik_direction (and
-  /// of the reach-extended arm, as ik_pose) polished on position and tool axis.  Orientation residual: the angle between the tool
-  /// axis and l_t.  Throws std::invalid_argument as Arm5::ik_direction.
+  /// of the reach-extended arm, as ik_pose) polished on position and tool axis, then the
+  /// solutions from the extra seeds (entries from out.seeded on).  Orientation residual: the
+  /// angle between the tool axis and l_t.  Throws std::invalid_argument as Arm5::ik_direction.
   void ik_direction(const Eigen::Vector3d& pt, const Eigen::Vector3d& lt, FittedArm5Result& out,
                     const PolishOptions& options = {}) const;
   /// A tool line with a gripper plane (Arm5::ik_direction_plane): solved as the pose
