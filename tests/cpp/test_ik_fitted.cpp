@@ -269,49 +269,38 @@ TEST(IkFitted, ToolLineAndPoseGeneratingConfigurationFoundOnAWiderSample) {
   // chain's FK, every entry from an extra seed converged.  Measured: q* found on every target,
   // on 4, 16, 44 of them (1000, 1000, 925 at 1e-4, 1e-3, 1e-2) only from an extra seed.
   for (double eps : {1e-4, 1e-3, 1e-2}) {
-    int targets = 0, missed[2] = {0, 0}, only_extra[2] = {0, 0};
-    for (unsigned seed = 11; seed <= 50; ++seed) {
-      const Chain chain = chain_from_urdf_string(perturbed_arm(eps, seed, 1.0));
-      std::unique_ptr<FittedArm5> fit;
-      try {
-        fit = std::make_unique<FittedArm5>(chain);
-      } catch (const std::invalid_argument&) {
-        continue;  // beyond max_angle / max_offset_rel (only at 1e-2)
-      }
-      test::rng().seed(seed);
-      for (int i = 0; i < 25; ++i, ++targets) {
-        std::array<double, 5> qs;
-        for (int j = 0; j < 5; ++j) qs[j] = test::uniform(fit->nominal().lower()[j], fit->nominal().upper()[j]);
-        double T[16], F[16];
-        tip_pose(chain, qs.data(), 5, T);
-        const Vec3 pt(T[3], T[7], T[11]), lt(T[2], T[6], T[10]);
-        for (int kind = 0; kind < 2; ++kind) {
-          FittedArm5Result r;
-          if (kind)
-            fit->ik_pose(T, r);
-          else
-            fit->ik_direction(pt, lt, r);
-          bool found = false, nominal = false;
-          for (int k = 0; k < r.count; ++k) {
-            if (k >= r.seeded) ASSERT_EQ(r.status[k], BranchStatus::converged);
-            if (r.status[k] != BranchStatus::converged) continue;
-            tip_pose(chain, r.q[k].data(), 5, F);
-            ASSERT_LE(std::hypot(F[3] - T[3], F[7] - T[7], F[11] - T[11]), 1e-10);
-            const Vec3 z(F[2], F[6], F[10]);
-            ASSERT_LE(kind ? rot_angle(T, F, true) : std::atan2(z.cross(lt).norm(), z.dot(lt)), 1e-10);
-            const bool is_qs = same_q(r.q[k].data(), qs.data(), 5, 1e-7);
-            found = found || is_qs, nominal = nominal || (is_qs && k < r.seeded);
-          }
-          missed[kind] += !found, only_extra[kind] += found && !nominal;
-          if (!found) {
-            std::cout << "missed kind " << kind << " eps " << eps << " seed " << seed << " sigma "
-                      << tool_line_sigma_min(chain, qs.data(), fit->report().size) << " q* =";
-            for (double v : qs) std::cout << " " << v;
-            std::cout << "\n";
-          }
+    int missed[2] = {0, 0}, only_extra[2] = {0, 0};
+    const int targets = test::for_each_wider_sample_target(eps, [&](const Chain& chain, const FittedArm5& fit,
+                                                                    const std::array<double, 5>& qs, unsigned seed) {
+      double T[16], F[16];
+      tip_pose(chain, qs.data(), 5, T);
+      const Vec3 pt(T[3], T[7], T[11]), lt(T[2], T[6], T[10]);
+      for (int kind = 0; kind < 2; ++kind) {
+        FittedArm5Result r;
+        if (kind)
+          fit.ik_pose(T, r);
+        else
+          fit.ik_direction(pt, lt, r);
+        bool found = false, nominal = false;
+        for (int k = 0; k < r.count; ++k) {
+          if (k >= r.seeded) ASSERT_EQ(r.status[k], BranchStatus::converged);
+          if (r.status[k] != BranchStatus::converged) continue;
+          tip_pose(chain, r.q[k].data(), 5, F);
+          ASSERT_LE(std::hypot(F[3] - T[3], F[7] - T[7], F[11] - T[11]), 1e-10);
+          const Vec3 z(F[2], F[6], F[10]);
+          ASSERT_LE(kind ? rot_angle(T, F, true) : std::atan2(z.cross(lt).norm(), z.dot(lt)), 1e-10);
+          const bool is_qs = same_q(r.q[k].data(), qs.data(), 5, 1e-7);
+          found = found || is_qs, nominal = nominal || (is_qs && k < r.seeded);
+        }
+        missed[kind] += !found, only_extra[kind] += found && !nominal;
+        if (!found) {
+          std::cout << "missed kind " << kind << " eps " << eps << " seed " << seed << " sigma "
+                    << tool_line_sigma_min(chain, qs.data(), fit.report().size) << " q* =";
+          for (double v : qs) std::cout << " " << v;
+          std::cout << "\n";
         }
       }
-    }
+    });
     std::cout << "eps " << eps << "  wider sample of " << targets << " targets: q* missed on " << missed[0]
               << " (tool line), " << missed[1] << " (pose); found only from an extra seed on " << only_extra[0]
               << ", " << only_extra[1] << "\n";

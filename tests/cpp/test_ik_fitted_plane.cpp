@@ -202,33 +202,22 @@ TEST(IkFittedPlane, GeneratingConfigurationFoundOnAWiderSample) {
   // the chain's q* is only determined to ~1e-8 by residuals of 1e-12), each solution checked
   // on the chain's FK.  Measured: 0, 0, 2 missed at 1e-4, 1e-3, 1e-2 (of 1000, 1000, 925).
   for (double eps : {1e-4, 1e-3, 1e-2}) {
-    int targets = 0, missed = 0;
-    for (unsigned seed = 11; seed <= 50; ++seed) {
-      const Chain chain = chain_from_urdf_string(perturbed_arm(eps, seed, 1.0));
-      std::unique_ptr<FittedArm5> fit;
-      try {
-        fit = std::make_unique<FittedArm5>(chain);
-      } catch (const std::invalid_argument&) {
-        continue;  // beyond max_angle / max_offset_rel (only at 1e-2)
+    int missed = 0;
+    const int targets = test::for_each_wider_sample_target(eps, [&](const Chain& chain, const FittedArm5& fit,
+                                                                    const std::array<double, 5>& qs, unsigned) {
+      double T[16], F[16];
+      tip_pose(chain, qs.data(), 5, T);
+      FittedArm5Result r;
+      fit.ik_position_plane(col(T, 3), col(T, 0), r);
+      bool found = false;
+      for (int k = 0; k < r.count; ++k) {
+        if (r.status[k] != BranchStatus::converged) continue;
+        tip_pose(chain, r.q[k].data(), 5, F);
+        ASSERT_LE((col(F, 3) - col(T, 3)).norm(), 1e-10);
+        found = found || same_q(r.q[k].data(), qs.data(), 1e-7);
       }
-      test::rng().seed(seed);
-      for (int i = 0; i < 25; ++i) {
-        std::array<double, 5> qs;
-        for (int j = 0; j < 5; ++j) qs[j] = test::uniform(fit->nominal().lower()[j], fit->nominal().upper()[j]);
-        double T[16], F[16];
-        tip_pose(chain, qs.data(), 5, T);
-        FittedArm5Result r;
-        fit->ik_position_plane(col(T, 3), col(T, 0), r);
-        bool found = false;
-        for (int k = 0; k < r.count; ++k) {
-          if (r.status[k] != BranchStatus::converged) continue;
-          tip_pose(chain, r.q[k].data(), 5, F);
-          ASSERT_LE((col(F, 3) - col(T, 3)).norm(), 1e-10);
-          found = found || same_q(r.q[k].data(), qs.data(), 1e-7);
-        }
-        ++targets, missed += !found;
-      }
-    }
+      missed += !found;
+    });
     std::cout << "eps " << eps << "  wider sample: q* missed on " << missed << " of " << targets << " targets\n";
     EXPECT_GE(targets, 900);
     EXPECT_LE(missed, 3) << "eps " << eps;

@@ -7,12 +7,17 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cgakin/ik/arm5.hpp"
+#include "cgakin/ik/fitted_arm.hpp"
+#include "cgakin/kinematics/urdf.hpp"
 #include "cgakin/numeric/angles.hpp"
+#include "test_support.hpp"
 
 namespace cgakin::test {
 
@@ -95,6 +100,30 @@ inline bool same_q(const double* a, const double* b, int n, double tol) {
   for (int j = 0; j < n; ++j)
     if (std::abs(numeric::wrap_angle(a[j] - b[j])) > tol) return false;
   return true;
+}
+
+/// The wider sample of the fitted-IK tests: Arm5s perturbed by eps (seeds 11-50, metres; an
+/// arm beyond the fit's bounds is skipped), 25 configurations q* each, uniform within the
+/// nominal limits; visit(chain, fit, q*, seed) for each.  Returns the number of targets.
+template <class Visit>
+int for_each_wider_sample_target(double eps, Visit&& visit) {
+  int targets = 0;
+  for (unsigned seed = 11; seed <= 50; ++seed) {
+    const Chain chain = chain_from_urdf_string(perturbed_arm5_urdf(eps, seed, 1.0));
+    std::unique_ptr<FittedArm5> fit;
+    try {
+      fit = std::make_unique<FittedArm5>(chain);
+    } catch (const std::invalid_argument&) {
+      continue;  // beyond max_angle / max_offset_rel (only at 1e-2)
+    }
+    rng().seed(seed);
+    for (int i = 0; i < 25; ++i, ++targets) {
+      std::array<double, 5> qs;
+      for (int j = 0; j < 5; ++j) qs[j] = uniform(fit->nominal().lower()[j], fit->nominal().upper()[j]);
+      visit(chain, *fit, qs, seed);
+    }
+  }
+  return targets;
 }
 
 }  // namespace cgakin::test
