@@ -109,77 +109,62 @@ Chain perturbed_arm_chain(std::uint64_t seed) {
   return chain_from_lines(lines, motor() * c.home_tip());
 }
 
-// Polished IK on a calibrated arm: the nominal tool-line branches, each polished by
-// Gauss-Newton on the exact chain (then the gripper plane), targets from the chain's FK; then
-// (arg 1) the extra seeds of the tool line or (arg 0) not.
-void BM_FittedArm5_IkPose_Polished(benchmark::State& st) {
-  const FittedArm5 fit(perturbed_arm_chain(7));
+// Tip poses (row-major 4x4) of n random configurations within the nominal limits, from the
+// exact chain's FK: reachable targets of the polished IK.
+std::vector<std::array<double, 16>> chain_targets(const FittedArm5& fit, std::size_t n) {
   std::mt19937_64 g(42);
-  std::vector<std::array<double, 16>> T(1024);
+  std::vector<std::array<double, 16>> T(n);
   for (auto& P : T) {
     double q[5];
     for (int j = 0; j < 5; ++j)
       q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
     fit.fk(q, P.data());
   }
+  return T;
+}
+
+// Polished IK on a calibrated arm over n (a power of 2) chain targets: solve(fit, pose, r, o),
+// with (arg 1) or without (arg 0) the extra seeds.
+template <class Solve>
+void run_polished(benchmark::State& st, std::size_t n, Solve&& solve) {
+  const FittedArm5 fit(perturbed_arm_chain(7));
+  const auto T = chain_targets(fit, n);
   PolishOptions o;
   o.extra_seeds = st.range(0) != 0;
   FittedArm5Result r;
-  size_t i = 0;
+  std::size_t i = 0;
   for (auto _ : st) {
-    fit.ik_pose(T[i++ & 1023].data(), r, o);
+    solve(fit, T[i++ & (n - 1)], r, o);
     benchmark::DoNotOptimize(r);
   }
+}
+
+// A pose: the nominal tool-line branches, each polished by Gauss-Newton on the exact chain
+// (then the gripper plane); the extra seeds are those of the tool line.
+void BM_FittedArm5_IkPose_Polished(benchmark::State& st) {
+  run_polished(st, 1024, [](const FittedArm5& fit, const std::array<double, 16>& P, FittedArm5Result& r,
+                            const PolishOptions& o) { fit.ik_pose(P.data(), r, o); });
 }
 BENCHMARK(BM_FittedArm5_IkPose_Polished)->ArgName("extra_seeds")->Arg(1)->Arg(0);
 
-// The same arm, an oriented tool line (position + tool axis): up to 8 polished branches, then
-// (arg 1) the extra seeds (corrected-target, reach-extended, partner, ring and twin seeds) or
-// (arg 0) not.
+// An oriented tool line (position + tool axis): up to 8 polished branches; extra seeds:
+// corrected-target, reach-extended, partner, ring and twin seeds.
 void BM_FittedArm5_IkDirection_Polished(benchmark::State& st) {
-  const FittedArm5 fit(perturbed_arm_chain(7));
-  std::mt19937_64 g(42);
-  std::vector<std::array<double, 16>> T(1024);
-  for (auto& P : T) {
-    double q[5];
-    for (int j = 0; j < 5; ++j)
-      q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
-    fit.fk(q, P.data());
-  }
-  PolishOptions o;
-  o.extra_seeds = st.range(0) != 0;
-  FittedArm5Result r;
-  size_t i = 0;
-  for (auto _ : st) {
-    const auto& P = T[i++ & 1023];
+  run_polished(st, 1024, [](const FittedArm5& fit, const std::array<double, 16>& P, FittedArm5Result& r,
+                            const PolishOptions& o) {
     fit.ik_direction(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[2], P[6], P[10]), r, o);
-    benchmark::DoNotOptimize(r);
-  }
+  });
 }
 BENCHMARK(BM_FittedArm5_IkDirection_Polished)->ArgName("extra_seeds")->Arg(1)->Arg(0);
 
-// The same arm, a position with a gripper plane (eqs 96-101): the nominal roots, each
-// polished on the tool point and the tool and wrist axes in the plane, then (arg 1) the extra
-// seeds (fold, corrected-target, reach-extended, partner and twin seeds) or (arg 0) not.
+// A position with a gripper plane (eqs 96-101): the nominal roots, each polished on the tool
+// point and the tool and wrist axes in the plane; extra seeds: fold, corrected-target,
+// reach-extended, partner and twin seeds.
 void BM_FittedArm5_IkPositionPlane_Polished(benchmark::State& st) {
-  const FittedArm5 fit(perturbed_arm_chain(7));
-  std::mt19937_64 g(42);
-  std::vector<std::array<double, 16>> T(256);
-  for (auto& P : T) {
-    double q[5];
-    for (int j = 0; j < 5; ++j)
-      q[j] = std::uniform_real_distribution<double>(fit.nominal().lower()[j], fit.nominal().upper()[j])(g);
-    fit.fk(q, P.data());
-  }
-  PolishOptions o;
-  o.extra_seeds = st.range(0) != 0;
-  FittedArm5Result r;
-  size_t i = 0;
-  for (auto _ : st) {
-    const auto& P = T[i++ & 255];
+  run_polished(st, 256, [](const FittedArm5& fit, const std::array<double, 16>& P, FittedArm5Result& r,
+                           const PolishOptions& o) {
     fit.ik_position_plane(Eigen::Vector3d(P[3], P[7], P[11]), Eigen::Vector3d(P[0], P[4], P[8]), r, o);
-    benchmark::DoNotOptimize(r);
-  }
+  });
 }
 BENCHMARK(BM_FittedArm5_IkPositionPlane_Polished)->ArgName("extra_seeds")->Arg(1)->Arg(0);
 
