@@ -151,6 +151,12 @@ if(CGAKIN_BUILD_TESTS)
   set_tests_properties(data.opencv_samples PROPERTIES FIXTURES_SETUP opencv_samples TIMEOUT 900)
   gtest_discover_tests(cgakin_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED opencv_samples)
 
+  # The C++ snippets of the documentation: each a program, built here and run by ctest
+  # docs.cpp.* (cmake/DocSnippets.cmake).
+  include(DocSnippets)
+  file(GLOB _doc_pages CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/docs/*.md)
+  cgakin_doc_snippets(${CMAKE_CURRENT_SOURCE_DIR}/README.md ${_doc_pages})
+
   # The layer check (docs/design.md section 1): a translation unit that
   # includes a header of layer X builds as a source of X and stops with the
   # check's message as a source of the layer below X.  The tests build these

@@ -17,10 +17,25 @@ APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libt
   libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-video-dev
 # Headless OpenGL for MuJoCo's renderer (MUJOCO_GL=egl): Mesa's EGL and its software driver.
 APT_PKGS += libegl1 libegl-mesa0 libgl1-mesa-dri
+# ccache: every CMake build of these targets (build/dev, the wheel of `make test-install`,
+# build/sanitize) compiles through it, so a build reuses what an earlier one with the same
+# flags compiled (the wheel's library sources are build/dev's), also across clones on one
+# machine (the cache is ~/.cache/ccache).  CMake reads the launcher from the environment.
+APT_PKGS += ccache
+export CMAKE_CXX_COMPILER_LAUNCHER ?= ccache
 
-.PHONY: test demo deps apt venv build install data ctest pytest bench stubs clean docs test-install sanitize fuzz
+.PHONY: test demo deps apt venv venv-build build install data ctest pytest bench stubs clean docs test-install sanitize fuzz
 
 deps: apt venv
+
+# `make test` and `make demo` run their set-up in parallel: apt first, then the build's own
+# Python packages (requirements-build.txt); then the C++ build, the rest of the Python
+# packages (requirements-dev.txt) and OpenCV's sample data side by side.
+SETUP := $(MAKE) --no-print-directory -j3 build venv data
+# pytest in $(JOBS) processes; a file's tests stay in one process (the pages of docs/ run
+# their blocks in order, in one namespace).  The documentation's code blocks are tests too.
+PYTEST_ARGS := -q -n $(JOBS) --dist loadfile
+DOC_TESTS := docs README.md
 
 apt:
 	@missing=""; for p in $(APT_PKGS); do \
@@ -36,13 +51,18 @@ apt:
 	fi
 
 venv: $(VENV)/.deps-stamp
+venv-build: $(VENV)/.build-stamp
 
-$(VENV)/.deps-stamp: requirements-dev.txt
+$(VENV)/.build-stamp: requirements-build.txt | apt
 	@[ -x $(VPY) ] || $(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install -q --disable-pip-version-check -r requirements-build.txt
+	@touch $@
+
+$(VENV)/.deps-stamp: requirements-dev.txt $(VENV)/.build-stamp
 	$(VPY) -m pip install -q --disable-pip-version-check -r requirements-dev.txt
 	@touch $@
 
-build: deps
+build: apt venv-build
 	$(VPY) -m cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release \
 	  -DPython_EXECUTABLE=$(abspath $(VPY)) -Dpybind11_DIR="$$($(VPY) -m pybind11 --cmakedir)" \
 	  -DCMAKE_MAKE_PROGRAM="$$(readlink -f $(VENV)/bin/ninja)" > /dev/null
@@ -56,7 +76,7 @@ install: build
 	PATH="$(abspath $(VENV))/bin:$$PATH" $(VPY) -m pip install -q --disable-pip-version-check --no-build-isolation .
 
 # OpenCV's real sample images from Debian's opencv-doc package (docs/design.md section 5).
-data:
+data: apt
 	@bash data/fetch_opencv_samples.sh || { $(SUDO) apt-get update -qq && bash data/fetch_opencv_samples.sh; }
 
 ctest: build data
@@ -65,21 +85,23 @@ ctest: build data
 # The build tree's package and tool, first on the paths.
 INTREE := PYTHONPATH="$(abspath $(BUILD))/python" PATH="$(abspath $(BUILD)):$$PATH"
 
-pytest: build data
-	$(INTREE) $(VPY) -m pytest -q tests/python
+pytest: build venv data
+	$(INTREE) $(VPY) -m pytest $(PYTEST_ARGS) tests/python $(DOC_TESTS)
 
-test: build data
+test:
+	@$(SETUP)
 	@status=0; \
 	( cd $(BUILD) && ctest --output-on-failure -j $(JOBS) ) || status=1; \
-	$(INTREE) $(VPY) -m pytest -q tests/python || status=1; \
+	$(INTREE) $(VPY) -m pytest $(PYTEST_ARGS) tests/python $(DOC_TESTS) || status=1; \
 	exit $$status
 
 # `pip install .` into a fresh virtual env, then run its `cgakin` (slow: a second,
 # separate build of the wheel; .ci/run calls it after `make test`).
-test-install: build data
+test-install: build venv data
 	$(INTREE) $(VPY) -m pytest -q -m install tests/python/test_cli_install.py
 
-demo: build data
+demo:
+	@$(SETUP)
 	$(BUILD)/cgakin demo
 	$(INTREE) $(VPY) -m cgakin.tour
 	$(INTREE) $(VPY) -m cgakin.experiments pantilt
@@ -88,12 +110,12 @@ demo: build data
 	for e in touch weld sphere grasp capability; do $(INTREE) $(VPY) -m cgakin.experiments $$e; done
 	MUJOCO_GL=egl $(INTREE) $(VPY) -m cgakin.experiments grasp --sim mujoco --out build/experiments/grasp_mujoco
 
-# The HTML API reference (Sphinx) from the compiled module's docstrings and the stubs:
-# build/docs/html/index.html.
-docs: build
+# The documentation site (Sphinx): the guide docs/*.md, then the API reference from the
+# compiled module's docstrings and the stubs: build venv/docs/html/index.html, zero warnings.
+docs: build venv
 	$(INTREE) $(VPY) docs/api/build.py $(BUILD) build/docs
 
-bench: build install data
+bench: build venv install data
 	$(BUILD)/bench_algebra --benchmark_min_time=0.2
 	$(BUILD)/bench_kinematics --benchmark_min_time=0.2
 	$(BUILD)/bench_vision --benchmark_min_time=0.3
@@ -105,7 +127,7 @@ bench: build install data
 	$(VPY) bench/ik.py
 
 # Regenerate the committed type stubs of the extension (tests/python/test_stubs.py checks them).
-stubs: build
+stubs: build venv
 	rm -rf $(BUILD)/stubs
 	PYTHONPATH=$(BUILD)/python $(VENV)/bin/pybind11-stubgen cgakin._core -o $(BUILD)/stubs
 	rm -rf python/cgakin/_core.pyi python/cgakin/_core
@@ -127,8 +149,12 @@ SAN_BUILD  := build/sanitize
 SAN_PYTEST ?= tests/python
 SAN_REPORTS = $(abspath $(SAN_BUILD))/reports
 UBSAN_ENV  := UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# Compiled at -O1 -g1 (ASan's advice; line tables are what the reports' stack traces need):
+# half the compile time of RelWithDebInfo's -O2 -g.
+SAN_FLAGS := -O1 -g1 -DNDEBUG
 sanitize: deps data
 	$(VPY) -m cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGAKIN_SANITIZE=ON \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SAN_FLAGS)" \
 	  -DCGAKIN_BUILD_BENCH=OFF -DPython_EXECUTABLE=$(abspath $(VPY)) -Dpybind11_DIR="$$($(VPY) -m pybind11 --cmakedir)" \
 	  -DCMAKE_MAKE_PROGRAM="$$(readlink -f $(VENV)/bin/ninja)" > /dev/null
 	$(VPY) -m cmake --build $(SAN_BUILD) -j $(JOBS)
@@ -137,7 +163,7 @@ sanitize: deps data
 	PYTHONPATH=$(SAN_BUILD)/python CGAKIN_CLI=$(abspath $(SAN_BUILD))/cgakin \
 	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
 	  ASAN_OPTIONS=detect_leaks=0:log_path=$(SAN_REPORTS)/asan $(UBSAN_ENV):log_path=$(SAN_REPORTS)/ubsan \
-	  $(VPY) -m pytest -q -p no:cacheprovider --capture=sys $(SAN_PYTEST) || status=1; \
+	  $(VPY) -m pytest $(PYTEST_ARGS) -p no:cacheprovider --capture=sys $(SAN_PYTEST) || status=1; \
 	if [ -n "$$(ls -A $(SAN_REPORTS))" ]; then cat $(SAN_REPORTS)/*; echo "sanitizer reports in $(SAN_REPORTS)"; exit 1; fi; \
 	exit $${status:-0}
 

@@ -1,6 +1,6 @@
 // Manipulation by circles (section 10) and the tasks of section 8.
 //   build/<dir>/bench_manipulation --benchmark_min_time=0.2
-// Targets (issue 11): the error motor from two circles <= 2 us; one grasp loop iteration
+// Targets: the error motor from two circles <= 2 us; one grasp loop iteration
 // on images without rendering (corners in two images, triangulate, motor, IK) >= 500 Hz.
 #include <benchmark/benchmark.h>
 

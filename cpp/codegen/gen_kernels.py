@@ -17,7 +17,7 @@ e_i^2 = e+^2 = 1, e-^2 = -1, e0 = (e- - e+)/2, einf = e- + e+, and projected
 back onto the stored blades; the coefficients of the kernels are integers
 because the Gram matrix of the null basis is (e0 . einf = -1).  Storing e0 and
 einf directly (not e+, e-) keeps each coefficient homogeneous in length, so a
-sphere's centre at 1e6 is not cancelled by its einf part (issue 14).
+sphere's centre at 1e6 is not cancelled by its einf part.
 
 Two families are generated:
 

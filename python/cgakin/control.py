@@ -69,7 +69,7 @@ __all__ = [
 ]
 
 #: The values of ControlResult.status.
-STATUSES = ("tracking", "saturated", "singular", "no_target")
+STATUSES = ("tracking", "saturated", "singular", "no_target", "turning", "no_direction")
 
 _inf = float("inf")
 _nan = float("nan")
@@ -136,7 +136,8 @@ class StereoHead:
     -+baseline/2 along the head camera's x axis, both looking along the optical
     axis), ``camera`` a :class:`cgakin.vision.Camera` giving both cameras'
     intrinsics, distortion and image size (its pose is ignored; default
-    :func:`default_camera`).
+    :func:`default_camera`).  A baseline <= 0 raises ValueError: with both cameras in one
+    place their rays never meet, so nothing could be triangulated.
 
     Frame (the PanTilt's): world y up; at q = 0 the optical axis is +z from the
     cameras' centre p2 = (0, h + d2, 0).  The paper's home point
@@ -232,7 +233,9 @@ class ControlResult:
     unknown); ``depth``: the depth of x'_p along the optical axis; ``depth_rate``;
     ``singularity``: the measure h of the damping; ``damping``: the lambda used
     (0: the exact inverse); ``saturated``: a rate bound scaled the rates;
-    ``limited``: a joint limit clipped a rate; ``cameras``: measurements used (IBVS).
+    ``limited``: a joint limit clipped a rate; ``cameras``: measurements used (IBVS);
+    ``off_axis``: the angle (rad) between the optical axis and the direction from the
+    cameras' centre to the target (PanTiltController; NaN otherwise).
     """
 
     rates: np.ndarray
@@ -246,14 +249,16 @@ class ControlResult:
     saturated: bool
     limited: bool
     cameras: int = 2
+    off_axis: float = _nan
 
     def __bool__(self):
         return self.status != "no_target"
 
 
 def _control_result(t) -> ControlResult:
-    rates, error, status, fix, depth, h, lam, sat, lim, dof = t
-    return ControlResult(rates, error, status, fix, depth, float(rates[2]) if dof == 3 else 0.0, h, lam, sat, lim)
+    rates, error, status, fix, depth, h, lam, sat, lim, dof, off_axis = t
+    return ControlResult(rates, error, status, fix, depth, float(rates[2]) if dof == 3 else 0.0, h, lam, sat, lim,
+                         off_axis=off_axis)
 
 
 def _rates3(max_rate, what="max_rate"):
@@ -297,19 +302,30 @@ class PanTiltController:
     [min_depth, max_depth] for the depth; rates are clipped so that q + rates dt
     stays within them.  A lost target (``target=None``) holds: zero rates, status
     ``"no_target"``.  NaN in q, target or dt raises ValueError.
+
+    Targets far off the optical axis: the law above acts on x'_p - x_t, which for a
+    target behind the head lies along the optical axis (only the depth joint could
+    follow it; pan and tilt would not turn).  Beyond ``turn_angle`` (rad, in (0, pi];
+    default 2 pi / 3) between the optical axis and the target direction the
+    controller turns instead, towards the nearest branch of the closed-form pan-tilt
+    IK (section 7.1): rates gain (q* - q), within the same bounds and limits (status
+    ``"turning"``), until the linearized law takes over.  A target at the cameras'
+    centre, or within d2 of the tilt centre (no optical axis passes through it), has no
+    direction to turn to: zero rates, status ``"no_direction"``.  ``off_axis`` of the
+    result is that angle.
     """
 
     def __init__(self, head: StereoHead, gain: float = 2.0, max_rate=3.0, damping: Optional[float] = None,
                  singular_threshold: Optional[float] = None, min_depth: Optional[float] = None,
-                 max_depth: float = _inf):
+                 max_depth: float = _inf, turn_angle: float = 2.0 * np.pi / 3.0):
         if not isinstance(head, StereoHead):
             raise ValueError("head: expected a cgakin.control.StereoHead")
         self._head = head
-        self._args = (gain, max_rate, damping, singular_threshold, min_depth, max_depth)
+        self._args = (gain, max_rate, damping, singular_threshold, min_depth, max_depth, turn_angle)
         self._core = PanTiltControllerCore(
             head._core, float(gain), _rates3(max_rate), _nan if damping is None else float(damping),
             _nan if singular_threshold is None else float(singular_threshold),
-            _nan if min_depth is None else float(min_depth), float(max_depth))
+            _nan if min_depth is None else float(min_depth), float(max_depth), float(turn_angle))
 
     head = property(lambda self: self._head, doc="the StereoHead the controller steers")
     options = property(lambda self: self._core.options, doc="the options with the defaults resolved")

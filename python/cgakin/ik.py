@@ -266,7 +266,7 @@ class PanTilt:
         return _batch(self._core.ik_batch(targets))
 
 
-# ---------------------------------------------------------------- real arms (issue 14)
+# ---------------------------------------------------------------- real arms
 
 
 @dataclass

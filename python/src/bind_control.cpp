@@ -65,12 +65,12 @@ py::array_t<double> v3(const Eigen::Vector3d& v) {
   return a;
 }
 
-/// (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof)
+/// (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof, off_axis)
 py::tuple control_tuple(const ControlResult& r) {
   py::array_t<double> rates(r.dof);
   for (int i = 0; i < r.dof; ++i) rates.mutable_at(i) = r.rates[i];
   return py::make_tuple(rates, v3(r.error), to_string(r.status), v3(r.fixation), r.depth, r.singularity, r.damping,
-                        r.saturated, r.limited, r.dof);
+                        r.saturated, r.limited, r.dof, r.off_axis);
 }
 
 std::vector<LineBivector> lines_of(const std::vector<Multivector>& lines) {
@@ -138,7 +138,7 @@ void wrap_head(py::module_& m) {
 void wrap_pan_tilt_controller(py::module_& m) {
   py::class_<PanTiltController>(m, "PanTiltControllerCore", "Compiled core of cgakin.control.PanTiltController.")
       .def(py::init([](const StereoHead& head, double gain, const py::object& max_rate, double damping,
-                       double threshold, double min_depth, double max_depth) {
+                       double threshold, double min_depth, double max_depth, double turn_angle) {
              PanTiltControllerOptions o;
              o.gain = gain;
              darray r = to_darray(max_rate, "max_rate");
@@ -147,17 +147,19 @@ void wrap_pan_tilt_controller(py::module_& m) {
              o.singular_threshold = threshold;
              o.min_depth = min_depth;
              o.max_depth = max_depth;
+             o.turn_angle = turn_angle;
              return PanTiltController(head, o);
            }),
            py::arg("head"), py::arg("gain"), py::arg("max_rate"), py::arg("damping"), py::arg("singular_threshold"),
-           py::arg("min_depth"), py::arg("max_depth"))
+           py::arg("min_depth"), py::arg("max_depth"), py::arg("turn_angle") = PanTiltControllerOptions{}.turn_angle)
       .def_property_readonly("head", &PanTiltController::head, "The StereoHeadCore the controller steers.")
       .def_property_readonly("options", [](const PanTiltController& c) {
         const auto& o = c.options();
         return py::dict(py::arg("gain") = o.gain, py::arg("max_rate") = o.max_rate, py::arg("damping") = o.damping,
                         py::arg("singular_threshold") = o.singular_threshold, py::arg("min_depth") = o.min_depth,
-                        py::arg("max_depth") = o.max_depth);
-      }, "dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth with the defaults resolved.")
+                        py::arg("max_depth") = o.max_depth, py::arg("turn_angle") = o.turn_angle);
+      }, "dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth, turn_angle with the defaults "
+         "resolved.")
       .def("step", [](const PanTiltController& c, const py::object& qo, const py::object& target, double dt) {
             darray q = to_darray(qo, "q");
             if (q.ndim() != 1 || (q.shape(0) != 3 && q.shape(0) != 2))
@@ -172,7 +174,8 @@ void wrap_pan_tilt_controller(py::module_& m) {
             return control_tuple(r);
           }, py::arg("q"), py::arg("target"), py::arg("dt"),
           "One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None: the tuple (rates, error, "
-          "status, fixation, depth, singularity, damping, saturated, limited, dof). ValueError for bad q, target, dt.");
+          "status, fixation, depth, singularity, damping, saturated, limited, dof, off_axis). ValueError for bad q, target, "
+          "dt.");
 }
 
 void wrap_ibvs_and_loop(py::module_& m) {

@@ -91,7 +91,7 @@ void parallel_ranges(py::ssize_t N, F f) {
 
 // The single-call fast path talks to numpy's C API through pybind11's npy_api
 // (as pybind11 itself does): the per-call cost of array_t conversion and
-// construction would otherwise exceed the kinematics itself (README, Python benchmarks).
+// construction would otherwise exceed the kinematics itself (docs/benchmarks.md, Python benchmarks).
 PyObject* double_descr() {
   static PyObject* d = py::detail::npy_api::get().PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);
   return d;
@@ -156,7 +156,7 @@ py::object jac_single(const Chain& c, const JointArray& q, const py::object& out
 
 /// A batch result: the caller's preallocated `out` (checked: writeable,
 /// C-contiguous float64 of exactly `shape`) or a new array.  Reusing `out`
-/// saves the page faults of a fresh result (README, Benchmarks: Kinematics).
+/// saves the page faults of a fresh result (docs/benchmarks.md, Kinematics).
 py::object batch_result(const py::object& out, std::initializer_list<Py_intptr_t> shape, double*& data) {
   if ((data = out_array(out, shape))) return out;
   std::vector<py::ssize_t> dims(shape.begin(), shape.end());

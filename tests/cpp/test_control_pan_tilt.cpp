@@ -251,9 +251,11 @@ TEST(ControlPanTilt, RateBoundsAndJointLimits) {
     if (r.saturated && !r.limited && !u.limited) {
       // scaled together: the direction of the unbounded solve is kept
       EXPECT_LT((r.rates.normalized() - u.rates.normalized()).norm(), 1e-12);
-      EXPECT_EQ(r.status, ControlStatus::saturated);
+      // a target more than turn_angle off the optical axis is turned towards (test_control_turning.cpp)
+      EXPECT_EQ(r.status, r.off_axis > ctl.options().turn_angle ? ControlStatus::turning : ControlStatus::saturated);
     }
-    if (!r.saturated && !r.limited && r.damping == 0) EXPECT_EQ(r.status, ControlStatus::tracking);
+    if (!r.saturated && !r.limited && r.damping == 0 && !(r.off_axis > ctl.options().turn_angle))
+      EXPECT_EQ(r.status, ControlStatus::tracking);
   }
   // At a limit, pushing outwards: held at the limit; beyond it, only back.
   const double at[3] = {1.0, 0.0, 1.0};

@@ -1,29 +1,20 @@
-"""Bad input at every public entry point (issue 14): a clear ValueError naming the value,
-never a crash, a silent NaN/inf, or a wrong answer presented as right.  The loaders' bad
-files: test_bad_input_files.py; the check that every public name is swept or listed, the
-stub types and the experiments' command line: test_bad_input_coverage.py.
+"""Bad input at every public entry point: a clear ValueError naming the value, never a
+crash, a silent NaN/inf, or a wrong answer presented as right.  The loaders' bad files:
+test_bad_input_files.py; the check that every public name is swept or listed, the stub
+types and the experiments' command line: test_bad_input_coverage.py.
 
-The table BAD below is the list of what was tried (one row per probe: layer, entry point,
-the bad input); each must raise ValueError.  GOOD lists inputs that look odd but are
-valid (non-contiguous, integer dtype, empty batches, huge but finite values with a
-well-defined answer) with the independent truth they must match.
-Fixed by issue 14 (they passed silently before): Arm5.ik / ik_batch of a non-rigid
-pose ("unreachable"), exp(1e300 e12) (NaN), up / point of |x| > 1.3e154 (inf
-coefficients), PanTilt.ik of a target whose squared distance overflows (a wrong
-"tangent" verdict), CentroidTracker fed a BGR frame after grey ones (silently
-converted against a grey background).
-Fixed by the second pass (each with its probe below): Scene radii / sizes of NaN or <= 0,
-colours outside 0..255, non-rotation box axes, zero disc normals or background axes (drawn
-wrongly or not at all, silently); StereoRenderer sigmas of inf or 1e9 (an OpenCV assertion,
-or every pixel saturated); detect_corners with a NaN min_distance (an OpenCV assertion);
-IbvsController.feature_jacobian at a NaN or negative depth (NaN / a point behind the
-camera); scaled, sheared or reflected poses in grasp_measure / GraspLoopCore (points moved
-silently); join of a mixed-grade multivector, image_velocity of a non-point, motor_product
-with a zero motor (answered); allclose with a NaN or negative tolerance (False for equal
-arguments); counts of 2.5 or "3" (fibonacci_directions, capability_map rolls,
-estimate_bytes, GraspController.run max_steps: silently truncated or parsed), negative
-max_steps (an empty run); string or complex bounds and directions of capability_map (cast).
-"""
+BAD below lists what was tried (one row per probe); each must raise ValueError.  GOOD
+lists odd but valid inputs with the independent truth they must match.  Fixed when the
+units and scales were made relative (they passed silently before): non-rigid poses in
+Arm5.ik ("unreachable"), exp(1e300 e12) (NaN), up / point of |x| > 1.3e154 (inf), PanTilt.ik
+of an overflowing squared distance (a wrong "tangent"), a BGR frame after grey ones.  Fixed
+by the second pass: Scene sizes, colours, axes and normals; StereoRenderer sigmas;
+detect_corners' NaN min_distance; IbvsController.feature_jacobian at a NaN or negative depth;
+scaled, sheared or reflected poses in grasp_measure / GraspLoopCore; join of a mixed-grade
+multivector, image_velocity of a non-point, motor_product with a zero motor; allclose with a
+NaN tolerance; counts of 2.5 or "3"; string or complex bounds of capability_map.  Fixed for
+new users of the control layer: StereoHead(baseline=0) (accepted, nothing triangulable) and
+visual_jacobian of a point behind the camera (a finite Jacobian without a word)."""
 from __future__ import annotations
 
 import numpy as np
@@ -124,7 +115,7 @@ BAD = {
         np.zeros((8, 16), np.uint8)[:, ::2]),
     "CentroidTracker BGR after grey": _tracker_bgr_after_grey,
     "CentroidTracker grey after BGR": _tracker_grey_after_bgr,
-    # issue 14, second pass
+    # the second pass: constructors, calibration, options
     "StereoRig.calibrate no images": lambda: cg.vision.StereoRig.calibrate([], []),
     "StereoRig.calibrate 1 left, 2 right": lambda: cg.vision.StereoRig.calibrate([_G], [_G, _G]),
     "StereoRig.calibrate board never found": lambda: cg.vision.StereoRig.calibrate([_G] * 3, [_G] * 3),
@@ -146,6 +137,15 @@ BAD = {
     "pan_tilt_base_pose of an arm chain": lambda: cg.ik.pan_tilt_base_pose(cg.Arm5().chain()),
     "FittedArm5 base_pose unknown string": lambda: cg.ik.FittedArm5(cg.Arm5().chain(), base_pose="automatic"),
     "FittedPanTilt base_pose unknown string": lambda: cg.ik.FittedPanTilt(cg.PanTilt().chain(), base_pose="bogus"),
+    # the control layer's former silent answers (statuses: test_control.py)
+    **{f"StereoHead baseline {b}": (lambda b=b: cg.control.StereoHead(baseline=b)) for b in (0.0, -0.1)},
+    "StereoHead.visual_jacobian point behind": lambda: cg.control.StereoHead().visual_jacobian([0, 0], [0, .35, -1]),
+    "visual_jacobian lines, point behind": lambda: cg.control.visual_jacobian(
+        cg.vision.Camera(K), lines=cg.Arm5().chain().lines(np.zeros(5)), point=[0.0, 0.0, -1.0], case="eye_to_hand"),
+    "visual_jacobian chain, point behind": lambda: cg.control.visual_jacobian(
+        cg.vision.Camera(K), cg.Arm5().chain(), np.zeros(5), [0.0, 0.0, -1.0], case="eye_in_hand"),
+    **{f"PanTiltController turn_angle {a}": (lambda a=a: cg.control.PanTiltController(
+        cg.control.StereoHead(), turn_angle=a)) for a in (0.0, 3.5, nan)},
 }
 
 
@@ -316,7 +316,7 @@ SWEEP = {
                                [np.array([0.0, 0.0, 1.0]), np.array([0.1, 0.4, 1.0]), 0.01],
                                {0: "q", 1: "vec", 2: "scalar"}),
     "fibonacci_directions": (cg.workspace.fibonacci_directions, [10], {0: "count"}),
-    # --- issue 14, second pass: the entry points the first sweep left out
+    # --- the second pass: the entry points the first sweep left out
     # algebra / geometry entities (Multivector arguments: the zero and a wrong kind)
     "allclose": (cg.allclose, [cg.up(V3), cg.up(V3), 1e-9, 1e-12], {2: "tol", 3: "tol"}),
     "down": (cg.down, [cg.up(V3)], {0: "entity"}),
@@ -379,7 +379,9 @@ SWEEP = {
                             [np.zeros(2), UV[0], UV[1], UV[1], UV[0], 1.0, 0.01],
                             {0: "q", 1: "vec", 2: "vec", 3: "vec", 4: "vec", 5: "size", 6: "size"}),
     "IbvsController.feature_jacobian": (IBVS.feature_jacobian, [np.zeros(2), 0, UV[0], 1.0], {0: "q", 2: "vec", 3: "size"}),
-    "visual_jacobian": (lambda q, p: cg.control.visual_jacobian(CAM, CHAIN, q, p), [Q5, V3 + [0, 0, 1]], {0: "q", 1: "vec"}),
+    # the camera on the tip (eye in hand), the point 1 m in front of it (a point behind has no image: BAD)
+    "visual_jacobian": (lambda q, p: cg.control.visual_jacobian(CAM, CHAIN, q, p),
+                        [Q5, (POSE @ np.array([0.1, 0.2, 1.0, 1.0]))[:3]], {0: "q", 1: "vec"}),
     "wedge_pinv2": (cg.control.wedge_pinv2, [np.eye(3)[:, :2]], {0: "pts"}),
     # manipulation
     "GraspController": (lambda g: cg.manipulation.GraspController(ARM, rotation_gain=g), [0.5], {0: "size"}),
@@ -593,4 +595,5 @@ def test_sweep_bad_input(name, arg, probe):
         assert _finite_everywhere(result), f"silent NaN/inf from {name} with {probe}: {result!r}"
         print("returned", result)
     assert len(str(err.value)) >= 15, f"message too short to name the value: {err.value!r}"
+
 

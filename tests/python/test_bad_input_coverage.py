@@ -1,4 +1,4 @@
-"""Bad input, the bookkeeping (issue 14): every public name is swept by test_bad_input.py /
+"""Bad input, the bookkeeping: every public name is swept by test_bad_input.py /
 test_bad_input_files.py or listed here with its reason; the Chain joint arguments are typed in
 the stubs; the experiments' command line rejects bad options before running."""
 from __future__ import annotations

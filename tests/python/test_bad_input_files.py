@@ -1,4 +1,4 @@
-"""Bad files at every loader (issue 14): each must raise ValueError naming the file and what
+"""Bad files at every loader: each must raise ValueError naming the file and what
 is wrong; never a crash, an OpenCV assertion, an EOFError, or a silently cast value.
 
 What was tried, per loader (the tables below): a missing file, an empty file, the first half

@@ -1,4 +1,4 @@
-"""Certification of the position + gripper plane IK (eqs 96-101, issue 14).
+"""Certification of the position + gripper plane IK (eqs 96-101).
 
 The library isolates the real roots of the trigonometric polynomial F(phi) from 32
 samples, which is exact iff F's degree is at most 15; cpp/src/ik/arm5_plane.cpp derives
@@ -13,7 +13,7 @@ geometry, not from the library's code):
   whose elbow is real is a branch the library returns (same wrist point and elbow),
   every returned branch reaches the target (fk), and the joint vector that made the
   target is among the returned ones.
-  bench/certify_plane.py runs the same over more poses (result in the README).
+  bench/certify_plane.py runs the same over more poses (result in docs/reliability.md).
 """
 from __future__ import annotations
 
@@ -46,7 +46,7 @@ def test_condition_degree_is_at_most_ten(unit):
 @pytest.mark.parametrize("unit", [1.0, 1000.0])
 def test_no_branch_missed_against_companion_roots(unit):
     """A fixed-seed sample of 2000 poses per unit (seconds); bench/certify_plane.py runs
-    100 000 (README, Reliability)."""
+    100 000 (docs/reliability.md)."""
     arm = cg.Arm5(0.125 * unit, 0.10 * unit, 0.20 * unit, 0.15 * unit, 0.08 * unit)
     rng = np.random.default_rng(97)
     pts, ns, qs = random_targets(arm, 2000, rng)

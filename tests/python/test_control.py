@@ -515,3 +515,28 @@ def test_wedge_solve_singular_raises():
         C.wedge_solve3(np.array([[1.0, 2, 3], [2, 4, 6], [0, 0, 1]]).T, [1, 2, 3])
     with pytest.raises(ValueError):
         C.wedge_pinv2(np.array([[1.0, 2], [2, 4], [3, 6]]))
+
+
+# ---------------------------------------------------------------- targets far off the optical axis
+# A target the head cannot fixate by the linearized law is a status with rates that act on
+# it, never a silent "tracking" with zero pan and tilt rates.
+HEAD = C.StereoHead()
+
+
+@pytest.mark.parametrize("q", [np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0])], ids=["3-DOF", "2-DOF"])
+def test_pan_tilt_target_behind_the_head_turns_towards_it(q):
+    r = C.PanTiltController(HEAD).step(q, [0.0, 0.35, -1.0], 0.04)
+    assert r.status == "turning"
+    assert abs(r.off_axis - np.pi) < 1e-9  # straight behind: the angle to the optical axis
+    assert abs(r.rates[0]) > 1.0  # the pan turns (at its rate bound), it does not wait
+    assert np.isfinite(r.rates).all()
+
+
+@pytest.mark.parametrize("q", [np.array([0.3, -0.2, 1.0]), np.array([0.3, -0.2])], ids=["3-DOF", "2-DOF"])
+def test_pan_tilt_target_at_the_cameras_centre_has_no_direction(q):
+    centre = HEAD.fixation_point(q[:2], 0.0)  # depth 0: the cameras' centre
+    r = C.PanTiltController(HEAD).step(q, centre, 0.04)
+    assert r.status == "no_direction" and np.array_equal(r.rates, np.zeros_like(r.rates))
+    # within d2 of the tilt centre no optical axis passes through the target
+    r = C.PanTiltController(HEAD).step(q, [0.0, HEAD.pan_tilt.h, 0.01], 0.04)
+    assert r.status == "no_direction" and np.array_equal(r.rates, np.zeros_like(r.rates))

@@ -1,4 +1,4 @@
-"""The grasp loop of section 10 on images rendered by the StereoRenderer (issue 11).
+"""The grasp loop of section 10 on images rendered by the StereoRenderer.
 
 Truths: the simulator's ground truth -- the box's true corners (so the true grasping
 circle, built by numpy: the circumcentre of the base corners, lifted halfway to the top

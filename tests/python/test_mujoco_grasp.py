@@ -1,4 +1,4 @@
-"""The grasp loop of section 10 on images rendered by MuJoCo (issue 12).
+"""The grasp loop of section 10 on images rendered by MuJoCo.
 
 The same loop as on our renderer (cgakin.sim.GraspLoop), here on MuJoCo's images of the
 paper's set-up (the checkered box, the gripper's markers, MuJoCo's lighting and its

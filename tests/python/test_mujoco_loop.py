@@ -1,4 +1,4 @@
-"""The pan-tilt closed loop of cgakin.sim on images rendered by MuJoCo (issue 12).
+"""The pan-tilt closed loop of cgakin.sim on images rendered by MuJoCo.
 
 Truths: MuJoCo's ground truth (the ball's body position projected by the head's
 cameras at MuJoCo's joint state) scores a loop that only sees MuJoCo's images:

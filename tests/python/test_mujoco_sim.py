@@ -1,4 +1,4 @@
-"""MujocoSim, the MuJoCo backend of the simulator interface (issue 10 / 12).
+"""MujocoSim, the MuJoCo backend of the simulator interface.
 
 Truths: cgakin's head model (PanTilt.fk and the baseline, through the head's
 ``rig(q)``) against the cameras MuJoCo renders from; the images MuJoCo renders

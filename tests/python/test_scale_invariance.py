@@ -1,4 +1,4 @@
-"""Verdicts and tolerances independent of the unit (issue 14).
+"""Verdicts and tolerances independent of the unit.
 
 The same configuration, built in units where its size is 1e-3, 1, 1e3 and 1e6,
 must give the same verdict and kind, and Euclidean results equal after scaling

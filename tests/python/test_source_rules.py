@@ -246,7 +246,7 @@ def test_no_python_function_over_80_lines():
 
 
 def test_no_measurements_in_doc_comments():
-    """Measurements go to the README's tables and the tests, not into doc comments."""
+    """Measurements go to the documentation's tables (docs/) and the tests, not into doc comments."""
     hits = []
     for f in _tracked(".cpp", ".hpp", ".py"):
         if f.startswith(("cpp/include/", "cpp/src/", "python/src/", "python/cgakin/")):

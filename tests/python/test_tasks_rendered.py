@@ -1,4 +1,4 @@
-"""The tasks of section 8 on rendered stereo images (issue 11).
+"""The tasks of section 8 on rendered stereo images.
 
 Each task starts from points rendered by the StereoRenderer, found in both images and
 triangulated (cgakin.sim.TaskScene), and is scored against the scene's ground truth:

@@ -1,4 +1,4 @@
-// cgakin: the command-line tool (issue 13).  `cgakin --help` lists the subcommands.
+// cgakin: the command-line tool.  `cgakin --help` lists the subcommands.
 //
 // Exit codes: 0 ok; 1 the result failed its own check; 2 bad input (the message on
 // stderr names the file or option and what is wrong).

@@ -10,6 +10,7 @@
 #include "cgakin/control/wedge.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/frames.hpp"
+#include "cgakin/numeric/angles.hpp"
 
 namespace cgakin {
 
@@ -19,6 +20,8 @@ const char* to_string(ControlStatus s) noexcept {
     case ControlStatus::saturated: return "saturated";
     case ControlStatus::singular: return "singular";
     case ControlStatus::no_target: return "no_target";
+    case ControlStatus::turning: return "turning";
+    case ControlStatus::no_direction: return "no_direction";
   }
   return "unknown";
 }
@@ -93,6 +96,9 @@ PanTiltController::PanTiltController(StereoHead head, PanTiltControllerOptions o
   if (std::isnan(opt_.min_depth) || std::isnan(opt_.max_depth) || !(opt_.min_depth <= opt_.max_depth))
     throw std::invalid_argument("PanTiltController: expected min_depth <= max_depth, got " +
                                 std::to_string(opt_.min_depth) + ", " + std::to_string(opt_.max_depth));
+  if (!(opt_.turn_angle > 0 && opt_.turn_angle <= pi))
+    throw std::invalid_argument("PanTiltController: turn_angle must be an angle in (0, pi] rad, got " +
+                                std::to_string(opt_.turn_angle));
 }
 
 void limit_rates(const double* q, int n, double dt, const double* max_rate, const double* lower, const double* upper,
@@ -124,6 +130,62 @@ void PanTiltController::limit(const double* q, int n, double dt, ControlResult& 
   limit_rates(q, n, dt, opt_.max_rate.data(), lower, upper, r.rates.data(), r.saturated, r.limited);
 }
 
+bool PanTiltController::turn(const double* q, int n, const Eigen::Vector3d& target, double dt,
+                             ControlResult& r) const {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d o;
+  head_.head_frame(q, R, o);
+  const Eigen::Vector3d d = target - o;
+  const double dist = d.norm(), size = head_.size();
+  const auto hold = [&r] {
+    r.rates.setZero();
+    r.status = ControlStatus::no_direction;
+    return true;
+  };
+  if (!(dist > 1e-9 * size)) return hold();  // the target at the cameras' centre: no direction
+  // Within d2 of the tilt centre p1 no optical axis passes through the target (the tangent
+  // length d3 of (115) would be imaginary; on S_1 itself it is 0: the target would be the centre).
+  const PanTilt& pt = head_.pan_tilt();
+  const double D2 = (target - Eigen::Vector3d(0, pt.h(), 0)).squaredNorm();
+  if (!(D2 > pt.d2() * pt.d2() * (1.0 + 1e-9))) return hold();
+  r.off_axis = std::atan2(R.col(2).cross(d).norm(), R.col(2).dot(d));
+  if (!(r.off_axis > opt_.turn_angle)) return false;  // the linearized law takes over
+  // The fixating joints by spheres (114-118): the branch nearest to q, within the limits if one is.
+  PanTiltResult ik;
+  pt.ik(target, ik);
+  if (ik.count == 0) return hold();  // within d2 of the tilt centre: no optical axis passes through it
+  // The pan goal: the equivalent p* + 2 pi j within the pan limits nearest to q (a straight
+  // path between two points within the limits stays within them), else the shorter way round.
+  const auto pan_goal = [&](double p) {
+    double goal = q[0] + numeric::wrap_angle(p - q[0]);
+    bool inside = false;
+    for (int j = -2; j <= 2; ++j) {
+      const double c = p + 2.0 * pi * j;
+      if (c < pt.lower()[0] || c > pt.upper()[0]) continue;
+      if (!inside || std::abs(c - q[0]) < std::abs(goal - q[0])) goal = c;
+      inside = true;
+    }
+    return goal;
+  };
+  int best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int b = 0; b < ik.count; ++b) {
+    const double cost = std::abs(pan_goal(ik.q[b][0]) - q[0]) + std::abs(ik.q[b][1] - q[1]) +
+                        (ik.within_limits[b] ? 0.0 : 4.0 * pi);  // prefer a branch within the limits
+    if (cost < best_cost) best_cost = cost, best = b;
+  }
+  const double k = opt_.gain;
+  r.rates[0] = k * (pan_goal(ik.q[best][0]) - q[0]);
+  r.rates[1] = k * (ik.q[best][1] - q[1]);
+  if (n == 3) {
+    // the tangent length d3 of (115): the target's depth on the fixating optical axis
+    r.rates[2] = k * (std::sqrt(D2 - pt.d2() * pt.d2()) - q[2]);
+  }
+  limit(q, n, dt, r);
+  r.status = ControlStatus::turning;
+  return true;
+}
+
 namespace {
 ControlStatus status_of(const ControlResult& r) noexcept {
   if (r.damping > 0 || r.singularity == 0.0) return ControlStatus::singular;
@@ -144,6 +206,7 @@ ControlResult PanTiltController::step(const double q[3], const Eigen::Vector3d* 
     return r;
   }
   r.error = r.fixation - *target;  // e = e_inf . (x'_p ^ x_t) = x'_p - x_t (132, corrected)
+  if (turn(q, 3, *target, dt, r)) return r;  // far off the optical axis (header comment)
   const Eigen::Vector3d V = -opt_.gain * r.error;  // (132)
   // U = J^-1 V (133, 137).  The depth column (unitless) is scaled by the head's size l so that
   // every column is a length and the damping does not depend on the unit: J_s = J diag(1, 1, l),
@@ -165,6 +228,7 @@ ControlResult PanTiltController::step2(const double q[2], const Eigen::Vector3d*
     r.status = ControlStatus::no_target;
     return r;
   }
+
   // The fixation point at the target's depth along the optical axis.
   const Motor M = tip_motor_unchecked(head_.chain(), q);
   double R[9], o[3];
@@ -177,6 +241,7 @@ ControlResult PanTiltController::step2(const double q[2], const Eigen::Vector3d*
   Eigen::Matrix3d J;
   head_.fixation_jacobian(q3, r.fixation, J);
   r.error = r.fixation - *target;
+  if (turn(q, 2, *target, dt, r)) return r;  // far off the optical axis (header comment)
   const Eigen::Vector3d V = -opt_.gain * r.error;
   const Eigen::Vector2d U = damped_solve2(J.col(0), J.col(1), V, opt_.damping, opt_.singular_threshold,
                                           r.singularity, r.damping);  // U = J^+ V (148)

@@ -51,8 +51,11 @@ StereoHead::StereoHead(PanTilt pan_tilt, double baseline, const Camera& camera)
       chain_(pan_tilt_chain(pan_tilt_)),
       fixation_(cgakin::fixation_chain(chain_, Eigen::Vector3d(0, 0, 1))),
       p2_(0.0, pan_tilt.h() + pan_tilt.d2(), 0.0) {
-  if (!std::isfinite(baseline) || baseline < 0)
-    throw std::invalid_argument("StereoHead: baseline must be a finite length >= 0, got " + std::to_string(baseline));
+  // Zero baseline: both cameras in one place, whose rays never meet -- nothing could be
+  // triangulated (section 8.1) and the depth of the fixation point is unobservable.
+  if (!std::isfinite(baseline) || !(baseline > 0))
+    throw std::invalid_argument("StereoHead: baseline must be a finite length > 0 (two distinct cameras), got " +
+                                std::to_string(baseline));
 }
 
 double StereoHead::size() const noexcept {
@@ -111,7 +114,8 @@ Eigen::Matrix<double, 4, 2> StereoHead::visual_jacobian(const double q[2], const
     double P[12], Jk[4];
     projection_rows(*cams[k], P);
     if (!cgakin::visual_jacobian(P, lines, 2, x.data(), VisualCase::eye_in_hand, Jk))
-      throw std::domain_error("StereoHead.visual_jacobian: the point lies in the focal plane of a camera");
+      throw std::domain_error(std::string("StereoHead.visual_jacobian: ") + (k ? "right" : "left") + " camera: " +
+                              no_image_reason(P, x.data()));
     J(2 * k, 0) = Jk[0], J(2 * k, 1) = Jk[1], J(2 * k + 1, 0) = Jk[2], J(2 * k + 1, 1) = Jk[3];
   }
   return J;

@@ -49,7 +49,9 @@ bool visual_jacobian(const double P[12], const LineBivector* lines, std::size_t 
   const double m2 = P[4] * x[0] + P[5] * x[1] + P[6] * x[2] + P[7];
   const double m3 = P[8] * x[0] + P[9] * x[1] + P[10] * x[2] + P[11];
   const double size = std::abs(P[8] * x[0]) + std::abs(P[9] * x[1]) + std::abs(P[10] * x[2]) + std::abs(P[11]);
-  if (!(std::abs(m3) > 1e-12 * size)) return false;
+  // m3 is the point's depth (K's last row is (0, 0, 1)): in the focal plane or behind the
+  // camera the point has no image, and neither has its velocity (as Camera::project).
+  if (!(m3 > 1e-12 * size)) return false;
   // -kappa (X . L_x) = kappa (m3 pi1 - m1 pi3): the Euclidean row w_x (eye-to-hand);
   // eye-in-hand flips the sign (113).
   const double k = (c == VisualCase::eye_to_hand ? 1.0 : -1.0) / (m3 * m3);
@@ -64,13 +66,20 @@ bool visual_jacobian(const double P[12], const LineBivector* lines, std::size_t 
   return true;
 }
 
+std::string no_image_reason(const double P[12], const double x[3]) {
+  const double m3 = P[8] * x[0] + P[9] * x[1] + P[10] * x[2] + P[11];
+  const double size = std::abs(P[8] * x[0]) + std::abs(P[9] * x[1]) + std::abs(P[10] * x[2]) + std::abs(P[11]);
+  if (!(std::abs(m3) > 1e-12 * size)) return "the point lies in the focal plane of the camera (pi3 . X = 0)";
+  return "the point is behind the camera (depth pi3 . X = " + std::to_string(m3) + " < 0): it has no image";
+}
+
 void visual_jacobian(const Camera& camera, const LineBivector* lines, std::size_t n, const Eigen::Vector3d& x,
                      VisualCase c, double* J) {
   if (!x.allFinite()) throw std::invalid_argument("visual_jacobian: the point contains NaN or infinity");
   double P[12];
   projection_rows(camera, P);
   if (!visual_jacobian(P, lines, n, x.data(), c, J))
-    throw std::domain_error("visual_jacobian: the point lies in the focal plane of the camera (pi3 . X = 0)");
+    throw std::domain_error("visual_jacobian: " + no_image_reason(P, x.data()));
 }
 
 void visual_jacobian_reference(const Camera& camera, const std::vector<Multivector>& lines, const Eigen::Vector3d& x,

@@ -69,11 +69,11 @@ class PanTiltControllerCore:
     """
     Compiled core of cgakin.control.PanTiltController.
     """
-    def __init__(self, head: StereoHeadCore, gain: typing.SupportsFloat | typing.SupportsIndex, max_rate: typing.Any, damping: typing.SupportsFloat | typing.SupportsIndex, singular_threshold: typing.SupportsFloat | typing.SupportsIndex, min_depth: typing.SupportsFloat | typing.SupportsIndex, max_depth: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, head: StereoHeadCore, gain: typing.SupportsFloat | typing.SupportsIndex, max_rate: typing.Any, damping: typing.SupportsFloat | typing.SupportsIndex, singular_threshold: typing.SupportsFloat | typing.SupportsIndex, min_depth: typing.SupportsFloat | typing.SupportsIndex, max_depth: typing.SupportsFloat | typing.SupportsIndex, turn_angle: typing.SupportsFloat | typing.SupportsIndex = 2.0943951023931957) -> None:
         ...
     def step(self, q: typing.Any, target: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> tuple:
         """
-        One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None: the tuple (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof). ValueError for bad q, target, dt.
+        One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None: the tuple (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof, off_axis). ValueError for bad q, target, dt.
         """
     @property
     def head(self) -> StereoHeadCore:
@@ -83,7 +83,7 @@ class PanTiltControllerCore:
     @property
     def options(self) -> dict:
         """
-        dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth with the defaults resolved.
+        dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth, turn_angle with the defaults resolved.
         """
 class IbvsControllerCore:
     """

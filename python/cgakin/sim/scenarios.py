@@ -3,7 +3,7 @@
 A scenario is a target path, a start of the head and the loop's options
 (noise, dropped frames); :func:`run_scenario` runs one controller on it and
 :func:`score` reduces the :class:`~cgakin.sim.loop.History` to the numbers
-of the README's comparison and the experiment's JSON:
+of the comparison in docs/control.md and the experiment's JSON:
 
 * ``steps_to_fixate`` -- the first step from which the true pixel error is
   <= 1 px in both images for the rest of the run (None if never);
@@ -74,7 +74,7 @@ class Scenario:
 
 
 def scenario(name: str, center=(0.0, 0.35, 1.2)) -> Scenario:
-    """The named scenarios of the README and the experiment (head centre p2
+    """The named scenarios of docs/control.md and the experiment (head centre p2
     at (0, 0.35, 0), looking along +z at home):
 
     * ``static`` -- a still ball at (0.15, 0.45, 1.0), head at home (about

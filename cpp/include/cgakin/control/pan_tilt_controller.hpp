@@ -41,6 +41,23 @@
 // max_depth].  A lost target (no measurement) holds: zero rates, status
 // `no_target`.  step() is a pure function of (state, measurement, dt): const,
 // allocation-free, thread-safe.
+//
+// Targets far off the optical axis.  The law above acts on the Euclidean error
+// e = x'_p - x_t.  For a target behind the head (at the angle alpha from the
+// optical axis, alpha near pi) e lies along the optical axis, which only the
+// depth joint can follow: pan and tilt get rates of order sin(alpha), zero for a
+// target straight behind, and the depth is driven to its minimum -- the head
+// never turns.  So beyond `turn_angle` (default 2 pi / 3) the controller turns
+// instead: it takes the front or back branch of the closed-form pan-tilt IK
+// (section 7.1, eqs 114-118) nearest to q and drives the joints towards it,
+// u = k (q* - q) (pan wrapped to the shorter way), the depth towards the
+// tangent length d3 = sqrt(|x_t - p1|^2 - d2^2) of (115), within the same
+// rate bounds and limits (status `turning`).  This law is valid over the whole
+// sphere of directions; once the target is within turn_angle of the axis the
+// linearized law takes over.  A target at the cameras' centre (within 1e-9 of
+// the head's size), or one that no optical axis can pass through (within d2 of
+// the tilt centre: the IK's `behind_or_inside_sphere`), has no direction to
+// turn to: zero rates, status `no_direction`.
 #pragma once
 
 #include "cgakin/algebra/layer.hpp"
@@ -63,9 +80,11 @@ enum class ControlStatus : std::uint8_t {
   saturated = 1,  ///< a rate bound or a joint limit cut the rates
   singular = 2,   ///< near a singularity: the damped solve was used
   no_target = 3,  ///< no measurement: zero rates (hold)
+  turning = 4,    ///< the target is more than turn_angle off the optical axis: turning towards it
+  no_direction = 5,  ///< the target is at the cameras' centre or within d2 of the tilt centre: hold
 };
 
-/// "tracking", "saturated", "singular" or "no_target".
+/// "tracking", "saturated", "singular", "no_target", "turning" or "no_direction".
 [[nodiscard]] const char* to_string(ControlStatus s) noexcept;
 
 /// Gains, rate bounds, damping and depth limits of PanTiltController (NaN: the head-scaled default).
@@ -80,6 +99,10 @@ struct PanTiltControllerOptions {
   /// Limits of the virtual depth joint (length); NaN min_depth: 0.15 head.size().
   double min_depth = std::numeric_limits<double>::quiet_NaN();
   double max_depth = std::numeric_limits<double>::infinity();  ///< upper limit of the depth joint (length)
+  /// Angle (rad, in (0, pi]) between the optical axis and the target direction
+  /// beyond which the controller turns towards the target by the pan-tilt IK
+  /// (see the header comment); pi: only a target straight behind.
+  double turn_angle = 2.0943951023931957;  // 2 pi / 3
 };
 
 /// One controller step.
@@ -97,13 +120,17 @@ struct ControlResult {
   double depth = std::numeric_limits<double>::quiet_NaN();  ///< the depth of x'_p used
   bool saturated = false;  ///< a max_rate bound scaled the rates
   bool limited = false;    ///< a joint limit clipped a rate
+  /// Angle (rad) between the optical axis and the direction from the cameras'
+  /// centre to the target; NaN without a target or at the centre.
+  double off_axis = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Exact linearization of the stereo head by state feedback (sections 9.2-9.4, see the header comment).
 class PanTiltController {
  public:
   /// Throws std::invalid_argument for gain <= 0, max_rate <= 0, damping or
-  /// threshold < 0, min_depth > max_depth, or NaN options (other than the NaN defaults).
+  /// threshold < 0, min_depth > max_depth, turn_angle outside (0, pi], or NaN
+  /// options (other than the NaN defaults).
   explicit PanTiltController(StereoHead head, PanTiltControllerOptions options = {});
 
   /// The head being steered.
@@ -121,6 +148,8 @@ class PanTiltController {
 
  private:
   void limit(const double* q, int n, double dt, ControlResult& r) const noexcept;
+  /// The turning law (header comment) if the target needs it; true if it set r.
+  bool turn(const double* q, int n, const Eigen::Vector3d& target, double dt, ControlResult& r) const;
   StereoHead head_;
   PanTiltControllerOptions opt_;
 };

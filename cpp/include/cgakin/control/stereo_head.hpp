@@ -56,7 +56,8 @@ class StereoHead {
   /// image centre (319.5, 239.5), no distortion.
   [[nodiscard]] static Camera default_camera();
   /// camera: intrinsics, distortion and image size of both cameras (its pose is
-  /// ignored).  Throws std::invalid_argument for a non-finite or negative baseline.
+  /// ignored).  Throws std::invalid_argument for a non-finite baseline or one <= 0
+  /// (zero: both cameras in one place, nothing can be triangulated).
   explicit StereoHead(PanTilt pan_tilt = PanTilt(), double baseline = 0.12, const Camera& camera = default_camera());
 
   /// The pan-tilt mechanism.

@@ -77,12 +77,16 @@ void projection_rows(const Camera& camera, double P[12]) noexcept;
 /// the world point x for the moved joint lines lines[0..n) (eq 71), with the
 /// camera P at its current pose.  eye_to_hand: x is the current position of the
 /// point the chain carries; eye_in_hand: x is a fixed point and P the camera
-/// the chain carries.  Returns false (J untouched) if x is in the focal plane
-/// (|pi3 . X| <= 1e-12 of its terms).  Allocation-free.
+/// the chain carries.  Returns false (J untouched) if x has no image: in the
+/// focal plane (|pi3 . X| <= 1e-12 of its terms) or behind the camera
+/// (pi3 . X < 0, as Camera::project).  Allocation-free.
 bool visual_jacobian(const double P[12], const LineBivector* lines, std::size_t n, const double x[3], VisualCase c,
                      double* J) noexcept;
 
-/// Same for a Camera; throws std::domain_error in the focal plane.
+/// Why visual_jacobian(P, ...) returned false for x: in the focal plane, or behind the camera.
+[[nodiscard]] std::string no_image_reason(const double P[12], const double x[3]);
+
+/// Same for a Camera; throws std::domain_error in the focal plane or behind the camera.
 void visual_jacobian(const Camera& camera, const LineBivector* lines, std::size_t n, const Eigen::Vector3d& x,
                      VisualCase c, double* J);
 
@@ -99,7 +103,7 @@ void visual_jacobian_reference(const Camera& camera, const std::vector<Multivect
 ///     in tip-frame coordinates (as point_jacobian).
 /// data is the chain's workspace (forward() is run).  Throws
 /// std::invalid_argument for a bad q or non-finite x, std::domain_error in the
-/// focal plane.
+/// focal plane or behind the camera.
 void visual_jacobian(const Camera& camera, const Chain& chain, ChainData& data, const double* q, std::size_t nq,
                      const Eigen::Vector3d& x, VisualCase c, double* J);
 

@@ -1,5 +1,5 @@
 // Real arms are not ideal: the closed-form solvers on a chain that is only close to
-// the nominal Arm5 / PanTilt (issue 14, docs/design.md section 4).
+// the nominal Arm5 / PanTilt (docs/design.md section 4).
 //
 // A calibrated arm's axes are not exactly parallel or perpendicular, and its joint
 // points are not exactly where the nominal model puts them.  The closed form of
@@ -141,7 +141,7 @@ struct PolishOptions {
   double plane_tol = 1e-7;
   /// Position + plane, tool-line and pose targets: also polish the extra seeds (see the
   /// header comment) that find the chain's roots with no nominal branch nearby; about 5-6x
-  /// the time of the nominal branches alone (README, bench_ik).
+  /// the time of the nominal branches alone (docs/benchmarks.md, bench_ik).
   bool extra_seeds = true;
 };
 

@@ -24,7 +24,7 @@
 //   * mask (the default): w = 1, the centroid of the counted pixels.  On
 //     rendered balls in front of textured walls it is the closer of the two
 //     to the projected centre (tests/cpp/test_vision_tracker.cpp,
-//     tests/python/test_sim_tracker.py measure both; README, control section).
+//     tests/python/test_sim_tracker.py measure both; docs/control.md).
 // The mass, and so the min_mass test, is sum(I_k) in both.
 //
 // The background model (CentroidBackground):
