@@ -143,7 +143,11 @@ if(CGAKIN_BUILD_TESTS)
   file(GLOB CGAKIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
   add_executable(cgakin_tests ${CGAKIN_TEST_SOURCES})
   target_link_libraries(cgakin_tests PRIVATE cgakin GTest::gtest GTest::gtest_main)
-  target_compile_definitions(cgakin_tests PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # The source tree's path in one generated translation unit (not a -D on every source), so
+  # that the test sources compile alike in every clone and a compiler cache reuses them.
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/test_source_dir.cpp
+       CONTENT "namespace cgakin::test { const char* source_dir() noexcept { return \"${CMAKE_CURRENT_SOURCE_DIR}\"; } }\n")
+  target_sources(cgakin_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/test_source_dir.cpp)
   include(GoogleTest)
   # OpenCV's sample pairs (data/fetch_opencv_samples.sh, from Debian's opencv-doc): a
   # fixture, so a plain `cmake --build build && ctest --test-dir build` has them too.
@@ -215,7 +219,6 @@ if(CGAKIN_BUILD_APPS)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE cgakin)
-    target_compile_definitions(${name} PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     if(CGAKIN_BUILD_TESTS)
       # The demo checks its own results (exit code 1 on a failed check): run it under ctest too.
       add_test(NAME app.${name} COMMAND ${name})
@@ -233,7 +236,9 @@ if(CGAKIN_BUILD_CLI)
   add_executable(cgakin_cli ${CGAKIN_CLI_SOURCES})
   set_target_properties(cgakin_cli PROPERTIES OUTPUT_NAME cgakin)
   target_link_libraries(cgakin_cli PRIVATE cgakin)
-  target_compile_definitions(cgakin_cli PRIVATE CGAKIN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/cli_source_dir.cpp
+       CONTENT "namespace cli { const char* source_dir() noexcept { return \"${CMAKE_CURRENT_SOURCE_DIR}\"; } }\n")
+  target_sources(cgakin_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/cli_source_dir.cpp)
   if(DEFINED SKBUILD)
     # pip install . puts the tool into the environment's bin/ beside the module.
     install(TARGETS cgakin_cli DESTINATION ${SKBUILD_SCRIPTS_DIR})

@@ -23,6 +23,13 @@ APT_PKGS += libegl1 libegl-mesa0 libgl1-mesa-dri
 # machine (the cache is ~/.cache/ccache).  CMake reads the launcher from the environment.
 APT_PKGS += ccache
 export CMAKE_CXX_COMPILER_LAUNCHER ?= ccache
+# Paths below the clone are hashed relative to it, and the build folder is not hashed
+# (the -g1 of `make sanitize` would hash it): a fresh clone elsewhere reuses the cache.
+export CCACHE_BASEDIR ?= $(CURDIR)
+export CCACHE_NOHASHDIR ?= 1
+# One compiler name for every build: ccache keys on it, and scikit-build-core would
+# otherwise give the wheel's build Python's own CXX (g++) where CMake picks c++.
+export CXX
 
 .PHONY: test demo deps apt venv venv-build build install data ctest pytest bench stubs clean docs test-install sanitize fuzz
 

@@ -20,7 +20,7 @@ using cgakin::test::uniform;
 
 namespace {
 
-const std::string kData = std::string(CGAKIN_SOURCE_DIR) + "/tests/data/";
+const std::string kData = std::string(test::source_dir()) + "/tests/data/";
 
 /// A random chain of revolute and prismatic joints (arbitrary axis lines).
 Chain random_chain(int n, bool with_prismatic) {

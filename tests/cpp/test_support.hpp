@@ -12,6 +12,11 @@
 
 namespace cgakin::test {
 
+/// The source tree's path.  One generated translation unit carries it
+/// (<build>/generated/test_source_dir.cpp), so that every other one compiles the same
+/// in any clone and a compiler cache reuses it across clones.
+[[nodiscard]] const char* source_dir() noexcept;
+
 /// The random generator of the running test, seeded from the test's full name
 /// (FNV-1a), so a test draws the same numbers whether ctest runs it alone or
 /// the whole binary runs: failures reproduce.

@@ -130,7 +130,7 @@ TEST(VisionIO, ReadsOpenCVsLeftIntrinsics) {
 }
 
 TEST(VisionIO, RosCameraInfo) {
-  const Camera cam = load_camera(std::string(CGAKIN_SOURCE_DIR) + "/tests/data/vision/ros_camera_info.yaml");
+  const Camera cam = load_camera(std::string(test::source_dir()) + "/tests/data/vision/ros_camera_info.yaml");
   EXPECT_DOUBLE_EQ(cam.K()(0, 0), 535.91573396163199);
   EXPECT_DOUBLE_EQ(cam.K()(1, 2), 235.57082909788173);
   EXPECT_DOUBLE_EQ(cam.distortion()[4], 0.23839153080878486);

@@ -39,7 +39,7 @@ inline StereoRig sample_like_rig(bool distortion) {
   return StereoRig::from_opencv(K1, D1, K2, D2, rodrigues(0.005, -0.012, 0.003), Eigen::Vector3d(-0.0836, 0.0004, 0.0012));
 }
 
-inline std::string samples_dir() { return std::string(CGAKIN_SOURCE_DIR) + "/data/opencv-samples"; }
+inline std::string samples_dir() { return std::string(test::source_dir()) + "/data/opencv-samples"; }
 
 /// True if the real sample data is there.  If it is not: a test failure,
 /// unless CGAKIN_ALLOW_MISSING_DATA=1, which turns it into a skip.

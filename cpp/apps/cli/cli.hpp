@@ -17,6 +17,10 @@
 
 namespace cli {
 
+/// The source tree's path (the demo's default data): one generated translation unit
+/// carries it (<build>/generated/cli_source_dir.cpp), so the others compile alike in any clone.
+[[nodiscard]] const char* source_dir() noexcept;
+
 /// Bad input (exit code 2): the message names the file or option and what is wrong.
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -316,7 +316,7 @@ void step_track(const std::string& dir) {
 std::string data_dir(const Args& args) {
   if (args.has("data")) return args.str("data");
   if (const char* env = std::getenv("CGAKIN_DATA")) return env;
-  return std::string(CGAKIN_SOURCE_DIR) + "/data/opencv-samples";
+  return std::string(source_dir()) + "/data/opencv-samples";
 }
 
 }  // namespace
@@ -336,7 +336,7 @@ int cmd_demo(int argc, char** argv, int first) {
   std::printf("cgakin demo: the paper's pipeline on OpenCV's stereo chessboards (9x6 corners, 25 mm)\n");
   std::printf("data: %s\n\n", dir.c_str());
   const StereoRig rig = step_calibrate(
-      dir, args.str("committed", std::string(CGAKIN_SOURCE_DIR) + "/data/stereo_opencv_samples.yml"));
+      dir, args.str("committed", std::string(source_dir()) + "/data/stereo_opencv_samples.yml"));
   const Boards boards = step_triangulate(dir, rig);
   if (boards.boards.empty()) {
     std::printf("\nno held-out board was found: steps 3-4 skipped\n");
