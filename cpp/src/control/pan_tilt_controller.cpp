@@ -130,11 +130,8 @@ void PanTiltController::limit(const double* q, int n, double dt, ControlResult& 
   limit_rates(q, n, dt, opt_.max_rate.data(), lower, upper, r.rates.data(), r.saturated, r.limited);
 }
 
-bool PanTiltController::turn(const double* q, int n, const Eigen::Vector3d& target, double dt,
-                             ControlResult& r) const {
-  Eigen::Matrix3d R;
-  Eigen::Vector3d o;
-  head_.head_frame(q, R, o);
+bool PanTiltController::turn(const double* q, int n, const Eigen::Vector3d& target, const Eigen::Vector3d& o,
+                             const Eigen::Vector3d& z, double dt, ControlResult& r) const {
   const Eigen::Vector3d d = target - o;
   const double dist = d.norm(), size = head_.size();
   const auto hold = [&r] {
@@ -148,12 +145,12 @@ bool PanTiltController::turn(const double* q, int n, const Eigen::Vector3d& targ
   const PanTilt& pt = head_.pan_tilt();
   const double D2 = (target - Eigen::Vector3d(0, pt.h(), 0)).squaredNorm();
   if (!(D2 > pt.d2() * pt.d2() * (1.0 + 1e-9))) return hold();
-  r.off_axis = std::atan2(R.col(2).cross(d).norm(), R.col(2).dot(d));
+  r.off_axis = std::atan2(z.cross(d).norm(), z.dot(d));
   if (!(r.off_axis > opt_.turn_angle)) return false;  // the linearized law takes over
   // The fixating joints by spheres (114-118): the branch nearest to q, within the limits if one is.
   PanTiltResult ik;
   pt.ik(target, ik);
-  if (ik.count == 0) return hold();  // within d2 of the tilt centre: no optical axis passes through it
+  if (ik.count == 0) return hold();  // a guard: the check above already excludes it
   // The pan goal: the equivalent p* + 2 pi j within the pan limits nearest to q (a straight
   // path between two points within the limits stays within them), else the shorter way round.
   const auto pan_goal = [&](double p) {
@@ -167,16 +164,16 @@ bool PanTiltController::turn(const double* q, int n, const Eigen::Vector3d& targ
     }
     return goal;
   };
-  int best = 0;
-  double best_cost = std::numeric_limits<double>::infinity();
+  double goal[2] = {0, 0}, best_cost = std::numeric_limits<double>::infinity();
   for (int b = 0; b < ik.count; ++b) {
-    const double cost = std::abs(pan_goal(ik.q[b][0]) - q[0]) + std::abs(ik.q[b][1] - q[1]) +
+    const double pan = pan_goal(ik.q[b][0]);
+    const double cost = std::abs(pan - q[0]) + std::abs(ik.q[b][1] - q[1]) +
                         (ik.within_limits[b] ? 0.0 : 4.0 * pi);  // prefer a branch within the limits
-    if (cost < best_cost) best_cost = cost, best = b;
+    if (cost < best_cost) best_cost = cost, goal[0] = pan, goal[1] = ik.q[b][1];
   }
   const double k = opt_.gain;
-  r.rates[0] = k * (pan_goal(ik.q[best][0]) - q[0]);
-  r.rates[1] = k * (ik.q[best][1] - q[1]);
+  r.rates[0] = k * (goal[0] - q[0]);
+  r.rates[1] = k * (goal[1] - q[1]);
   if (n == 3) {
     // the tangent length d3 of (115): the target's depth on the fixating optical axis
     r.rates[2] = k * (std::sqrt(D2 - pt.d2() * pt.d2()) - q[2]);
@@ -206,7 +203,10 @@ ControlResult PanTiltController::step(const double q[3], const Eigen::Vector3d* 
     return r;
   }
   r.error = r.fixation - *target;  // e = e_inf . (x'_p ^ x_t) = x'_p - x_t (132, corrected)
-  if (turn(q, 3, *target, dt, r)) return r;  // far off the optical axis (header comment)
+  // The depth column j3 is the optical axis z (the unit velocity along the line at infinity
+  // L'_3), so the cameras' centre is x'_p - depth z: no second forward kinematics.
+  const Eigen::Vector3d z = J.col(2);
+  if (turn(q, 3, *target, r.fixation - q[2] * z, z, dt, r)) return r;  // far off the optical axis
   const Eigen::Vector3d V = -opt_.gain * r.error;  // (132)
   // U = J^-1 V (133, 137).  The depth column (unitless) is scaled by the head's size l so that
   // every column is a length and the damping does not depend on the unit: J_s = J diag(1, 1, l),
@@ -228,7 +228,6 @@ ControlResult PanTiltController::step2(const double q[2], const Eigen::Vector3d*
     r.status = ControlStatus::no_target;
     return r;
   }
-
   // The fixation point at the target's depth along the optical axis.
   const Motor M = tip_motor_unchecked(head_.chain(), q);
   double R[9], o[3];
@@ -241,7 +240,7 @@ ControlResult PanTiltController::step2(const double q[2], const Eigen::Vector3d*
   Eigen::Matrix3d J;
   head_.fixation_jacobian(q3, r.fixation, J);
   r.error = r.fixation - *target;
-  if (turn(q, 2, *target, dt, r)) return r;  // far off the optical axis (header comment)
+  if (turn(q, 2, *target, Eigen::Vector3d(o[0], o[1], o[2]), z, dt, r)) return r;  // far off the optical axis
   const Eigen::Vector3d V = -opt_.gain * r.error;
   const Eigen::Vector2d U = damped_solve2(J.col(0), J.col(1), V, opt_.damping, opt_.singular_threshold,
                                           r.singularity, r.damping);  // U = J^+ V (148)

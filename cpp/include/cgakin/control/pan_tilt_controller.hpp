@@ -148,8 +148,10 @@ class PanTiltController {
 
  private:
   void limit(const double* q, int n, double dt, ControlResult& r) const noexcept;
-  /// The turning law (header comment) if the target needs it; true if it set r.
-  bool turn(const double* q, int n, const Eigen::Vector3d& target, double dt, ControlResult& r) const;
+  /// The turning law (header comment) if the target needs it, with the cameras' centre o
+  /// and the optical axis z at q; true if it set r.
+  bool turn(const double* q, int n, const Eigen::Vector3d& target, const Eigen::Vector3d& o,
+            const Eigen::Vector3d& z, double dt, ControlResult& r) const;
   StereoHead head_;
   PanTiltControllerOptions opt_;
 };
