@@ -12,7 +12,10 @@
 * :class:`IbvsController` -- the classical baseline: ViSP's point-feature
   image-based visual servoing, qdot = -lambda (L J)^+ (s - s*).
 * :class:`FixationLoop` -- one closed-loop iteration in C++: track two frames,
-  triangulate, step (section 9.5).
+  triangulate, step (section 9.5), with acquisition.
+* :class:`Acquisition`, :class:`SpiralSearch` -- beyond section 9.5: turn towards
+  a target that one camera sees, search for one that neither sees; the phases
+  :data:`PHASES` of a closed loop.
 
 Departures from the printed equations (docs/paper-errata.md): (108)/(111)
 have the sign of m1 mdot3 - m3 mdot1, the negative of (107); (113) as printed
@@ -31,6 +34,7 @@ from typing import Optional
 
 import numpy as np
 
+from ._acquisition import PHASES, Acquisition, SpiralSearch
 from ._arrays import real_array
 from ._core.control import (
     FixationLoopCore,
@@ -55,6 +59,9 @@ __all__ = [
     "PanTiltController",
     "IbvsController",
     "FixationLoop",
+    "Acquisition",
+    "SpiralSearch",
+    "PHASES",
     "ControlResult",
     "camera_lines",
     "image_velocity",
@@ -69,7 +76,9 @@ __all__ = [
 ]
 
 #: The values of ControlResult.status.
-STATUSES = ("tracking", "saturated", "singular", "no_target", "turning", "no_direction")
+STATUSES = ("tracking", "saturated", "singular", "no_target", "turning", "no_direction", "searching")
+
+Acquisition.__module__ = SpiralSearch.__module__ = "cgakin.control"
 
 _inf = float("inf")
 _nan = float("nan")
@@ -403,33 +412,49 @@ class IbvsController:
 
 
 class FixationLoop:
-    """One closed-loop iteration in C++ (section 9.5): the background-subtracted
-    centroid in both frames (``n``, ``threshold``, ``min_mass`` as
-    :class:`cgakin.vision.CentroidTracker`), triangulation from the head's rig at q,
-    one :class:`PanTiltController` step.  With ``reset_on_motion`` the trackers are
-    reset after a step that moved the head (the paper's "reset N to 0").
+    """One closed-loop iteration in C++ (section 9.5): the centroid in both frames
+    (``n``, ``threshold``, ``min_mass``, ``background`` ("mean" or "level") and
+    ``level`` as :class:`cgakin.vision.CentroidTracker`), triangulation from the
+    head's rig at q, one :class:`PanTiltController` step.  With ``reset_on_motion``
+    the trackers are reset after a step that moved the head (the paper's "reset N
+    to 0"); the first frame after a reset is no measurement (a dropped frame).
+
+    Beyond section 9.5, ``acquisition`` (an :class:`Acquisition`, default
+    ``Acquisition(controller.head)``): a target in one image is approached by the
+    law on that camera's ray at the prior distance (phase ``"acquiring"``), one in
+    neither is searched for (``"searching"``, status ``"searching"``).  The search
+    needs the ``level`` background: the running mean, reset at every motion, sees
+    nothing while the head scans.
 
     ``iterate(left, right, q (3,), dt)`` -> (ControlResult, track dict with found,
-    target, gap, uv_left, uv_right, found_left, found_right, triangulation, reset).
+    target, gap, uv_left, uv_right, found_left, found_right, triangulation, reset,
+    phase).
     """
 
     def __init__(self, controller: PanTiltController, n: int = 10, threshold: float = 20.0,
-                 min_mass: float = 2000.0, reset_on_motion: bool = True):
+                 min_mass: float = 2000.0, reset_on_motion: bool = True, background: str = "mean",
+                 level: float = 0.0, acquisition: Optional[Acquisition] = None):
+        if not isinstance(controller, PanTiltController):
+            raise ValueError(f"controller: expected a cgakin.control.PanTiltController, got {type(controller).__name__}")
+        acq = acquisition if acquisition is not None else Acquisition(controller.head)
+        if not isinstance(acq, Acquisition):
+            raise ValueError(f"acquisition: expected a cgakin.control.Acquisition, got {type(acq).__name__}")
         self._core = FixationLoopCore(controller._core, int(n), float(threshold), float(min_mass),
-                                      bool(reset_on_motion))
+                                      bool(reset_on_motion), str(background), float(level), acq._core)
 
     def reset(self):
-        """Forget both trackers' background (the next frames rebuild it; no target meanwhile)."""
+        """Forget both trackers' background (the next frames rebuild it; no target
+        meanwhile) and the acquisition's state."""
         self._core.reset()
 
     def iterate(self, left, right, q, dt: float):
         """Track the uint8 frames ``left``, ``right`` ((H,W) grey or (H,W,3) BGR), triangulate
-        at q (3,) = (pan, tilt, depth) and take one controller step over ``dt`` (s).
+        at q (3,) = (pan, tilt, depth) and command the phase's rates over ``dt`` (s).
 
         Returns (:class:`ControlResult`, track dict: ``found``, ``target`` (3,),
         ``gap``, ``uv_left``, ``uv_right``, ``found_left``, ``found_right``,
         ``triangulation`` (status code), ``reset`` (the trackers were reset before
-        these frames)).  Bad frames, q or dt raise ValueError.
+        these frames), ``phase`` (one of :data:`PHASES`)).  Bad frames, q or dt raise ValueError.
         """
         c, track = self._core.iterate(np.ascontiguousarray(left), np.ascontiguousarray(right), _q(q, 3), float(dt))
         return _control_result(c), track

@@ -8,4 +8,6 @@ void wrap_kinematics(pybind11::module_& m);
 void wrap_ik(pybind11::module_& m);
 void wrap_vision(pybind11::module_& m);
 void wrap_control(pybind11::module_& m);
+/// Called by wrap_control on its submodule: SpiralSearchCore, AcquisitionCore.
+void wrap_acquisition(pybind11::module_& m);
 void wrap_manipulation(pybind11::module_& m);

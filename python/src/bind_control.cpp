@@ -39,15 +39,6 @@ darray head_q(const py::handle& obj) {
   return a;
 }
 
-/// A finite array of shape (n,), else ValueError naming it.
-darray vec(const py::handle& obj, py::ssize_t n, const char* what) {
-  darray a = to_darray(obj, what);
-  if (a.ndim() != 1 || a.shape(0) != n)
-    throw std::invalid_argument(std::string(what) + ": expected shape (" + std::to_string(n) + ",), got " + shape_str(a));
-  check_finite(a, what);
-  return a;
-}
-
 Eigen::Vector3d vec3(const py::handle& obj, const char* what) {
   darray a = vec(obj, 3, what);
   return {a.at(0), a.at(1), a.at(2)};
@@ -239,10 +230,18 @@ void wrap_ibvs_and_loop(py::module_& m) {
           "(cx +- fx b / (2 depth), cy). ValueError unless depth is finite and > 0.");
 
   py::class_<FixationLoop>(m, "FixationLoopCore", "Compiled core of cgakin.control.FixationLoop.")
-      .def(py::init([](const PanTiltController& c, int n, double threshold, double min_mass, bool reset_on_motion) {
-             return FixationLoop(c, FixationLoopOptions{n, threshold, min_mass, reset_on_motion});
+      .def(py::init([](const PanTiltController& c, int n, double threshold, double min_mass, bool reset_on_motion,
+                       const std::string& background, double level, const Acquisition& acquisition) {
+             if (background != "mean" && background != "level")
+               throw std::invalid_argument("background: expected 'mean' or 'level', got '" + background + "'");
+             FixationLoopOptions o{n, threshold, min_mass, reset_on_motion};
+             o.background = background == "level" ? CentroidBackground::level : CentroidBackground::running_mean;
+             o.level = level;
+             o.acquisition = acquisition.options();
+             return FixationLoop(c, o);
            }),
-           py::arg("controller"), py::arg("n"), py::arg("threshold"), py::arg("min_mass"), py::arg("reset_on_motion"))
+           py::arg("controller"), py::arg("n"), py::arg("threshold"), py::arg("min_mass"), py::arg("reset_on_motion"),
+           py::arg("background"), py::arg("level"), py::arg("acquisition"))
       .def("reset", &FixationLoop::reset, "Forget both trackers' background (the next frames rebuild it).")
       .def("iterate", [](FixationLoop& loop, const py::array& left, const py::array& right, const py::object& q,
                          double dt) {
@@ -257,7 +256,8 @@ void wrap_ibvs_and_loop(py::module_& m) {
                            py::arg("uv_left") = py::make_tuple(s.left.u, s.left.v),
                            py::arg("uv_right") = py::make_tuple(s.right.u, s.right.v),
                            py::arg("found_left") = s.left.found, py::arg("found_right") = s.right.found,
-                           py::arg("triangulation") = static_cast<int>(s.triangulation), py::arg("reset") = s.reset);
+                           py::arg("triangulation") = static_cast<int>(s.triangulation), py::arg("reset") = s.reset,
+                           py::arg("phase") = to_string(s.phase));
             return py::make_tuple(control_tuple(s.control), track);
           }, py::arg("left"), py::arg("right"), py::arg("q"), py::arg("dt"),
           "Track both uint8 frames, triangulate at q (3,) = (pan, tilt, depth), take one controller step over dt: "
@@ -381,6 +381,7 @@ void wrap_control(py::module_& parent) {
   py::module_ m = parent.def_submodule("control", "Visual control: the visual Jacobian, the pan-tilt controller, IBVS.");
   wrap_head(m);
   wrap_pan_tilt_controller(m);
+  wrap_acquisition(m);
   wrap_ibvs_and_loop(m);
   wrap_visual_jacobian(m);
   wrap_solves(m);

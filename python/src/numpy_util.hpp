@@ -50,6 +50,15 @@ inline void check_finite(const darray& a, const char* what) {
       throw std::invalid_argument(std::string(what) + " contains NaN or infinity (entry " + std::to_string(i) + ")");
 }
 
+/// A finite array of shape (n,), else ValueError naming it.
+inline darray vec(const py::handle& obj, py::ssize_t n, const char* what) {
+  darray a = to_darray(obj, what);
+  if (a.ndim() != 1 || a.shape(0) != n)
+    throw std::invalid_argument(std::string(what) + ": expected shape (" + std::to_string(n) + ",), got " + shape_str(a));
+  check_finite(a, what);
+  return a;
+}
+
 /// The array of `obj` as float64, raising ValueError naming `what` for NaN or infinity.
 inline darray checked(const py::handle& obj, const char* what) {
   darray a = to_darray(obj, what);

@@ -12,7 +12,9 @@ namespace {
 TEST(ControlLoop, TracksTriangulatesAndSteps) {
   const StereoHead head;
   const PanTiltController ctl(head);
-  FixationLoop loop(ctl, FixationLoopOptions{5, 20.0, 200.0, true});
+  FixationLoopOptions o{5, 20.0, 200.0, true};
+  o.acquisition.acquire = o.acquisition.search = false;  // the paper's loop: hold without a triangulated target
+  FixationLoop loop(ctl, o);
   const double q[3] = {0.1, 0.05, 1.0};
   const StereoRenderer renderer(head.rig(q));
   Scene scene;

@@ -8,6 +8,7 @@ import pytest
 import cgakin as cg
 import cgakin.workspace  # noqa: F401
 from test_bad_input import BAD, SWEEP
+from test_bad_input_acquisition import BAD as BAD_ACQUISITION
 
 
 # ---------------------------------------------------------------- coverage of the public names
@@ -19,7 +20,7 @@ NOT_SWEPT = {
     **{n: "a constant blade (a Multivector value, no argument)" for n in
        ("E", "I", "e0", "e1", "e2", "e3", "einf", "em", "ep", "scalar")},
     **{n: "a constant (status codes / verdict names)" for n in
-       ("OK", "PARALLEL", "BEHIND", "REACH_VERDICTS", "STATUSES")},
+       ("OK", "PARALLEL", "BEHIND", "REACH_VERDICTS", "STATUSES", "PHASES")},
     **{n: _RESULT for n in
        ("Centroid", "Decomposition", "FitReport", "IkBatch", "IkBranches", "IkResult", "LineClosestPoints", "Meet",
         "PolishedBranches", "Screw", "StereoTrack", "TriangulationResult", "ControlResult", "CircleFrame",
@@ -45,7 +46,7 @@ def _public_names():
 def _swept_names():
     import re
     from test_bad_input_files import FILE_ENTRY_POINTS
-    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD)} | set(FILE_ENTRY_POINTS)
+    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_ACQUISITION)} | set(FILE_ENTRY_POINTS)
 
 
 def test_every_public_name_is_swept_or_listed():

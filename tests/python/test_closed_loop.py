@@ -94,10 +94,13 @@ def test_a_moving_ball_is_tracked_with_bounded_error_and_a_smoother_head(head, p
 
 
 def test_a_ball_out_of_view_holds_the_head_and_says_so(head):
-    h = run(head, S.StaticPoint(P2 + [3.0, 0.0, 1.0]), 8, q0=(0.1, -0.05))
-    assert not h.found.any() and set(h.status) == {"no_target"}
+    # The paper's loop (no acquisition) holds; the default loop searches (test_acquisition.py).
+    h = run(head, S.StaticPoint(P2 + [3.0, 0.0, 1.0]), 8, q0=(0.1, -0.05), acquisition=False)
+    assert not h.found.any() and set(h.status) == {"no_target"} and set(h.phase) == {"holding"}
     assert np.all(h.rates == 0) and np.allclose(h.q, [0.1, -0.05])
     assert not h.visible.any() and np.all(np.isnan(h.measured))
+    h = run(head, S.StaticPoint(P2 + [3.0, 0.0, 1.0]), 8, q0=(0.1, -0.05))
+    assert set(h.status) == {"searching"} and set(h.phase) == {"searching"} and np.all(h.rates[1:] != 0)
 
 
 class Hiding(S.TargetPath):
@@ -116,7 +119,7 @@ class Hiding(S.TargetPath):
 def test_a_ball_that_leaves_the_view_is_held_then_reacquired(head):
     a = P2 + [0.12, 0.08, 1.0]
     path = Hiding(a, P2 + [-3.0, 0.0, 1.0], 0.2, 0.6)  # steps 5-14 out of view
-    h = run(head, path, 40)
+    h = run(head, path, 40, acquisition=False)  # the paper's loop: hold (the default searches)
     out = (h.t >= 0.2 - 1e-9) & (h.t < 0.6 - 1e-9)
     assert out.sum() == 10
     assert not h.found[out].any() and all(h.status[k] == "no_target" for k in np.nonzero(out)[0])
@@ -154,9 +157,10 @@ def test_measurement_noise_leaves_a_bounded_fixation_error(head):
 
 def test_the_papers_running_mean_loses_a_still_ball_and_stops_and_goes_on_a_moving_one(head):
     # Section 9.5 as printed: background = mean of the last frames, reset when the head moves.
-    h = run(head, S.StaticPoint(P2 + [0.12, 0.08, 1.0]), 12, tracker=TRACKER_PAPER)
+    # (The paper's loop: without acquisition, which would search for the unseen ball.)
+    h = run(head, S.StaticPoint(P2 + [0.12, 0.08, 1.0]), 12, tracker=TRACKER_PAPER, acquisition=False)
     assert not h.found.any() and np.all(h.rates == 0)  # the ball is part of the first background
-    h = run(head, S.Circle(P2 + [0, 0, 1.2], 0.15, 4.0), 40, tracker=TRACKER_PAPER)
+    h = run(head, S.Circle(P2 + [0, 0, 1.2], 0.15, 4.0), 40, tracker=TRACKER_PAPER, acquisition=False)
     moved = np.any(h.rates != 0, axis=1)
     assert 5 < h.found.sum() < 35
     # the frame after a move is a fresh background: never a target there

@@ -461,7 +461,8 @@ def test_objects_pickle():
 def test_fixation_loop_on_rendered_frames():
     head = _head()
     ctl = C.PanTiltController(head)
-    loop = C.FixationLoop(ctl, n=4, min_mass=200.0)
+    # the paper's loop: no acquisition (the default would search while no ball is seen)
+    loop = C.FixationLoop(ctl, n=4, min_mass=200.0, acquisition=C.Acquisition(head, acquire=False, search=False))
     q = np.array([0.1, 0.05, 1.0])
     rend = StereoRenderer(head.rig(q[:2]))
     scene = Scene()

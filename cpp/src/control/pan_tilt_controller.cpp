@@ -22,6 +22,7 @@ const char* to_string(ControlStatus s) noexcept {
     case ControlStatus::no_target: return "no_target";
     case ControlStatus::turning: return "turning";
     case ControlStatus::no_direction: return "no_direction";
+    case ControlStatus::searching: return "searching";
   }
   return "unknown";
 }

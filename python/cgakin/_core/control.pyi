@@ -8,7 +8,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'StereoHeadCore', 'camera_lines', 'damped_solve', 'image_velocity', 'point_interaction_matrix', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
+__all__: list[str] = ['AcquisitionCore', 'FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'SpiralSearchCore', 'StereoHeadCore', 'camera_lines', 'damped_solve', 'image_velocity', 'point_interaction_matrix', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
 class StereoHeadCore:
     """
     Compiled core of cgakin.control.StereoHead (use that class).
@@ -85,6 +85,104 @@ class PanTiltControllerCore:
         """
         dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth, turn_angle with the defaults resolved.
         """
+class SpiralSearchCore:
+    """
+    Compiled core of cgakin.control.SpiralSearch.
+    """
+    @staticmethod
+    def inscribed_half_angle(camera: cgakin._core.vision.Camera) -> float:
+        """
+        Half-angle (rad) of the cone inscribed in the camera's image.
+        """
+    def __init__(self, head: StereoHeadCore, speed: typing.SupportsFloat | typing.SupportsIndex, pitch: typing.SupportsFloat | typing.SupportsIndex, gain: typing.SupportsFloat | typing.SupportsIndex, max_rate: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"]) -> None:
+        ...
+    def coverage_time(self, centre: typing.Any) -> float:
+        """
+        Seconds until the path from centre has passed within pitch/2 of every joint pair.
+        """
+    def rates(self, centre: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, q: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The rates (2,) at q for the reference at t.
+        """
+    def reference(self, centre: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], float]:
+        """
+        (q (2,), qdot (2,), radius) of the reference at t.
+        """
+    @property
+    def lower(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        """
+        Lower joint limits (pan, tilt).
+        """
+    @property
+    def options(self) -> tuple:
+        """
+        (speed, pitch, gain, max_rate) with the defaults resolved.
+        """
+    @property
+    def upper(self) -> typing.Annotated[list[float], "FixedSize(2)"]:
+        """
+        Upper joint limits (pan, tilt).
+        """
+class AcquisitionCore:
+    """
+    Compiled core of cgakin.control.Acquisition.
+    """
+    def __init__(self, head: StereoHeadCore, acquire: bool, search: bool, coast: typing.SupportsInt | typing.SupportsIndex, handover_time: typing.SupportsFloat | typing.SupportsIndex, prior_distance: typing.SupportsFloat | typing.SupportsIndex, pattern: SpiralSearchCore) -> None:
+        ...
+    def command(self, rates: typing.Any, q: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The rates to command (a new array).
+        """
+    def ray_target(self, rig: cgakin._core.vision.StereoRig, camera: typing.SupportsInt | typing.SupportsIndex, uv: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        The point (3,) of the camera's ray through uv at the prior distance.
+        """
+    def reset(self) -> None:
+        """
+        Back to the state before the first frame.
+        """
+    def search_rates(self, q: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The search's rates (2,) at q; the search clock advances by dt.
+        """
+    def set_distance(self, distance: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Record a triangulated target's distance from the cameras' centre (ignored unless finite, > 0).
+        """
+    def update(self, left: bool, right: bool, triangulated: bool, dropped: bool, q: typing.Any) -> str:
+        """
+        The phase of this frame (a string).
+        """
+    @property
+    def options(self) -> tuple[bool, bool, int, float, float]:
+        """
+        (acquire, search, coast, handover_time, prior_distance) with the defaults resolved.
+        """
+    @property
+    def phase(self) -> str:
+        """
+        The current phase (a string; holding before the first update).
+        """
+    @property
+    def prior_distance(self) -> float:
+        """
+        Distance along a ray while acquiring: the last set_distance, or the option.
+        """
+    @property
+    def search(self) -> SpiralSearchCore:
+        """
+        The SpiralSearchCore of the searching phase.
+        """
+    @property
+    def search_centre(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        (pan, tilt) where the current search started.
+        """
+    @property
+    def search_time(self) -> float:
+        """
+        Seconds since the search started.
+        """
 class IbvsControllerCore:
     """
     Compiled core of cgakin.control.IbvsController.
@@ -117,7 +215,7 @@ class FixationLoopCore:
     """
     Compiled core of cgakin.control.FixationLoop.
     """
-    def __init__(self, controller: PanTiltControllerCore, n: typing.SupportsInt | typing.SupportsIndex, threshold: typing.SupportsFloat | typing.SupportsIndex, min_mass: typing.SupportsFloat | typing.SupportsIndex, reset_on_motion: bool) -> None:
+    def __init__(self, controller: PanTiltControllerCore, n: typing.SupportsInt | typing.SupportsIndex, threshold: typing.SupportsFloat | typing.SupportsIndex, min_mass: typing.SupportsFloat | typing.SupportsIndex, reset_on_motion: bool, background: str, level: typing.SupportsFloat | typing.SupportsIndex, acquisition: AcquisitionCore) -> None:
         ...
     def iterate(self, left: numpy.ndarray, right: numpy.ndarray, q: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> tuple[tuple, dict]:
         """

@@ -36,11 +36,23 @@ import os
 
 import numpy as np
 
+from ..control import PHASES
 from ..sim.loop import TRACKER_PAPER
 from ..sim.scenarios import SCENARIOS, run_scenario, scenario
 
 #: law name -> degrees of freedom of the state the loop carries
 LAWS = {"feedback": 3, "pseudo_inverse": 2, "ibvs": 2}
+
+#: The acquisition runs' still target (head frame, m), fixated at about (pan, tilt) = (-0.245, -0.096) rad.
+ACQ_TARGET = (-0.25, 0.45, 1.0)
+#: case -> (head start (pan, tilt) rad, duration s, acquisition on): the target in
+#: the right image only; the same with the paper's loop (no acquisition); the
+#: target in neither image, 1 rad of pan away.
+ACQ_CASES = {"one_image": ((0.25, -0.15), 2.4, True),
+             "one_image_paper_loop": ((0.25, -0.15), 2.4, False),
+             "neither_image": ((0.75, -0.1), 4.0, True)}
+#: speed of the spiral search along its path (rad/s)
+ACQ_SEARCH_SPEED = 2.5
 
 
 def add_arguments(p) -> None:
@@ -54,6 +66,8 @@ def add_arguments(p) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the image noise, centroid noise and drops")
     p.add_argument("--no-paper-tracker", action="store_true",
                    help="skip the runs of the feedback law with section 9.5's running-mean tracker")
+    p.add_argument("--no-acquisition", action="store_true",
+                   help="skip the acquisition runs (a target in one image or in neither) and acquisition.png")
 
 
 def make_head(scale: float):
@@ -123,9 +137,72 @@ def run(args, sim_factory) -> dict:
                         "image_size": list(head.camera.image_size), "focal_px": float(head.camera.K[0, 0]),
                         "baseline_m": float(head.baseline), "seed": args.seed},
            "scenarios": results}
+    acq_histories = None
+    if not args.no_acquisition:
+        out["acquisition"], acq_histories = run_acquisition(sim, head, args)
     with open(os.path.join(args.out, "results.json"), "w") as f:
         json.dump(_finite(out), f, indent=2, allow_nan=False)
     from . import _pantilt_figures as figs
 
     figs.write_all(args.out, histories, names, head)
+    if acq_histories is not None:
+        from . import _acquisition_figures
+
+        _acquisition_figures.acquisition(os.path.join(args.out, "acquisition.png"), acq_histories,
+                                         out["acquisition"], head)
     return out
+
+
+def acquisition_numbers(h) -> dict:
+    """The numbers of an acquisition run: steps per phase (``cgakin.control.PHASES``);
+    ``steps_to_fixate``, the first step from which the true pixel error (larger of
+    the two images) stays < 1 px to the end (None if never); the final error; the
+    hand-overs (every change of phase: step, time, phases, rate change); and the
+    largest step-to-step change of a joint rate (rad/s) at a hand-over and in the run."""
+    e = h.pixel_error.max(axis=1)
+    ok = e < 1.0  # NaN (behind a camera) is not fixated
+    fix = None
+    if ok[-1]:
+        bad = np.nonzero(~ok)[0]
+        fix = int(bad[-1] + 1) if len(bad) else 0
+    jump = np.r_[0.0, np.max(np.abs(np.diff(h.rates, axis=0)), axis=1)]  # (N,) rad/s, at step k from k-1
+    handovers = [{"step": k, "t_s": float(h.t[k]), "from": h.phase[k - 1], "to": h.phase[k],
+                  "rate_change": float(jump[k])} for k in range(1, h.steps) if h.phase[k] != h.phase[k - 1]]
+    return {"steps": h.steps, "phase_steps": {p: h.phase.count(p) for p in PHASES},
+            "steps_to_fixate": fix, "time_to_fixate_s": None if fix is None else float(h.t[fix]),
+            "final_error_px": float(e[-1]), "handovers": handovers,
+            "max_rate_change_at_handover": max((x["rate_change"] for x in handovers), default=None),
+            "max_rate_change": float(jump.max())}
+
+
+def run_acquisition(sim, head, args):
+    """The acquisition runs (``ACQ_CASES``) on `sim`: the still ball at ``ACQ_TARGET``,
+    the feedback law (3-DOF, ``--gain``, ``--max-rate``), the loop's
+    :class:`cgakin.control.Acquisition` with a :class:`cgakin.control.SpiralSearch`
+    at ``ACQ_SEARCH_SPEED`` within ``--max-rate`` (or ``acquisition=False``, the
+    paper's loop).  Returns (the ``results.json`` entry, case -> History)."""
+    from ..control import Acquisition, PanTiltController, SpiralSearch
+    from ..sim.loop import ClosedLoop
+    from ..sim.paths import StaticPoint
+
+    pattern = SpiralSearch(head, speed=ACQ_SEARCH_SPEED, max_rate=args.max_rate)
+    acq = Acquisition(head, pattern=pattern)
+    law = PanTiltController(head, gain=args.gain, max_rate=args.max_rate)
+    sim.target = StaticPoint(ACQ_TARGET)
+    cases, histories = {}, {}
+    for name, (q0, duration, on) in ACQ_CASES.items():
+        sim.reset(q0, 0.0)
+        visible = [bool(v) for v in sim.truth()["visible"]]
+        loop = ClosedLoop(sim, law, dt=args.dt, dof=3, seed=args.seed, acquisition=acq if on else False)
+        histories[name] = loop.run(int(math.ceil(duration / args.dt - 1e-9)), q0=q0)
+        cases[name] = {"q0": list(q0), "visible_at_start": visible, "acquisition": on,
+                       **acquisition_numbers(histories[name])}
+    o = acq.options
+    entry = {"description": "a still ball seen by one camera (one_image) or by neither (neither_image) at the "
+                            "start; the feedback law (3-DOF); one_image_paper_loop: acquisition=False",
+             "target": list(ACQ_TARGET), "target_direction": [float(x) for x in head.pan_tilt.ik(
+                 np.asarray(ACQ_TARGET, float)).solutions[0]],
+             "search": {"speed": pattern.speed, "pitch": pattern.pitch, "max_rate": args.max_rate,
+                        "handover_time": o["handover_time"]},
+             "cases": cases}
+    return entry, histories

@@ -20,7 +20,17 @@ memory, which does not care whether the head moves (``TRACKER_LEVEL``).
 ``tracker=TRACKER_PAPER`` runs the paper's running mean with a reset on
 every motion of the head, for comparison.
 
-Options: pixel noise (Gaussian, px, added to both centroids: the rough
+Acquisition.  Section 9.5 needs the target in both images.  The loop goes
+further (:class:`cgakin.control.Acquisition`): with the target in one image it
+turns towards it from that camera alone (phase ``acquiring``: the 3-DOF or
+2-DOF law on the point of that camera's back-projected ray at the last
+triangulated distance, or IBVS on that camera's rows at that depth); with the
+target in neither it searches (``searching``: the spiral of
+:class:`cgakin.control.SpiralSearch` from where the head is, within the joint
+limits) until a camera finds it; the hand-over between phases fades the jump in
+the rates out over ``handover_time``.
+
+Options: pixel noise (Gaussian, px, added to the centroids: the rough
 measurements of section 9.6), dropped frames (random with ``drop_rate`` or
 at given steps: the measurement is lost, the controller holds).  The
 :class:`History` records every step for tests and experiments.
@@ -32,7 +42,7 @@ import math
 
 import numpy as np
 
-from .. import vision
+from .. import control, vision
 from .base import Simulator, check_dt
 
 __all__ = ["ClosedLoop", "History", "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "desired_pixels"]
@@ -53,7 +63,9 @@ class Measurement:
     uv_right: np.ndarray
     point: np.ndarray    #: (3,) triangulated target (world, m), NaN if none
     gap: float = math.nan  #: length of the common perpendicular of the rays (m)
-    dropped: bool = False  #: the frame was dropped (no measurement by design)
+    dropped: bool = False  #: the frame was dropped (no measurement by design, or no background yet)
+    found_left: bool = False   #: a centroid in the left image
+    found_right: bool = False  #: a centroid in the right image
 
     @property
     def target(self):
@@ -84,6 +96,7 @@ class History:
     depth: np.ndarray        #: (N,) the controller's depth state (3-DOF law) or the measured depth used
     rates: np.ndarray        #: (N,2) joint rates commanded
     status: list             #: (N,) controller status strings
+    phase: list              #: (N,) the loop's phase strings (cgakin.control.PHASES)
     found: np.ndarray        #: (N,) bool, a measurement reached the controller
     measured: np.ndarray     #: (N,3) triangulated target
     target: np.ndarray       #: (N,3) true target
@@ -116,18 +129,22 @@ class ClosedLoop:
     triangulated depth).  tracker: CentroidTracker options (dict;
     ``TRACKER_LEVEL`` default, ``TRACKER_PAPER`` the paper's); with the
     running mean (``background="mean"``) the trackers are reset whenever
-    the head moved (section 9.5).  dt: the control period (s); pixel_noise
-    (px, Gaussian, on both centroids), drop_rate (probability of losing a
-    frame), drop_steps (steps whose frame is lost), seed (of the noise and
-    drops); keep_frames: steps whose images are kept in History.frames;
-    coast: on a lost measurement keep the last rates (pan, tilt and the
-    depth rate) for up to `coast` steps -- a constant-velocity prediction of
-    the target over a dropped frame, status ``"coasting"`` -- then hold as
-    the controller does (zero rates, ``"no_target"``); default 0: hold at once.
+    the head moved (section 9.5), and the first frame after a reset is no
+    measurement.  dt: the control period (s); pixel_noise (px, Gaussian, on
+    the centroids), drop_rate (probability of losing a frame), drop_steps
+    (steps whose frame is lost), seed (of the noise and drops); keep_frames:
+    steps whose images are kept in History.frames; coast: on a lost target
+    keep the last rates (pan, tilt and the depth rate) for up to `coast` steps
+    -- a constant-velocity prediction over a dropped frame, phase and status
+    ``"coasting"``; default 0.  acquisition: a :class:`cgakin.control.Acquisition`
+    (default ``Acquisition(sim.head, coast=coast)``: a target in one image is
+    acquired, one in neither is searched for; see the module docstring), or
+    False for the paper's loop (a target not triangulated holds: zero rates,
+    status ``"no_target"``, phase ``"holding"``).
     """
 
     def __init__(self, sim: Simulator, controller, *, dt=0.04, dof=2, depth0=None, tracker=None, pixel_noise=0.0,
-                 drop_rate=0.0, drop_steps=(), seed=0, keep_frames=(), coast=0):
+                 drop_rate=0.0, drop_steps=(), seed=0, keep_frames=(), coast=0, acquisition=None):
         if not isinstance(sim, Simulator):
             raise ValueError(f"sim: expected a cgakin.sim.Simulator, got {type(sim).__name__}")
         self.sim, self.controller = sim, controller
@@ -150,23 +167,43 @@ class ClosedLoop:
         self.coast = int(coast)
         if self.coast < 0:
             raise ValueError(f"coast: expected a number of steps >= 0, got {coast}")
+        self.acquisition = self._acquisition(acquisition)
+
+    def _acquisition(self, acquisition):
+        if acquisition is None or acquisition is False:
+            on = acquisition is None
+            return control.Acquisition(self.sim.head, acquire=on, search=on, coast=self.coast)
+        if not isinstance(acquisition, control.Acquisition):
+            raise ValueError(f"acquisition: expected a cgakin.control.Acquisition, None or False, "
+                             f"got {type(acquisition).__name__}")
+        if self.coast and acquisition.options["coast"] != self.coast:
+            raise ValueError(f"coast={self.coast} differs from the acquisition's coast="
+                             f"{acquisition.options['coast']}: give it once")
+        return acquisition
 
     # -- one step -----------------------------------------------------------
     def measure(self, left, right, rig, trackers, rng, k) -> Measurement:
         """Steps 2-3: the centroids and their triangulation."""
+        no_background = self.reset_on_motion and any(t.frames_in_background == 0 for t in trackers)
         cl, cr = trackers[0].update(left), trackers[1].update(right)
         nan2, nan3 = np.full(2, np.nan), np.full(3, np.nan)
-        dropped = k in self.drop_steps or (self.drop_rate > 0 and rng.random() < self.drop_rate)
-        if dropped or not (cl and cr):
-            return Measurement(False, nan2, nan2.copy(), nan3, dropped=dropped)
-        uvl, uvr = np.array([cl.u, cl.v]), np.array([cr.u, cr.v])
-        if self.pixel_noise > 0:
-            uvl = uvl + rng.normal(0.0, self.pixel_noise, 2)
-            uvr = uvr + rng.normal(0.0, self.pixel_noise, 2)
-        res = rig.triangulate(uvl[None], uvr[None])
-        ok = int(np.asarray(res.status).ravel()[0]) == vision.OK
-        return Measurement(ok, uvl, uvr, np.asarray(res.points, float).reshape(3) if ok else nan3,
-                           float(np.asarray(res.gap).ravel()[0]))
+        dropped = k in self.drop_steps or (self.drop_rate > 0 and rng.random() < self.drop_rate) or no_background
+        if dropped:
+            return Measurement(False, nan2, nan2.copy(), nan3, dropped=True)
+        uv = []
+        for c in (cl, cr):
+            u = np.array([c.u, c.v]) if c else nan2.copy()
+            if c and self.pixel_noise > 0:
+                u = u + rng.normal(0.0, self.pixel_noise, 2)
+            uv.append(u)
+        m = Measurement(False, uv[0], uv[1], nan3, found_left=bool(cl), found_right=bool(cr))
+        if cl and cr:
+            res = rig.triangulate(uv[0][None], uv[1][None])
+            m.found = int(np.asarray(res.status).ravel()[0]) == vision.OK
+            m.gap = float(np.asarray(res.gap).ravel()[0])
+            if m.found:
+                m.point = np.asarray(res.points, float).reshape(3)
+        return m
 
     def _axis_depth(self, q, point) -> float:
         """Depth of a point along the optical axis at q (its camera z)."""
@@ -174,28 +211,42 @@ class ClosedLoop:
         z = np.asarray(self.sim.head.fixation_point(q, 1.0)) - p2
         return float((np.asarray(point) - p2) @ z)
 
-    def _control(self, q, depth, m: Measurement):
-        """Step 4: (rates (2,), depth rate, status, the depth of the focus of attention)."""
+    def _law(self, q, depth, target, uv=(None, None)):
+        """The chosen law on a 3-D target (or, for IBVS, the pixels uv at `depth`):
+        (rates (2,), depth rate, status, the depth of the focus of attention)."""
         c = self.controller
         if self.ibvs:
-            if m.found:
-                depth = self._axis_depth(q, m.point)
-            if not math.isfinite(depth):
-                depth = 1.0  # unused: IBVS holds without a measurement
-            r = c.step(q, m.uv_left if m.found else None, m.uv_right if m.found else None, depth=depth, dt=self.dt)
+            r = c.step(q, uv[0], uv[1], depth=depth, dt=self.dt)
             return np.asarray(r.rates, float)[:2], 0.0, str(r.status), depth
         if self.dof == 3:
-            if not math.isfinite(depth):
-                if not m.found:  # no depth state yet: hold until the first measurement
-                    return np.zeros(2), 0.0, "no_target", depth
-                depth = self._axis_depth(q, m.point)
-            r = c.step(np.array([q[0], q[1], depth]), m.target, self.dt)
+            if not math.isfinite(depth):  # no depth state yet: start it at the target's depth
+                depth = self._axis_depth(q, target)
+            r = c.step(np.array([q[0], q[1], depth]), target, self.dt)
             rates = np.asarray(r.rates, float)
             return rates[:2], float(rates[2]), str(r.status), depth
-        r = c.step(q, m.target, self.dt)
-        if m.found:
-            depth = self._axis_depth(q, m.point)
-        return np.asarray(r.rates, float)[:2], 0.0, str(r.status), depth
+        r = c.step(q, target, self.dt)
+        return np.asarray(r.rates, float)[:2], 0.0, str(r.status), self._axis_depth(q, target)
+
+    def _control(self, q, depth, m: Measurement, rig):
+        """Step 4: (rates (2,), depth rate, status, depth of the focus, phase)."""
+        acq = self.acquisition
+        phase = acq.update(m.found_left, m.found_right, m.found, m.dropped, q)
+        if phase == "tracking":
+            centre = 0.5 * (np.asarray(rig.left.center) + np.asarray(rig.right.center))
+            acq.set_distance(float(np.linalg.norm(m.point - centre.ravel())))
+            d = self._axis_depth(q, m.point) if self.ibvs else depth
+            rates, depth_rate, status, depth = self._law(q, d, m.point, (m.uv_left, m.uv_right))
+        elif phase == "acquiring":
+            cam = 0 if m.found_left else 1
+            uv = (m.uv_left, None) if cam == 0 else (None, m.uv_right)
+            d = acq.prior_distance if self.ibvs else depth
+            rates, depth_rate, status, depth = self._law(q, d, acq.ray_target(rig, cam, (uv[cam])), uv)
+        elif phase == "searching":
+            rates, depth_rate, status = acq.search_rates(q, self.dt), 0.0, "searching"
+        else:
+            rates, depth_rate, status = np.zeros(2), 0.0, "coasting" if phase == "coasting" else "no_target"
+        u = acq.command(np.array([rates[0], rates[1], depth_rate]), q, self.dt)
+        return u[:2], float(u[2]), status, depth, phase
 
     # -- a run ----------------------------------------------------------------
     def run(self, steps: int, q0=None, t0: float = 0.0) -> History:
@@ -205,39 +256,23 @@ class ClosedLoop:
             raise ValueError(f"steps: expected >= 1, got {steps}")
         sim, head = self.sim, self.sim.head
         sim.reset(q0, t0)
+        self.acquisition.reset()
         rng = np.random.default_rng(self.seed)
         trackers = [vision.CentroidTracker(**self.tracker_options) for _ in range(2)]
         N = steps
         h = History(t=np.zeros(N), q=np.zeros((N, 2)), depth=np.full(N, np.nan), rates=np.zeros((N, 2)),
-                    status=[], found=np.zeros(N, bool), measured=np.full((N, 3), np.nan),
+                    status=[], phase=[], found=np.zeros(N, bool), measured=np.full((N, 3), np.nan),
                     target=np.zeros((N, 3)), fixation=np.full((N, 3), np.nan),
                     uv_measured=np.full((N, 2, 2), np.nan), uv_true=np.full((N, 2, 2), np.nan),
                     uv_desired=np.full((N, 2, 2), np.nan), visible=np.zeros((N, 2), bool), frames={})
         depth = self.depth0
-        last, lost = (np.zeros(2), 0.0), 0
         for k in range(N):
             q = sim.q_head
             left, right = sim.render()                                   # 1.
             rig = sim.rig()
             m = self.measure(left, right, rig, trackers, rng, k)         # 2.-3.
-            rates, depth_rate, status, depth_used = self._control(q, depth, m)   # 4.
-            if status == "no_target" and lost < self.coast and k > 0 and h.found[k - 1 - lost]:
-                rates, depth_rate, status = last[0], last[1], "coasting"
-                lost += 1
-            elif status != "no_target":
-                last, lost = (rates, depth_rate), 0
-            tr = sim.truth()
-            h.t[k], h.q[k], h.rates[k], h.found[k] = sim.t, q, rates, m.found
-            h.status.append(status)
-            h.measured[k] = m.point
-            h.target[k] = tr["target"]
-            h.uv_measured[k] = (m.uv_left, m.uv_right)
-            h.uv_true[k] = (tr["uv_left"], tr["uv_right"])
-            h.uv_desired[k] = desired_pixels(head, q, tr["target"])
-            h.visible[k] = tr["visible"]
-            h.depth[k] = depth_used
-            if math.isfinite(depth_used):
-                h.fixation[k] = head.fixation_point(q, depth_used)
+            rates, depth_rate, status, depth_used, phase = self._control(q, depth, m, rig)   # 4.
+            self._record(h, k, q, rates, status, phase, m, depth_used)
             if k in self.keep_frames:
                 h.frames[k] = (left, right, m)
             sim.step(rates, self.dt)                                     # 5.
@@ -246,3 +281,18 @@ class ClosedLoop:
                 for t in trackers:  # section 9.5: the background changed
                     t.reset()
         return h
+
+    def _record(self, h: History, k, q, rates, status, phase, m: Measurement, depth_used):
+        tr = self.sim.truth()
+        h.t[k], h.q[k], h.rates[k], h.found[k] = self.sim.t, q, rates, m.found
+        h.status.append(status)
+        h.phase.append(phase)
+        h.measured[k] = m.point
+        h.target[k] = tr["target"]
+        h.uv_measured[k] = (m.uv_left, m.uv_right)
+        h.uv_true[k] = (tr["uv_left"], tr["uv_right"])
+        h.uv_desired[k] = desired_pixels(self.sim.head, q, tr["target"])
+        h.visible[k] = tr["visible"]
+        h.depth[k] = depth_used
+        if math.isfinite(depth_used):
+            h.fixation[k] = self.sim.head.fixation_point(q, depth_used)

@@ -82,9 +82,10 @@ enum class ControlStatus : std::uint8_t {
   no_target = 3,  ///< no measurement: zero rates (hold)
   turning = 4,    ///< the target is more than turn_angle off the optical axis: turning towards it
   no_direction = 5,  ///< the target is at the cameras' centre or within d2 of the tilt centre: hold
+  searching = 6,  ///< no camera sees the target: the rates of the search (cgakin/control/search.hpp)
 };
 
-/// "tracking", "saturated", "singular", "no_target", "turning" or "no_direction".
+/// "tracking", "saturated", "singular", "no_target", "turning", "no_direction" or "searching".
 [[nodiscard]] const char* to_string(ControlStatus s) noexcept;
 
 /// Gains, rate bounds, damping and depth limits of PanTiltController (NaN: the head-scaled default).
