@@ -129,6 +129,7 @@ bench: build venv install data
 	$(BUILD)/bench_ik --benchmark_min_time=0.2
 	$(VPY) bench/algebra.py
 	$(VPY) bench/kinematics.py
+	$(VPY) bench/ik_ur.py
 	$(VPY) bench/vision.py --build $(BUILD)
 	MUJOCO_GL=egl $(VPY) bench/mujoco_sim.py
 	$(VPY) bench/ik.py

@@ -1,4 +1,5 @@
-// Closed-form IK by spheres: one 5-DOF solve (all branches) and one pan-tilt solve.
+// Closed-form IK by spheres: one 5-DOF solve (all branches), one UR5 solve (all
+// branches) and one pan-tilt solve.
 //   build/<dir>/bench_ik --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,7 @@
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/fitted_arm.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
+#include "cgakin/ik/ur_arm.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/frames.hpp"
 
@@ -182,5 +184,36 @@ void BM_PanTilt_Ik(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_PanTilt_Ik);
+
+// Every branch (up to 8) of one UR5 flange pose, poses of random joint vectors.
+void BM_UrArm_Ik_AllBranches(benchmark::State& st) {
+  const UrArm arm(UrArm::ur5());
+  std::mt19937_64 g(8);
+  std::uniform_real_distribution<double> U(-3.14159, 3.14159);
+  std::vector<std::array<double, 16>> T(1024);
+  for (auto& t : T) {
+    double q[6];
+    for (double& x : q) x = U(g);
+    arm.fk(q, t.data());
+  }
+  UrResult r;
+  size_t i = 0;
+  for (auto _ : st) {
+    arm.ik(T[i++ & 1023].data(), r);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_UrArm_Ik_AllBranches);
+
+void BM_UrArm_Fk(benchmark::State& st) {
+  const UrArm arm(UrArm::ur5());
+  double q[6] = {0.1, -1.2, 1.3, 0.4, -0.5, 0.6}, T[16];
+  for (auto _ : st) {
+    arm.fk(q, T);
+    benchmark::DoNotOptimize(T);
+    q[0] += 1e-9;
+  }
+}
+BENCHMARK(BM_UrArm_Fk);
 
 }  // namespace

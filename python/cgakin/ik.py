@@ -3,6 +3,8 @@
 * :class:`Arm5` - the paper's 5-DOF arm (Figs. 8-11, eqs 74-101): every branch,
   signed angles that agree with :meth:`Arm5.fk`, reachability verdicts (8.1).
 * :class:`PanTilt` - the pan-tilt head (Fig. 12, eqs 114-118).
+* :class:`UrArm` - a Universal-Robots-type 6R arm (UR3/5/10, e-series), the same
+  construction by spheres on its DH table.
 * :class:`FittedArm5`, :class:`FittedPanTilt` - a real (calibrated, URDF) arm or head
   close to those: the nominal model fitted, its closed-form branches polished by
   Gauss-Newton on the exact chain (:class:`PolishedBranches`, :class:`FitReport`).
@@ -22,7 +24,8 @@ point near|far (P_n2 = P_p2, eqs 76/101), wrist sign +|- ((theta_4, theta_5) or
 Reachability verdicts (``result.reach``): ``"unreachable"``, ``"tangent"``
 (a single solution), ``"circle"`` (a circle of solutions), ``"sphere"`` (S_t inside
 S_e: every tool direction works), ``"singular_base_axis"`` (pi_1 undefined; a
-default theta_1 is used).  ``result.reason`` says why.  When p_t lies on l_y and the
+default theta_1 is used); for the 6-DOF :class:`UrArm` also ``"finite"`` (finitely many
+branches) and ``"singular"`` (a free joint, named by the reason).  ``result.reason`` says why.  When p_t lies on l_y and the
 request is symmetric about l_y (position only, or the tool direction / plane normal
 along l_y; tolerance 1e-9 relative, see arm5.hpp) theta_1 is free: the reason says
 "theta_1 is free", every rotation of a solution about l_y is a solution, and the
@@ -30,89 +33,23 @@ answer holds every branch of the one representative theta_1 = 0.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
 
-from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore, reach_reasons, reach_verdicts
+from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore
+from ._ik_results import _REASONS, _VERDICTS, REACH_VERDICTS, IkBatch, IkBranches, _batch, _branches  # noqa: F401
+from ._ik_ur import UrArm
 from ._core import Chain as _CoreChain
 from ._core import arm5_base_pose, chain_in_nominal_frame, pan_tilt_base_pose
 
-__all__ = ["Arm5", "PanTilt", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
+__all__ = ["Arm5", "PanTilt", "UrArm", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
            "FitReport", "PolishedBranches", "arm5_base_pose", "pan_tilt_base_pose"]
 
-#: Verdict names in the order of the integer codes (``IkBatch.reach_code``).
-REACH_VERDICTS = tuple(reach_verdicts())
-_VERDICTS = np.array(REACH_VERDICTS, dtype=object)
-_REASONS = np.array(reach_reasons(), dtype=object)
 _BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
 
-
-@dataclass
-class IkBranches:
-    """One IK answer: the verdict and every branch.
-
-    Attributes: ``reach`` (verdict), ``reason`` (why), ``solutions`` (k, dof) joint
-    vectors in radians, ``labels`` (k branch names), ``within_limits`` (k,) bools,
-    ``entities`` (dict of Multivectors of the first branch, if requested).
-    """
-
-    reach: str
-    reason: str
-    solutions: np.ndarray
-    labels: list
-    within_limits: np.ndarray
-    entities: Optional[dict] = field(default=None, repr=False)
-
-    def __len__(self) -> int:
-        return len(self.labels)
-
-
-@dataclass
-class IkBatch:
-    """The IK answers of N targets in fixed branch slots (the batch form of :class:`IkBranches`).
-
-    Slot k holds the branch ``labels[k]`` for every target.  Attributes:
-    ``solutions`` (N, K, dof) joint vectors, NaN where ``valid`` is False; ``valid``
-    (N, K); ``within_limits`` (N, K) (False where not valid); ``reach_code`` (N,)
-    indices into :data:`REACH_VERDICTS` and ``reason_code`` (N,); ``reach`` and
-    ``reason`` (N,) the verdict and reason strings of the single call (object arrays,
-    made on first use); ``labels`` (K,); ``extra`` (N,) the number of further branches
-    that had no slot of their own (only where several arm planes solve one pose: the
-    wrist point on the base axis with a gripper plane; :meth:`Arm5.ik` returns them all).
-    """
-
-    solutions: np.ndarray
-    valid: np.ndarray
-    within_limits: np.ndarray
-    reach_code: np.ndarray
-    reason_code: np.ndarray
-    labels: list
-    extra: np.ndarray
-
-    @property
-    def reach(self) -> np.ndarray:
-        """(N,) object array: the verdict name of each target (:data:`REACH_VERDICTS` of ``reach_code``)."""
-        return _VERDICTS[self.reach_code]
-
-    @property
-    def reason(self) -> np.ndarray:
-        """(N,) object array: the reason text of each target's verdict (from ``reason_code``)."""
-        return _REASONS[self.reason_code]
-
-    def __len__(self) -> int:
-        return len(self.reach_code)
-
-
-def _batch(d) -> IkBatch:
-    return IkBatch(d["solutions"], d["valid"], d["within_limits"], d["reach_code"], d["reason_code"],
-                   list(d["labels"]), d["extra"])
-
-
-def _branches(answer, entities=None) -> IkBranches:
-    reach, reason, q, labels, ok = answer
-    return IkBranches(reach, reason, q, list(labels), ok, entities)
+UrArm.__module__ = "cgakin.ik"
 
 
 def _label_bits(label: str) -> int:

@@ -14,6 +14,7 @@
 #include "bind.hpp"
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
+#include "cgakin/ik/ur_arm.hpp"
 #include "numpy_util.hpp"
 
 namespace py = pybind11;
@@ -22,7 +23,7 @@ using namespace cgakin::py_util;
 
 namespace {
 
-constexpr int kReasonCount = static_cast<int>(ReachReason::theta1_free) + 1;
+constexpr int kReasonCount = static_cast<int>(ReachReason::wrist_free_theta6) + 1;
 
 
 void require_shape(const darray& a, std::initializer_list<py::ssize_t> shape, const char* what, const char* expected) {
@@ -137,6 +138,30 @@ py::dict arm_batch(const Arm5& arm, const py::object& To, bool match_plane, doub
   return B.dict(labels);
 }
 
+py::dict ur_batch(const UrArm& arm, const py::object& To) {
+  darray T = checked(To, "target poses");
+  if (T.ndim() != 3 || T.shape(1) != 4 || T.shape(2) != 4)
+    throw std::invalid_argument("target poses: expected shape (N,4,4), got " + shape_str(T));
+  const py::ssize_t n = T.shape(0);
+  constexpr int K = ur_branch::slots;
+  BatchArrays B(n, K, 6);
+  const double* tp = T.data();
+  double* sp = B.sol.mutable_data();
+  bool *vp = B.valid.mutable_data(), *ip = B.inside.mutable_data();
+  int *rp = B.reach.mutable_data(), *wp = B.reason.mutable_data(), *ep = B.extra.mutable_data();
+  {
+    py::gil_scoped_release release;
+    UrResult r;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      arm.ik(tp + 16 * i, r);
+      store_item(r, i, K, 6, [](unsigned bits) { return static_cast<int>(bits); }, sp, vp, ip, rp, wp, ep);
+    }
+  }
+  std::vector<std::string> labels;
+  for (int k = 0; k < K; ++k) labels.push_back(ur_label(static_cast<unsigned>(k)));
+  return B.dict(labels);
+}
+
 py::dict head_batch(const PanTilt& head, const py::object& po) {
   darray P = checked(po, "targets");
   if (P.ndim() != 2 || P.shape(1) != 3) throw std::invalid_argument("targets: expected shape (N,3), got " + shape_str(P));
@@ -239,12 +264,13 @@ std::vector<Multivector> line_mvs(const std::array<LineBivector, N>& lines) {
 
 static void wrap_arm5(py::module_& m);
 static void wrap_pan_tilt(py::module_& m);
+static void wrap_ur(py::module_& m);
 void wrap_ik_fitted(py::module_& m);  // bind_ik_fitted.cpp
 
 void wrap_ik(py::module_& m) {
   m.def("reach_verdicts", [] {
     std::vector<std::string> v;
-    for (int k = 0; k <= static_cast<int>(Reach::singular_base_axis); ++k) v.emplace_back(reach_name(static_cast<Reach>(k)));
+    for (int k = 0; k <= static_cast<int>(Reach::singular); ++k) v.emplace_back(reach_name(static_cast<Reach>(k)));
     return v;
   }, "The verdict names, indexed by the reach codes of the batch forms.");
   m.def("reach_reasons", [] {
@@ -254,6 +280,7 @@ void wrap_ik(py::module_& m) {
   }, "The reason texts, indexed by the reason codes of the batch forms.");
   wrap_arm5(m);
   wrap_pan_tilt(m);
+  wrap_ur(m);
   wrap_ik_fitted(m);
 }
 
@@ -414,4 +441,33 @@ void wrap_pan_tilt(py::module_& m) {
                       }))
       .def("ik_batch", &head_batch, py::arg("targets"),
            "IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.");
+}
+
+void wrap_ur(py::module_& m) {
+  py::class_<UrArm>(m, "UrArmCore", "Compiled core of cgakin.ik.UrArm (use that class).")
+      .def(py::init([](double d1, double a2, double a3, double d4, double d5, double d6, const py::object& lower,
+                       const py::object& upper) {
+             return UrArm(UrParameters{d1, a2, a3, d4, d5, d6}, limits<6>(lower, "limits lower", UrArm::default_lower()),
+                          limits<6>(upper, "limits upper", UrArm::default_upper()));
+           }),
+           py::arg("d1"), py::arg("a2"), py::arg("a3"), py::arg("d4"), py::arg("d5"), py::arg("d6"),
+           py::arg("lower") = py::none(), py::arg("upper") = py::none())
+      .def_property_readonly("parameters", [](const UrArm& a) {
+            const UrParameters& p = a.parameters();
+            return py::make_tuple(p.d1, p.a2, p.a3, p.d4, p.d5, p.d6);
+          }, "(d1, a2, a3, d4, d5, d6), the standard DH lengths.")
+      .def_property_readonly("lower", &UrArm::lower, "Lower joint limits (rad).")
+      .def_property_readonly("upper", &UrArm::upper, "Upper joint limits (rad).")
+      .def("fk", &fk_any<UrArm, 6>, py::arg("q"), "Flange pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).")
+      .def("chain", [](const UrArm& arm) { return std::make_shared<Chain>(arm.chain()); },
+           "The arm as a kinematics Chain (the DH table; same fk).")
+      .def("ik", [](const UrArm& arm, const py::object& To) {
+            darray T = checked(To, "target pose");
+            require_shape(T, {4, 4}, "target pose", "(4,4)");
+            UrResult r;
+            arm.ik(T.data(), r);
+            return result_tuple<UrResult, 6>(r, ur_label);
+          }, py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
+      .def("ik_batch", &ur_batch, py::arg("poses"),
+           "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released: a dict of arrays.");
 }

@@ -10,6 +10,8 @@ const char* reach_name(Reach r) noexcept {
     case Reach::circle: return "circle";
     case Reach::sphere: return "sphere";
     case Reach::singular_base_axis: return "singular_base_axis";
+    case Reach::finite: return "finite";
+    case Reach::singular: return "singular";
   }
   return "?";
 }
@@ -46,6 +48,19 @@ const char* reach_reason_text(ReachReason r) noexcept {
       return "theta_1 is free: p_t lies on the base axis l_y and the request is symmetric about l_y (position only, or the tool "
              "direction / gripper-plane normal parallel to l_y), so every rotation of a solution about l_y is a solution; "
              "returned: every branch of the representative theta_1 = 0 (pi_1 = xy-plane)";
+    case ReachReason::wrist_inside_shoulder_cylinder:
+      return "the wrist point p5 lies inside the cylinder of radius |d4| around the base axis: no plane of the "
+             "shoulder offset passes through it (the point pair of theta_1 is imaginary)";
+    case ReachReason::touches_shoulder_cylinder:
+      return "the wrist point p5 lies on the cylinder of radius |d4| around the base axis: the two shoulders coincide";
+    case ReachReason::elbow_beyond_reach:
+      return "the spheres of radii |a2| and |a3| around joints 2 and 4 do not meet in the arm plane: the elbow cannot "
+             "reach (no shoulder and wrist gives a real point pair)";
+    case ReachReason::arm_stretched:
+      return "the spheres around joints 2 and 4 touch: the arm is stretched or folded, the two elbows coincide";
+    case ReachReason::wrist_free_theta6:
+      return "sin theta_5 = 0: axis 6 is parallel to axes 2-4, so theta_6 and theta_2 + theta_3 + theta_4 share one "
+             "rotation; theta_6 is free, the representative theta_6 = 0 is returned";
   }
   return "?";
 }

@@ -20,9 +20,17 @@ CGAKIN_LAYER(4, ik);
 namespace cgakin {
 
 /// The reachability verdict of section 8.1 (plus the base-axis singularity).
-enum class Reach : int { unreachable = 0, tangent = 1, circle = 2, sphere = 3, singular_base_axis = 4 };
+enum class Reach : int {
+  unreachable = 0,
+  tangent = 1,
+  circle = 2,
+  sphere = 3,
+  singular_base_axis = 4,
+  finite = 5,    ///< a 6-DOF pose: finitely many branches (cgakin/ik/ur_arm.hpp)
+  singular = 6,  ///< a 6-DOF pose at a singularity: a free joint (the reason names it); a representative returned
+};
 
-/// "unreachable", "tangent", "circle", "sphere", "singular_base_axis".
+/// "unreachable", "tangent", "circle", "sphere", "singular_base_axis", "finite", "singular".
 [[nodiscard]] const char* reach_name(Reach r) noexcept;
 
 /// Why a verdict was given (a code, so that the hot path does not allocate).
@@ -43,6 +51,11 @@ enum class ReachReason : int {
   fixates_target,           ///< pan-tilt: S_1 ^ S_2 is the circle of camera centres; pi_1 cuts it in P_p2 (116)
   theta1_free,              ///< arm: p_t on l_y and the request symmetric about l_y: a 1-parameter family in
                             ///< theta_1; all branches of the representative theta_1 = 0 are returned
+  wrist_inside_shoulder_cylinder,  ///< UR arm: the wrist point p5 is closer to the base axis than the offset d4
+  touches_shoulder_cylinder,  ///< UR arm: p5 on the cylinder of radius d4: the two shoulders coincide
+  elbow_beyond_reach,         ///< UR arm: the elbow spheres (radii |a2|, |a3|) do not meet in the arm plane
+  arm_stretched,              ///< UR arm: the elbow spheres touch: the arm stretched or folded, one elbow
+  wrist_free_theta6,          ///< UR arm: sin theta_5 = 0, axis 6 parallel to axes 2-4: theta_6 is free (0 returned)
 };
 
 /// A one-line English explanation of the reason.

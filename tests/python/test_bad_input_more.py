@@ -1,6 +1,7 @@
-"""Bad input of acquisition and search (cgakin.control.SpiralSearch, Acquisition, and
-the acquisition arguments of FixationLoop and cgakin.sim.ClosedLoop): each probe must
-raise ValueError naming the value.  Counted by test_bad_input_coverage.py."""
+"""Bad input of the entry points added after test_bad_input.py reached its size limit:
+acquisition and search (cgakin.control.SpiralSearch, Acquisition, and the acquisition
+arguments of FixationLoop and cgakin.sim.ClosedLoop) and the UR arm (cgakin.ik.UrArm).
+Each probe must raise ValueError naming the value.  Counted by test_bad_input_coverage.py."""
 from __future__ import annotations
 
 import numpy as np
@@ -14,6 +15,10 @@ HEAD = cg.control.StereoHead()
 SEARCH = cg.control.SpiralSearch(HEAD)
 RIG = HEAD.rig(np.zeros(2))
 PTC = cg.control.PanTiltController(HEAD)
+
+
+UR = cg.ik.UrArm()
+UR_T = UR.fk(np.zeros(6))
 
 
 def _acq(**kw):
@@ -59,6 +64,19 @@ BAD = {
     "ClosedLoop acquisition yes": lambda: cg.sim.ClosedLoop(cg.sim.RendererSim(HEAD), PTC, acquisition="yes"),
     "ClosedLoop coast twice": lambda: cg.sim.ClosedLoop(cg.sim.RendererSim(HEAD), PTC, coast=2,
                                                        acquisition=_acq(coast=3)),
+    "UrArm a2 0": lambda: cg.ik.UrArm(a2=0.0),
+    "UrArm d1 nan": lambda: cg.ik.UrArm(d1=nan),
+    "UrArm limits lower > upper": lambda: cg.ik.UrArm(limits=(np.zeros(6), -np.ones(6))),
+    "UrArm limits (5,)": lambda: cg.ik.UrArm(limits=(np.zeros(5), np.ones(5))),
+    "UrArm.preset ur7": lambda: cg.ik.UrArm.preset("ur7"),
+    "UrArm.fk q (5,)": lambda: UR.fk(np.zeros(5)),
+    "UrArm.fk q nan": lambda: UR.fk(np.full(6, nan)),
+    "UrArm.ik scaled pose": lambda: UR.ik(2.0 * UR_T),
+    "UrArm.ik reflected pose": lambda: UR.ik(np.diag([1.0, 1.0, -1.0, 1.0])),
+    "UrArm.ik nan pose": lambda: UR.ik(np.full((4, 4), nan)),
+    "UrArm.ik (3,4)": lambda: UR.ik(UR_T[:3]),
+    "UrArm.ik_batch (4,4)": lambda: UR.ik_batch(UR_T),
+    "UrArm.ik_batch sheared": lambda: UR.ik_batch(np.array([UR_T, UR_T + np.eye(4) * [0.1, 0, 0, 0]])),
 }
 
 
