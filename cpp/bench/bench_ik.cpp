@@ -1,5 +1,5 @@
-// Closed-form IK by spheres: one 5-DOF solve (all branches), one UR5 solve (all
-// branches) and one pan-tilt solve.
+// Closed-form IK by spheres: one 5-DOF solve (all branches), one UR5 and one OPW
+// arm solve (all branches) and one pan-tilt solve.
 //   build/<dir>/bench_ik --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
@@ -9,6 +9,7 @@
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/fitted_arm.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
+#include "cgakin/ik/opw_arm.hpp"
 #include "cgakin/ik/ur_arm.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/frames.hpp"
@@ -185,10 +186,10 @@ void BM_PanTilt_Ik(benchmark::State& st) {
 }
 BENCHMARK(BM_PanTilt_Ik);
 
-// Every branch (up to 8) of one UR5 flange pose, poses of random joint vectors.
-void BM_UrArm_Ik_AllBranches(benchmark::State& st) {
-  const UrArm arm(UrArm::ur5());
-  std::mt19937_64 g(8);
+// Flange poses of 1024 random joint vectors of a 6R arm.
+template <class Arm>
+std::vector<std::array<double, 16>> six_r_targets(const Arm& arm, unsigned seed) {
+  std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> U(-3.14159, 3.14159);
   std::vector<std::array<double, 16>> T(1024);
   for (auto& t : T) {
@@ -196,14 +197,24 @@ void BM_UrArm_Ik_AllBranches(benchmark::State& st) {
     for (double& x : q) x = U(g);
     arm.fk(q, t.data());
   }
-  UrResult r;
+  return T;
+}
+
+// Every branch (up to 8) of one pose of a 6R arm: the UR5 (UrArm) and the KUKA KR 6 R700 (OpwArm).
+template <class Arm, class Result>
+void BM_Arm6_Ik_AllBranches(benchmark::State& st, const Arm& arm) {
+  const auto T = six_r_targets(arm, 8);
+  Result r;
   size_t i = 0;
   for (auto _ : st) {
     arm.ik(T[i++ & 1023].data(), r);
     benchmark::DoNotOptimize(r);
   }
 }
+void BM_UrArm_Ik_AllBranches(benchmark::State& st) { BM_Arm6_Ik_AllBranches<UrArm, UrResult>(st, UrArm(UrArm::ur5())); }
 BENCHMARK(BM_UrArm_Ik_AllBranches);
+void BM_OpwArm_Ik_AllBranches(benchmark::State& st) { BM_Arm6_Ik_AllBranches<OpwArm, OpwResult>(st, OpwArm()); }
+BENCHMARK(BM_OpwArm_Ik_AllBranches);
 
 void BM_UrArm_Fk(benchmark::State& st) {
   const UrArm arm(UrArm::ur5());

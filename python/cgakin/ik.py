@@ -5,6 +5,8 @@
 * :class:`PanTilt` - the pan-tilt head (Fig. 12, eqs 114-118).
 * :class:`UrArm` - a Universal-Robots-type 6R arm (UR3/5/10, e-series), the same
   construction by spheres on its DH table.
+* :class:`OpwArm` - an ortho-parallel 6R arm with a spherical wrist (most industrial
+  arms), by its seven OPW parameters.
 * :class:`FittedArm5`, :class:`FittedPanTilt` - a real (calibrated, URDF) arm or head
   close to those: the nominal model fitted, its closed-form branches polished by
   Gauss-Newton on the exact chain (:class:`PolishedBranches`, :class:`FitReport`).
@@ -40,16 +42,16 @@ import numpy as np
 
 from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore
 from ._ik_results import _REASONS, _VERDICTS, REACH_VERDICTS, IkBatch, IkBranches, _batch, _branches  # noqa: F401
-from ._ik_ur import UrArm
+from ._ik_6r import OpwArm, UrArm
 from ._core import Chain as _CoreChain
 from ._core import arm5_base_pose, chain_in_nominal_frame, pan_tilt_base_pose
 
-__all__ = ["Arm5", "PanTilt", "UrArm", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
+__all__ = ["Arm5", "PanTilt", "UrArm", "OpwArm", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
            "FitReport", "PolishedBranches", "arm5_base_pose", "pan_tilt_base_pose"]
 
 _BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
 
-UrArm.__module__ = "cgakin.ik"
+UrArm.__module__ = OpwArm.__module__ = "cgakin.ik"
 
 
 def _label_bits(label: str) -> int:

@@ -14,6 +14,7 @@
 #include "bind.hpp"
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
+#include "cgakin/ik/opw_arm.hpp"
 #include "cgakin/ik/ur_arm.hpp"
 #include "numpy_util.hpp"
 
@@ -23,7 +24,7 @@ using namespace cgakin::py_util;
 
 namespace {
 
-constexpr int kReasonCount = static_cast<int>(ReachReason::wrist_free_theta6) + 1;
+constexpr int kReasonCount = static_cast<int>(ReachReason::wrist_centre_on_base_axis) + 1;
 
 
 void require_shape(const darray& a, std::initializer_list<py::ssize_t> shape, const char* what, const char* expected) {
@@ -138,12 +139,14 @@ py::dict arm_batch(const Arm5& arm, const py::object& To, bool match_plane, doub
   return B.dict(labels);
 }
 
-py::dict ur_batch(const UrArm& arm, const py::object& To) {
+// IK of N poses (N,4,4) of a 6R arm (UrArm, OpwArm) in its 8 fixed slots (slot = the branch bits).
+template <class Arm, class Result>
+py::dict arm6_batch(const Arm& arm, const py::object& To, std::string (*label)(unsigned)) {
   darray T = checked(To, "target poses");
   if (T.ndim() != 3 || T.shape(1) != 4 || T.shape(2) != 4)
     throw std::invalid_argument("target poses: expected shape (N,4,4), got " + shape_str(T));
   const py::ssize_t n = T.shape(0);
-  constexpr int K = ur_branch::slots;
+  constexpr int K = 8;
   BatchArrays B(n, K, 6);
   const double* tp = T.data();
   double* sp = B.sol.mutable_data();
@@ -151,15 +154,25 @@ py::dict ur_batch(const UrArm& arm, const py::object& To) {
   int *rp = B.reach.mutable_data(), *wp = B.reason.mutable_data(), *ep = B.extra.mutable_data();
   {
     py::gil_scoped_release release;
-    UrResult r;
+    Result r;
     for (py::ssize_t i = 0; i < n; ++i) {
       arm.ik(tp + 16 * i, r);
       store_item(r, i, K, 6, [](unsigned bits) { return static_cast<int>(bits); }, sp, vp, ip, rp, wp, ep);
     }
   }
   std::vector<std::string> labels;
-  for (int k = 0; k < K; ++k) labels.push_back(ur_label(static_cast<unsigned>(k)));
+  for (int k = 0; k < K; ++k) labels.push_back(label(static_cast<unsigned>(k)));
   return B.dict(labels);
+}
+
+// The answer tuple of one pose of a 6R arm.
+template <class Arm, class Result>
+py::tuple arm6_ik(const Arm& arm, const py::object& To, std::string (*label)(unsigned)) {
+  darray T = checked(To, "target pose");
+  require_shape(T, {4, 4}, "target pose", "(4,4)");
+  Result r;
+  arm.ik(T.data(), r);
+  return result_tuple<Result, 6>(r, label);
 }
 
 py::dict head_batch(const PanTilt& head, const py::object& po) {
@@ -265,6 +278,7 @@ std::vector<Multivector> line_mvs(const std::array<LineBivector, N>& lines) {
 static void wrap_arm5(py::module_& m);
 static void wrap_pan_tilt(py::module_& m);
 static void wrap_ur(py::module_& m);
+static void wrap_opw(py::module_& m);
 void wrap_ik_fitted(py::module_& m);  // bind_ik_fitted.cpp
 
 void wrap_ik(py::module_& m) {
@@ -281,6 +295,7 @@ void wrap_ik(py::module_& m) {
   wrap_arm5(m);
   wrap_pan_tilt(m);
   wrap_ur(m);
+  wrap_opw(m);
   wrap_ik_fitted(m);
 }
 
@@ -461,13 +476,35 @@ void wrap_ur(py::module_& m) {
       .def("fk", &fk_any<UrArm, 6>, py::arg("q"), "Flange pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).")
       .def("chain", [](const UrArm& arm) { return std::make_shared<Chain>(arm.chain()); },
            "The arm as a kinematics Chain (the DH table; same fk).")
-      .def("ik", [](const UrArm& arm, const py::object& To) {
-            darray T = checked(To, "target pose");
-            require_shape(T, {4, 4}, "target pose", "(4,4)");
-            UrResult r;
-            arm.ik(T.data(), r);
-            return result_tuple<UrResult, 6>(r, ur_label);
-          }, py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
-      .def("ik_batch", &ur_batch, py::arg("poses"),
+      .def("ik", [](const UrArm& arm, const py::object& T) { return arm6_ik<UrArm, UrResult>(arm, T, ur_label); },
+           py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
+      .def("ik_batch", [](const UrArm& arm, const py::object& T) { return arm6_batch<UrArm, UrResult>(arm, T, ur_label); },
+           py::arg("poses"),
            "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released: a dict of arrays.");
+}
+
+void wrap_opw(py::module_& m) {
+  py::class_<OpwArm>(m, "OpwArmCore", "Compiled core of cgakin.ik.OpwArm (use that class).")
+      .def(py::init([](double a1, double a2, double b, double c1, double c2, double c3, double c4, const py::object& lower,
+                       const py::object& upper) {
+             return OpwArm(OpwParameters{a1, a2, b, c1, c2, c3, c4},
+                           limits<6>(lower, "limits lower", OpwArm::default_lower()),
+                           limits<6>(upper, "limits upper", OpwArm::default_upper()));
+           }),
+           py::arg("a1"), py::arg("a2"), py::arg("b"), py::arg("c1"), py::arg("c2"), py::arg("c3"), py::arg("c4"),
+           py::arg("lower") = py::none(), py::arg("upper") = py::none())
+      .def_property_readonly("parameters", [](const OpwArm& a) {
+            const OpwParameters& p = a.parameters();
+            return py::make_tuple(p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4);
+          }, "(a1, a2, b, c1, c2, c3, c4), the OPW parameters.")
+      .def_property_readonly("lower", &OpwArm::lower, "Lower joint limits (rad).")
+      .def_property_readonly("upper", &OpwArm::upper, "Upper joint limits (rad).")
+      .def("fk", &fk_any<OpwArm, 6>, py::arg("q"), "Flange pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).")
+      .def("chain", [](const OpwArm& arm) { return std::make_shared<Chain>(arm.chain()); },
+           "The arm as a kinematics Chain (its axis lines at home; same fk).")
+      .def("ik", [](const OpwArm& arm, const py::object& T) { return arm6_ik<OpwArm, OpwResult>(arm, T, opw_label); },
+           py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
+      .def("ik_batch",
+           [](const OpwArm& arm, const py::object& T) { return arm6_batch<OpwArm, OpwResult>(arm, T, opw_label); },
+           py::arg("poses"), "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.");
 }

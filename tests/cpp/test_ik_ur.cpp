@@ -7,13 +7,13 @@
 
 #include <cmath>
 #include <random>
-#include <cstdio>
 #include <set>
 
 #include "cgakin/geometry/versors.hpp"
 #include "cgakin/ik/ur_arm.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/numerical_ik.hpp"
+#include "test_ik_6r_support.hpp"
 
 namespace cgakin {
 namespace {
@@ -23,32 +23,9 @@ UrParameters scaled(UrParameters p, double s) {
   return p;
 }
 
-double angle_gap(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
-
-double q_gap(const double* a, const double* b) {
-  double g = 0;
-  for (int i = 0; i < 6; ++i) g = std::max(g, angle_gap(a[i], b[i]));
-  return g;
-}
-
-/// max |T_a - T_b| with the translation divided by the arm's size.
-double pose_gap(const double* A, const double* B, double size) {
-  double g = 0;
-  for (int i = 0; i < 16; ++i) g = std::max(g, std::abs(A[i] - B[i]) / ((i % 4 == 3 && i < 12) ? size : 1.0));
-  return g;
-}
-
-/// The largest pose error of the answers and whether q is among them.
-void check_answers(const UrArm& arm, const double q[6], const UrResult& r, double& worst, bool& found) {
-  double T[16], Ti[16];
-  arm.fk(q, T);
-  found = false;
-  for (int k = 0; k < r.count; ++k) {
-    arm.fk(r.q[k].data(), Ti);
-    worst = std::max(worst, pose_gap(T, Ti, arm.size()));
-    found = found || q_gap(q, r.q[k].data()) < 1e-6;  // ill-conditioned next to a singularity
-  }
-}
+using test6r::check_answers;
+using test6r::pose_gap;
+using test6r::q_gap;
 
 TEST(IkUr, ForwardKinematicsEqualsTheChainOfJointMotors) {
   std::mt19937_64 gen(3);
@@ -74,35 +51,13 @@ TEST(IkUr, ForwardKinematicsEqualsTheChainOfJointMotors) {
 // the count is checked against Newton below and against EAIK and ik-geo in Python.)
 TEST(IkUr, IkOfFkContainsQAndEveryBranchReproducesThePose) {
   std::mt19937_64 gen(7);
-  std::uniform_real_distribution<double> u(-M_PI, M_PI);
   for (const UrParameters& p : {UrArm::ur3(), UrArm::ur5(), UrArm::ur10(), UrArm::ur5e(), scaled(UrArm::ur5(), 1e3)}) {
-    const UrArm arm(p);
-    double worst = 0;
-    int missing = 0, shared_slot = 0, generic = 0, eight = 0;
-    for (int n = 0; n < 100000; ++n) {
-      double q[6], T[16];
-      for (double& x : q) x = u(gen);
-      arm.fk(q, T);
-      UrResult r;
-      arm.ik(T, r);
-      bool found = false;
-      check_answers(arm, q, r, worst, found);
-      missing += !found;
-      if (!found)
-        std::printf("missing q = (%.6f %.6f %.6f %.6f %.6f %.6f): %d answers, reach %d reason %d\n", q[0], q[1], q[2],
-                    q[3], q[4], q[5], r.count, static_cast<int>(r.reach), static_cast<int>(r.reason));
-      if (r.reach == Reach::finite && r.reason == ReachReason::none) {
-        ++generic;
-        std::set<unsigned> slots(r.branch.begin(), r.branch.begin() + r.count);
-        shared_slot += slots.size() != static_cast<std::size_t>(r.count);
-        eight += r.count == 8;
-      }
-    }
-    EXPECT_EQ(missing, 0) << "d1 " << p.d1;
-    EXPECT_LT(worst, 1e-10) << "d1 " << p.d1;
-    EXPECT_GT(generic, 99000);
-    EXPECT_EQ(shared_slot, 0);
-    EXPECT_GT(eight, 50000);
+    const test6r::RoundTrip t = test6r::round_trip<UrArm, UrResult>(UrArm(p), 100000, gen);
+    EXPECT_EQ(t.missing, 0) << "d1 " << p.d1;
+    EXPECT_LT(t.worst, 1e-10) << "d1 " << p.d1;
+    EXPECT_GT(t.generic, 99000);
+    EXPECT_EQ(t.shared_slot, 0);
+    EXPECT_GT(t.eight, 50000);
   }
 }
 
@@ -122,22 +77,10 @@ TEST(IkUr, BranchCountMatchesNewtonFromManyStarts) {
     UrResult r;
     arm.ik(T, r);
     counts.insert(r.count);
-    const Motor target = matrix_to_motor(Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(T));
-    std::set<int> hit;
-    for (int s = 0; s < 300; ++s) {
-      double q0[6];
-      for (double& x : q0) x = u(gen);
-      IkOptions o;
-      o.max_attempts = 1, o.max_iterations = 100, o.tol_position = 1e-10, o.tol_orientation = 1e-10;
-      const IkResult nr = solve_ik(chain, target, q0, 6, o);
-      if (!nr.converged) continue;
-      int which = -1;
-      for (int k = 0; k < r.count; ++k)
-        if (q_gap(nr.q.data(), r.q[k].data()) < 1e-6) which = k;
-      EXPECT_GE(which, 0) << "a Newton solution outside the closed form's set, pose " << n;
-      hit.insert(which);
-    }
-    EXPECT_EQ(hit.size(), static_cast<std::size_t>(r.count)) << "pose " << n;
+    int outside = 0;
+    const int hits = test6r::newton_hits(chain, T, r, 300, gen, outside);
+    EXPECT_EQ(outside, 0) << "Newton solutions outside the closed form's set, pose " << n;
+    EXPECT_EQ(hits, r.count) << "pose " << n;
   }
   EXPECT_GE(counts.size(), 2u);  // the sample has poses of different counts
 }

@@ -1,6 +1,6 @@
 """Bad input of the entry points added after test_bad_input.py reached its size limit:
 acquisition and search (cgakin.control.SpiralSearch, Acquisition, and the acquisition
-arguments of FixationLoop and cgakin.sim.ClosedLoop) and the UR arm (cgakin.ik.UrArm).
+arguments of FixationLoop and cgakin.sim.ClosedLoop) and the 6R arms (cgakin.ik.UrArm, OpwArm).
 Each probe must raise ValueError naming the value.  Counted by test_bad_input_coverage.py."""
 from __future__ import annotations
 
@@ -19,6 +19,8 @@ PTC = cg.control.PanTiltController(HEAD)
 
 UR = cg.ik.UrArm()
 UR_T = UR.fk(np.zeros(6))
+OPW = cg.ik.OpwArm()
+OPW_T = OPW.fk(np.zeros(6))
 
 
 def _acq(**kw):
@@ -77,6 +79,15 @@ BAD = {
     "UrArm.ik (3,4)": lambda: UR.ik(UR_T[:3]),
     "UrArm.ik_batch (4,4)": lambda: UR.ik_batch(UR_T),
     "UrArm.ik_batch sheared": lambda: UR.ik_batch(np.array([UR_T, UR_T + np.eye(4) * [0.1, 0, 0, 0]])),
+    "OpwArm c2 0": lambda: cg.ik.OpwArm(c2=0.0),
+    "OpwArm b inf": lambda: cg.ik.OpwArm(b=np.inf),
+    "OpwArm limits nan": lambda: cg.ik.OpwArm(limits=(np.full(6, nan), np.ones(6))),
+    "OpwArm.preset abb_irb9999": lambda: cg.ik.OpwArm.preset("abb_irb9999"),
+    "OpwArm.fk q (7,)": lambda: OPW.fk(np.zeros(7)),
+    "OpwArm.ik scaled pose": lambda: OPW.ik(2.0 * OPW_T),
+    "OpwArm.ik nan pose": lambda: OPW.ik(np.full((4, 4), nan)),
+    "OpwArm.ik (4,3)": lambda: OPW.ik(OPW_T[:, :3]),
+    "OpwArm.ik_batch (4,4)": lambda: OPW.ik_batch(OPW_T),
 }
 
 

@@ -49,10 +49,11 @@ const char* reach_reason_text(ReachReason r) noexcept {
              "direction / gripper-plane normal parallel to l_y), so every rotation of a solution about l_y is a solution; "
              "returned: every branch of the representative theta_1 = 0 (pi_1 = xy-plane)";
     case ReachReason::wrist_inside_shoulder_cylinder:
-      return "the wrist point p5 lies inside the cylinder of radius |d4| around the base axis: no plane of the "
-             "shoulder offset passes through it (the point pair of theta_1 is imaginary)";
+      return "the wrist point lies inside the cylinder of the shoulder offset around the base axis (radius |d4| of "
+             "a UR arm, |b| of an OPW arm): no plane of the offset passes through it (the point pair of theta_1 is "
+             "imaginary)";
     case ReachReason::touches_shoulder_cylinder:
-      return "the wrist point p5 lies on the cylinder of radius |d4| around the base axis: the two shoulders coincide";
+      return "the wrist point lies on the cylinder of the shoulder offset around the base axis: the two shoulders coincide";
     case ReachReason::elbow_beyond_reach:
       return "the spheres of radii |a2| and |a3| around joints 2 and 4 do not meet in the arm plane: the elbow cannot "
              "reach (no shoulder and wrist gives a real point pair)";
@@ -61,6 +62,12 @@ const char* reach_reason_text(ReachReason r) noexcept {
     case ReachReason::wrist_free_theta6:
       return "sin theta_5 = 0: axis 6 is parallel to axes 2-4, so theta_6 and theta_2 + theta_3 + theta_4 share one "
              "rotation; theta_6 is free, the representative theta_6 = 0 is returned";
+    case ReachReason::wrist_axes_coincide:
+      return "sin theta_5 = 0: axes 4 and 6 of the spherical wrist coincide, so theta_4 + theta_6 is fixed and "
+             "theta_4 is free; the representative theta_4 = 0 is returned";
+    case ReachReason::wrist_centre_on_base_axis:
+      return "the wrist centre lies on axis 1 (no lateral offset b): theta_1 is free, every rotation of a solution "
+             "about axis 1 is a solution; the representative theta_1 = 0 is returned";
   }
   return "?";
 }

@@ -12,6 +12,7 @@
 
 #include "cgakin/ik/tolerances.hpp"
 #include "cgakin/numeric/angles.hpp"
+#include "rigid_pose.hpp"
 #include "cgakin/kinematics/dh.hpp"
 
 namespace cgakin {
@@ -37,22 +38,6 @@ double wrap(double x) noexcept { return numeric::wrap_angle(x); }
 constexpr double kCa[6] = {0, 1, 1, 0, 0, 1};
 constexpr double kSa[6] = {1, 0, 0, 1, -1, 0};
 
-// A pose target must be a rigid transform (ik_tol::rigid_pose), as for Arm5: a
-// scaled or sheared matrix is not a pose, and answering it would hide the mistake.
-void check_pose(const double T[16]) {
-  for (int i = 0; i < 16; ++i)
-    if (!std::isfinite(T[i])) throw std::invalid_argument("UrArm.ik: the pose contains NaN or infinity");
-  const Eigen::Map<const Mat4> M(T);
-  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-  const double defect = std::max({(R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
-                                  std::abs(T[12]), std::abs(T[13]), std::abs(T[14]), std::abs(T[15] - 1.0)});
-  const double det = T[0] * (T[5] * T[10] - T[6] * T[9]) - T[1] * (T[4] * T[10] - T[6] * T[8]) +
-                     T[2] * (T[4] * T[9] - T[5] * T[8]);
-  if (!(defect <= ik_tol::rigid_pose) || !(det > 0))
-    throw std::invalid_argument("UrArm.ik: not a pose (|R^T R - I| and the last row's departure from (0,0,0,1): " +
-                                std::to_string(defect) + ", tolerance " + std::to_string(ik_tol::rigid_pose) +
-                                "; det R " + std::to_string(det) + ")");
-}
 
 }  // namespace
 
@@ -196,7 +181,7 @@ bool UrArm::within_limits(const double q[6]) const noexcept {
 }
 
 void UrArm::ik(const double pose[16], UrResult& out) const {
-  check_pose(pose);
+  ik_detail::require_rigid_pose6(pose, "UrArm.ik");
   out.count = 0;
   out.reach = Reach::unreachable;
   out.reason = ReachReason::none;

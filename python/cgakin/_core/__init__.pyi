@@ -9,7 +9,7 @@ import typing
 from . import vision
 from . import control
 from . import manipulation
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'PanTiltCore', 'UrArmCore', 'allclose', 'apply', 'arm5_base_pose', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'pan_tilt_base_pose', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'OpwArmCore', 'PanTiltCore', 'UrArmCore', 'allclose', 'apply', 'arm5_base_pose', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'pan_tilt_base_pose', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -611,6 +611,43 @@ class UrArmCore:
     def parameters(self) -> tuple[float, float, float, float, float, float]:
         """
         (d1, a2, a3, d4, d5, d6), the standard DH lengths.
+        """
+    @property
+    def upper(self) -> typing.Annotated[list[float], "FixedSize(6)"]:
+        """
+        Upper joint limits (rad).
+        """
+class OpwArmCore:
+    """
+    Compiled core of cgakin.ik.OpwArm (use that class).
+    """
+    def __init__(self, a1: typing.SupportsFloat | typing.SupportsIndex, a2: typing.SupportsFloat | typing.SupportsIndex, b: typing.SupportsFloat | typing.SupportsIndex, c1: typing.SupportsFloat | typing.SupportsIndex, c2: typing.SupportsFloat | typing.SupportsIndex, c3: typing.SupportsFloat | typing.SupportsIndex, c4: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any = None, upper: typing.Any = None) -> None:
+        ...
+    def chain(self) -> Chain:
+        """
+        The arm as a kinematics Chain (its axis lines at home; same fk).
+        """
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        Flange pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).
+        """
+    def ik(self, pose: typing.Any) -> tuple:
+        """
+        (reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.
+        """
+    def ik_batch(self, poses: typing.Any) -> dict:
+        """
+        IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.
+        """
+    @property
+    def lower(self) -> typing.Annotated[list[float], "FixedSize(6)"]:
+        """
+        Lower joint limits (rad).
+        """
+    @property
+    def parameters(self) -> tuple[float, float, float, float, float, float, float]:
+        """
+        (a1, a2, b, c1, c2, c3, c4), the OPW parameters.
         """
     @property
     def upper(self) -> typing.Annotated[list[float], "FixedSize(6)"]:

@@ -51,11 +51,13 @@ enum class ReachReason : int {
   fixates_target,           ///< pan-tilt: S_1 ^ S_2 is the circle of camera centres; pi_1 cuts it in P_p2 (116)
   theta1_free,              ///< arm: p_t on l_y and the request symmetric about l_y: a 1-parameter family in
                             ///< theta_1; all branches of the representative theta_1 = 0 are returned
-  wrist_inside_shoulder_cylinder,  ///< UR arm: the wrist point p5 is closer to the base axis than the offset d4
-  touches_shoulder_cylinder,  ///< UR arm: p5 on the cylinder of radius d4: the two shoulders coincide
+  wrist_inside_shoulder_cylinder,  ///< 6R arm: the wrist point is closer to the base axis than the shoulder offset
+  touches_shoulder_cylinder,  ///< 6R arm: the wrist point on the shoulder offset's cylinder: the two shoulders coincide
   elbow_beyond_reach,         ///< UR arm: the elbow spheres (radii |a2|, |a3|) do not meet in the arm plane
   arm_stretched,              ///< UR arm: the elbow spheres touch: the arm stretched or folded, one elbow
   wrist_free_theta6,          ///< UR arm: sin theta_5 = 0, axis 6 parallel to axes 2-4: theta_6 is free (0 returned)
+  wrist_axes_coincide,        ///< spherical wrist: sin theta_5 = 0, axes 4 and 6 coincide: theta_4 free (0 returned)
+  wrist_centre_on_base_axis,  ///< spherical wrist: the wrist centre on axis 1: theta_1 free (0 returned)
 };
 
 /// A one-line English explanation of the reason.

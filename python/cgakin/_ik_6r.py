@@ -1,13 +1,14 @@
-"""The UR-type 6R arm (cgakin/ik/ur_arm.hpp): closed-form IK by spheres for
-Universal Robots arms.  Re-exported by :mod:`cgakin.ik`."""
+"""The 6R arms with closed-form IK by spheres: the UR-type arm (cgakin/ik/ur_arm.hpp)
+and the ortho-parallel spherical-wrist arm (cgakin/ik/opw_arm.hpp).  Re-exported by
+:mod:`cgakin.ik`."""
 from __future__ import annotations
 
 import numpy as np
 
-from ._core import UrArmCore
+from ._core import OpwArmCore, UrArmCore
 from ._ik_results import _batch, _branches
 
-__all__ = ["UrArm"]
+__all__ = ["UrArm", "OpwArm"]
 
 # Universal Robots' published standard DH tables (m): d1, a2, a3, d4, d5, d6.
 _PRESETS = {
@@ -94,3 +95,80 @@ class UrArm:
 
 def _make_ur(params, limits):
     return UrArm(*params, limits=limits)
+
+
+# Published OPW tables (m): a1, a2, b, c1, c2, c3, c4 (the opw_kinematics package's).
+_OPW_PRESETS = {
+    "kuka_kr6_r700": (0.025, -0.035, 0.0, 0.400, 0.315, 0.365, 0.080),
+    "abb_irb2400": (0.100, -0.135, 0.0, 0.615, 0.705, 0.755, 0.085),
+}
+
+
+class OpwArm:
+    """An ortho-parallel 6R arm with a spherical wrist (KUKA, ABB, Fanuc, Staubli...),
+    by its seven OPW parameters ``a1, a2, b, c1, c2, c3, c4`` (Brandstotter et al.
+    2014; default the KUKA KR 6 R700; :meth:`preset` ``"kuka_kr6_r700"``,
+    ``"abb_irb2400"``).  World z up; all joints zero is the arm upright: axis 1 z
+    through the origin, axes 2 and 3 y through (a1, 0, c1) and (a1, 0, c1 + c2),
+    axes 4 and 6 z and axis 5 y through the wrist centre (a1 + a2, b, c1 + c2 +
+    c3), the flange c4 above it with the world's axes.  (A controller's zeros and
+    signs may differ per robot: q_robot = sign q + offset.)  ``limits`` default
+    [-pi, pi].
+
+    :meth:`ik`: the wrist centre c = p - c4 a; the shoulder from the point pair of
+    the planes through c tangent to the cylinder |b|; the elbow from the spheres
+    c2 around joint 2 and sqrt(a2^2 + c3^2) around c met in the arm plane (eq 85);
+    the wrist as the Euler angles z-y-z of the rest.  Labels
+    ``"front|back/up|down/+|-"``.  Verdicts as :class:`UrArm`, with the singular
+    reasons "axes 4 and 6 coincide" (sin q5 = 0: q4 free, the representative 0)
+    and "the wrist centre on axis 1" (q1 free, the representative 0).
+    """
+
+    def __init__(self, a1=0.025, a2=-0.035, b=0.0, c1=0.400, c2=0.315, c3=0.365, c4=0.080, limits=None):
+        lower, upper = limits if limits is not None else (None, None)
+        self._core = OpwArmCore(float(a1), float(a2), float(b), float(c1), float(c2), float(c3), float(c4), lower,
+                                upper)
+
+    @classmethod
+    def preset(cls, name: str, limits=None) -> "OpwArm":
+        """The arm of a published OPW table ``name`` ("kuka_kr6_r700", "abb_irb2400")."""
+        if name not in _OPW_PRESETS:
+            raise ValueError(f"name: expected one of {sorted(_OPW_PRESETS)}, got {name!r}")
+        return cls(*_OPW_PRESETS[name], limits=limits)
+
+    @property
+    def parameters(self) -> dict:
+        """a1, a2, b, c1, c2, c3, c4: the OPW parameters."""
+        return dict(zip(("a1", "a2", "b", "c1", "c2", "c3", "c4"), self._core.parameters))
+
+    @property
+    def limits(self):
+        """(lower (6,), upper (6,)) joint limits in rad, new arrays."""
+        return np.array(self._core.lower), np.array(self._core.upper)
+
+    def __repr__(self):
+        return "OpwArm(" + ", ".join(f"{k}={v}" for k, v in self.parameters.items()) + ")"
+
+    def __reduce__(self):
+        return (_make_opw, (self._core.parameters, self.limits))
+
+    def fk(self, q) -> np.ndarray:
+        """Flange pose: q (6,) -> (4,4), or (N,6) -> (N,4,4)."""
+        return self._core.fk(q)
+
+    def chain(self):
+        """The arm as a :class:`cgakin.Chain` (its six axis lines at home): the same fk."""
+        return self._core.chain()
+
+    def ik(self, pose):
+        """Every branch of a (4,4) flange pose: an :class:`cgakin.ik.IkBranches`."""
+        return _branches(self._core.ik(pose))
+
+    def ik_batch(self, poses):
+        """IK of N poses (N,4,4), GIL released: an :class:`cgakin.ik.IkBatch` with 8 fixed
+        slots (slot = 4 back + 2 elbow down + wrist -)."""
+        return _batch(self._core.ik_batch(poses))
+
+
+def _make_opw(params, limits):
+    return OpwArm(*params, limits=limits)

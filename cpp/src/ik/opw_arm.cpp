@@ -1,0 +1,178 @@
+// The ortho-parallel spherical-wrist 6R arm and its closed-form IK by spheres;
+// see cgakin/ik/opw_arm.hpp.
+#include "cgakin/ik/opw_arm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cgakin/geometry/versors.hpp"
+#include "cgakin/ik/tolerances.hpp"
+#include "cgakin/numeric/angles.hpp"
+#include "rigid_pose.hpp"
+
+namespace cgakin {
+
+namespace {
+
+using Mat3 = Eigen::Matrix3d;
+
+Mat3 rot_z(double c, double s) {
+  Mat3 R;
+  R << c, -s, 0, s, c, 0, 0, 0, 1;
+  return R;
+}
+
+Mat3 rot_y(double c, double s) {
+  Mat3 R;
+  R << c, 0, s, 0, 1, 0, -s, 0, c;
+  return R;
+}
+
+
+}  // namespace
+
+std::string opw_label(unsigned bits) {
+  std::string s = (bits & opw_branch::back) ? "back" : "front";
+  s += (bits & opw_branch::elbow_down) ? "/down" : "/up";
+  s += (bits & opw_branch::wrist_neg) ? "/-" : "/+";
+  return s;
+}
+
+std::array<double, 6> OpwArm::default_lower() noexcept { return {-pi, -pi, -pi, -pi, -pi, -pi}; }
+std::array<double, 6> OpwArm::default_upper() noexcept { return {pi, pi, pi, pi, pi, pi}; }
+
+OpwArm::OpwArm(OpwParameters p, std::array<double, 6> lower, std::array<double, 6> upper)
+    : p_(p), lower_(lower), upper_(upper) {
+  const double v[7] = {p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4};
+  for (double x : v)
+    if (!std::isfinite(x)) throw std::invalid_argument("OpwArm: the seven parameters must be finite");
+  if (p.c2 == 0 || (p.a2 == 0 && p.c3 == 0))
+    throw std::invalid_argument("OpwArm: c2 (the upper arm) and (a2, c3) (the forearm) must be non-zero");
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i])
+      throw std::invalid_argument("OpwArm: joint " + std::to_string(i + 1) + " limits must be finite with lower <= upper");
+  size_ = std::abs(p.a1) + std::abs(p.a2) + std::abs(p.b) + std::abs(p.c1) + std::abs(p.c2) + std::abs(p.c3) +
+          std::abs(p.c4);
+}
+
+void OpwArm::fk(const double q[6], double pose[16]) const noexcept {
+  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]), c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  const double c23 = std::cos(q[1] + q[2]), s23 = std::sin(q[1] + q[2]);
+  const Mat3 R = rot_z(c1, s1) * rot_y(c23, s23) * rot_z(std::cos(q[3]), std::sin(q[3])) *
+                 rot_y(std::cos(q[4]), std::sin(q[4])) * rot_z(std::cos(q[5]), std::sin(q[5]));
+  // The wrist centre in the arm plane: joint 2, the upper arm, the forearm's offset (a2, c3).
+  const double x = p_.a1 + p_.c2 * s2 + p_.a2 * c23 + p_.c3 * s23, z = p_.c1 + p_.c2 * c2 - p_.a2 * s23 + p_.c3 * c23;
+  const Eigen::Vector3d c(c1 * x - s1 * p_.b, s1 * x + c1 * p_.b, z);
+  const Eigen::Vector3d t = c + p_.c4 * R.col(2);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) pose[4 * i + j] = R(i, j);
+    pose[4 * i + 3] = t[i];
+  }
+  pose[12] = pose[13] = pose[14] = 0.0;
+  pose[15] = 1.0;
+}
+
+Chain OpwArm::chain() const {
+  const Eigen::Vector3d ex(1, 0, 0), ey(0, 1, 0), ez(0, 0, 1);
+  const Eigen::Vector3d w0(p_.a1 + p_.a2, p_.b, p_.c1 + p_.c2 + p_.c3);
+  const std::vector<LineBivector> lines = {
+      line_bivector(Eigen::Vector3d::Zero(), ez), line_bivector(Eigen::Vector3d(p_.a1, 0, p_.c1), ey),
+      line_bivector(Eigen::Vector3d(p_.a1, 0, p_.c1 + p_.c2), ey), line_bivector(w0, ez),
+      line_bivector(w0, ey), line_bivector(w0, ez)};
+  return chain_from_lines(lines, translator(w0 + p_.c4 * ez), {}, {}, std::vector<double>(lower_.begin(), lower_.end()),
+                          std::vector<double>(upper_.begin(), upper_.end()));
+}
+
+// Steps 3-4 of the header comment for one shoulder (c1, s1, rho): both elbows, both wrists.
+void OpwArm::solve_elbows(const double pose[16], double c1, double s1, double rho, unsigned bits, OpwResult& out,
+                          bool& stretched, bool& free_wrist) const noexcept {
+  const double* T = pose;
+  const Eigen::Vector3d a(T[2], T[6], T[10]);
+  const Eigen::Vector3d c = Eigen::Vector3d(T[3], T[7], T[11]) - p_.c4 * a;
+  Mat3 R;
+  R << T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10];
+  // The arm plane: j2 = (a1, c1), the wrist centre (rho, cz); the elbow spheres c2 and k.
+  const double dx = rho - p_.a1, dz = c.z() - p_.c1, s2 = dx * dx + dz * dz, s = std::sqrt(s2);
+  const double k2 = p_.a2 * p_.a2 + p_.c3 * p_.c3, cg = (p_.c2 * p_.c2 + k2 - s2) / (2.0 * p_.c2 * std::sqrt(k2));
+  constexpr double elbow_slack = 4e-15;  // rounding-level only: the elbow is ill-conditioned there (see ur_arm.cpp)
+  if (!(s > 0) || std::abs(cg) > 1.0 + elbow_slack) return;
+  const bool one = 1.0 - std::abs(cg) <= elbow_slack;
+  stretched = stretched || one;
+  const double alpha = (s2 + p_.c2 * p_.c2 - k2) / (2.0 * s), h = std::sqrt(std::max(0.0, p_.c2 * p_.c2 - alpha * alpha));
+  const double q1 = numeric::fast_atan2(s1, c1);
+  for (int e = 0; e < (one ? 1 : 2); ++e) {
+    const double sg = e ? -1.0 : 1.0;
+    const double ex = p_.a1 + (alpha * dx - sg * h * dz) / s, ez = p_.c1 + (alpha * dz + sg * h * dx) / s;
+    const double q2 = numeric::fast_atan2(ex - p_.a1, ez - p_.c1);
+    const double q23 = numeric::fast_atan2(rho - ex, c.z() - ez) - numeric::fast_atan2(p_.a2, p_.c3);
+    const double c23 = std::cos(q23), s23 = std::sin(q23);
+    const Mat3 M = (rot_z(c1, s1) * rot_y(c23, s23)).transpose() * R;  // = R_z(q4) R_y(q5) R_z(q6)
+    const double s5abs = std::hypot(M(0, 2), M(1, 2)), c5 = M(2, 2);
+    const bool free = s5abs <= ik_tol::straight_wrist * 1e2;
+    free_wrist = free_wrist || free;
+    for (int w = 0; w < (free ? 1 : 2); ++w) {
+      const double sw = w ? -1.0 : 1.0;
+      double q4 = 0, q5 = 0, q6 = 0;
+      if (free) {  // axes 4 and 6 coincide: q4 = 0, q6 the whole turn about them
+        q5 = c5 > 0 ? 0.0 : pi;
+        q6 = c5 > 0 ? numeric::fast_atan2(M(1, 0), M(0, 0)) : numeric::fast_atan2(M(1, 0), -M(0, 0));
+      } else {
+        q5 = numeric::fast_atan2(sw * s5abs, c5);
+        q4 = numeric::fast_atan2(sw * M(1, 2), sw * M(0, 2));
+        q6 = numeric::fast_atan2(sw * M(2, 1), -sw * M(2, 0));
+      }
+      auto& q = out.q[out.count];
+      q = {numeric::wrap_angle(q1), numeric::wrap_angle(q2), numeric::wrap_angle(q23 - q2), numeric::wrap_angle(q4),
+           numeric::wrap_angle(q5), numeric::wrap_angle(q6)};
+      out.branch[out.count] = bits | (e ? opw_branch::elbow_down : 0u) | (w ? opw_branch::wrist_neg : 0u);
+      bool ok = true;
+      for (int i = 0; i < 6; ++i)
+        ok = ok && ((q[i] >= lower_[i] && q[i] <= upper_[i]) || (q[i] + 2 * pi >= lower_[i] && q[i] + 2 * pi <= upper_[i]) ||
+                    (q[i] - 2 * pi >= lower_[i] && q[i] - 2 * pi <= upper_[i]));
+      out.within_limits[out.count] = ok;
+      ++out.count;
+    }
+  }
+}
+
+void OpwArm::ik(const double pose[16], OpwResult& out) const {
+  ik_detail::require_rigid_pose6(pose, "OpwArm.ik");
+  out.count = 0;
+  out.reach = Reach::unreachable;
+  out.reason = ReachReason::none;
+  // Step 1: the wrist centre c = p - c4 a.
+  const double cx = pose[3] - p_.c4 * pose[2], cy = pose[7] - p_.c4 * pose[6];
+  // Step 2: the shoulder point pair: rho = +-sqrt(r^2 - b^2), the planes tangent to the cylinder |b|.
+  const double r2 = cx * cx + cy * cy, w2 = r2 - p_.b * p_.b;
+  const double pair_tol = 3e-8 * std::max(std::abs(p_.b), ik_tol::on_axis_rel * 1e4 * size_);
+  if (w2 < -pair_tol * pair_tol) {
+    out.reason = ReachReason::wrist_inside_shoulder_cylinder;
+    return;
+  }
+  const double w = std::sqrt(std::max(0.0, w2));
+  const bool on_axis = r2 <= pair_tol * pair_tol;  // b = 0 and c on the base axis: q1 free (the representative 0)
+  const bool one_shoulder = w <= pair_tol;
+  bool stretched = false, free_wrist = false;
+  for (int sh = 0; sh < (one_shoulder ? 1 : 2); ++sh) {
+    const double rho = sh ? -w : w;
+    const double c1 = on_axis ? 1.0 : (rho * cx + p_.b * cy) / r2, s1 = on_axis ? 0.0 : (rho * cy - p_.b * cx) / r2;
+    solve_elbows(pose, c1, s1, rho, sh ? opw_branch::back : 0u, out, stretched, free_wrist);
+  }
+  if (out.count == 0) {
+    out.reason = ReachReason::elbow_beyond_reach;
+    return;
+  }
+  out.reach = (on_axis || free_wrist) ? Reach::singular : (one_shoulder || stretched) ? Reach::tangent : Reach::finite;
+  out.reason = on_axis          ? ReachReason::wrist_centre_on_base_axis
+               : free_wrist     ? ReachReason::wrist_axes_coincide
+               : one_shoulder   ? ReachReason::touches_shoulder_cylinder
+               : stretched      ? ReachReason::arm_stretched
+                                : ReachReason::none;
+}
+
+}  // namespace cgakin
