@@ -152,7 +152,10 @@ stubs: build venv
 # --capture=sys leaves the file descriptor 2 uncaptured, so a report of pytest's own
 # process is printed rather than lost with pytest's capture when the process stops.
 # SAN_PYTEST: the pytest arguments (default: all of tests/python but the `install` tests,
-# which `make test-install` runs).  No suppression file: the run is clean without one.
+# which `make test-install` runs).  No suppression file.  One runtime option, for a bug of an
+# oracle's own extension: EAIK 1.2.2 (tests/python/test_ik_*.py) frees its pybind11 Robot
+# through a type of another size (new-delete-type-mismatch inside EAIK.cpython-*.so), so the
+# pytest part runs with new_delete_type_mismatch=0; ctest (cgakin's C++ alone) keeps the check.
 SAN_BUILD  := build/sanitize
 SAN_PYTEST ?= tests/python
 SAN_REPORTS = $(abspath $(SAN_BUILD))/reports
@@ -170,7 +173,8 @@ sanitize: deps data
 	rm -rf $(SAN_REPORTS) && mkdir -p $(SAN_REPORTS)
 	PYTHONPATH=$(SAN_BUILD)/python CGAKIN_CLI=$(abspath $(SAN_BUILD))/cgakin \
 	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
-	  ASAN_OPTIONS=detect_leaks=0:log_path=$(SAN_REPORTS)/asan $(UBSAN_ENV):log_path=$(SAN_REPORTS)/ubsan \
+	  ASAN_OPTIONS=detect_leaks=0:new_delete_type_mismatch=0:log_path=$(SAN_REPORTS)/asan \
+	  $(UBSAN_ENV):log_path=$(SAN_REPORTS)/ubsan \
 	  $(VPY) -m pytest $(PYTEST_ARGS) -p no:cacheprovider --capture=sys $(SAN_PYTEST) || status=1; \
 	if [ -n "$$(ls -A $(SAN_REPORTS))" ]; then cat $(SAN_REPORTS)/*; echo "sanitizer reports in $(SAN_REPORTS)"; exit 1; fi; \
 	exit $${status:-0}
