@@ -13,7 +13,7 @@
 #include "cgakin/geometry/versors.hpp"
 #include "cgakin/ik/tolerances.hpp"
 #include "cgakin/numeric/angles.hpp"
-#include "rigid_pose.hpp"
+#include "arm6_checks.hpp"
 
 namespace cgakin {
 
@@ -130,11 +130,7 @@ void OpwArm::solve_elbows(const double pose[16], double c1, double s1, double rh
       q = {numeric::wrap_angle(q1), numeric::wrap_angle(q2), numeric::wrap_angle(q23 - q2), numeric::wrap_angle(q4),
            numeric::wrap_angle(q5), numeric::wrap_angle(q6)};
       out.branch[out.count] = bits | (e ? opw_branch::elbow_down : 0u) | (w ? opw_branch::wrist_neg : 0u);
-      bool ok = true;
-      for (int i = 0; i < 6; ++i)
-        ok = ok && ((q[i] >= lower_[i] && q[i] <= upper_[i]) || (q[i] + 2 * pi >= lower_[i] && q[i] + 2 * pi <= upper_[i]) ||
-                    (q[i] - 2 * pi >= lower_[i] && q[i] - 2 * pi <= upper_[i]));
-      out.within_limits[out.count] = ok;
+      out.within_limits[out.count] = ik_detail::within_limits6(q.data(), lower_, upper_);
       ++out.count;
     }
   }

@@ -12,7 +12,7 @@
 
 #include "cgakin/ik/tolerances.hpp"
 #include "cgakin/numeric/angles.hpp"
-#include "rigid_pose.hpp"
+#include "arm6_checks.hpp"
 #include "cgakin/kinematics/dh.hpp"
 
 namespace cgakin {
@@ -164,20 +164,10 @@ void UrArm::assemble(const UrAngles& A, UrResult& out) const noexcept {
       q = {wrap(A.a[k / 2]), wrap(q2), wrap(q3), wrap(A.a[b + 2] - q2 - q3), wrap(A.a[b]), wrap(A.a[b + 1])};
       out.branch[out.count] = ((k / 2) ? ur_branch::shoulder : 0u) | ((k & 1) ? ur_branch::wrist_neg : 0u) |
                               (e ? ur_branch::elbow_down : 0u);
-      out.within_limits[out.count] = within_limits(q.data());
+      out.within_limits[out.count] = ik_detail::within_limits6(q.data(), lower_, upper_);
       ++out.count;
     }
   }
-}
-
-bool UrArm::within_limits(const double q[6]) const noexcept {
-  bool ok = true;
-  for (int i = 0; i < 6; ++i) {
-    const double v = q[i];
-    ok = ok && ((v >= lower_[i] && v <= upper_[i]) || (v + 2 * pi >= lower_[i] && v + 2 * pi <= upper_[i]) ||
-                (v - 2 * pi >= lower_[i] && v - 2 * pi <= upper_[i]));
-  }
-  return ok;
 }
 
 void UrArm::ik(const double pose[16], UrResult& out) const {

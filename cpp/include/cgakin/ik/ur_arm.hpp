@@ -121,7 +121,6 @@ class UrArm {
   void solve_shoulder(const double pose[16], double c1, double s1, int shoulder, struct UrAngles& angles,
                       bool& stretched) const noexcept;
   void assemble(const struct UrAngles& angles, UrResult& out) const noexcept;
-  [[nodiscard]] bool within_limits(const double q[6]) const noexcept;
   UrParameters p_;
   std::array<double, 6> lower_{}, upper_{};
   double size_ = 0;

@@ -1,7 +1,9 @@
-// The check that a 6R arm's pose target is a rigid transform (private to the ik layer).
+// The checks shared by the 6R arms (private to the ik layer): a pose target is a rigid
+// transform; an answer is within the joint limits up to whole turns.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,20 @@ inline void require_rigid_pose6(const double T[16], const char* who) {
     throw std::invalid_argument(std::string(who) + ": not a pose (|R^T R - I| and the last row's departure from "
                                 "(0,0,0,1): " + std::to_string(defect) + ", tolerance " +
                                 std::to_string(ik_tol::rigid_pose) + "; det R " + std::to_string(det) + ")");
+}
+
+/// True if every q_i (in (-pi, pi]), or q_i +- 2 pi, lies in [lower_i, upper_i]: a
+/// joint range wider than one turn admits the same branch one turn away.
+inline bool within_limits6(const double q[6], const std::array<double, 6>& lower,
+                           const std::array<double, 6>& upper) noexcept {
+  constexpr double turn = 6.283185307179586;
+  bool ok = true;
+  for (int i = 0; i < 6; ++i) {
+    const double v = q[i];
+    ok = ok && ((v >= lower[i] && v <= upper[i]) || (v + turn >= lower[i] && v + turn <= upper[i]) ||
+                (v - turn >= lower[i] && v - turn <= upper[i]));
+  }
+  return ok;
 }
 
 }  // namespace cgakin::ik_detail
