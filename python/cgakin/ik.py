@@ -7,6 +7,8 @@
   construction by spheres on its DH table.
 * :class:`OpwArm` - an ortho-parallel 6R arm with a spherical wrist (most industrial
   arms), by its seven OPW parameters.
+* :class:`SrsArm` - a 7R arm with a spherical shoulder and wrist (KUKA LBR iiwa): the
+  elbow circle of two spheres, every branch at an arm angle, the arm-angle intervals.
 * :class:`FittedArm5`, :class:`FittedPanTilt` - a real (calibrated, URDF) arm or head
   close to those: the nominal model fitted, its closed-form branches polished by
   Gauss-Newton on the exact chain (:class:`PolishedBranches`, :class:`FitReport`).
@@ -26,7 +28,7 @@ point near|far (P_n2 = P_p2, eqs 76/101), wrist sign +|- ((theta_4, theta_5) or
 Reachability verdicts (``result.reach``): ``"unreachable"``, ``"tangent"``
 (a single solution), ``"circle"`` (a circle of solutions), ``"sphere"`` (S_t inside
 S_e: every tool direction works), ``"singular_base_axis"`` (pi_1 undefined; a
-default theta_1 is used); for the 6-DOF :class:`UrArm` also ``"finite"`` (finitely many
+default theta_1 is used); for the 6R and 7R arms (:class:`UrArm`, :class:`OpwArm`, :class:`SrsArm`) also ``"finite"`` (finitely many
 branches) and ``"singular"`` (a free joint, named by the reason).  ``result.reason`` says why.  When p_t lies on l_y and the
 request is symmetric about l_y (position only, or the tool direction / plane normal
 along l_y; tolerance 1e-9 relative, see arm5.hpp) theta_1 is free: the reason says
@@ -43,15 +45,17 @@ import numpy as np
 from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore
 from ._ik_results import _REASONS, _VERDICTS, REACH_VERDICTS, IkBatch, IkBranches, _batch, _branches  # noqa: F401
 from ._ik_6r import OpwArm, UrArm
+from ._ik_7r import SrsArm
+from ._ik_for_chain import ChainIk, for_chain
 from ._core import Chain as _CoreChain
 from ._core import arm5_base_pose, chain_in_nominal_frame, pan_tilt_base_pose
 
-__all__ = ["Arm5", "PanTilt", "UrArm", "OpwArm", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
+__all__ = ["Arm5", "PanTilt", "UrArm", "OpwArm", "SrsArm", "for_chain", "ChainIk", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
            "FitReport", "PolishedBranches", "arm5_base_pose", "pan_tilt_base_pose"]
 
 _BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
 
-UrArm.__module__ = OpwArm.__module__ = "cgakin.ik"
+UrArm.__module__ = OpwArm.__module__ = SrsArm.__module__ = ChainIk.__module__ = "cgakin.ik"
 
 
 def _label_bits(label: str) -> int:

@@ -14,106 +14,21 @@
 #include "bind.hpp"
 #include "cgakin/ik/arm5.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
-#include "cgakin/ik/opw_arm.hpp"
-#include "cgakin/ik/ur_arm.hpp"
+#include "bind_ik_util.hpp"
 #include "numpy_util.hpp"
 
 namespace py = pybind11;
 using namespace cgakin;
 using namespace cgakin::py_util;
+using namespace cgakin::bind_ik_util;
 
 namespace {
 
-constexpr int kReasonCount = static_cast<int>(ReachReason::wrist_centre_on_base_axis) + 1;
+constexpr int kReasonCount = static_cast<int>(ReachReason::arm_angle_reference_from_x) + 1;
 
-
-void require_shape(const darray& a, std::initializer_list<py::ssize_t> shape, const char* what, const char* expected) {
-  bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
-  int i = 0;
-  for (auto s : shape) ok = ok && a.shape(i++) == s;
-  if (!ok) throw std::invalid_argument(std::string(what) + ": expected shape " + expected + ", got " + shape_str(a));
-}
-
-Eigen::Vector3d vec3(const py::handle& obj, const char* what) {
-  darray a = checked(obj, what);
-  require_shape(a, {3}, what, "(3,)");
-  return Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
-}
-
-template <std::size_t N>
-std::array<double, N> limits(const py::object& obj, const char* what, const std::array<double, N>& fallback) {
-  if (obj.is_none()) return fallback;
-  darray a = checked(obj, what);
-  const std::string shape = "(" + std::to_string(N) + ",)";
-  require_shape(a, {static_cast<py::ssize_t>(N)}, what, shape.c_str());
-  std::array<double, N> v;
-  for (std::size_t i = 0; i < N; ++i) v[i] = a.at(i);
-  return v;
-}
-
-template <class Result, int Dof>
-py::tuple result_tuple(const Result& r, std::string (*label)(unsigned)) {
-  py::array_t<double> q({static_cast<py::ssize_t>(r.count), static_cast<py::ssize_t>(Dof)});
-  py::array_t<bool> ok(r.count);
-  py::list labels;
-  for (int k = 0; k < r.count; ++k) {
-    for (int j = 0; j < Dof; ++j) q.mutable_at(k, j) = r.q[k][j];
-    ok.mutable_at(k) = r.within_limits[k];
-    labels.append(label(r.branch[k]));
-  }
-  return py::make_tuple(reach_name(r.reach), reach_reason_text(r.reason), q, labels, ok);
-}
 
 std::string pan_tilt_label(unsigned bits) { return (bits & pan_tilt_branch::back) ? "back" : "front"; }
 
-py::array_t<double> pose_array(const double T[16]) {
-  py::array_t<double> a({4, 4});
-  std::copy(T, T + 16, a.mutable_data());
-  return a;
-}
-
-/// Batch answers in fixed branch slots: slot k holds the branch with slot label k of every
-/// item (NaN and valid = False where that branch does not exist).
-struct BatchArrays {
-  py::array_t<double> sol;
-  py::array_t<bool> valid, inside;
-  py::array_t<int> reach, reason, extra;
-  BatchArrays(py::ssize_t n, int slots, int dof)
-      : sol({n, py::ssize_t(slots), py::ssize_t(dof)}), valid({n, py::ssize_t(slots)}), inside({n, py::ssize_t(slots)}),
-        reach(n), reason(n), extra(n) {}
-  py::dict dict(const std::vector<std::string>& labels) const {
-    py::dict d;
-    d["solutions"] = sol, d["valid"] = valid, d["within_limits"] = inside;
-    d["reach_code"] = reach, d["reason_code"] = reason, d["extra"] = extra, d["labels"] = labels;
-    return d;
-  }
-};
-
-// Fills item i of the batch from one answer; slot_of maps branch bits to a slot.  A second
-// answer for an occupied slot (only where several arm planes solve one pose) is counted in
-// extra[i], not stored.
-template <class Result, class SlotOf>
-void store_item(const Result& r, py::ssize_t i, int slots, int dof, SlotOf slot_of, double* sp, bool* vp, bool* ip,
-                int* rp, int* wp, int* ep) noexcept {
-  for (int k = 0; k < slots; ++k) {
-    vp[slots * i + k] = ip[slots * i + k] = false;
-    for (int j = 0; j < dof; ++j) sp[(slots * i + k) * dof + j] = NAN;
-  }
-  int extra = 0;
-  for (int m = 0; m < r.count; ++m) {
-    const int k = slot_of(r.branch[m]);
-    if (k < 0 || k >= slots || vp[slots * i + k]) {
-      ++extra;
-      continue;
-    }
-    vp[slots * i + k] = true;
-    ip[slots * i + k] = r.within_limits[m];
-    for (int j = 0; j < dof; ++j) sp[(slots * i + k) * dof + j] = r.q[m][j];
-  }
-  rp[i] = static_cast<int>(r.reach);
-  wp[i] = static_cast<int>(r.reason);
-  ep[i] = extra;
-}
 
 py::dict arm_batch(const Arm5& arm, const py::object& To, bool match_plane, double tol) {
   darray T = checked(To, "target poses");
@@ -139,41 +54,6 @@ py::dict arm_batch(const Arm5& arm, const py::object& To, bool match_plane, doub
   return B.dict(labels);
 }
 
-// IK of N poses (N,4,4) of a 6R arm (UrArm, OpwArm) in its 8 fixed slots (slot = the branch bits).
-template <class Arm, class Result>
-py::dict arm6_batch(const Arm& arm, const py::object& To, std::string (*label)(unsigned)) {
-  darray T = checked(To, "target poses");
-  if (T.ndim() != 3 || T.shape(1) != 4 || T.shape(2) != 4)
-    throw std::invalid_argument("target poses: expected shape (N,4,4), got " + shape_str(T));
-  const py::ssize_t n = T.shape(0);
-  constexpr int K = 8;
-  BatchArrays B(n, K, 6);
-  const double* tp = T.data();
-  double* sp = B.sol.mutable_data();
-  bool *vp = B.valid.mutable_data(), *ip = B.inside.mutable_data();
-  int *rp = B.reach.mutable_data(), *wp = B.reason.mutable_data(), *ep = B.extra.mutable_data();
-  {
-    py::gil_scoped_release release;
-    Result r;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      arm.ik(tp + 16 * i, r);
-      store_item(r, i, K, 6, [](unsigned bits) { return static_cast<int>(bits); }, sp, vp, ip, rp, wp, ep);
-    }
-  }
-  std::vector<std::string> labels;
-  for (int k = 0; k < K; ++k) labels.push_back(label(static_cast<unsigned>(k)));
-  return B.dict(labels);
-}
-
-// The answer tuple of one pose of a 6R arm.
-template <class Arm, class Result>
-py::tuple arm6_ik(const Arm& arm, const py::object& To, std::string (*label)(unsigned)) {
-  darray T = checked(To, "target pose");
-  require_shape(T, {4, 4}, "target pose", "(4,4)");
-  Result r;
-  arm.ik(T.data(), r);
-  return result_tuple<Result, 6>(r, label);
-}
 
 py::dict head_batch(const PanTilt& head, const py::object& po) {
   darray P = checked(po, "targets");
@@ -247,24 +127,6 @@ py::tuple arm_capability(const Arm5& arm, const py::object& po, const py::object
   return py::make_tuple(reached, verdict, codes);
 }
 
-template <class Model, int Dof>
-py::object fk_any(const Model& model, const py::object& qo) {
-  darray q = checked(qo, "q");
-  const py::ssize_t n = item_or_batch(q, Dof, "q");
-  if (n < 0) {
-    double T[16];
-    model.fk(q.data(), T);
-    return pose_array(T);
-  }
-  py::array_t<double> out({n, py::ssize_t(4), py::ssize_t(4)});
-  const double* qp = q.data();
-  double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) model.fk(qp + Dof * i, op + 16 * i);
-  }
-  return out;
-}
 
 template <std::size_t N>
 std::vector<Multivector> line_mvs(const std::array<LineBivector, N>& lines) {
@@ -277,8 +139,7 @@ std::vector<Multivector> line_mvs(const std::array<LineBivector, N>& lines) {
 
 static void wrap_arm5(py::module_& m);
 static void wrap_pan_tilt(py::module_& m);
-static void wrap_ur(py::module_& m);
-static void wrap_opw(py::module_& m);
+void wrap_ik_arms(py::module_& m);  // bind_ik_arms.cpp: UrArm, OpwArm, SrsArm
 void wrap_ik_fitted(py::module_& m);  // bind_ik_fitted.cpp
 
 void wrap_ik(py::module_& m) {
@@ -294,8 +155,7 @@ void wrap_ik(py::module_& m) {
   }, "The reason texts, indexed by the reason codes of the batch forms.");
   wrap_arm5(m);
   wrap_pan_tilt(m);
-  wrap_ur(m);
-  wrap_opw(m);
+  wrap_ik_arms(m);
   wrap_ik_fitted(m);
 }
 
@@ -458,53 +318,3 @@ void wrap_pan_tilt(py::module_& m) {
            "IK of N targets (N,3) in the 2 fixed slots front, back, GIL released: a dict of arrays.");
 }
 
-void wrap_ur(py::module_& m) {
-  py::class_<UrArm>(m, "UrArmCore", "Compiled core of cgakin.ik.UrArm (use that class).")
-      .def(py::init([](double d1, double a2, double a3, double d4, double d5, double d6, const py::object& lower,
-                       const py::object& upper) {
-             return UrArm(UrParameters{d1, a2, a3, d4, d5, d6}, limits<6>(lower, "limits lower", UrArm::default_lower()),
-                          limits<6>(upper, "limits upper", UrArm::default_upper()));
-           }),
-           py::arg("d1"), py::arg("a2"), py::arg("a3"), py::arg("d4"), py::arg("d5"), py::arg("d6"),
-           py::arg("lower") = py::none(), py::arg("upper") = py::none())
-      .def_property_readonly("parameters", [](const UrArm& a) {
-            const UrParameters& p = a.parameters();
-            return py::make_tuple(p.d1, p.a2, p.a3, p.d4, p.d5, p.d6);
-          }, "(d1, a2, a3, d4, d5, d6), the standard DH lengths.")
-      .def_property_readonly("lower", &UrArm::lower, "Lower joint limits (rad).")
-      .def_property_readonly("upper", &UrArm::upper, "Upper joint limits (rad).")
-      .def("fk", &fk_any<UrArm, 6>, py::arg("q"), "Flange pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).")
-      .def("chain", [](const UrArm& arm) { return std::make_shared<Chain>(arm.chain()); },
-           "The arm as a kinematics Chain (the DH table; same fk).")
-      .def("ik", [](const UrArm& arm, const py::object& T) { return arm6_ik<UrArm, UrResult>(arm, T, ur_label); },
-           py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
-      .def("ik_batch", [](const UrArm& arm, const py::object& T) { return arm6_batch<UrArm, UrResult>(arm, T, ur_label); },
-           py::arg("poses"),
-           "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released: a dict of arrays.");
-}
-
-void wrap_opw(py::module_& m) {
-  py::class_<OpwArm>(m, "OpwArmCore", "Compiled core of cgakin.ik.OpwArm (use that class).")
-      .def(py::init([](double a1, double a2, double b, double c1, double c2, double c3, double c4, const py::object& lower,
-                       const py::object& upper) {
-             return OpwArm(OpwParameters{a1, a2, b, c1, c2, c3, c4},
-                           limits<6>(lower, "limits lower", OpwArm::default_lower()),
-                           limits<6>(upper, "limits upper", OpwArm::default_upper()));
-           }),
-           py::arg("a1"), py::arg("a2"), py::arg("b"), py::arg("c1"), py::arg("c2"), py::arg("c3"), py::arg("c4"),
-           py::arg("lower") = py::none(), py::arg("upper") = py::none())
-      .def_property_readonly("parameters", [](const OpwArm& a) {
-            const OpwParameters& p = a.parameters();
-            return py::make_tuple(p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4);
-          }, "(a1, a2, b, c1, c2, c3, c4), the OPW parameters.")
-      .def_property_readonly("lower", &OpwArm::lower, "Lower joint limits (rad).")
-      .def_property_readonly("upper", &OpwArm::upper, "Upper joint limits (rad).")
-      .def("fk", &fk_any<OpwArm, 6>, py::arg("q"), "Flange pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).")
-      .def("chain", [](const OpwArm& arm) { return std::make_shared<Chain>(arm.chain()); },
-           "The arm as a kinematics Chain (its axis lines at home; same fk).")
-      .def("ik", [](const OpwArm& arm, const py::object& T) { return arm6_ik<OpwArm, OpwResult>(arm, T, opw_label); },
-           py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
-      .def("ik_batch",
-           [](const OpwArm& arm, const py::object& T) { return arm6_batch<OpwArm, OpwResult>(arm, T, opw_label); },
-           py::arg("poses"), "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.");
-}

@@ -9,6 +9,7 @@ import cgakin as cg
 import cgakin.workspace  # noqa: F401
 from test_bad_input import BAD, SWEEP
 from test_bad_input_more import BAD as BAD_MORE
+from test_bad_input_ik7 import BAD as BAD_IK7
 
 
 # ---------------------------------------------------------------- coverage of the public names
@@ -46,7 +47,7 @@ def _public_names():
 def _swept_names():
     import re
     from test_bad_input_files import FILE_ENTRY_POINTS
-    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE)} | set(FILE_ENTRY_POINTS)
+    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7)} | set(FILE_ENTRY_POINTS)
 
 
 def test_every_public_name_is_swept_or_listed():

@@ -1,10 +1,11 @@
-// The checks shared by the 6R arms (private to the ik layer): a pose target is a rigid
+// The checks shared by the 6R and 7R arms (private to the ik layer): a pose target is a rigid
 // transform; an answer is within the joint limits up to whole turns.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -33,16 +34,23 @@ inline void require_rigid_pose6(const double T[16], const char* who) {
 
 /// True if every q_i (in (-pi, pi]), or q_i +- 2 pi, lies in [lower_i, upper_i]: a
 /// joint range wider than one turn admits the same branch one turn away.
-inline bool within_limits6(const double q[6], const std::array<double, 6>& lower,
-                           const std::array<double, 6>& upper) noexcept {
+template <std::size_t N>
+inline bool within_limits_n(const double q[N], const std::array<double, N>& lower,
+                            const std::array<double, N>& upper) noexcept {
   constexpr double turn = 6.283185307179586;
   bool ok = true;
-  for (int i = 0; i < 6; ++i) {
+  for (std::size_t i = 0; i < N; ++i) {
     const double v = q[i];
     ok = ok && ((v >= lower[i] && v <= upper[i]) || (v + turn >= lower[i] && v + turn <= upper[i]) ||
                 (v - turn >= lower[i] && v - turn <= upper[i]));
   }
   return ok;
+}
+
+/// within_limits_n of a 6R arm.
+inline bool within_limits6(const double q[6], const std::array<double, 6>& lower,
+                           const std::array<double, 6>& upper) noexcept {
+  return within_limits_n<6>(q, lower, upper);
 }
 
 }  // namespace cgakin::ik_detail

@@ -68,6 +68,21 @@ const char* reach_reason_text(ReachReason r) noexcept {
     case ReachReason::wrist_centre_on_base_axis:
       return "the wrist centre lies on axis 1 (no lateral offset b): theta_1 is free, every rotation of a solution "
              "about axis 1 is a solution; the representative theta_1 = 0 is returned";
+    case ReachReason::elbow_spheres_apart:
+      return "the shoulder sphere (radius d_se around S) and the wrist sphere (radius d_ew around the wrist centre) "
+             "do not meet: the wrist centre is beyond the arm's reach or too close to the shoulder, no elbow circle";
+    case ReachReason::shoulder_axes_coincide:
+      return "sin q2 = 0: the elbow lies on axis 1, so axes 1 and 3 coincide and q1 + q3 is fixed; q1 is free, the "
+             "representative q1 = 0 is returned";
+    case ReachReason::elbow_straight:
+      return "sin q4 = 0: the shoulder and wrist spheres touch, the elbow circle is a point (every arm angle is the "
+             "same arm), axes 3 and 5 coincide and q3 is free; the representative q3 = 0 is returned";
+    case ReachReason::wrist_axes_coincide_7:
+      return "sin q6 = 0: axes 5 and 7 of the spherical wrist coincide, so q5 + q7 is fixed and q5 is free; the "
+             "representative q5 = 0 is returned";
+    case ReachReason::arm_angle_reference_from_x:
+      return "the wrist centre lies on axis 1, so the vertical plane through the shoulder and the wrist centre is "
+             "undefined; the arm angle is measured from the base x axis instead (the answers are regular)";
   }
   return "?";
 }

@@ -9,7 +9,7 @@ import typing
 from . import vision
 from . import control
 from . import manipulation
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'OpwArmCore', 'PanTiltCore', 'UrArmCore', 'allclose', 'apply', 'arm5_base_pose', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'pan_tilt_base_pose', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'OpwArmCore', 'PanTiltCore', 'SrsArmCore', 'UrArmCore', 'allclose', 'apply', 'arm5_base_pose', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'pan_tilt_base_pose', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -651,6 +651,59 @@ class OpwArmCore:
         """
     @property
     def upper(self) -> typing.Annotated[list[float], "FixedSize(6)"]:
+        """
+        Upper joint limits (rad).
+        """
+class SrsArmCore:
+    """
+    Compiled core of cgakin.ik.SrsArm (use that class).
+    """
+    def __init__(self, d_bs: typing.SupportsFloat | typing.SupportsIndex, d_se: typing.SupportsFloat | typing.SupportsIndex, d_ew: typing.SupportsFloat | typing.SupportsIndex, d_wf: typing.SupportsFloat | typing.SupportsIndex, lower: typing.Any = None, upper: typing.Any = None) -> None:
+        ...
+    def arm_angle(self, q: typing.Any) -> typing.Any:
+        """
+        Arm angle(s) (rad): q (7,) -> float, or (N,7) -> (N,).
+        """
+    def arm_angle_intervals(self, pose: typing.Any) -> dict:
+        """
+        {label: (k,2) intervals of psi} of a (4,4) pose.
+        """
+    def chain(self) -> Chain:
+        """
+        The arm as a kinematics Chain (its axis lines at home; same fk).
+        """
+    def elbow_circle(self, pose: typing.Any) -> dict:
+        """
+        The elbow circle of a (4,4) pose, a dict.
+        """
+    def elbow_circle_entity(self, pose: typing.Any) -> Multivector:
+        """
+        The elbow circle as the IPNS meet of the shoulder and wrist spheres (eq 25).
+        """
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        Flange pose(s): q (7,) -> (4,4), or (N,7) -> (N,4,4).
+        """
+    def ik(self, pose: typing.Any, psi: typing.SupportsFloat | typing.SupportsIndex) -> tuple:
+        """
+        (reach, reason, solutions (k,7), labels, within_limits) at arm angle psi.
+        """
+    def ik_batch(self, poses: typing.Any, psi: typing.Any) -> dict:
+        """
+        IK of N poses (N,4,4) at psi (a number or (N,)) in the 8 fixed slots (slot = branch bits), GIL released.
+        """
+    @property
+    def lower(self) -> typing.Annotated[list[float], "FixedSize(7)"]:
+        """
+        Lower joint limits (rad).
+        """
+    @property
+    def parameters(self) -> tuple[float, float, float, float]:
+        """
+        (d_bs, d_se, d_ew, d_wf), the four lengths.
+        """
+    @property
+    def upper(self) -> typing.Annotated[list[float], "FixedSize(7)"]:
         """
         Upper joint limits (rad).
         """

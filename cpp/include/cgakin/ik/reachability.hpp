@@ -58,6 +58,11 @@ enum class ReachReason : int {
   wrist_free_theta6,          ///< UR arm: sin theta_5 = 0, axis 6 parallel to axes 2-4: theta_6 is free (0 returned)
   wrist_axes_coincide,        ///< spherical wrist: sin theta_5 = 0, axes 4 and 6 coincide: theta_4 free (0 returned)
   wrist_centre_on_base_axis,  ///< spherical wrist: the wrist centre on axis 1: theta_1 free (0 returned)
+  elbow_spheres_apart,        ///< SRS arm: the shoulder and wrist spheres (radii d_se, d_ew) do not meet
+  shoulder_axes_coincide,     ///< SRS arm: sin q2 = 0, axes 1 and 3 coincide: q1 free (0 returned)
+  elbow_straight,             ///< SRS arm: sin q4 = 0, the elbow circle a point, axes 3 and 5 coincide: q3 free
+  wrist_axes_coincide_7,      ///< SRS arm: sin q6 = 0, axes 5 and 7 coincide: q5 free (0 returned)
+  arm_angle_reference_from_x, ///< SRS arm: the wrist centre on axis 1: psi measured from e1 (not a singularity)
 };
 
 /// A one-line English explanation of the reason.
