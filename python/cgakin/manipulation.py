@@ -38,6 +38,12 @@ __all__ = [
 ]
 
 
+def _touch_arms_kind(arm) -> bool:
+    from ._workspace_arms import is_pose_arm
+
+    return is_pose_arm(arm)
+
+
 def _core_arm(arm):
     return getattr(arm, "_core", arm)
 
@@ -334,8 +340,26 @@ class TouchTask:
     path: TaskPath
 
 
-def touch_point(arm, p_t, q_current, steps: int = 20) -> TouchTask:
-    """Touch the point p_t (e.g. triangulated) from q_current (section 8.1)."""
+def touch_point(arm, p_t, q_current, steps: int = 20, approach=None, rolls: int = 36,
+                arm_angles: int = 12) -> TouchTask:
+    """Touch the point p_t (e.g. triangulated) from q_current (section 8.1).
+
+    ``arm``: an :class:`cgakin.ik.Arm5` (the paper's construction: the verdict of S_t and
+    S_e, every branch, the interpolated path of tool points), or a 6R / 7R closed-form
+    solver (:class:`cgakin.ik.UrArm`, :class:`~cgakin.ik.OpwArm`, :class:`~cgakin.ik.SrsArm`,
+    a :class:`~cgakin.ik.ChainIk` of :func:`cgakin.ik.for_chain`): the tool's z axis along
+    ``approach`` (default straight down, (0, 0, -1)) at p_t, ``rolls`` turns about it
+    (and ``arm_angles`` arm angles of an SRS arm) solved in closed form; the branch within
+    the limits nearest to q_current is chosen and the path interpolates the joints
+    (``S_t``, ``S_e`` are None; ``path.p_2`` is a point of the last axis)."""
+    if _touch_arms_kind(arm):
+        from ._touch_arms import touch
+
+        return touch(arm, p_t, q_current, steps, (0.0, 0.0, -1.0) if approach is None else approach, rolls,
+                     arm_angles)
+    if approach is not None:
+        raise ValueError("approach: the 5-DOF arm's tool direction comes from the construction of section 8.1; "
+                         "approach is for a 6R or 7R arm")
     d = _m.touch_point(_core_arm(arm), p_t, real_array(q_current, "q_current"), int(steps))
     b = d["branches"]
     return TouchTask(d["reach"], d["reason"], b["solutions"], list(b["labels"]), b["within_limits"],

@@ -16,6 +16,11 @@ direction and roll) that have a solution within the joint limits.
 * a :class:`cgakin.PanTilt` -- closed form, one problem per voxel (fixating the
   centre; the optical axis direction is fixed by the target, so there are no
   directions); the verdict is the IK's;
+* a :class:`cgakin.ik.UrArm`, :class:`cgakin.ik.OpwArm`, :class:`cgakin.ik.SrsArm` or a
+  chain fitted by :func:`cgakin.ik.for_chain` -- closed form by spheres: a full pose
+  per direction and roll (tool z axis = the direction), every branch by ``ik_batch``; a
+  pose counts when a branch is within the limits (an SRS arm: at some arm angle, by
+  its exact arm-angle intervals); ``ik_counts`` by IK verdict;
 * any :class:`cgakin.Chain` -- numerical IK (``Chain.ik``: damped least squares,
   limits honoured, random restarts seeded by the problem's global number, so every
   run gives the same map).  With dof >= 6 a full pose per direction and roll (tool z
@@ -40,6 +45,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import _workspace_arms as _arms
 from ._arrays import count as _count, real_array
 
 __all__ = ["CapabilityMap", "capability_map", "fibonacci_directions", "load_map", "estimate_bytes"]
@@ -258,7 +264,10 @@ def _robot_kind(robot):
         return "pantilt"
     if isinstance(robot, Chain):
         return "chain"
-    raise ValueError(f"robot: expected a cgakin Arm5, PanTilt or Chain, got {type(robot).__name__}")
+    if _arms.is_pose_arm(robot):
+        return "pose_arm"
+    raise ValueError(f"robot: expected a cgakin Arm5, PanTilt, UrArm, OpwArm, SrsArm, ChainIk or Chain, got "
+                     f"{type(robot).__name__}")
 
 
 def _robot_params(robot, kind) -> dict:
@@ -269,6 +278,8 @@ def _robot_params(robot, kind) -> dict:
     if kind == "pantilt":
         core = robot._core
         return dict(type="PanTilt", h=robot.h, d2=robot.d2, lower=list(core.lower), upper=list(core.upper))
+    if kind == "pose_arm":
+        return _arms.params(robot)
     return dict(type="Chain", dof=robot.dof, base=robot.base, tip=robot.tip, joint_names=list(robot.joint_names),
                 joint_types=list(robot.joint_types), lower=robot.lower.tolist(), upper=robot.upper.tolist(),
                 home_lines=[L.to_array().tolist() for L in robot.home_lines], home_lines_basis="null: e1 e2 e3 e0 einf",
@@ -288,6 +299,8 @@ def _solve_block(robot, kind, spec, start, stop):
         ok = (b.valid & b.within_limits).any(axis=1)
         codes = np.bincount(b.reach_code, minlength=6)[:6].astype(np.int64)
         return ok.astype(np.int32), b.reach_code.astype(np.int8), codes, 0
+    if kind == "pose_arm":
+        return _arms.block(robot, c, spec["frames"])
     return _block_chain(robot, c, spec, start)
 
 
@@ -361,6 +374,8 @@ def _summary(kind, verdict, codes, converged, nvox, problems):
     """(verdict_counts, ik_counts) of the gathered blocks."""
     if kind == "chain":
         return {"converged": converged, "not_converged": nvox * problems - converged}, {}
+    if kind == "pose_arm":
+        return _arms.summary(codes)
     vc = {name: int(np.count_nonzero(verdict == k)) for k, name in enumerate(_VERDICTS)}
     ik_counts = {name: int(codes[k]) for k, name in enumerate(_VERDICTS)}
     if kind == "arm5":
@@ -409,6 +424,8 @@ def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None
         mode, method = "tool line", "closed-form"
     elif kind == "pantilt":
         mode, method = "fixation", "closed-form"
+    elif kind == "pose_arm":
+        mode, method = "pose", "closed-form"
     else:
         mode, method = ("pose" if robot.dof >= 6 else "position"), "numerical"
     if rolls > 1 and mode != "pose":
@@ -424,6 +441,8 @@ def capability_map(robot, bounds, voxel, directions=100, *, rolls=1, client=None
         target = (1 << 20) if client is not None else (1 << 17)
         if kind == "chain":
             target = 256
+        elif kind == "pose_arm":
+            target = 1 << 14
         block_voxels = max(1, target // problems)
     block_voxels = int(block_voxels)
     starts = list(range(0, nvox, block_voxels))
