@@ -130,6 +130,7 @@ bench: build venv install data
 	$(VPY) bench/algebra.py
 	$(VPY) bench/kinematics.py
 	$(VPY) bench/ik_ur.py
+	$(VPY) bench/ik_srs.py
 	$(VPY) bench/vision.py --build $(BUILD)
 	MUJOCO_GL=egl $(VPY) bench/mujoco_sim.py
 	$(VPY) bench/ik.py

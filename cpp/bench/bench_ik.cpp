@@ -10,6 +10,7 @@
 #include "cgakin/ik/fitted_arm.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
 #include "cgakin/ik/opw_arm.hpp"
+#include "cgakin/ik/srs_arm.hpp"
 #include "cgakin/ik/ur_arm.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/frames.hpp"
@@ -215,6 +216,39 @@ void BM_UrArm_Ik_AllBranches(benchmark::State& st) { BM_Arm6_Ik_AllBranches<UrAr
 BENCHMARK(BM_UrArm_Ik_AllBranches);
 void BM_OpwArm_Ik_AllBranches(benchmark::State& st) { BM_Arm6_Ik_AllBranches<OpwArm, OpwResult>(st, OpwArm()); }
 BENCHMARK(BM_OpwArm_Ik_AllBranches);
+
+// Every branch (up to 8) of one pose of the KUKA iiwa 14 (SrsArm) at a given arm angle.
+void BM_SrsArm_Ik_AtArmAngle(benchmark::State& st) {
+  const SrsArm arm;
+  std::mt19937_64 g(8);
+  std::uniform_real_distribution<double> U(-3.14159, 3.14159);
+  std::vector<std::array<double, 16>> T(1024);
+  std::vector<double> psi(1024);
+  for (int k = 0; k < 1024; ++k) {
+    double q[7];
+    for (double& x : q) x = U(g);
+    arm.fk(q, T[k].data());
+    psi[k] = U(g);
+  }
+  SrsResult r;
+  size_t i = 0;
+  for (auto _ : st) {
+    const size_t k = i++ & 1023;
+    arm.ik(T[k].data(), psi[k], r);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_SrsArm_Ik_AtArmAngle);
+
+// The arm-angle intervals of one pose (all 8 branches) under the iiwa's limits.
+void BM_SrsArm_ArmAngleIntervals(benchmark::State& st) {
+  const SrsArm arm;
+  const double q[7] = {0.4, 0.7, -0.3, 1.1, 0.5, -0.6, 0.2};
+  double T[16];
+  arm.fk(q, T);
+  for (auto _ : st) benchmark::DoNotOptimize(arm.arm_angle_intervals(T));
+}
+BENCHMARK(BM_SrsArm_ArmAngleIntervals);
 
 void BM_UrArm_Fk(benchmark::State& st) {
   const UrArm arm(UrArm::ur5());
