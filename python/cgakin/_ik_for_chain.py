@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _ik_polish as _polish
 from ._ik_6r import OpwArm, UrArm
 from ._ik_7r import SrsArm
 from ._ik_results import IkBatch, IkBranches
@@ -61,22 +62,28 @@ class _NotFamily(Exception):
     pass
 
 
-def _meet(L, i, j, size, tol):
+def _meet(L, i, j, size, tol, dep):
     pa, pb, dist, par = _closest(L[i], L[j])
+    dep[f"axes {i + 1} and {j + 1} meet"] = dist / size
     if par or dist > tol * size:
         raise _NotFamily(f"axes {i + 1} and {j + 1} do not meet (distance {dist:.3g}{', parallel' if par else ''})")
     return 0.5 * (pa + pb)
 
 
-def _parallel(L, i, j, size, tol):
-    if np.linalg.norm(np.cross(L[i][0], L[j][0])) > tol:
-        raise _NotFamily(f"axes {i + 1} and {j + 1} are not parallel")
-    return _closest(L[i], L[j])[2]
+def _parallel(L, i, j, size, tol, dep):
+    sin = float(np.linalg.norm(np.cross(L[i][0], L[j][0])))
+    dep[f"axes {i + 1} and {j + 1} parallel"] = sin
+    if sin > tol:
+        raise _NotFamily(f"axes {i + 1} and {j + 1} are not parallel (by {sin:.3g} rad)")
+    (d, p), q = L[i], L[j][1]
+    r = (q - p) - np.dot(q - p, d) * d  # the distance across, measured from axis i
+    return float(np.linalg.norm(r))
 
 
-def _on_line(L, i, x, size, tol):
+def _on_line(L, i, x, size, tol, dep):
     d, p = L[i]
     r = (x - p) - np.dot(x - p, d) * d
+    dep[f"axis {i + 1} through the meeting point"] = float(np.linalg.norm(r)) / size
     if np.linalg.norm(r) > tol * size:
         raise _NotFamily(f"axis {i + 1} misses the point where the others meet (by {np.linalg.norm(r):.3g})")
 
@@ -90,32 +97,33 @@ def _signed(*mags):
     return out
 
 
-def _candidates(family, L, T0, size, tol):
-    """The model arms whose lengths the chain's home lines L give (step 2), or _NotFamily."""
+def _candidates(family, L, T0, size, tol, dep):
+    """The model arms whose lengths the chain's home lines L give (step 2), or _NotFamily;
+    dep collects how far each property of the family is from holding (relative)."""
+    m, par, on = (lambda i, j: _meet(L, i, j, size, tol, dep)), (lambda i, j: _parallel(L, i, j, size, tol, dep)), (
+        lambda i, x: _on_line(L, i, x, size, tol, dep))
     if family == "srs":
-        S = _meet(L, 0, 1, size, tol)
-        _on_line(L, 2, S, size, tol)
-        E = _meet(L, 2, 3, size, tol)
-        W = _meet(L, 4, 5, size, tol)
-        _on_line(L, 3, E, size, tol), _on_line(L, 4, E, size, tol), _on_line(L, 6, W, size, tol)
+        S = m(0, 1)
+        on(2, S)
+        E, W = m(2, 3), m(4, 5)
+        on(3, E), on(4, E), on(6, W)
         d_bs, d_wf = abs(float(S @ L[0][0])), abs(float((T0[:3, 3] - W) @ L[6][0]))
         return [SrsArm(d_bs, np.linalg.norm(E - S), np.linalg.norm(W - E), d_wf, limits=_open(7))]
     if family == "ur":
-        S = _meet(L, 0, 1, size, tol)
-        a2, a3 = _parallel(L, 1, 2, size, tol), _parallel(L, 2, 3, size, tol)
-        X45, X56 = _meet(L, 3, 4, size, tol), _meet(L, 4, 5, size, tol)
+        S = m(0, 1)
+        a2, a3 = par(1, 2), par(2, 3)
+        X45, X56 = m(3, 4), m(4, 5)
         d4, d5 = abs(float((X45 - S) @ L[1][0])), float(np.linalg.norm(X56 - X45))
         d6 = abs(float((T0[:3, 3] - X56) @ L[5][0]))
         return [UrArm(abs(float(S @ L[0][0])), *c, limits=_open(6)) for c in _signed(-a2, -a3, d4, d5, d6)]
     # opw: axis 1 and 2 skew by a1, axes 2 and 3 parallel, axes 4-6 meet in the wrist centre.
-    p1, p2, a1, par = _closest(L[0], L[1])
-    if par:
+    p1, p2, a1, parallel = _closest(L[0], L[1])
+    if parallel:
         raise _NotFamily("axes 1 and 2 are parallel")
-    c2 = _parallel(L, 1, 2, size, tol)
-    X4 = _closest(L[2], L[3])[1]
-    a2 = _closest(L[2], L[3])[2]
-    W = _meet(L, 3, 4, size, tol)
-    _on_line(L, 5, W, size, tol)
+    c2 = par(1, 2)
+    X4, a2 = _closest(L[2], L[3])[1], _closest(L[2], L[3])[2]
+    W = m(3, 4)
+    on(5, W)
     b = abs(float((W - p2) @ L[1][0]))
     c1, c3, c4 = abs(float(p1 @ L[0][0])), float(np.linalg.norm(W - X4)), abs(float((T0[:3, 3] - W) @ L[5][0]))
     return [OpwArm(s1, s2, sb, c1, c2, c3, c4, limits=_open(6)) for s1, s2, sb in _signed(a1, -a2, b)]
@@ -229,11 +237,18 @@ class ChainIk:
     solver's verdicts and labels; ``within_limits`` uses the chain's limits (up to whole
     turns).  ``mismatch``: the largest departure of that map from the chain's fk at the
     random joint vectors of the check (relative: translations divided by the arm's size).
+    ``departures``: how far each property of the family is from holding in the chain
+    (distances / size, sines of angles).  ``polished``: the chain is close to the family but
+    not of it (mismatch above 1e-9; for_chain with a larger ``tol``), so every closed-form
+    branch is a seed of Gauss-Newton on the exact chain and only the answers that reach the
+    pose to 1e-10 are returned (distinct to 1e-7 rad).
     """
 
-    def __init__(self, chain, family, solver, base, offsets, signs, tool, mismatch):
+    def __init__(self, chain, family, solver, base, offsets, signs, tool, mismatch, size=1.0, departures=None):
         self.chain, self.family, self.solver = chain, family, solver
         self.base, self.offsets, self.signs, self.tool, self.mismatch = base, offsets, signs, tool, mismatch
+        self.size, self.departures = size, dict(departures or {})
+        self.polished = mismatch > 1e-9
         self._base_inv, self._tool_inv = np.linalg.inv(base), np.linalg.inv(tool)
         self._lower, self._upper = np.asarray(chain.lower, float), np.asarray(chain.upper, float)
 
@@ -256,6 +271,14 @@ class ChainIk:
                 (qi - _TWO_PI >= self._lower[i]) & (qi - _TWO_PI <= self._upper[i]))
         return inside
 
+    def _arm_angle_gap(self, psi):
+        """For an SRS arm: q -> the fitted model's arm angle of q minus psi (wrapped), the
+        polish's 7th equation; None for a 6R arm."""
+        if self.family != "srs":
+            return None
+        p = 0.0 if psi is None else float(psi)
+        return lambda q: float(np.angle(np.exp(1j * (self.solver.arm_angle(self.signs * q + self.offsets) - p))))
+
     def _model_pose(self, pose):
         pose = np.asarray(pose, float)
         return self._base_inv @ pose @ self._tool_inv
@@ -271,8 +294,31 @@ class ChainIk:
             raise ValueError(f"psi: only an SRS arm has an arm angle, this chain is {self.family!r}")
         Tm = self._model_pose(T)
         r = self.solver.ik(Tm, 0.0 if psi is None else psi) if self.family == "srs" else self.solver.ik(Tm)
-        q = self._to_chain(r.solutions)
-        return IkBranches(r.reach, r.reason, q, r.labels, self._inside(q) if len(q) else np.zeros(0, bool))
+        q, labels = self._to_chain(r.solutions), list(r.labels)
+        if self.polished:
+            q, labels = self._polished(T, Tm, q, labels, psi)
+        return IkBranches(r.reach, r.reason, q, labels, self._inside(q) if len(q) else np.zeros(0, bool))
+
+    def _polished(self, T, Tm, q, labels, psi):
+        """The closed-form branches polished on the exact chain; where fewer than 8 survive
+        (next to a fold or the shoulder cylinder, the model's verdict may differ from the
+        chain's), also the branches of the target moved by 3 and 30 mismatches towards and
+        away from the model's origin, as seeds."""
+        gap = self._arm_angle_gap(psi)
+        seeds, labs = [q], list(labels)
+        if len(q) < 8:
+            for f in (1 - 3 * self.mismatch, 1 + 3 * self.mismatch, 1 - 30 * self.mismatch, 1 + 30 * self.mismatch):
+                Tf = Tm.copy()
+                Tf[:3, 3] *= f
+                r = self.solver.ik(Tf, 0.0 if psi is None else psi) if self.family == "srs" else self.solver.ik(Tf)
+                seeds.append(self._to_chain(r.solutions))
+                labs += list(r.labels)
+        Q = np.concatenate([x.reshape(-1, self.chain.dof) for x in seeds])
+        if not len(Q):
+            return Q, []
+        Q, ok = _polish.polish(self.chain, T, Q, self.size, gap)
+        keep = _polish.distinct(Q, ok)
+        return _wrap(Q[keep]), [lab for lab, k in zip(labs, keep) if k]
 
     def ik_batch(self, poses, psi=None) -> IkBatch:
         """IK of N poses (N,4,4) in the solver's 8 fixed slots, in the chain's joint angles."""
@@ -283,8 +329,21 @@ class ChainIk:
         if psi is not None and self.family != "srs":
             raise ValueError(f"psi: only an SRS arm has an arm angle, this chain is {self.family!r}")
         b = self.solver.ik_batch(Tm, 0.0 if psi is None else psi) if self.family == "srs" else self.solver.ik_batch(Tm)
-        q = self._to_chain(b.solutions)
-        return IkBatch(q, b.valid, b.valid & self._inside(np.nan_to_num(q)), b.reach_code, b.reason_code, b.labels,
+        q, valid = self._to_chain(b.solutions), b.valid.copy()
+        if self.polished:  # per pose, as ik (a Python loop: the exact chain has no closed form)
+            q[:], valid[:] = np.nan, False
+            extra = b.extra.copy()
+            for i in range(len(q)):
+                r = self.ik(T[i], None if psi is None else float(np.broadcast_to(psi, len(q))[i]))
+                for lab, x in zip(r.labels, r.solutions):
+                    k = b.labels.index(lab)
+                    if valid[i, k]:
+                        extra[i] += 1
+                    else:
+                        q[i, k], valid[i, k] = x, True
+            return IkBatch(q, valid, valid & self._inside(np.nan_to_num(q)), b.reach_code, b.reason_code, b.labels,
+                           extra)
+        return IkBatch(q, valid, valid & self._inside(np.nan_to_num(q)), b.reach_code, b.reason_code, b.labels,
                        b.extra)
 
 
@@ -297,7 +356,10 @@ def for_chain(chain, tol: float = 1e-9) -> ChainIk:
     an :class:`OpwArm` (ortho-parallel, spherical wrist) or an :class:`SrsArm` (7R,
     spherical shoulder and wrist), in the chain's own base, tool, joint zeros and joint
     senses.  ``tol``: how exactly the axes must meet or be parallel (relative to the
-    arm's size; 1e-9 for a URDF's exact geometry).  ValueError when no family fits,
+    arm's size; 1e-9 for a URDF's exact geometry).  A calibrated arm whose axes miss the
+    family by a little: a larger ``tol`` (say 1e-3) fits the family's model to it and
+    returns a polished solver (``ChainIk.polished``; ``mismatch`` and ``departures`` say how
+    far from the family the arm is).  ValueError when no family fits,
     naming for each family the first property the chain lacks (Chain.ik remains the
     solver of such a chain, e.g. the Franka Panda)."""
     tol = float(tol)
@@ -314,7 +376,8 @@ def for_chain(chain, tol: float = 1e-9) -> ChainIk:
     why = []
     for family in _FAMILIES[n]:
         try:
-            models = _candidates(family, Lt, T0, size, tol)
+            dep = {}
+            models = _candidates(family, Lt, T0, size, tol, dep)
         except _NotFamily as e:
             why.append(f"{family}: {e}")
             continue
@@ -328,8 +391,10 @@ def for_chain(chain, tol: float = 1e-9) -> ChainIk:
         if best is not None and best[1][-1] <= max(1e-9, 10 * tol):
             model, (B, o, s, F, m) = best
             a, b = s * np.asarray(chain.lower, float) + o, s * np.asarray(chain.upper, float) + o
-            solver = type(model)(*model.parameters.values(), limits=(np.minimum(a, b), np.maximum(a, b)))
-            return ChainIk(chain, family, solver, B, o, s, F, m)
+            lo_m, hi_m = np.minimum(a, b), np.maximum(a, b)  # an unlimited joint: any turn
+            lo_m, hi_m = np.where(np.isfinite(lo_m), lo_m, -4 * np.pi), np.where(np.isfinite(hi_m), hi_m, 4 * np.pi)
+            solver = type(model)(*model.parameters.values(), limits=(lo_m, hi_m))
+            return ChainIk(chain, family, solver, B, o, s, F, m, size, dep)
         why.append(f"{family}: the axes have the family's shape but no map of its model fits "
                    f"(best mismatch {best[1][-1]:.3g})" if best else f"{family}: no map of the model onto the axes")
     raise ValueError("chain: no closed-form family fits (" + "; ".join(why) + "); Chain.ik solves it numerically")

@@ -90,3 +90,47 @@ def test_for_chain_says_why_no_family_fits():
         fit.ik(np.eye(3))
     with pytest.raises(ValueError):
         fit.ik(np.eye(4), psi=0.3)  # a UR arm has no arm angle
+
+
+def _perturbed(chain, rng, eps):
+    """The chain with every home axis moved by ~eps (m) and turned by ~eps (rad): a calibrated arm."""
+    from cgakin.geometry import decompose, line
+
+    lines = []
+    for L in chain.home_lines:
+        d = decompose(L)
+        u = np.array(d.direction) + rng.normal(0, eps, 3)
+        lines.append(line(np.array(d.location) + rng.normal(0, eps, 3), u / np.linalg.norm(u)))
+    return Chain.from_lines(lines, tip=chain.home_pose, lower=chain.lower, upper=chain.upper)
+
+
+@pytest.mark.parametrize("name", ["ur5", "iiwa14"])
+def test_a_calibrated_arm_near_the_family_is_fitted_and_polished(name):
+    """Axes moved and turned by ~2e-4: refused at the default tol (a URDF's exactness), fitted
+    at tol=1e-2 with a mismatch and departures that say how far from the family the arm is;
+    200 random q: every answer reaches the pose on the exact chain to 1e-12 (m, rad), q is
+    found in >= 99 % (the misses: a folded elbow or a straight wrist, where the closed form's
+    representative is not q's), and the batch is the single call."""
+    arm = UrArm.preset("ur5") if name == "ur5" else SrsArm.preset("iiwa14")
+    rng = np.random.default_rng(1)
+    chain = _perturbed(arm.chain(), rng, 2e-4)
+    with pytest.raises(ValueError, match="do not meet|not parallel"):
+        for_chain(chain)
+    fit = for_chain(chain, tol=1e-2)
+    assert fit.polished and 1e-5 < fit.mismatch < 1e-2
+    assert 1e-5 < max(fit.departures.values()) < 1e-3
+    found, Q, T = 0, rng.uniform(-np.pi, np.pi, (200, chain.dof)), []
+    for q in Q:
+        T.append(chain.fk(q))
+        psi = fit.solver.arm_angle(fit.signs * q + fit.offsets) if fit.family == "srs" else None
+        r = fit.ik(T[-1], psi)
+        for s in r.solutions:
+            np.testing.assert_allclose(chain.fk(s), T[-1], atol=1e-12)
+        found += len(r) > 0 and min(_gap(q, s) for s in r.solutions) < 1e-6
+    assert found >= 198
+    psi = fit.solver.arm_angle(fit.signs * Q[:20] + fit.offsets) if fit.family == "srs" else None
+    b = fit.ik_batch(np.array(T[:20]), psi)
+    for i in range(20):
+        r = fit.ik(T[i], None if psi is None else psi[i])
+        got = b.solutions[i][b.valid[i]]
+        assert len(got) + b.extra[i] == len(r) and all(min(_gap(x, s) for s in r.solutions) < 1e-12 for x in got)
