@@ -131,6 +131,7 @@ bench: build venv install data
 	$(VPY) bench/kinematics.py
 	$(VPY) bench/ik_ur.py
 	$(VPY) bench/ik_srs.py
+	$(VPY) bench/ik_spherical.py
 	$(VPY) bench/vision.py --build $(BUILD)
 	MUJOCO_GL=egl $(VPY) bench/mujoco_sim.py
 	$(VPY) bench/ik.py

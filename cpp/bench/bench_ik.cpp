@@ -10,6 +10,7 @@
 #include "cgakin/ik/fitted_arm.hpp"
 #include "cgakin/ik/pan_tilt.hpp"
 #include "cgakin/ik/opw_arm.hpp"
+#include "cgakin/ik/spherical_wrist.hpp"
 #include "cgakin/ik/srs_arm.hpp"
 #include "cgakin/ik/ur_arm.hpp"
 #include "cgakin/kinematics/forward.hpp"
@@ -239,6 +240,21 @@ void BM_SrsArm_Ik_AtArmAngle(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_SrsArm_Ik_AtArmAngle);
+
+// Every branch of one pose of the KUKA KR 6 R700 by the general spherical-wrist solver (built on
+// its chain: the planar-elbow construction), beside OpwArm's closed form of the same arm.
+void BM_SphericalWrist_Ik_KR6(benchmark::State& st) {
+  const OpwArm kr6;
+  const SphericalWristArm arm(kr6.chain());
+  const auto T = six_r_targets(kr6, 8);
+  SwResult r;
+  size_t i = 0;
+  for (auto _ : st) {
+    arm.ik(T[i++ & 1023].data(), r);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_SphericalWrist_Ik_KR6);
 
 // The arm-angle intervals of one pose (all 8 branches) under the iiwa's limits.
 void BM_SrsArm_ArmAngleIntervals(benchmark::State& st) {

@@ -8,7 +8,7 @@ import numpy as np
 from ._core import OpwArmCore, UrArmCore
 from ._ik_results import _batch, _branches
 
-__all__ = ["UrArm", "OpwArm"]
+__all__ = ["UrArm", "OpwArm", "SphericalWristArm"]
 
 # Universal Robots' published standard DH tables (m): d1, a2, a3, d4, d5, d6.
 _PRESETS = {
@@ -172,3 +172,78 @@ class OpwArm:
 
 def _make_opw(params, limits):
     return OpwArm(*params, limits=limits)
+
+
+class SphericalWristArm:
+    """Any 6R chain whose last three axes meet in a point (a spherical wrist), solved in closed
+    form when its first three place that point so: axes 1 and 2 meet (``shoulder ==
+    "point"``: PUMA-like) or axes 2 and 3 are parallel (``"planar_elbow"``: most industrial
+    arms), with any offsets and any angles between the axes (cgakin/ik/spherical_wrist.hpp).
+
+    Built from a :class:`cgakin.Chain` (a URDF's, say) and answering in its joint angles and
+    frames: the target's wrist centre (the centre of the wrist's sphere), then joints 1-3 by
+    the circle of the wrist centre about axis 3 met with the sphere about the shoulder point
+    (or the cylinder about axis 2), then the wrist by the cones of axes 4 and 5.  Up to 8
+    branches labelled ``"s1|s2/e1|e2/w1|w2"`` (the roots of the shoulder, elbow and wrist
+    steps); verdicts ``"finite"``, ``"tangent"`` (two roots coincide), ``"singular"`` (the
+    wrist centre on axis 1: q1 free; axes 4 and 6 in line: q4 free; the representative 0),
+    ``"unreachable"`` (the reason says whether the position or the orientation).  ``tol``:
+    how exactly the axes must meet (relative to the arm's size).  ValueError naming the
+    reason for a chain of another kind (:meth:`why_not`).
+    """
+
+    def __init__(self, chain, tol: float = 1e-9):
+        from ._core import SphericalWristArmCore
+
+        self._chain, self._tol = chain, float(tol)
+        self._core = SphericalWristArmCore(chain, float(tol))
+
+    @staticmethod
+    def why_not(chain, tol: float = 1e-9) -> str:
+        """Why ``chain`` is not of this kind, or ``""`` if it is."""
+        from ._core import SphericalWristArmCore
+
+        return SphericalWristArmCore.why_not(chain, float(tol))
+
+    @property
+    def shoulder(self) -> str:
+        """``"point"`` (axes 1 and 2 meet) or ``"planar_elbow"`` (axes 2 and 3 parallel)."""
+        return self._core.shoulder
+
+    @property
+    def wrist_centre(self) -> np.ndarray:
+        """The wrist centre at q = 0 (3,), where axes 4-6 meet."""
+        return self._core.wrist_centre
+
+    @property
+    def parameters(self) -> dict:
+        """The kind, the home wrist centre and the chain's size (the scale of the tolerances)."""
+        return {"shoulder": self.shoulder, "wrist_centre": self.wrist_centre.tolist(), "size": self._core.size}
+
+    @property
+    def limits(self):
+        """(lower (6,), upper (6,)): the chain's joint limits, new arrays."""
+        return np.array(self._chain.lower), np.array(self._chain.upper)
+
+    def __repr__(self):
+        return f"SphericalWristArm(shoulder={self.shoulder!r}, wrist_centre={self.wrist_centre.round(6).tolist()})"
+
+    def __reduce__(self):
+        return (SphericalWristArm, (self._chain, self._tol))
+
+    def chain(self):
+        """The chain (whose fk this solver inverts)."""
+        return self._chain
+
+    def fk(self, q) -> np.ndarray:
+        """Tip pose: q (6,) -> (4,4), or (N,6) -> (N,4,4) (the chain's fk)."""
+        return self._core.fk(q)
+
+    def ik(self, pose):
+        """Every branch of a (4,4) tip pose: an :class:`cgakin.ik.IkBranches`."""
+        return _branches(self._core.ik(pose))
+
+    def ik_batch(self, poses):
+        """IK of N poses (N,4,4), GIL released: an :class:`cgakin.ik.IkBatch` with 8 fixed slots
+        (slot = 4 s2 + 2 e2 + w2)."""
+        return _batch(self._core.ik_batch(poses))

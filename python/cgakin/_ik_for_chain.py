@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _ik_polish as _polish
-from ._ik_6r import OpwArm, UrArm
+from ._ik_6r import OpwArm, SphericalWristArm, UrArm
 from ._ik_7r import SrsArm
 from ._ik_results import IkBatch, IkBranches
 from .geometry import decompose
@@ -230,7 +230,8 @@ def _fit(model, chain, Lt, size, tol, rng_q):
 
 class ChainIk:
     """A closed-form solver fitted to a chain by :func:`for_chain`: the family's arm
-    (``solver``: a :class:`UrArm`, :class:`OpwArm` or :class:`SrsArm`) and the map between
+    (``solver``: a :class:`UrArm`, :class:`OpwArm`, :class:`SphericalWristArm` or
+    :class:`SrsArm`) and the map between
     the two, T_chain(q) = base @ solver.fk(signs * q + offsets) @ tool.
 
     :meth:`ik` answers in the chain's own joint angles (wrapped to (-pi, pi]), with the
@@ -347,14 +348,37 @@ class ChainIk:
                        b.extra)
 
 
-_FAMILIES = {6: ("ur", "opw"), 7: ("srs",)}
+_FAMILIES = {6: ("ur", "opw", "spherical"), 7: ("srs",)}
+
+
+def _spherical(chain, size, tol, rng_q, why):
+    """The general spherical-wrist solver built on the chain itself (no map: B = F = I, s = 1,
+    o = 0); its mismatch is the worst pose error of its answers at the random q of the check
+    (0 up to rounding for an exact chain; the departure of a near one, then polished)."""
+    reason = SphericalWristArm.why_not(chain, tol)
+    if reason:
+        why.append(f"spherical: {reason}")
+        return None
+    solver = SphericalWristArm(chain, tol)
+    worst = 0.0
+    for q in rng_q:
+        T = chain.fk(q)
+        for x in solver.ik(T).solutions:
+            g = np.abs(chain.fk(x) - T)
+            g[:3, 3] /= size
+            worst = max(worst, float(g.max()))
+    m = worst if worst > 1e-10 else 0.0
+    n = chain.dof
+    dep = {"wrist axes meet, shoulder placeable (why_not at tol)": 0.0}
+    return ChainIk(chain, "spherical", solver, np.eye(4), np.zeros(n), np.ones(n), np.eye(4), m, size, dep)
 
 
 def for_chain(chain, tol: float = 1e-9) -> ChainIk:
     """The closed-form solver by spheres that fits ``chain`` (a :class:`cgakin.Chain`, e.g.
     from a URDF): a :class:`ChainIk` over a :class:`UrArm` (three parallel middle axes),
-    an :class:`OpwArm` (ortho-parallel, spherical wrist) or an :class:`SrsArm` (7R,
-    spherical shoulder and wrist), in the chain's own base, tool, joint zeros and joint
+    an :class:`OpwArm` (ortho-parallel, spherical wrist), a :class:`SphericalWristArm`
+    (any other 6R with a spherical wrist whose axes 1-2 meet or 2-3 are parallel) or an
+    :class:`SrsArm` (7R, spherical shoulder and wrist), in the chain's own base, tool, joint zeros and joint
     senses.  ``tol``: how exactly the axes must meet or be parallel (relative to the
     arm's size; 1e-9 for a URDF's exact geometry).  A calibrated arm whose axes miss the
     family by a little: a larger ``tol`` (say 1e-3) fits the family's model to it and
@@ -375,6 +399,11 @@ def for_chain(chain, tol: float = 1e-9) -> ChainIk:
     rng_q = np.random.default_rng(0).uniform(-np.pi, np.pi, (16, n))
     why = []
     for family in _FAMILIES[n]:
+        if family == "spherical":
+            fit = _spherical(chain, size, tol, rng_q, why)
+            if fit is not None:
+                return fit
+            continue
         try:
             dep = {}
             models = _candidates(family, Lt, T0, size, tol, dep)

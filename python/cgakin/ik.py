@@ -7,6 +7,8 @@
   construction by spheres on its DH table.
 * :class:`OpwArm` - an ortho-parallel 6R arm with a spherical wrist (most industrial
   arms), by its seven OPW parameters.
+* :class:`SphericalWristArm` - any 6R chain with a spherical wrist whose axes 1-2 meet or
+  2-3 are parallel, with any offsets and angles: built from the chain itself.
 * :class:`SrsArm` - a 7R arm with a spherical shoulder and wrist (KUKA LBR iiwa): the
   elbow circle of two spheres, every branch at an arm angle, the arm-angle intervals.
 * :class:`FittedArm5`, :class:`FittedPanTilt` - a real (calibrated, URDF) arm or head
@@ -44,18 +46,18 @@ import numpy as np
 
 from ._core import Arm5Core, FittedArm5Core, FittedPanTiltCore, PanTiltCore
 from ._ik_results import _REASONS, _VERDICTS, REACH_VERDICTS, IkBatch, IkBranches, _batch, _branches  # noqa: F401
-from ._ik_6r import OpwArm, UrArm
+from ._ik_6r import OpwArm, SphericalWristArm, UrArm
 from ._ik_7r import SrsArm
 from ._ik_for_chain import ChainIk, for_chain
 from ._core import Chain as _CoreChain
 from ._core import arm5_base_pose, chain_in_nominal_frame, pan_tilt_base_pose
 
-__all__ = ["Arm5", "PanTilt", "UrArm", "OpwArm", "SrsArm", "for_chain", "ChainIk", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
+__all__ = ["Arm5", "PanTilt", "UrArm", "OpwArm", "SrsArm", "SphericalWristArm", "for_chain", "ChainIk", "IkBranches", "IkBatch", "REACH_VERDICTS", "FittedArm5", "FittedPanTilt",
            "FitReport", "PolishedBranches", "arm5_base_pose", "pan_tilt_base_pose"]
 
 _BITS = {"back": 1, "down": 2, "far": 4, "-": 8}
 
-UrArm.__module__ = OpwArm.__module__ = SrsArm.__module__ = ChainIk.__module__ = "cgakin.ik"
+UrArm.__module__ = OpwArm.__module__ = SrsArm.__module__ = ChainIk.__module__ = SphericalWristArm.__module__ = "cgakin.ik"
 
 
 def _label_bits(label: str) -> int:

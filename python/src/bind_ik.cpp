@@ -24,7 +24,7 @@ using namespace cgakin::bind_ik_util;
 
 namespace {
 
-constexpr int kReasonCount = static_cast<int>(ReachReason::arm_angle_reference_from_x) + 1;
+constexpr int kReasonCount = static_cast<int>(ReachReason::sw_roots_coincide) + 1;
 
 
 std::string pan_tilt_label(unsigned bits) { return (bits & pan_tilt_branch::back) ? "back" : "front"; }

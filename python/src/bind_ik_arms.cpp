@@ -12,6 +12,7 @@
 #include "bind.hpp"
 #include "bind_ik_util.hpp"
 #include "cgakin/ik/opw_arm.hpp"
+#include "cgakin/ik/spherical_wrist.hpp"
 #include "cgakin/ik/srs_arm.hpp"
 #include "cgakin/ik/ur_arm.hpp"
 #include "numpy_util.hpp"
@@ -215,10 +216,40 @@ void wrap_srs(py::module_& m) {
            "IK of N poses (N,4,4) at psi (a number or (N,)) in the 8 fixed slots (slot = branch bits), GIL released.");
 }
 
+void wrap_spherical_wrist(py::module_& m) {
+  using ChainPtr = std::shared_ptr<Chain>;
+  py::class_<SphericalWristArm>(m, "SphericalWristArmCore", "Compiled core of cgakin.ik.SphericalWristArm (use that class).")
+      .def(py::init([](const ChainPtr& c, double tol) {
+             if (!c) throw std::invalid_argument("chain: expected a cgakin Chain, got None");
+             if (!(tol > 0 && tol < 0.1)) throw std::invalid_argument("tol: expected a number in (0, 0.1), got " + std::to_string(tol));
+             return SphericalWristArm(*c, tol);
+           }), py::arg("chain"), py::arg("tol") = 1e-9)
+      .def_static("why_not", [](const ChainPtr& c, double tol) {
+             if (!c) throw std::invalid_argument("chain: expected a cgakin Chain, got None");
+             return SphericalWristArm::why_not(*c, tol);
+           },
+                  py::arg("chain"), py::arg("tol") = 1e-9, "Why the chain is not of this kind ('' if it is).")
+      .def_property_readonly("shoulder", [](const SphericalWristArm& a) {
+            return a.shoulder() == SphericalWristArm::Shoulder::point ? "point" : "planar_elbow";
+          }, "'point' (axes 1 and 2 meet) or 'planar_elbow' (axes 2 and 3 parallel).")
+      .def_property_readonly("wrist_centre", [](const SphericalWristArm& a) { return v3(a.wrist_centre()); },
+                             "The wrist centre at home (3,).")
+      .def_property_readonly("size", &SphericalWristArm::size, "The length scale of the tolerances.")
+      .def("chain", [](const SphericalWristArm& a) { return std::make_shared<Chain>(a.chain()); }, "The chain.")
+      .def("fk", &fk_any<SphericalWristArm, 6>, py::arg("q"), "Tip pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).")
+      .def("ik", [](const SphericalWristArm& arm, const py::object& T) {
+             return arm6_ik<SphericalWristArm, SwResult>(arm, T, sw_label);
+           }, py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
+      .def("ik_batch", [](const SphericalWristArm& arm, const py::object& T) {
+             return arm6_batch<SphericalWristArm, SwResult>(arm, T, sw_label);
+           }, py::arg("poses"), "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.");
+}
+
 }  // namespace
 
 void wrap_ik_arms(py::module_& m) {
   wrap_ur(m);
   wrap_opw(m);
   wrap_srs(m);
+  wrap_spherical_wrist(m);
 }

@@ -1,5 +1,5 @@
-"""Bad input of the 7R arm and the solver recognition (cgakin.ik.SrsArm, for_chain,
-ChainIk).  Each probe must raise ValueError naming the value.  Counted by
+"""Bad input of the 7R arm, the general spherical-wrist 6R arm and the solver recognition
+(cgakin.ik.SrsArm, SphericalWristArm, for_chain, ChainIk).  Each probe must raise ValueError naming the value.  Counted by
 test_bad_input_coverage.py."""
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ nan = np.nan
 SRS = cg.ik.SrsArm()
 SRS_T = SRS.fk(np.full(7, 0.3))
 FIT = cg.ik.for_chain(cg.ik.UrArm().chain())
+SW = cg.ik.SphericalWristArm(cg.ik.OpwArm().chain())
 FAR = np.eye(4)
 FAR[2, 3] = 9.0
 
@@ -36,6 +37,14 @@ BAD = {
     "SrsArm.elbow_circle_entity unreachable": lambda: SRS.elbow_circle_entity(FAR),
     "SrsArm.arm_angle_intervals unreachable": lambda: SRS.arm_angle_intervals(FAR),
     "SrsArm.arm_angle_intervals (4,)": lambda: SRS.arm_angle_intervals(np.zeros(4)),
+    "SphericalWristArm UR5 chain": lambda: cg.ik.SphericalWristArm(cg.ik.UrArm().chain()),
+    "SphericalWristArm None": lambda: cg.ik.SphericalWristArm(None),
+    "SphericalWristArm tol -1": lambda: cg.ik.SphericalWristArm(cg.ik.OpwArm().chain(), tol=-1.0),
+    "SphericalWristArm.why_not None": lambda: cg.ik.SphericalWristArm.why_not(None),
+    "SphericalWristArm.ik scaled pose": lambda: SW.ik(2.0 * SW.fk(np.zeros(6))),
+    "SphericalWristArm.ik (4,3)": lambda: SW.ik(np.zeros((4, 3))),
+    "SphericalWristArm.ik_batch (4,4)": lambda: SW.ik_batch(np.eye(4)),
+    "SphericalWristArm.fk q (5,)": lambda: SW.fk(np.zeros(5)),
     "for_chain two joints": lambda: cg.ik.for_chain(cg.Chain.from_dh([[0.3, 0, 0, 0], [0.2, 0, 0, 0]])),
     "for_chain tol 0": lambda: cg.ik.for_chain(cg.ik.UrArm().chain(), tol=0.0),
     "for_chain tol nan": lambda: cg.ik.for_chain(cg.ik.UrArm().chain(), tol=nan),

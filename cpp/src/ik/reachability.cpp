@@ -83,6 +83,14 @@ const char* reach_reason_text(ReachReason r) noexcept {
     case ReachReason::arm_angle_reference_from_x:
       return "the wrist centre lies on axis 1, so the vertical plane through the shoulder and the wrist centre is "
              "undefined; the arm angle is measured from the base x axis instead (the answers are regular)";
+    case ReachReason::sw_position_unreachable:
+      return "joints 1-3 cannot place the wrist centre: the circle it sweeps about axis 3 misses the sphere about "
+             "the shoulder point (or the cylinder about axis 2) through the target's wrist centre";
+    case ReachReason::sw_orientation_unreachable:
+      return "the wrist centre is placed, but the cones of axes 4 and 5 cannot carry axis 6 onto the target's "
+             "direction (a wrist whose axes are not at right angles)";
+    case ReachReason::sw_roots_coincide:
+      return "two roots of a step coincide: the arm or the wrist is at a fold, the two branches there are one";
   }
   return "?";
 }

@@ -9,7 +9,7 @@ import typing
 from . import vision
 from . import control
 from . import manipulation
-__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'OpwArmCore', 'PanTiltCore', 'SrsArmCore', 'UrArmCore', 'allclose', 'apply', 'arm5_base_pose', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'pan_tilt_base_pose', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
+__all__: list[str] = ['Arm5Core', 'Chain', 'E', 'FittedArm5Core', 'FittedPanTiltCore', 'I', 'IkResult', 'Multivector', 'OpwArmCore', 'PanTiltCore', 'SphericalWristArmCore', 'SrsArmCore', 'UrArmCore', 'allclose', 'apply', 'arm5_base_pose', 'blade_index', 'blade_name', 'chain_in_nominal_frame', 'circle', 'circle_r2', 'circle_through', 'control', 'dilator', 'directed_distance', 'down', 'e0', 'e1', 'e2', 'e3', 'einf', 'em', 'ep', 'exp', 'join', 'line', 'line_through', 'log_motor', 'manipulation', 'matrix_to_motor', 'motor', 'motor_product', 'motor_to_matrix', 'motor_to_rt', 'pan_tilt_base_pose', 'plane', 'plane_at', 'plane_through', 'point', 'point_distance', 'point_line_distance', 'point_pair', 'point_pair_through', 'point_plane_distance', 'point_sphere_distance', 'reach_reasons', 'reach_verdicts', 'reflection', 'rotor', 'rt_to_motor', 'scalar', 'screw', 'sphere', 'sphere_of', 'sphere_r2', 'sphere_through', 'support_point', 'to_ipns', 'to_opns', 'translator', 'up', 'vision']
 class Multivector:
     """
     A multivector of the conformal geometric algebra G(4,1) (paper section 2).
@@ -706,6 +706,48 @@ class SrsArmCore:
     def upper(self) -> typing.Annotated[list[float], "FixedSize(7)"]:
         """
         Upper joint limits (rad).
+        """
+class SphericalWristArmCore:
+    """
+    Compiled core of cgakin.ik.SphericalWristArm (use that class).
+    """
+    @staticmethod
+    def why_not(chain: Chain, tol: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> str:
+        """
+        Why the chain is not of this kind ('' if it is).
+        """
+    def __init__(self, chain: Chain, tol: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> None:
+        ...
+    def chain(self) -> Chain:
+        """
+        The chain.
+        """
+    def fk(self, q: typing.Any) -> typing.Any:
+        """
+        Tip pose(s): q (6,) -> (4,4), or (N,6) -> (N,4,4).
+        """
+    def ik(self, pose: typing.Any) -> tuple:
+        """
+        (reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.
+        """
+    def ik_batch(self, poses: typing.Any) -> dict:
+        """
+        IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.
+        """
+    @property
+    def shoulder(self) -> str:
+        """
+        'point' (axes 1 and 2 meet) or 'planar_elbow' (axes 2 and 3 parallel).
+        """
+    @property
+    def size(self) -> float:
+        """
+        The length scale of the tolerances.
+        """
+    @property
+    def wrist_centre(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The wrist centre at home (3,).
         """
 class FittedArm5Core:
     """

@@ -63,6 +63,9 @@ enum class ReachReason : int {
   elbow_straight,             ///< SRS arm: sin q4 = 0, the elbow circle a point, axes 3 and 5 coincide: q3 free
   wrist_axes_coincide_7,      ///< SRS arm: sin q6 = 0, axes 5 and 7 coincide: q5 free (0 returned)
   arm_angle_reference_from_x, ///< SRS arm: the wrist centre on axis 1: psi measured from e1 (not a singularity)
+  sw_position_unreachable,    ///< spherical-wrist 6R: joints 1-3 cannot place the wrist centre
+  sw_orientation_unreachable, ///< spherical-wrist 6R: the wrist centre is placed, but no wrist gives the rotation
+  sw_roots_coincide,          ///< spherical-wrist 6R: two roots of a step coincide (a fold of the arm or the wrist)
 };
 
 /// A one-line English explanation of the reason.
