@@ -57,14 +57,16 @@ struct Data {  ///< a synthetic calibration: truth and (noisy) measurements
 /// from a fixed camera (eye to hand); lengths in units of `scale` (1: metres, 1e3: mm).
 /// Each view sees the board about 0.5 m ahead, turned by up to max_turn rad about a random
 /// axis; the robot poses follow from the chain (eye in hand P = Y C^-1 X^-1, eye to hand
-/// P = X C Y^-1).  Noise (sigma_r rad, sigma_t length per axis) on every measured pose.
+/// P = X C Y^-1), the board facing the camera if `facing`.  Noise (sigma_r rad, sigma_t
+/// length per axis) on every measured pose.
 inline Data make_data(std::mt19937_64& g, int n, HandEyeSetup setup, double scale, double sigma_r, double sigma_t,
-                      double max_turn = 0.6) {
+                      double max_turn = 0.6, bool facing = false) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Data d;
   d.X = pose(random_rotation(g), scale * Eigen::Vector3d(0.05 * u(g), 0.05 * u(g), 0.1 + 0.05 * u(g)));
   d.Y = pose(random_rotation(g), scale * Eigen::Vector3d(0.6 + 0.1 * u(g), 0.1 * u(g), 0.3 + 0.1 * u(g)));
-  const Eigen::Matrix3d R0 = random_rotation(g);
+  // facing: the board's plane faces the camera (its normal along the optical axis) up to max_turn
+  const Eigen::Matrix3d R0 = facing ? Eigen::Matrix3d::Identity() : random_rotation(g);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d w(u(g), u(g), u(g));
     const Mat4 C = pose(rot(max_turn * std::abs(u(g)) * w.normalized()) * R0,

@@ -120,6 +120,10 @@ HandEyeStatus axis_verdict(const std::vector<Motor>& A, const std::vector<Motor>
     if (turn >= o.min_angle) axes.push_back(u);
     if (turn > max_turn) max_turn = turn, ref = u;
   }
+  int big = 0;  // the axis as a line: its sign shown with the largest component positive
+  ref.cwiseAbs().maxCoeff(&big);
+  if (ref[big] < 0) ref = -ref;
+  ref = ref + Eigen::Vector3d::Zero();  // -0 prints as 0
   char buf[400];
   if (axes.empty()) {
     std::snprintf(buf, sizeof buf, "no_rotation: every motion turns by less than min_angle = %.3g rad (the largest "

@@ -69,7 +69,7 @@ struct HandEyeResult {  ///< the result of hand_eye and its refinements
   Eigen::Matrix4d X_linear = Eigen::Matrix4d::Identity();  ///< X of the linear (SVD) solution
   double rotation_rms = 0;     ///< RMS rotation residual of the chain Y^-1 Q_i X C_i, rad
   double translation_rms = 0;  ///< RMS translation residual of the chain, input length units
-  double reprojection_rms = -1;  ///< RMS reprojection error of the corners in px; -1 when not computed
+  double reprojection_rms = -1;  ///< RMS distance of the reprojected corners in px; -1 when not computed
   /// Conditioning of the motion set: sigma_1 / sigma_6 of the stacked linear system (the
   /// null space is sigma_7, sigma_8); large means nearly degenerate motions.
   double condition = 0;
