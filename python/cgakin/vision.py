@@ -13,6 +13,11 @@
   background-subtracted centroid of section 9.5.
 * :class:`StereoRenderer`, :class:`Scene` -- rendered stereo images with
   ground truth, for closed-loop simulation and tests.
+* :func:`hand_eye`, :func:`robot_world_hand_eye`, :func:`board_poses` -- hand-eye
+  calibration by motors (Bayro-Corrochano, Daniilidis & Sommer, JMIV 2000): the
+  screw axes as lines, the linear SVD solution, Levenberg-Marquardt on the pose
+  residuals or on the corners' reprojection error; a :class:`HandEyeResult`
+  whose ``status`` names a missing motion (docs/hand-eye.md).
 
 Bad input raises ValueError; a board not found is ``None``, parallel rays
 have status 1, no target is a falsy :class:`Centroid`.
@@ -21,6 +26,7 @@ from ._core.vision import (  # noqa: F401
     Camera,
     Centroid,
     CentroidTracker,
+    HandEyeResult,
     Scene,
     StereoCalibration,
     StereoCentroidTracker,
@@ -28,11 +34,14 @@ from ._core.vision import (  # noqa: F401
     StereoRig,
     StereoTrack,
     TriangulationResult,
+    board_poses,
     detect_corners,
     find_chessboard,
+    hand_eye,
     load_camera,
     read_image,
     read_video,
+    robot_world_hand_eye,
     save_camera,
 )
 
@@ -43,6 +52,7 @@ __all__ = [
     "Camera",
     "Centroid",
     "CentroidTracker",
+    "HandEyeResult",
     "Scene",
     "StereoCalibration",
     "StereoCentroidTracker",
@@ -50,11 +60,14 @@ __all__ = [
     "StereoRig",
     "StereoTrack",
     "TriangulationResult",
+    "board_poses",
     "detect_corners",
     "find_chessboard",
+    "hand_eye",
     "load_camera",
     "read_image",
     "read_video",
+    "robot_world_hand_eye",
     "save_camera",
     "OK",
     "PARALLEL",

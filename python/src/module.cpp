@@ -8,6 +8,10 @@ PYBIND11_MODULE(_core, m) {
   wrap_kinematics(m);
   wrap_ik(m);
   wrap_vision(m);
+  {
+    pybind11::module_ vision = m.attr("vision").cast<pybind11::module_>();
+    wrap_hand_eye(vision);
+  }
   wrap_control(m);
   wrap_manipulation(m);
 }

@@ -219,15 +219,11 @@ void chain_rms(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, const Mat
   trans = std::sqrt(t2 / n);
 }
 
-// Weighted cost sum |W r_i|^2 of the chain, W = diag(wr I, wt I).
-double chain_cost(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, const Mat4& X, const Mat4& Y, double wr,
-                  double wt) {
+// Weighted cost sum |W r_i|^2 of the chain.
+double chain_cost(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, const Mat4& X, const Mat4& Y, const Mat6& W) {
   const Mat4 Yi = inverse(Y);
   double f = 0;
-  for (std::size_t i = 0; i < Q.size(); ++i) {
-    const Vec6 r = pose_residual(Yi * Q[i] * X * C[i]);
-    f += wr * wr * r.head<3>().squaredNorm() + wt * wt * r.tail<3>().squaredNorm();
-  }
+  for (std::size_t i = 0; i < Q.size(); ++i) f += (W * pose_residual(Yi * Q[i] * X * C[i])).squaredNorm();
   return f;
 }
 
@@ -238,9 +234,9 @@ namespace {
 // Levenberg-Marquardt on X exp(dx), Y exp(dy).  E_i = Y^-1 Q_i X C_i moves as
 // E_i exp(Ad(C_i^-1) dx) and E_i exp(-Ad(E_i^-1) dy); the residual (log R_E, t_E) moves by
 // (omega, R_E v) for E exp(omega, v) to first order.  Returns the iterations.
-int lm_chain(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, Mat4& X, Mat4& Y, double wr, double wt,
+int lm_chain(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, Mat4& X, Mat4& Y, const Mat6& W,
              int max_iterations) {
-  double f = chain_cost(Q, C, X, Y, wr, wt), lambda = 1e-3;
+  double f = chain_cost(Q, C, X, Y, W), lambda = 1e-3;
   int it = 0;
   for (; it < max_iterations; ++it) {
     Eigen::Matrix<double, 12, 12> H = Eigen::Matrix<double, 12, 12>::Zero();
@@ -248,15 +244,13 @@ int lm_chain(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, Mat4& X, Ma
     const Mat4 Yi = inverse(Y);
     for (std::size_t i = 0; i < Q.size(); ++i) {
       const Mat4 E = Yi * Q[i] * X * C[i];
-      Mat6 Dr = Mat6::Zero();
-      Dr.topLeftCorner<3, 3>() = wr * Eigen::Matrix3d::Identity();
-      Dr.bottomRightCorner<3, 3>() = wt * E.topLeftCorner<3, 3>();
+      Mat6 Dr = Mat6::Identity();
+      Dr.bottomRightCorner<3, 3>() = E.topLeftCorner<3, 3>();
+      Dr = W * Dr;
       Eigen::Matrix<double, 6, 12> J;
       J.leftCols<6>() = Dr * adjoint(inverse(C[i]));
       J.rightCols<6>() = -Dr * adjoint(inverse(E));
-      Vec6 r = pose_residual(E);
-      r.head<3>() *= wr;
-      r.tail<3>() *= wt;
+      const Vec6 r = W * pose_residual(E);
       H.noalias() += J.transpose() * J;
       g.noalias() += J.transpose() * r;
     }
@@ -265,7 +259,7 @@ int lm_chain(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, Mat4& X, Ma
     while (!accepted && lambda < 1e10) {
       const Eigen::Matrix<double, 12, 1> d = lm_step(H, g, lambda);
       const Mat4 Xn = right_update(X, d.head<6>()), Yn = right_update(Y, d.tail<6>());
-      fn = chain_cost(Q, C, Xn, Yn, wr, wt);
+      fn = chain_cost(Q, C, Xn, Yn, W);
       if (fn <= f) X = Xn, Y = Yn, accepted = true, lambda = std::max(lambda * 0.1, 1e-12);
       else lambda *= 10.0;
     }
@@ -285,13 +279,31 @@ void refine_chain(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, HandEy
   double scale = 0;
   for (const auto& c : C) scale += c.topRightCorner<3, 1>().squaredNorm();
   scale = std::sqrt(scale / static_cast<double>(C.size()));
-  // Each coordinate weighted by the inverse of its noise, estimated from the residuals and
-  // estimated again after the first pass (an iteratively reweighted least squares).
+  // The residuals whitened by their own covariance, estimated from them and estimated again
+  // after each pass (iteratively reweighted least squares): first per block (rotation,
+  // translation), then the full 6 x 6, whose rotation-translation terms carry the lever arm by
+  // which rotation noise at one end of the chain moves the other end.
+  double sr, st;
+  chain_rms(Q, C, r.X, r.Y, sr, st, true);
+  Mat6 W = Mat6::Identity();
+  W.topLeftCorner<3, 3>() /= std::max(sr, 1e-12);
+  W.bottomRightCorner<3, 3>() /= std::max(st, 1e-12 * std::max(scale, 1e-300));
+  r.iterations = lm_chain(Q, C, r.X, r.Y, W, max_iterations);
   for (int round = 0; round < 2; ++round) {
-    double sr, st;
-    chain_rms(Q, C, r.X, r.Y, sr, st, true);
-    r.iterations = lm_chain(Q, C, r.X, r.Y, 1.0 / std::max(sr, 1e-12), 1.0 / std::max(st, 1e-12 * std::max(scale, 1e-300)),
-                            max_iterations);
+    const Mat4 Yi = inverse(r.Y);
+    Mat6 S = Mat6::Zero();
+    for (std::size_t i = 0; i < Q.size(); ++i) {
+      const Vec6 e = W * pose_residual(Yi * Q[i] * r.X * C[i]);  // in the current whitened units
+      S.noalias() += e * e.transpose();
+    }
+    S /= static_cast<double>(Q.size());
+    // shrunk towards its diagonal (by 0.4): N residual vectors estimate its 21 numbers
+    S = 0.6 * S + 0.4 * Mat6(S.diagonal().asDiagonal());
+    S.diagonal().array() += 1e-9 * S.trace() + 1e-300;  // regularized for exact data
+    const Eigen::LLT<Mat6> llt(S);
+    if (llt.info() != Eigen::Success) break;
+    W = Mat6(llt.matrixL().solve(Mat6::Identity())) * W;
+    r.iterations = lm_chain(Q, C, r.X, r.Y, W, max_iterations);
   }
   chain_rms(Q, C, r.X, r.Y, r.rotation_rms, r.translation_rms);
 }

@@ -89,9 +89,6 @@ Mat4 chain_mean(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, const Ma
 /// per component: the noise of one coordinate).
 void chain_rms(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, const Mat4& X, const Mat4& Y, double& rot,
                double& trans, bool per_component = false);
-/// Weighted cost of the chain residuals.
-double chain_cost(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, const Mat4& X, const Mat4& Y, double wr,
-                  double wt);
 /// Refine r.X, r.Y by Levenberg-Marquardt on the pose residuals; sets the RMS and iterations.
 void refine_chain(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, HandEyeResult& r, int max_iterations);
 /// Checks the robot poses (naming robot[i]) and returns Q_i: P_i (eye in hand) or P_i^-1.
