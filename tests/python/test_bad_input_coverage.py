@@ -9,6 +9,7 @@ import cgakin as cg
 import cgakin.workspace  # noqa: F401
 from test_bad_input import BAD, SWEEP
 from test_bad_input_more import BAD as BAD_MORE
+from test_bad_input_hand_eye import BAD as BAD_HE
 
 
 # ---------------------------------------------------------------- coverage of the public names
@@ -25,7 +26,7 @@ NOT_SWEPT = {
        ("Centroid", "Decomposition", "FitReport", "IkBatch", "IkBranches", "IkResult", "LineClosestPoints", "Meet",
         "PolishedBranches", "Screw", "StereoTrack", "TriangulationResult", "ControlResult", "CircleFrame",
         "GraspingCircle", "GripperCircle", "ErrorMotor", "ErrorMotorConstruction", "GraspStep", "GraspRun", "TaskPath",
-        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap")},
+        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap", "HandEyeResult")},
     "StereoCalibration": _RESULT + "; its producer StereoRig.calibrate is probed in BAD",
     "to_opns": "total: the dual of any multivector is defined (the zero maps to the zero)",
     "to_ipns": "total: the dual of any multivector is defined (the zero maps to the zero)",
@@ -46,7 +47,7 @@ def _public_names():
 def _swept_names():
     import re
     from test_bad_input_files import FILE_ENTRY_POINTS
-    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE)} | set(FILE_ENTRY_POINTS)
+    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_HE)} | set(FILE_ENTRY_POINTS)
 
 
 def test_every_public_name_is_swept_or_listed():

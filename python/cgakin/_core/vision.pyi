@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Camera', 'Centroid', 'CentroidTracker', 'Scene', 'StereoCalibration', 'StereoCentroidTracker', 'StereoRenderer', 'StereoRig', 'StereoTrack', 'TriangulationResult', 'detect_corners', 'find_chessboard', 'load_camera', 'read_image', 'read_video', 'save_camera']
+__all__: list[str] = ['Camera', 'Centroid', 'CentroidTracker', 'HandEyeResult', 'Scene', 'StereoCalibration', 'StereoCentroidTracker', 'StereoRenderer', 'StereoRig', 'StereoTrack', 'TriangulationResult', 'board_poses', 'detect_corners', 'find_chessboard', 'hand_eye', 'load_camera', 'read_image', 'read_video', 'robot_world_hand_eye', 'save_camera']
 class Camera:
     """
     A calibrated pinhole camera: x_cam = R x + t, OpenCV's distortion model.
@@ -417,6 +417,85 @@ class StereoRenderer:
         """
         The StereoRig the images are rendered from.
         """
+class HandEyeResult:
+    """
+    The result of hand_eye: X, Y, the verdict, residuals and conditioning.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def X(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (4,4) the hand-eye pose: tool_T_camera (eye in hand) or base_T_camera (eye to hand); identity unless ok.
+        """
+    @property
+    def X_linear(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (4,4) X of the linear (SVD) motor solution, before refinement.
+        """
+    @property
+    def Y(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (4,4) the other end of the chain: base_T_board (eye in hand) or tool_T_board (eye to hand).
+        """
+    @property
+    def axis_spread(self) -> float:
+        """
+        The largest angle (rad) between a motion's rotation axis and that of the largest turn.
+        """
+    @property
+    def condition(self) -> float:
+        """
+        sigma_1 / sigma_6 of the stacked linear system: large for a nearly degenerate motion set.
+        """
+    @property
+    def iterations(self) -> int:
+        """
+        Levenberg-Marquardt iterations of the last refinement.
+        """
+    @property
+    def message(self) -> str:
+        """
+        The verdict in words: which motion to add when not ok.
+        """
+    @property
+    def motions(self) -> int:
+        """
+        Motion pairs (i < j) in the linear solution.
+        """
+    @property
+    def ok(self) -> bool:
+        """
+        status == 'ok'.
+        """
+    @property
+    def reprojection_rms(self) -> typing.Any:
+        """
+        RMS distance of the reprojected board corners (px), or None without corners.
+        """
+    @property
+    def rotation_rms(self) -> float:
+        """
+        RMS rotation residual of the chain (rad).
+        """
+    @property
+    def status(self) -> str:
+        """
+        'ok', 'too_few_poses', 'no_rotation' or 'parallel_axes'.
+        """
+    @property
+    def translation_rms(self) -> float:
+        """
+        RMS translation residual of the chain, in the input's length unit.
+        """
+def _opencv_hand_eye(robot_poses: typing.Any, camera_poses: typing.Any, method: str, setup: str = 'eye_in_hand') -> numpy.typing.NDArray[numpy.float64]:
+    """
+    X by cv::calibrateHandEye (tsai, park, horaud, andreff, daniilidis).
+    """
+def board_poses(corners: typing.Any, board_points: typing.Any, camera: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    (N,4,4) camera_T_board per view from (M,2) corner pixels of (M,3) board points, by cv::solvePnP with the camera's K and distortion.
+    """
 def detect_corners(image: numpy.ndarray, max_corners: typing.SupportsInt | typing.SupportsIndex = 100, quality: typing.SupportsFloat | typing.SupportsIndex = 0.01, min_distance: typing.SupportsFloat | typing.SupportsIndex = 10.0, block_size: typing.SupportsInt | typing.SupportsIndex = 3, subpix_window: typing.SupportsInt | typing.SupportsIndex = 5) -> numpy.typing.NDArray[numpy.float64]:
     """
     goodFeaturesToTrack + cornerSubPix, (N,2).
@@ -424,6 +503,10 @@ def detect_corners(image: numpy.ndarray, max_corners: typing.SupportsInt | typin
 def find_chessboard(image: numpy.ndarray, board: tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex] = (9, 6), subpix_window: typing.SupportsInt | typing.SupportsIndex = 11) -> typing.Any:
     """
     Inner chessboard corners (N,2), or None if the board is not found.
+    """
+def hand_eye(robot_poses: typing.Any, camera_poses: typing.Any = None, setup: str = 'eye_in_hand', *, refine: bool = True, min_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, min_axis_angle: typing.SupportsFloat | typing.SupportsIndex = 0.05, max_iterations: typing.SupportsInt | typing.SupportsIndex = 50, corners: typing.Any = None, board_points: typing.Any = None, camera: typing.Any = None) -> HandEyeResult:
+    """
+    Hand-eye calibration by motors from (N,4,4) robot poses base_T_tool and camera poses camera_T_board; with corners, board_points and a Camera also refined by the reprojection error (camera_poses may then be None: solvePnP gives them).  A degenerate motion set gives a status and a message, never a wrong X.
     """
 def load_camera(path: str) -> Camera:
     """
@@ -436,6 +519,10 @@ def read_image(path: str, grey: bool = True) -> numpy.ndarray:
 def read_video(path: str, grey: bool = True, max_frames: typing.SupportsInt | typing.SupportsIndex = -1) -> list:
     """
     Frames of a video (cv::VideoCapture) as a list; ValueError if the file cannot be opened or decodes to no frame.
+    """
+def robot_world_hand_eye(robot_poses: typing.Any, camera_poses: typing.Any, *, refine: bool = True) -> HandEyeResult:
+    """
+    AX = ZB (cv::calibrateRobotWorldHandEye's problem): X = tool_T_camera and Y = base_T_world from robot poses base_T_tool and camera poses camera_T_world, refined together.
     """
 def save_camera(camera: Camera, path: str, ros: bool = False) -> None:
     """
