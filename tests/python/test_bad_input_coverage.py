@@ -92,6 +92,7 @@ CLI_BAD = [
     (["pantilt", "--max-rate", "-1"], "rate"), (["pantilt", "--image-scale", "0"], "--image-scale"),
     (["pantilt", "--scenarios", "bogus"], "bogus"), (["touch", "--image-scale", "nan"], "--image-scale"),
     (["weld", "--image-scale", "-1"], "--image-scale"), (["sphere", "--image-scale", "inf"], "--image-scale"),
+    (["hand_eye", "--trials", "0"], "--trials"), (["hand_eye", "--views", "2"], "--views"),
 ]
 
 

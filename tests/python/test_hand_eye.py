@@ -175,3 +175,16 @@ def test_corners_and_intrinsics_refine_by_reprojection():
     r = vis.hand_eye(robot, vis.board_poses(noisy, _board(), cam), corners=noisy, board_points=_board(), camera=cam)
     assert r.ok and abs(r.reprojection_rms - 0.3 * np.sqrt(2)) < 0.05
     assert rot_err(r.X, X) < 2e-3 and trans_err(r.X, X) < 2e-3
+
+
+def test_the_experiment_writes_its_figure_and_numbers(tmp_path):
+    """python -m cgakin.experiments hand_eye (one trial per level): the PNG of
+    docs/figures/hand_eye_noise.png and results.json with every method at every level."""
+    import json
+
+    from cgakin.experiments.__main__ import main
+    assert main(["hand_eye", "--trials", "1", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "hand_eye_noise.png").stat().st_size > 10_000
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert set(res["errors"]) == {"cgakin", "cgakin linear", *OPENCV_METHODS}
+    assert all(len(e["rotation"]) == len(res["levels_rad"]) for e in res["errors"].values())

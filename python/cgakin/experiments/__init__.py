@@ -9,7 +9,8 @@ with ``add_arguments(parser)`` and ``run(args, sim_factory) -> dict``, where
 ``sim_factory(head, rate_limit=None, seed=0)`` builds the chosen backend.
 Today: ``pantilt`` (section 9.5-9.6, Figs. 24-26), ``touch``, ``weld``, ``sphere``
 (section 8, Figs. 16, 18, 21), ``grasp`` (section 10, Figs. 30-31) and ``capability``
-(the capability map of the 5-DOF arm, section 8.1; no simulator).  The simulator is chosen
+(the capability map of the 5-DOF arm, section 8.1; no simulator) and ``hand_eye`` (hand-eye
+calibration by motors against OpenCV's five methods over pose noise; no simulator).  The simulator is chosen
 by ``--sim``: ``renderer`` (:class:`cgakin.sim.RendererSim`); ``mujoco``
 is reserved for the MuJoCo backend (``cgakin.sim_mujoco``).
 """
@@ -36,6 +37,7 @@ experiment("weld", "cgakin.experiments.weld")
 experiment("sphere", "cgakin.experiments.sphere")
 experiment("grasp", "cgakin.experiments.grasp")
 experiment("capability", "cgakin.experiments.capability")
+experiment("hand_eye", "cgakin.experiments.hand_eye")
 
 
 def make_simulator(kind: str, head, *, rate_limit=None, seed: int = 0):
