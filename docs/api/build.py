@@ -27,7 +27,7 @@ DOCS = ROOT / "docs"
 # The guide, in reading order: every docs/*.md page but the landing page index.md.
 # paper-errata comes last; docs/errata/*.md, if any, follow it.
 GUIDE = [
-    "getting-started", "conventions", "algebra", "geometry", "kinematics", "ik", "vision",
+    "getting-started", "conventions", "algebra", "geometry", "kinematics", "ik", "vision", "hand-eye",
     "control", "manipulation", "workspace", "mujoco", "experiments", "cli", "cpp",
     "reliability", "benchmarks", "build", "design", "paper-errata",
 ]
