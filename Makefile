@@ -114,7 +114,7 @@ demo:
 	$(INTREE) $(VPY) -m cgakin.experiments pantilt
 	MUJOCO_GL=egl $(INTREE) $(VPY) -m cgakin.experiments pantilt --sim mujoco --dt 0.02 --scenarios static,circle,figure8_noisy \
 	  --out build/experiments/pantilt_mujoco
-	for e in touch weld sphere grasp capability; do $(INTREE) $(VPY) -m cgakin.experiments $$e; done
+	for e in touch weld sphere grasp capability hand_eye; do $(INTREE) $(VPY) -m cgakin.experiments $$e; done
 	MUJOCO_GL=egl $(INTREE) $(VPY) -m cgakin.experiments grasp --sim mujoco --out build/experiments/grasp_mujoco
 
 # The documentation site (Sphinx): the guide docs/*.md, then the API reference from the
