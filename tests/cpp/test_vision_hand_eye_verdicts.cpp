@@ -85,6 +85,26 @@ TEST(HandEyeVerdict, OneTiltedMotionIsEnough) {
   EXPECT_GT(r.axis_spread, 0.1);
 }
 
+TEST(HandEyeVerdict, ConditionGrowsAsTheAxesCloseIn) {
+  // Turns about z plus one tilt about x by `tilt`: the smaller the tilt, the worse conditioned
+  // the linear system, while X stays exact (the axes themselves stay far apart: the motion
+  // from the tilted pose to its neighbour turns about x).
+  std::mt19937_64 g(12);
+  double last_condition = 0;
+  for (const double tilt : {0.8, 0.3, 0.1}) {
+    std::vector<Eigen::Matrix3d> R;
+    for (int i = 0; i < 5; ++i) R.push_back(hetest::rot(Eigen::Vector3d(0, 0, 0.3 * i - 0.7)));
+    R.push_back(hetest::rot(Eigen::Vector3d(0, 0, 0.5)) * hetest::rot(Eigen::Vector3d(tilt, 0, 0)));
+    const Data d = chain_views(R, g);
+    const HandEyeResult r = hand_eye(d.robot, d.camera);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_LT(rotation_error(r.X, d.X), 1e-9);
+    EXPECT_GT(r.condition, last_condition) << "tilt " << tilt;
+    EXPECT_GT(r.axis_spread, 1.0);
+    last_condition = r.condition;
+  }
+}
+
 template <class F>
 void expect_invalid(F f, const char* words) {
   try {
@@ -149,16 +169,19 @@ std::vector<std::vector<cv::Point2d>> corners_of(const std::vector<Mat4>& C, std
 
 TEST(HandEyeReprojection, ExactCornersGiveXToTenDigits) {
   std::mt19937_64 g(9);
-  const Data d = hetest::make_data(g, 10, HandEyeSetup::eye_in_hand, 1.0, 0, 0, 0.5, true);
-  const auto uv = corners_of(d.camera, g, 0.0);
-  const auto C = board_poses(uv, board(), kK, kDist);
-  for (std::size_t i = 0; i < C.size(); ++i) EXPECT_LT(rotation_error(C[i], d.camera[i]), 1e-8);
-  const HandEyeResult r0 = hand_eye(d.robot, C);
-  ASSERT_TRUE(r0.ok()) << r0.message;
-  const HandEyeResult r = refine_hand_eye_reprojection(r0, d.robot, uv, board(), kK, kDist);
-  EXPECT_LT(r.reprojection_rms, 1e-6);
-  EXPECT_LT(rotation_error(r.X, d.X), 1e-10);
-  EXPECT_LT(translation_error(r.X, d.X), 1e-10);
+  for (const auto setup : {HandEyeSetup::eye_in_hand, HandEyeSetup::eye_to_hand}) {
+    const Data d = hetest::make_data(g, 10, setup, 1.0, 0, 0, 0.5, true);
+    const auto uv = corners_of(d.camera, g, 0.0);
+    const auto C = board_poses(uv, board(), kK, kDist);
+    for (std::size_t i = 0; i < C.size(); ++i) EXPECT_LT(rotation_error(C[i], d.camera[i]), 1e-8);
+    const HandEyeResult r0 = hand_eye(d.robot, C, setup);
+    ASSERT_TRUE(r0.ok()) << r0.message;
+    const HandEyeResult r = refine_hand_eye_reprojection(r0, d.robot, uv, board(), kK, kDist, setup);
+    EXPECT_LT(r.reprojection_rms, 1e-6);
+    EXPECT_LT(rotation_error(r.X, d.X), 1e-10);
+    EXPECT_LT(translation_error(r.X, d.X), 1e-10);
+    EXPECT_LT(rotation_error(r.Y, d.Y), 1e-10);
+  }
 }
 
 TEST(HandEyeReprojection, NoisyCornersImproveOnThePoseSolution) {
