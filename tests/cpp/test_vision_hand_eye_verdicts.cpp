@@ -85,6 +85,30 @@ TEST(HandEyeVerdict, OneTiltedMotionIsEnough) {
   EXPECT_GT(r.axis_spread, 0.1);
 }
 
+TEST(HandEye, HalfTurnsKeepTheirSign) {
+  // Motions of about half a turn, whose motors' scalar parts (cos(angle/2)) are near 0: the
+  // sign of B against A comes from a first X.  Exact data: X exact; noisy: X within the noise.
+  const double h = M_PI;
+  const std::vector<Eigen::Matrix3d> R{Eigen::Matrix3d::Identity(),      hetest::rot(Eigen::Vector3d(h, 0, 0)),
+                                       hetest::rot(Eigen::Vector3d(0, h - 0.01, 0)),
+                                       hetest::rot(Eigen::Vector3d(0, 0, h + 0.02)),
+                                       hetest::rot(Eigen::Vector3d(0.5, 0.2, 0.1)),
+                                       hetest::rot(Eigen::Vector3d(h, 0, 0)) * hetest::rot(Eigen::Vector3d(0, 0.3, 0))};
+  for (const double noise : {0.0, 1e-3}) {
+    std::mt19937_64 g(13);
+    double worst_rot = 0, worst_trans = 0;
+    for (int t = 0; t < 10; ++t) {
+      const Data d = chain_views(R, g, noise);
+      const HandEyeResult r = hand_eye(d.robot, d.camera);
+      ASSERT_TRUE(r.ok()) << r.message;
+      worst_rot = std::max(worst_rot, rotation_error(r.X_linear, d.X));
+      worst_trans = std::max(worst_trans, translation_error(r.X_linear, d.X));
+    }
+    EXPECT_LT(worst_rot, noise > 0 ? 20 * noise : 1e-10) << "noise " << noise;
+    EXPECT_LT(worst_trans, noise > 0 ? 20 * noise : 1e-10) << "noise " << noise;
+  }
+}
+
 TEST(HandEyeVerdict, ConditionGrowsAsTheAxesCloseIn) {
   // Turns about z plus one tilt about x by `tilt`: the smaller the tilt, the worse conditioned
   // the linear system, while X stays exact (the axes themselves stay far apart: the motion

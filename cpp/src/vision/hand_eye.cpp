@@ -108,6 +108,27 @@ V8 null_space_motor(const V8& u1, const V8& u2) {
   return best / std::sqrt(best_n);
 }
 
+// X from the normal matrix of the stacked congruences of the motions with sign[k] != 0 (B_k
+// times sign[k]), lengths divided by `scale`; sets the condition number sigma_1 / sigma_6.
+Motor congruence_solve(const std::vector<Motor>& A, const std::vector<Motor>& B, const std::vector<double>& sign,
+                       double scale, double& condition) {
+  Eigen::Matrix<double, 8, 8> N = Eigen::Matrix<double, 8, 8>::Zero();
+  for (std::size_t k = 0; k < A.size(); ++k) {
+    if (sign[k] == 0.0) continue;
+    Motor b = prepared(B[k], scale);
+    for (double& v : b.c) v *= sign[k];
+    const auto S = congruence_rows(prepared(A[k], scale), b);
+    N.noalias() += S.transpose() * S;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eig(N);
+  const auto& ev = eig.eigenvalues();  // ascending: ev[0], ev[1] span the null space
+  condition = std::sqrt(ev[7] / std::max(ev[2], 1e-300));
+  const V8 x = null_space_motor(eig.eigenvectors().col(0), eig.eigenvectors().col(1));
+  Motor X;
+  for (int k = 0; k < 8; ++k) X.c[k] = x[k] * (k >= 4 ? scale : 1.0);
+  return normalized(X);
+}
+
 // The verdict on the rotation axes (of the robot-side motions A): every motion turning by
 // min_angle or more has a known axis; two of them must differ by min_axis_angle.
 HandEyeStatus axis_verdict(const std::vector<Motor>& A, const std::vector<Motor>& B, HandEyeResult& out,
@@ -170,17 +191,24 @@ HandEyeStatus hand_eye_motors(const std::vector<Motor>& A, const std::vector<Mot
   for (std::size_t k = 0; k < A.size(); ++k)
     s2 += motor_translation(A[k]).squaredNorm() + motor_translation(B[k]).squaredNorm();
   const double scale = s2 > 0 ? std::sqrt(s2 / (2.0 * A.size())) : 1.0;
-  Eigen::Matrix<double, 8, 8> N = Eigen::Matrix<double, 8, 8>::Zero();
-  for (std::size_t k = 0; k < A.size(); ++k) {
-    const auto S = congruence_rows(prepared(A[k], scale), prepared(B[k], scale));
-    N.noalias() += S.transpose() * S;
+  // A and -A are one motion; A = X B ~X fixes the sign of B by the invariant scalar part
+  // cos(angle/2) (prepared), except near a half turn, where that part is lost in the noise.
+  // Those motions wait for a first X, which then gives their sign: the scalar part of
+  // A ~(X B ~X) is +1 or -1.
+  std::vector<double> sign(A.size(), 1.0);
+  bool deferred = false;
+  for (std::size_t k = 0; k < A.size(); ++k)
+    if (std::min(std::abs(A[k].c[0]), std::abs(B[k].c[0])) < 0.2) sign[k] = 0.0, deferred = true;
+  if (std::count(sign.begin(), sign.end(), 1.0) < 2) std::fill(sign.begin(), sign.end(), 1.0), deferred = false;
+  Motor X = congruence_solve(A, B, sign, scale, out.condition);
+  if (deferred) {
+    for (std::size_t k = 0; k < A.size(); ++k) {
+      if (sign[k] != 0.0) continue;
+      const Motor a = prepared(A[k], 1.0), b = prepared(B[k], 1.0);
+      sign[k] = (a * (X * b * X.reverse()).reverse()).c[0] < 0 ? -1.0 : 1.0;
+    }
+    X = congruence_solve(A, B, sign, scale, out.condition);
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eig(N);
-  const auto& ev = eig.eigenvalues();  // ascending: ev[0], ev[1] span the null space
-  out.condition = std::sqrt(ev[7] / std::max(ev[2], 1e-300));
-  const V8 x = null_space_motor(eig.eigenvectors().col(0), eig.eigenvectors().col(1));
-  Motor X;
-  for (int k = 0; k < 8; ++k) X.c[k] = x[k] * (k >= 4 ? scale : 1.0);
   out.X = motor_to_matrix(normalized(X));
   out.message = "ok";
   return out.status;
