@@ -146,6 +146,7 @@ int cmd_track(int argc, char** argv, int first);
 int cmd_ik(int argc, char** argv, int first);
 int cmd_fk(int argc, char** argv, int first);
 int cmd_grasp(int argc, char** argv, int first);
+int cmd_hand_eye(int argc, char** argv, int first);
 int cmd_demo(int argc, char** argv, int first);
 
 }  // namespace cli

@@ -27,6 +27,8 @@ const char* kUsage =
     "  ik        --arm5 X Y Z [--direction DX DY DZ] [--plane NX NY NZ] [--arm params.yml]\n"
     "  fk        --urdf FILE [--tip LINK] [--base LINK] Q1 Q2 ...\n"
     "  grasp     --corners X1 Y1 Z1 .. X4 Y4 Z4 | --circle CX CY CZ NX NY NZ R [--q0 Q1..Q5] [--rho 0.02]\n"
+    "  hand-eye  --robot robot.csv --camera camera.csv [--setup eye_in_hand|eye_to_hand] [--no-refine]\n"
+    "            (16 numbers per line: row-major 4x4 base_T_tool and camera_T_board of each view)\n"
     "  demo      [--data DIR]   the paper's pipeline on OpenCV's sample pairs\n"
     "\n"
     "exit codes: 0 ok, 1 the result failed its own check, 2 bad input\n";
@@ -40,6 +42,7 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
   if (cmd == "ik") return cmd_ik(argc, argv, 2);
   if (cmd == "fk") return cmd_fk(argc, argv, 2);
   if (cmd == "grasp") return cmd_grasp(argc, argv, 2);
+  if (cmd == "hand-eye") return cmd_hand_eye(argc, argv, 2);
   if (cmd == "demo") return cmd_demo(argc, argv, 2);
   throw BadInput("unknown command '" + cmd + "' (see `cgakin --help`)");
 }
