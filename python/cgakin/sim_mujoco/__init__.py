@@ -8,7 +8,8 @@ variable is set already (it must be set before the first ``import mujoco``).
 * :mod:`.cameras` - cgakin Camera <-> MuJoCo camera (frames and intrinsics);
 * :mod:`.mjcf`, :mod:`.scene` - MJCF generated from ``Arm5`` / ``PanTilt``;
 * :mod:`.backend` - :class:`MujocoSim`, the simulator of the pan-tilt loop;
-* :mod:`.compare` - both backends on the same loops (``python -m cgakin.sim_mujoco.compare``).
+* :mod:`.compare` - both backends on the same loops (``python -m cgakin.sim_mujoco.compare``);
+* :mod:`.hand_eye` - hand-eye calibration on rendered views of a UR5 with a tool camera.
 """
 import os as _os
 
