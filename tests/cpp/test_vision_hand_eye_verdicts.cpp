@@ -109,6 +109,31 @@ TEST(HandEye, HalfTurnsKeepTheirSign) {
   }
 }
 
+TEST(HandEye, ExactlyRepresentablePosesStayFinite) {
+  // Quarter turns and whole-number translations: every product is exact, the chain residuals
+  // are exactly 0, and the reweighting must not divide by them.
+  auto quarter = [](int axis) {
+    Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    R(axis, axis) = 1, R(a, b) = -1, R(b, a) = 1;
+    return R;
+  };
+  Data d;
+  d.X = pose(quarter(2), Eigen::Vector3d(1, 0, 2));
+  d.Y = pose(quarter(0), Eigen::Vector3d(4, 1, 0));
+  const Eigen::Matrix3d R[] = {Eigen::Matrix3d::Identity(), quarter(0), quarter(1), quarter(2), quarter(0) * quarter(1)};
+  for (int i = 0; i < 5; ++i) {
+    const Mat4 P = pose(R[i], Eigen::Vector3d(i, 2 - i, 1));
+    d.robot.push_back(P);
+    d.camera.push_back(hetest::inv(d.X) * hetest::inv(P) * d.Y);
+  }
+  const HandEyeResult r = hand_eye(d.robot, d.camera);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.X.allFinite() && r.Y.allFinite());
+  EXPECT_LT(rotation_error(r.X, d.X), 1e-12);
+  EXPECT_LT(translation_error(r.X, d.X), 1e-12);
+}
+
 TEST(HandEyeVerdict, ConditionGrowsAsTheAxesCloseIn) {
   // Turns about z plus one tilt about x by `tilt`: the smaller the tilt, the worse conditioned
   // the linear system, while X stays exact (the axes themselves stay far apart: the motion

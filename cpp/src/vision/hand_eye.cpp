@@ -325,9 +325,12 @@ void refine_chain(const std::vector<Mat4>& Q, const std::vector<Mat4>& C, HandEy
       S.noalias() += e * e.transpose();
     }
     S /= static_cast<double>(Q.size());
+    // Exact data (whitened residuals far below 1): nothing to reweight, and the inverse of a
+    // vanishing covariance would overflow the weights.
+    if (!(S.trace() > 1e-12)) break;
     // shrunk towards its diagonal (by 0.4): N residual vectors estimate its 21 numbers
     S = 0.6 * S + 0.4 * Mat6(S.diagonal().asDiagonal());
-    S.diagonal().array() += 1e-9 * S.trace() + 1e-300;  // regularized for exact data
+    S.diagonal().array() += 1e-9 * S.trace();
     const Eigen::LLT<Mat6> llt(S);
     if (llt.info() != Eigen::Success) break;
     W = Mat6(llt.matrixL().solve(Mat6::Identity())) * W;
