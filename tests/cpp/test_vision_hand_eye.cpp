@@ -60,6 +60,25 @@ TEST(HandEye, LinearSolutionFromMotorsAlone) {
   EXPECT_LT((r.X - motor_to_matrix(X)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(HandEye, NoisyDataInMillimetresGiveTheSameX) {
+  // The same noisy poses in m and in mm: the same rotation, the translation times 1000, for
+  // the linear solution and the refinement alike (no length in the method has a unit).
+  std::mt19937_64 g(14);
+  for (const auto setup : {HandEyeSetup::eye_in_hand, HandEyeSetup::eye_to_hand}) {
+    const Data m = make_data(g, 10, setup, 1.0, 2e-3, 2e-4);
+    Data mm = m;
+    for (auto* v : {&mm.robot, &mm.camera})
+      for (auto& T : *v) T.topRightCorner<3, 1>() *= 1000.0;
+    const HandEyeResult a = hand_eye(m.robot, m.camera, setup), b = hand_eye(mm.robot, mm.camera, setup);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_LT(rotation_error(a.X, b.X), 1e-9);
+    EXPECT_LT(rotation_error(a.X_linear, b.X_linear), 1e-9);
+    EXPECT_LT((1000.0 * a.X.topRightCorner<3, 1>() - b.X.topRightCorner<3, 1>()).norm(), 1e-6);
+    EXPECT_NEAR(b.translation_rms, 1000.0 * a.translation_rms, 1e-9 * b.translation_rms);
+    EXPECT_NEAR(b.rotation_rms, a.rotation_rms, 1e-9);
+  }
+}
+
 struct Errors {
   double rot = 0, trans = 0;
 };
