@@ -34,6 +34,33 @@ void BM_HandEyeRefined(benchmark::State& st) {
 }
 BENCHMARK(BM_HandEyeRefined)->Arg(12)->Arg(24)->Unit(benchmark::kMicrosecond);
 
+// The refinement by the reprojection of a 7 x 5 board's corners (0.3 px noise), after the
+// pose solution from the solvePnP poses of the same corners.
+void BM_HandEyeReprojection(benchmark::State& st) {
+  std::mt19937_64 g(2);
+  const auto d = hetest::make_data(g, static_cast<int>(st.range(0)), HandEyeSetup::eye_in_hand, 1.0, 0, 0, 0.5, true);
+  std::vector<cv::Point3d> board;
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 7; ++c) board.emplace_back(0.03 * (c - 3), 0.03 * (r - 2), 0.0);
+  const cv::Matx33d K(800, 0, 320, 0, 800, 240, 0, 0, 1);
+  std::normal_distribution<double> n(0.0, 0.3);
+  std::vector<std::vector<cv::Point2d>> uv;
+  for (const auto& C : d.camera) {
+    std::vector<cv::Point3d> p;
+    for (const auto& b : board) {
+      const Eigen::Vector3d x = C.topLeftCorner<3, 3>() * Eigen::Vector3d(b.x, b.y, b.z) + C.topRightCorner<3, 1>();
+      p.emplace_back(x[0], x[1], x[2]);
+    }
+    std::vector<cv::Point2d> u;
+    cv::projectPoints(p, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, std::vector<double>{}, u);
+    for (auto& q : u) q += cv::Point2d(n(g), n(g));
+    uv.push_back(u);
+  }
+  const HandEyeResult r0 = hand_eye(d.robot, board_poses(uv, board, K, {}));
+  for (auto _ : st) benchmark::DoNotOptimize(refine_hand_eye_reprojection(r0, d.robot, uv, board, K, {}));
+}
+BENCHMARK(BM_HandEyeReprojection)->Arg(12)->Unit(benchmark::kMillisecond);
+
 void BM_OpenCvHandEye(benchmark::State& st) {
   const auto& d = data(st.range(0));
   const auto method = static_cast<cv::HandEyeCalibrationMethod>(st.range(1));
