@@ -10,6 +10,7 @@ import cgakin.workspace  # noqa: F401
 from test_bad_input import BAD, SWEEP
 from test_bad_input_more import BAD as BAD_MORE
 from test_bad_input_ik7 import BAD as BAD_IK7
+from test_bad_input_hand_eye import BAD as BAD_HE
 
 
 # ---------------------------------------------------------------- coverage of the public names
@@ -26,7 +27,7 @@ NOT_SWEPT = {
        ("Centroid", "Decomposition", "FitReport", "IkBatch", "IkBranches", "IkResult", "LineClosestPoints", "Meet",
         "PolishedBranches", "Screw", "StereoTrack", "TriangulationResult", "ControlResult", "CircleFrame",
         "GraspingCircle", "GripperCircle", "ErrorMotor", "ErrorMotorConstruction", "GraspStep", "GraspRun", "TaskPath",
-        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap")},
+        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap", "HandEyeResult")},
     "StereoCalibration": _RESULT + "; its producer StereoRig.calibrate is probed in BAD",
     "to_opns": "total: the dual of any multivector is defined (the zero maps to the zero)",
     "to_ipns": "total: the dual of any multivector is defined (the zero maps to the zero)",
@@ -47,7 +48,7 @@ def _public_names():
 def _swept_names():
     import re
     from test_bad_input_files import FILE_ENTRY_POINTS
-    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7)} | set(FILE_ENTRY_POINTS)
+    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7) + list(BAD_HE)} | set(FILE_ENTRY_POINTS)
 
 
 def test_every_public_name_is_swept_or_listed():
@@ -92,6 +93,7 @@ CLI_BAD = [
     (["pantilt", "--max-rate", "-1"], "rate"), (["pantilt", "--image-scale", "0"], "--image-scale"),
     (["pantilt", "--scenarios", "bogus"], "bogus"), (["touch", "--image-scale", "nan"], "--image-scale"),
     (["weld", "--image-scale", "-1"], "--image-scale"), (["sphere", "--image-scale", "inf"], "--image-scale"),
+    (["hand_eye", "--trials", "0"], "--trials"), (["hand_eye", "--views", "2"], "--views"),
 ]
 
 
