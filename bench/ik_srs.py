@@ -53,17 +53,19 @@ def main():
     eaik = HPRobot(H, P, fixed_axes=[(2, 0.3)])
     rows = [
         ("cgakin SrsArm.ik_batch (one call)", timed(lambda: arm.ik_batch(T, psi), n)),
+        ("cgakin SrsArm.ik_batch threads=0", timed(lambda: arm.ik_batch(T, psi, threads=0), n)),
         ("cgakin SrsArm.ik (Python loop)", timed(lambda: [arm.ik(t, s) for t, s in zip(T, psi)], n)),
         ("EAIK IK_batched, q3 locked", timed(lambda: eaik.IK_batched(T), n)),
         ("EAIK IK (loop), q3 locked", timed(lambda: [eaik.IK(t) for t in T], n)),
     ]
-    batch, single = rows[0][1], rows[1][1]
+    batch, single = rows[0][1], rows[2][1]
     print(f"KUKA iiwa 14, {n} poses of random joint vectors, every branch at the arm angle of the pose; "
           f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores")
     print(f"{'solver':36s} {'us/pose':>9s} {'vs cgakin batch':>16s} {'vs cgakin single':>17s}")
     for name, us in rows:
         print(f"{name:36s} {us:9.3f} {us / batch:15.1f}x {us / single:16.1f}x")
-    print(f"cgakin batch: {1.0 / batch:.2f} M poses/s")
+    print(f"cgakin batch: {1.0 / batch:.2f} M poses/s (one thread), {1.0 / rows[1][1]:.2f} M poses/s "
+          f"(threads=0: {os.cpu_count()} threads)")
 
 
 if __name__ == "__main__":

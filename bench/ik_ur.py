@@ -4,7 +4,8 @@
     PYTHONPATH=build/<dir>/python .venv/bin/python bench/ik_ur.py [--n 20000]
 
 Prints microseconds per pose (every branch of each pose) and the ratio of each peer to
-cgakin: UrArm.ik in a Python loop, UrArm.ik_batch (one call, GIL released), EAIK's
+cgakin: UrArm.ik in a Python loop, UrArm.ik_batch (one call, GIL released; one thread and
+one per core), EAIK's
 DhRobot.IK in a loop and its IK_batched, ik-geo's get_ik in a loop (the rotation
 converted beforehand, as ik-geo 1.0.3 reads it transposed).  The peers are test
 requirements (requirements-dev.txt).
@@ -55,18 +56,20 @@ def main():
     pg = [np.ascontiguousarray(t[:3, 3]) for t in T]
     rows = [
         ("cgakin UrArm.ik_batch (one call)", timed(lambda: arm.ik_batch(T), n)),
+        ("cgakin UrArm.ik_batch threads=0", timed(lambda: arm.ik_batch(T, threads=0), n)),
         ("cgakin UrArm.ik (Python loop)", timed(lambda: [arm.ik(t) for t in T], n)),
         ("EAIK IK_batched (one call)", timed(lambda: eaik.IK_batched(T), n)),
         ("EAIK IK (Python loop)", timed(lambda: [eaik.IK(t) for t in T], n)),
         ("ik-geo get_ik (Python loop)", timed(lambda: [geo.get_ik(r, q) for r, q in zip(Rg, pg)], n)),
     ]
-    batch, single = rows[0][1], rows[1][1]
+    batch, single = rows[0][1], rows[2][1]
     print(f"UR5, {n} poses of random joint vectors, every branch; {platform.processor() or platform.machine()}, "
           f"{os.cpu_count()} cores")
     print(f"{'solver':36s} {'us/pose':>9s} {'vs cgakin batch':>16s} {'vs cgakin single':>17s}")
     for name, us in rows:
         print(f"{name:36s} {us:9.3f} {us / batch:15.1f}x {us / single:16.1f}x")
-    print(f"cgakin batch: {1.0 / batch:.2f} M poses/s")
+    print(f"cgakin batch: {1.0 / batch:.2f} M poses/s (one thread), {1.0 / rows[1][1]:.2f} M poses/s "
+          f"(threads=0: {os.cpu_count()} threads)")
 
 
 if __name__ == "__main__":

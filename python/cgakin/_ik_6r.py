@@ -87,10 +87,11 @@ class UrArm:
         """Every branch of a (4,4) flange pose: an :class:`cgakin.ik.IkBranches`."""
         return _branches(self._core.ik(pose))
 
-    def ik_batch(self, poses):
+    def ik_batch(self, poses, threads: int = 1):
         """IK of N poses (N,4,4), GIL released: an :class:`cgakin.ik.IkBatch` with 8 fixed
-        slots (slot = 4 shoulder + 2 wrist + elbow, labels as :meth:`ik`)."""
-        return _batch(self._core.ik_batch(poses))
+        slots (slot = 4 shoulder + 2 wrist + elbow, labels as :meth:`ik`).  ``threads``: how
+        many threads share the poses (0: one per core; the answers are the same)."""
+        return _batch(self._core.ik_batch(poses, int(threads)))
 
 
 def _make_ur(params, limits):
@@ -164,10 +165,10 @@ class OpwArm:
         """Every branch of a (4,4) flange pose: an :class:`cgakin.ik.IkBranches`."""
         return _branches(self._core.ik(pose))
 
-    def ik_batch(self, poses):
+    def ik_batch(self, poses, threads: int = 1):
         """IK of N poses (N,4,4), GIL released: an :class:`cgakin.ik.IkBatch` with 8 fixed
-        slots (slot = 4 back + 2 elbow down + wrist -)."""
-        return _batch(self._core.ik_batch(poses))
+        slots (slot = 4 back + 2 elbow down + wrist -).  ``threads``: as :meth:`UrArm.ik_batch`."""
+        return _batch(self._core.ik_batch(poses, int(threads)))
 
 
 def _make_opw(params, limits):
@@ -243,7 +244,7 @@ class SphericalWristArm:
         """Every branch of a (4,4) tip pose: an :class:`cgakin.ik.IkBranches`."""
         return _branches(self._core.ik(pose))
 
-    def ik_batch(self, poses):
+    def ik_batch(self, poses, threads: int = 1):
         """IK of N poses (N,4,4), GIL released: an :class:`cgakin.ik.IkBatch` with 8 fixed slots
-        (slot = 4 s2 + 2 e2 + w2)."""
-        return _batch(self._core.ik_batch(poses))
+        (slot = 4 s2 + 2 e2 + w2).  ``threads``: as :meth:`UrArm.ik_batch`."""
+        return _batch(self._core.ik_batch(poses, int(threads)))

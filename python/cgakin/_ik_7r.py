@@ -101,10 +101,11 @@ class SrsArm:
         :class:`cgakin.ik.IkBranches` with (k, 7) solutions."""
         return _branches(self._core.ik(pose, float(psi)))
 
-    def ik_batch(self, poses, psi=0.0):
+    def ik_batch(self, poses, psi=0.0, threads: int = 1):
         """IK of N poses (N,4,4) at ``psi`` (a number, or (N,) one per pose), GIL released: an
-        :class:`cgakin.ik.IkBatch` with 8 fixed slots (slot = 4 q2- + 2 q4- + q6-)."""
-        return _batch(self._core.ik_batch(poses, psi))
+        :class:`cgakin.ik.IkBatch` with 8 fixed slots (slot = 4 q2- + 2 q4- + q6-).
+        ``threads``: how many threads share the poses (0: one per core; the same answers)."""
+        return _batch(self._core.ik_batch(poses, psi, int(threads)))
 
     def arm_angle_intervals(self, pose) -> dict:
         """For each branch label, the arm angles at which that branch keeps all seven joints

@@ -5,7 +5,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <exception>
 #include <memory>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -24,28 +27,56 @@ using namespace cgakin::bind_ik_util;
 
 namespace {
 
+// How many threads a batch of n items uses: `threads` (0: one per core), at most one per
+// 1024 items (below that a thread costs more than it saves), at least 1.
+int batch_threads(int threads, py::ssize_t n) {
+  if (threads < 0) throw std::invalid_argument("threads: expected 0 (one per core) or a positive count, got " +
+                                               std::to_string(threads));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int want = threads == 0 ? cores : threads;
+  return static_cast<int>(std::max<py::ssize_t>(1, std::min<py::ssize_t>(want, n / 1024)));
+}
+
 // IK of N poses (N,4,4) of an arm in its 8 fixed slots (slot = the branch bits): solve(i, T, r)
-// answers item i.
+// answers item i.  With several threads each takes a contiguous range of items (disjoint rows
+// of the outputs, so the answers are the same as with one); a pose that throws is reported as
+// the first such item, as one thread would.
 template <class Result, int Dof, class Solve>
-py::dict arm_slots_batch(const py::object& To, std::string (*label)(unsigned), Solve solve) {
+py::dict arm_slots_batch(const py::object& To, std::string (*label)(unsigned), Solve solve, int threads = 1) {
   darray T = checked(To, "target poses");
   if (T.ndim() != 3 || T.shape(1) != 4 || T.shape(2) != 4)
     throw std::invalid_argument("target poses: expected shape (N,4,4), got " + shape_str(T));
   const py::ssize_t n = T.shape(0);
   constexpr int K = 8;
+  const int nt = batch_threads(threads, n);
   BatchArrays B(n, K, Dof);
   const double* tp = T.data();
   double* sp = B.sol.mutable_data();
   bool *vp = B.valid.mutable_data(), *ip = B.inside.mutable_data();
   int *rp = B.reach.mutable_data(), *wp = B.reason.mutable_data(), *ep = B.extra.mutable_data();
-  {
-    py::gil_scoped_release release;
+  std::vector<std::exception_ptr> error(nt);
+  std::vector<py::ssize_t> at(nt, n);
+  auto range = [&](int t) {
     Result r;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      solve(i, tp + 16 * i, r);
+    for (py::ssize_t i = n * t / nt; i < n * (t + 1) / nt; ++i) {
+      try {
+        solve(i, tp + 16 * i, r);
+      } catch (...) {
+        error[t] = std::current_exception(), at[t] = i;
+        return;
+      }
       store_item(r, i, K, Dof, [](unsigned bits) { return static_cast<int>(bits); }, sp, vp, ip, rp, wp, ep);
     }
+  };
+  {
+    py::gil_scoped_release release;
+    std::vector<std::thread> pool;
+    for (int t = 1; t < nt; ++t) pool.emplace_back(range, t);
+    range(0);
+    for (auto& th : pool) th.join();
   }
+  for (int t = 0; t < nt; ++t)
+    if (error[t]) std::rethrow_exception(error[t]);  // ranges are in order: the first bad item
   std::vector<std::string> labels;
   for (int k = 0; k < K; ++k) labels.push_back(label(static_cast<unsigned>(k)));
   return B.dict(labels);
@@ -53,8 +84,9 @@ py::dict arm_slots_batch(const py::object& To, std::string (*label)(unsigned), S
 
 // The 8 fixed slots of a 6R arm (UrArm, OpwArm).
 template <class Arm, class Result>
-py::dict arm6_batch(const Arm& arm, const py::object& To, std::string (*label)(unsigned)) {
-  return arm_slots_batch<Result, 6>(To, label, [&arm](py::ssize_t, const double* T, Result& r) { arm.ik(T, r); });
+py::dict arm6_batch(const Arm& arm, const py::object& To, std::string (*label)(unsigned), int threads) {
+  return arm_slots_batch<Result, 6>(To, label, [&arm](py::ssize_t, const double* T, Result& r) { arm.ik(T, r); },
+                                    threads);
 }
 
 // The answer tuple of one pose of a 6R arm.
@@ -87,8 +119,9 @@ void wrap_ur(py::module_& m) {
            "The arm as a kinematics Chain (the DH table; same fk).")
       .def("ik", [](const UrArm& arm, const py::object& T) { return arm6_ik<UrArm, UrResult>(arm, T, ur_label); },
            py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
-      .def("ik_batch", [](const UrArm& arm, const py::object& T) { return arm6_batch<UrArm, UrResult>(arm, T, ur_label); },
-           py::arg("poses"),
+      .def("ik_batch", [](const UrArm& arm, const py::object& T, int threads) {
+             return arm6_batch<UrArm, UrResult>(arm, T, ur_label, threads);
+           }, py::arg("poses"), py::arg("threads") = 1,
            "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released: a dict of arrays.");
 }
 
@@ -114,8 +147,9 @@ void wrap_opw(py::module_& m) {
       .def("ik", [](const OpwArm& arm, const py::object& T) { return arm6_ik<OpwArm, OpwResult>(arm, T, opw_label); },
            py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
       .def("ik_batch",
-           [](const OpwArm& arm, const py::object& T) { return arm6_batch<OpwArm, OpwResult>(arm, T, opw_label); },
-           py::arg("poses"), "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.");
+           [](const OpwArm& arm, const py::object& T, int threads) {
+             return arm6_batch<OpwArm, OpwResult>(arm, T, opw_label, threads);
+           }, py::arg("poses"), py::arg("threads") = 1, "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.");
 }
 
 // psi of item i: one arm angle for every pose, or one per pose (N,).
@@ -204,15 +238,15 @@ void wrap_srs(py::module_& m) {
              arm.ik(T.data(), psi, r);
              return result_tuple<SrsResult, 7>(r, srs_label);
            }, py::arg("pose"), py::arg("psi"), "(reach, reason, solutions (k,7), labels, within_limits) at arm angle psi.")
-      .def("ik_batch", [](const SrsArm& arm, const py::object& To, const py::object& psi) {
+      .def("ik_batch", [](const SrsArm& arm, const py::object& To, const py::object& psi, int threads) {
              darray T = checked(To, "target poses");
              const ArmAngles A = arm_angles(psi, T.ndim() == 3 ? T.shape(0) : 0);
              for (py::ssize_t i = 0; i < (A.each ? A.a.shape(0) : 1); ++i)
                if (!std::isfinite(A.at(i))) throw std::invalid_argument("psi: must be finite, got " + std::to_string(A.at(i)));
              return arm_slots_batch<SrsResult, 7>(To, srs_label, [&](py::ssize_t i, const double* Ti, SrsResult& r) {
                arm.ik(Ti, A.at(i), r);
-             });
-           }, py::arg("poses"), py::arg("psi"),
+             }, threads);
+           }, py::arg("poses"), py::arg("psi"), py::arg("threads") = 1,
            "IK of N poses (N,4,4) at psi (a number or (N,)) in the 8 fixed slots (slot = branch bits), GIL released.");
 }
 
@@ -240,9 +274,9 @@ void wrap_spherical_wrist(py::module_& m) {
       .def("ik", [](const SphericalWristArm& arm, const py::object& T) {
              return arm6_ik<SphericalWristArm, SwResult>(arm, T, sw_label);
            }, py::arg("pose"), "(reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.")
-      .def("ik_batch", [](const SphericalWristArm& arm, const py::object& T) {
-             return arm6_batch<SphericalWristArm, SwResult>(arm, T, sw_label);
-           }, py::arg("poses"), "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.");
+      .def("ik_batch", [](const SphericalWristArm& arm, const py::object& T, int threads) {
+             return arm6_batch<SphericalWristArm, SwResult>(arm, T, sw_label, threads);
+           }, py::arg("poses"), py::arg("threads") = 1, "IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.");
 }
 
 }  // namespace

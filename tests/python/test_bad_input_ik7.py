@@ -33,6 +33,7 @@ BAD = {
     "SrsArm.ik_batch (4,4)": lambda: SRS.ik_batch(SRS_T),
     "SrsArm.ik_batch psi (3,) for 2 poses": lambda: SRS.ik_batch(np.array([SRS_T, SRS_T]), np.zeros(3)),
     "SrsArm.ik_batch psi inf": lambda: SRS.ik_batch(np.array([SRS_T]), np.inf),
+    "SrsArm.ik_batch threads -1": lambda: SRS.ik_batch(np.array([SRS_T]), 0.0, threads=-1),
     "SrsArm.elbow_circle sheared": lambda: SRS.elbow_circle(SRS_T + np.eye(4) * [0.1, 0, 0, 0]),
     "SrsArm.elbow_circle_entity unreachable": lambda: SRS.elbow_circle_entity(FAR),
     "SrsArm.arm_angle_intervals unreachable": lambda: SRS.arm_angle_intervals(FAR),

@@ -598,7 +598,7 @@ class UrArmCore:
         """
         (reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.
         """
-    def ik_batch(self, poses: typing.Any) -> dict:
+    def ik_batch(self, poses: typing.Any, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> dict:
         """
         IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released: a dict of arrays.
         """
@@ -635,7 +635,7 @@ class OpwArmCore:
         """
         (reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.
         """
-    def ik_batch(self, poses: typing.Any) -> dict:
+    def ik_batch(self, poses: typing.Any, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> dict:
         """
         IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.
         """
@@ -688,7 +688,7 @@ class SrsArmCore:
         """
         (reach, reason, solutions (k,7), labels, within_limits) at arm angle psi.
         """
-    def ik_batch(self, poses: typing.Any, psi: typing.Any) -> dict:
+    def ik_batch(self, poses: typing.Any, psi: typing.Any, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> dict:
         """
         IK of N poses (N,4,4) at psi (a number or (N,)) in the 8 fixed slots (slot = branch bits), GIL released.
         """
@@ -730,7 +730,7 @@ class SphericalWristArmCore:
         """
         (reach, reason, solutions (k,6), labels, within_limits) of a (4,4) pose.
         """
-    def ik_batch(self, poses: typing.Any) -> dict:
+    def ik_batch(self, poses: typing.Any, threads: typing.SupportsInt | typing.SupportsIndex = 1) -> dict:
         """
         IK of N poses (N,4,4) in the 8 fixed slots (slot = branch bits), GIL released.
         """
