@@ -82,3 +82,18 @@ def test_a_ball_off_the_table_edge_is_not_seen_and_bad_input_is_refused():
         sim.place_ball((0.4, np.nan, 0.0))
     with pytest.raises(ValueError, match="views"):
         tu.run(views=2)
+
+
+def test_the_experiment_writes_its_figures_and_numbers(tmp_path):
+    import json
+
+    from cgakin.experiments import main
+
+    assert main(["touch", "--robot", "ur5", "--views", "8", "--out", str(tmp_path)]) == 0
+    for name in ("touch_ur5_images.png", "touch_ur5_errors.png", "touch_ur5_path.png"):
+        assert (tmp_path / name).stat().st_size > 10_000
+    out = json.loads((tmp_path / "results.json").read_text())
+    assert out["robot"] == "ur5" and out["ur5"]["hand_eye"]["status"] == "ok" and out["ur5"]["views"] == 8
+    for b in out["ur5"]["balls"]:
+        assert b["touch_distance_m"] < 5e-3 and b["reach"] == "finite"
+    assert main(["touch", "--robot", "ur5", "--views", "2", "--out", str(tmp_path)]) == 2

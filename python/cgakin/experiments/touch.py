@@ -6,6 +6,13 @@ and the joint path to it.  Writes ``touch.png`` (the arm at the start and at the
 spheres S_t (radius d3 about the target) and S_e (about p0) of the construction, the tool
 path; the joint angles along the path) and ``results.json`` (the triangulation error
 against the true point, the verdict, the branches, the FK error of every waypoint).
+
+``--robot ur5`` runs the whole pipeline on a UR5 in MuJoCo instead
+(:mod:`cgakin.sim_mujoco.touch_ur5`; ``--sim`` is not used): the stereo rig calibrated on
+rendered boards held by the tool, the left camera's eye-to-hand calibration, three balls
+triangulated and touched.  Writes ``touch_ur5_images.png`` (a calibration pair with its corners,
+the ball's pair with its centroids), ``touch_ur5_errors.png`` (each stage's error in mm),
+``touch_ur5_path.png`` (the tool paths) and ``results.json`` (section ``ur5``).
 """
 from __future__ import annotations
 
@@ -13,12 +20,50 @@ import numpy as np
 
 from .. import geometry, manipulation as mp
 from . import _arm_figures as af
-from ._tasks_common import Q0, add_arguments, path_numbers, setup, write_json  # noqa: F401
+from . import _tasks_common
+from ._tasks_common import Q0, path_numbers, setup, write_json  # noqa: F401
 
 TARGET = np.array([0.25, 0.10, 0.05])  # the true point, arm frame (m)
 
 
+def add_arguments(p) -> None:
+    _tasks_common.add_arguments(p)
+    p.add_argument("--robot", choices=("arm5", "ur5"), default="arm5",
+                   help="arm5: the paper's 5-DOF arm on our renderer (default); ur5: the whole pipeline "
+                        "(rig and hand-eye calibration, triangulation, touch) on a UR5 in MuJoCo")
+    p.add_argument("--views", type=int, default=12, help="--robot ur5: board views for the calibrations (default 12)")
+
+
+def run_ur5(args) -> dict:
+    """The UR5 pipeline in MuJoCo (--robot ur5): figures and the results.json section 'ur5'."""
+    from ..sim_mujoco import touch_ur5
+    from . import _touch_ur5_figures as tf
+
+    if args.views < 3:
+        raise ValueError(f"--views: expected at least 3 board views, got {args.views}")
+    res = touch_ur5.run(views=args.views, seed=args.seed)
+    rig, he = res["rig"], res["hand_eye"]
+    balls = [{"true_m": t["ball"], "triangulated_m": t["triangulation"].get("point"),
+              "uv_left_px": t["triangulation"]["uv_left"], "uv_right_px": t["triangulation"]["uv_right"],
+              "triangulation_error_m": t["triangulation"].get("error_m"), "reach": t["touch"]["reach"],
+              "q_goal_rad": t["touch"]["task"].q_goal if t["touch"]["chosen"] >= 0 else None,
+              "touch_distance_m": t["touch"].get("distance_m")} for t in res["touches"]]
+    out = {"experiment": "touch", "robot": "ur5", "ur5": {
+        "views": len(res["views"]["q"]), "seed": args.seed, "baseline_m": res["sim"].scene.baseline,
+        "rig": {k: v for k, v in rig.items() if k not in ("calibration", "rig")},
+        "hand_eye": {"status": he["result"].status, **{k: v for k, v in he.items() if k not in ("result", "X")},
+                     "base_T_camera": he["X"]},
+        "balls": balls}}
+    write_json(args.out, "results.json", out)
+    tf.images(res, f"{args.out}/touch_ur5_images.png")
+    tf.errors(res, f"{args.out}/touch_ur5_errors.png")
+    tf.arm_path(res, f"{args.out}/touch_ur5_path.png")
+    return out
+
+
 def run(args, sim_factory) -> dict:
+    if getattr(args, "robot", "arm5") == "ur5":
+        return run_ur5(args)
     arm, scene = setup(args)
     obs = scene.observe(TARGET)
     if not obs.found.all():
