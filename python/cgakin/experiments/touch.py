@@ -41,6 +41,8 @@ def run_ur5(args) -> dict:
 
     if args.views < 3:
         raise ValueError(f"--views: expected at least 3 board views, got {args.views}")
+    if args.image_scale != 1.0:
+        raise ValueError(f"--image-scale: the UR5 pipeline renders its 640x480 cameras as they are, got {args.image_scale}")
     res = touch_ur5.run(views=args.views, seed=args.seed)
     rig, he = res["rig"], res["hand_eye"]
     balls = [{"true_m": t["ball"], "triangulated_m": t["triangulation"].get("point"),
