@@ -95,6 +95,7 @@ CLI_BAD = [
     (["weld", "--image-scale", "-1"], "--image-scale"), (["sphere", "--image-scale", "inf"], "--image-scale"),
     (["hand_eye", "--trials", "0"], "--trials"), (["hand_eye", "--views", "2"], "--views"),
     (["touch", "--robot", "ur5", "--views", "2"], "--views"), (["touch", "--robot", "ur5", "--image-scale", "2"], "--image-scale"),
+    (["touch", "--robot", "ur5", "--urdf", "/no/such.urdf"], "--urdf"),
 ]
 
 

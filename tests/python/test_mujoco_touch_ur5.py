@@ -69,8 +69,26 @@ def test_the_ball_is_triangulated_and_touched_within_two_millimetres(pipeline):
         assert np.linalg.norm(tool - ball) < TOUCH_MM * 1e-3
         assert touch["distance_m"] == pytest.approx(np.linalg.norm(tool - ball), abs=1e-12)
         # the path starts at the start and moves the joints by small steps
-        assert np.allclose(touch["task"].path.q[0], tu.Q_START)
+        assert np.allclose(touch["task"].path.q[0], sim.q_start)
         assert np.abs(np.diff(touch["task"].path.q, axis=0)).max() < 0.3
+
+
+def test_the_ur5_from_its_urdf_touches_the_ball_too():
+    from test_kinematics import _erd_path
+
+    path = _erd_path("ur_description/urdf/ur5_robot.urdf")
+    assert path is not None, "example-robot-data's UR5 not found (pip install example-robot-data)"
+    ball = np.array([0.42, -0.06, 0.012])
+    res = tu.run(views=10, seed=3, balls=[ball], arm=tu.urdf_arm(path))
+    assert type(res["sim"].arm).__name__ == "ChainIk" and res["hand_eye"]["result"].ok
+    t = res["touches"][0]["touch"]
+    assert t["chosen"] >= 0 and np.linalg.norm(t["tool_path"][-1] - ball) < TOUCH_MM * 1e-3
+    # MuJoCo's tool body is the URDF's ee_link: its pose is the chain's fk at every waypoint
+    sim = res["sim"]
+    for q in t["task"].path.q[::5]:
+        sim.set_q(q)
+        assert np.allclose(np.array(sim.data.xmat[sim.tool_id]).reshape(3, 3), sim.arm.fk(q)[:3, :3], atol=1e-9)
+        assert np.linalg.norm(sim.tool_position() - sim.arm.fk(q)[:3, 3]) < 1e-9
 
 
 def test_a_ball_off_the_table_edge_is_not_seen_and_bad_input_is_refused():

@@ -80,7 +80,9 @@ def arm_path(res, path) -> None:
     sim = res["sim"]
     fig = plt.figure(figsize=(8, 7))
     ax = fig.add_subplot(111, projection="3d")
-    chain = sim.arm.chain()
+    from ..sim_mujoco.touch_ur5 import _chain
+
+    chain = _chain(sim.arm)
 
     def joints(q):
         return np.vstack([np.zeros(3)] + [T[:3, 3] for T in chain.joint_poses(q)] + [sim.arm.fk(q)[:3, 3]]) * MM

@@ -16,6 +16,8 @@ the ball's pair with its centroids), ``touch_ur5_errors.png`` (each stage's erro
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from .. import geometry, manipulation as mp
@@ -32,6 +34,8 @@ def add_arguments(p) -> None:
                    help="arm5: the paper's 5-DOF arm on our renderer (default); ur5: the whole pipeline "
                         "(rig and hand-eye calibration, triangulation, touch) on a UR5 in MuJoCo")
     p.add_argument("--views", type=int, default=12, help="--robot ur5: board views for the calibrations (default 12)")
+    p.add_argument("--urdf", default=None, help="--robot ur5: the UR5 from this URDF (tip ee_link, fitted by "
+                                                "cgakin.ik.for_chain) instead of UrArm.preset('ur5')")
 
 
 def run_ur5(args) -> dict:
@@ -43,14 +47,19 @@ def run_ur5(args) -> dict:
         raise ValueError(f"--views: expected at least 3 board views, got {args.views}")
     if args.image_scale != 1.0:
         raise ValueError(f"--image-scale: the UR5 pipeline renders its 640x480 cameras as they are, got {args.image_scale}")
-    res = touch_ur5.run(views=args.views, seed=args.seed)
+    arm = None
+    if args.urdf is not None:
+        if not os.path.isfile(args.urdf):
+            raise ValueError(f"--urdf: no such file {args.urdf!r}")
+        arm = touch_ur5.urdf_arm(args.urdf)
+    res = touch_ur5.run(views=args.views, seed=args.seed, arm=arm)
     rig, he = res["rig"], res["hand_eye"]
     balls = [{"true_m": t["ball"], "triangulated_m": t["triangulation"].get("point"),
               "uv_left_px": t["triangulation"]["uv_left"], "uv_right_px": t["triangulation"]["uv_right"],
               "triangulation_error_m": t["triangulation"].get("error_m"), "reach": t["touch"]["reach"],
               "q_goal_rad": t["touch"]["task"].q_goal if t["touch"]["chosen"] >= 0 else None,
               "touch_distance_m": t["touch"].get("distance_m")} for t in res["touches"]]
-    out = {"experiment": "touch", "robot": "ur5", "ur5": {
+    out = {"experiment": "touch", "robot": "ur5", "ur5": {"arm": repr(res["sim"].arm),
         "views": len(res["views"]["q"]), "seed": args.seed, "baseline_m": res["sim"].scene.baseline,
         "rig": {k: v for k, v in rig.items() if k not in ("calibration", "rig")},
         "hand_eye": {"status": he["result"].status, **{k: v for k, v in he.items() if k not in ("result", "X")},

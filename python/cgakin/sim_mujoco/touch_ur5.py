@@ -1,8 +1,8 @@
 """Section 8.1 on a UR5 in MuJoCo: a stereo pair over the table sees a ball, the UR5 touches it.
 
 The scene (world frame = the UR5's base frame, z up, the table top z = 0): the UR5 generated
-from ``UrArm.preset("ur5").chain()`` as in :mod:`.hand_eye` (links not drawn, so nothing hides
-the board or the ball), two cameras fixed 1 m above the table looking straight down with a
+from ``UrArm.preset("ur5").chain()`` as in :mod:`.hand_eye`, or from its URDF (:func:`urdf_arm`;
+links not drawn, so nothing hides the board or the ball), two cameras fixed 1 m above the table looking straight down with a
 baseline of 0.12 m, a chessboard held by the tool at an offset the calibration does not know,
 and a small orange ball on the table (the marked point).  The pipeline sees only what a real
 one sees -- images, joint readings (through ``UrArm.fk``) and the board's geometry:
@@ -43,8 +43,24 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 BOARD, SQUARE, MARGIN = (9, 6), 0.02, 1
 BOARD_GROUP, BALL_GROUP = 2, 1  # geom groups: drawn or not per render
-#: the arm's start (rad): the tool over the table, pointing down, clear of the cameras' view
+#: a start of UrArm.preset("ur5") (rad): the tool 0.41 m over the table at (0.35, 0.11), pointing
+#: down; any arm starts at the branch nearest it with its tool there (TouchSim.q_start)
 Q_START = np.array([np.pi, -1.9, 1.9, -1.57, -1.57, 0.0])
+START_POINT = (0.35, 0.11, 0.41)
+
+
+def _chain(arm):
+    """The kinematics Chain of a UrArm (a method) or a ChainIk of for_chain (a property)."""
+    return arm.chain if hasattr(arm, "family") else arm.chain()
+
+
+def urdf_arm(path: str, tip: str = "ee_link"):
+    """The :class:`~cgakin.ik.ChainIk` of a UR5's URDF (e.g. example-robot-data's
+    ur_description/urdf/ur5_robot.urdf) for :class:`TouchSim`: the scene's arm from the file."""
+    from ..ik import for_chain
+    from ..kinematics import Chain
+
+    return for_chain(Chain.from_urdf(str(path), tip=tip))
 
 
 def _camera_pose(centre):
@@ -108,8 +124,8 @@ def build_xml(arm, s: TouchScene):
     actuators = element(root, "actuator")
     # each link a small transparent sphere on its joint line: MuJoCo needs mass on moving bodies
     hidden = dict(type="sphere", size=[0.01], rgba=[0.0, 0.0, 0.0, 0.0])
-    links = [[dict(hidden, pos=a)] for a in chain_anchors(arm.chain())]
-    tool, info = add_chain(world, actuators, arm.chain(), "ur5_", np.eye(4), links, [dict(hidden, pos=[0.0, 0.0, 0.0])],
+    links = [[dict(hidden, pos=a)] for a in chain_anchors(_chain(arm))]
+    tool, info = add_chain(world, actuators, _chain(arm), "ur5_", np.eye(4), links, [dict(hidden, pos=[0.0, 0.0, 0.0])],
                            ARM_ACTUATION, tool_name="tool")
     M = s.board_mount
     board = element(tool, "body", name="board", pos=M[:3, 3], quat=quat_from_matrix(M[:3, :3]))
@@ -121,14 +137,15 @@ def build_xml(arm, s: TouchScene):
 
 
 class TouchSim:
-    """The compiled scene: set the joints, render the cameras (with or without board / ball)."""
+    """The compiled scene: set the joints, render the cameras (with or without board / ball).
+    ``arm``: ``UrArm.preset("ur5")`` (default) or the ChainIk of a URDF (:func:`urdf_arm`)."""
 
-    def __init__(self, s: TouchScene | None = None):
+    def __init__(self, s: TouchScene | None = None, arm=None):
         import mujoco
 
         self.mj = mujoco
         self.scene = s or TouchScene()
-        self.arm = UrArm.preset("ur5")
+        self.arm = UrArm.preset("ur5") if arm is None else arm
         xml, img, self.info = build_xml(self.arm, self.scene)
         self.model = mujoco.MjModel.from_xml_string(xml)
         tid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_TEXTURE, "board_tex")
@@ -139,7 +156,11 @@ class TouchSim:
         self.renderer = mujoco.Renderer(self.model, H, W)
         self.qadr = [self.model.jnt_qposadr[self.model.joint(n).id] for n in self.info.joints]
         self.tool_id = self.model.body(self.info.tool_body).id
-        self.set_q(Q_START)
+        start = manipulation.touch_point(self.arm, START_POINT, Q_START)
+        if start.chosen < 0:
+            raise ValueError(f"arm: {START_POINT} (the start) is not reachable with the tool pointing down")
+        self.q_start = start.q_goal
+        self.set_q(self.q_start)
 
     def set_q(self, q):
         """Put the arm at joints q (rad) and run MuJoCo's kinematics."""
@@ -204,7 +225,7 @@ def board_views(sim: TouchSim, views=12, seed=0):
         out["left"].append(L)
         out["right"].append(R)
         out["board"].append(B)
-    sim.set_q(Q_START)
+    sim.set_q(sim.q_start)
     out["q"] = np.array(out["q"])
     return out
 
@@ -269,10 +290,10 @@ def triangulate_ball(sim: TouchSim, rig, base_T_camera) -> dict:
     return res
 
 
-def touch(sim: TouchSim, p, q_current=Q_START) -> dict:
+def touch(sim: TouchSim, p, q_current=None) -> dict:
     """Stage 4: the touch task of the UR5 to p; MuJoCo moves the arm along the joint path and
     the tool body's positions are its kinematics'."""
-    t = manipulation.touch_point(sim.arm, p, q_current)
+    t = manipulation.touch_point(sim.arm, p, sim.q_start if q_current is None else q_current)
     out = {"task": t, "reach": t.reach, "chosen": t.chosen}
     if t.chosen < 0:
         return out
@@ -289,13 +310,13 @@ def touch(sim: TouchSim, p, q_current=Q_START) -> dict:
 BALLS = ((0.45, 0.05, 0.012), (0.38, -0.12, 0.012), (0.55, 0.10, 0.012))
 
 
-def run(views=12, seed=0, balls=BALLS) -> dict:
+def run(views=12, seed=0, balls=BALLS, arm=None) -> dict:
     """The whole pipeline: the rig and the hand-eye calibration once, then for each ball centre
     the triangulation and the touch.  Returns the stages' dicts ('rig', 'hand_eye', 'views',
-    'touches': [{'ball', 'triangulation', 'touch'}]) and the sim."""
+    'touches': [{'ball', 'triangulation', 'touch'}]) and the sim.  ``arm``: as :class:`TouchSim`'s."""
     if int(views) < 3:
         raise ValueError(f"views: expected at least 3 board views, got {views}")
-    sim = TouchSim()
+    sim = TouchSim(arm=arm)
     v = board_views(sim, int(views), seed)
     if len(v["q"]) < 3:
         raise ValueError(f"views: the board was seen in both cameras in only {len(v['q'])} reachable poses")
@@ -307,5 +328,5 @@ def run(views=12, seed=0, balls=BALLS) -> dict:
         tri = triangulate_ball(sim, rig["rig"], he["X"])
         t = touch(sim, tri["point"]) if tri["found"] else {"reach": "not seen", "chosen": -1}
         touches.append({"ball": np.asarray(b, float), "triangulation": tri, "touch": t})
-        sim.set_q(Q_START)
+        sim.set_q(sim.q_start)
     return {"sim": sim, "views": v, "rig": rig, "hand_eye": he, "touches": touches}
