@@ -10,6 +10,8 @@ variable is set already (it must be set before the first ``import mujoco``).
 * :mod:`.backend` - :class:`MujocoSim`, the simulator of the pan-tilt loop;
 * :mod:`.compare` - both backends on the same loops (``python -m cgakin.sim_mujoco.compare``);
 * :mod:`.hand_eye` - hand-eye calibration on rendered views of a UR5 with a tool camera.
+* :mod:`.touch_ur5` - section 8.1 on a UR5: a stereo rig and its eye-to-hand calibration on
+  rendered boards, a ball triangulated and touched.
 """
 import os as _os
 
