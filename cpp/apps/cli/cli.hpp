@@ -15,6 +15,10 @@
 #include "cgakin/vision/stereo_rig.hpp"
 #include "cgakin/vision/triangulation.hpp"
 
+namespace cgakin {
+struct HandEyeResult;
+}  // namespace cgakin
+
 namespace cli {
 
 /// The source tree's path (the demo's default data): one generated translation unit
@@ -147,6 +151,10 @@ int cmd_ik(int argc, char** argv, int first);
 int cmd_fk(int argc, char** argv, int first);
 int cmd_grasp(int argc, char** argv, int first);
 int cmd_hand_eye(int argc, char** argv, int first);
+/// `cgakin hand-eye --urdf ... IMAGES...` (hand_eye_images.cpp): exit code.
+int hand_eye_from_images(const Args& args, bool json);
+/// The table (or --json object) of a hand-eye result, shared by both forms (hand_eye.cpp).
+void report_hand_eye(const cgakin::HandEyeResult& r, const std::string& setup_name, long views, bool json);
 int cmd_demo(int argc, char** argv, int first);
 
 }  // namespace cli

@@ -1,4 +1,5 @@
 // cgakin hand-eye --robot robot.csv --camera camera.csv [--setup eye_in_hand|eye_to_hand] [--no-refine]
+// (the URDF-and-images form is in hand_eye_images.cpp)
 //
 // Hand-eye calibration by motors (cgakin/vision/hand_eye.hpp) from two files of poses, one
 // row-major 4x4 matrix (16 numbers) per line: the robot's base_T_tool and the camera's
@@ -58,11 +59,43 @@ void json_pose(Json& j, const char* key, const Eigen::Matrix4d& T) {
 
 }  // namespace
 
+void report_hand_eye(const cgakin::HandEyeResult& r, const std::string& setup_name, long views, bool json) {
+  const bool in_hand = setup_name == "eye_in_hand";
+  if (json) {
+    Json j;
+    j.begin_object().key("command").value("hand-eye").key("ok").value(r.ok());
+    j.key("status").value(cgakin::hand_eye_status_name(r.status)).key("message").value(r.message);
+    j.key("setup").value(setup_name).key("views").value(views);
+    json_pose(j, "X", r.X);
+    json_pose(j, "Y", r.Y);
+    json_pose(j, "X_linear", r.X_linear);
+    j.key("rotation_rms").value(r.rotation_rms).key("translation_rms").value(r.translation_rms);
+    j.key("reprojection_rms").value(r.reprojection_rms);
+    j.key("condition").value(r.condition).key("axis_spread").value(r.axis_spread).key("motions").value(r.motions);
+    std::printf("%s\n", j.end_object().str().c_str());
+    return;
+  }
+  std::printf("hand-eye (%s), %ld views, %d motions: %s\n", setup_name.c_str(), views, r.motions, r.message.c_str());
+  if (r.ok()) {
+    print_pose(in_hand ? "X = tool_T_camera" : "X = base_T_camera", r.X);
+    print_pose(in_hand ? "Y = base_T_board" : "Y = tool_T_board", r.Y);
+    std::printf("residuals: rotation %.3g rad RMS, translation %.3g RMS (input units)\n", r.rotation_rms,
+                r.translation_rms);
+    if (r.reprojection_rms >= 0) std::printf("reprojection: %.3g px RMS\n", r.reprojection_rms);
+    std::printf("conditioning: sigma_1/sigma_6 = %.3g, axis spread %.3g rad\n", r.condition, r.axis_spread);
+  }
+  std::printf("%s\n", r.ok() ? "check passed" : "CHECK FAILED: the motions do not fix X");
+}
+
 int cmd_hand_eye(int argc, char** argv, int first) {
   const Args args = parse_args("hand-eye", argc, argv, first,
-                               {{"robot", 1}, {"camera", 1}, {"setup", 1}, {"no-refine", 0}, {"json", 0}});
+                               {{"robot", 1}, {"camera", 1}, {"setup", 1}, {"no-refine", 0}, {"json", 0},
+                                {"urdf", 1}, {"tip", 1}, {"base", 1}, {"joints", 1}, {"board", 1}, {"square", 1},
+                                {"eye-to-hand", 0}, {"intrinsics", 1}, {"output", 1}, {"annotate", 1}});
+  if (args.has("urdf")) return hand_eye_from_images(args, args.has("json"));  // hand_eye_images.cpp
   if (!args.has("robot") || !args.has("camera"))
-    throw BadInput("`cgakin hand-eye` needs --robot FILE and --camera FILE (16 numbers per line)");
+    throw BadInput("`cgakin hand-eye` needs --urdf FILE with images, or --robot FILE and --camera FILE "
+                   "(16 numbers per line)");
   const std::string setup_name = args.str("setup", "eye_in_hand");
   if (setup_name != "eye_in_hand" && setup_name != "eye_to_hand")
     throw BadInput("--setup: expected eye_in_hand or eye_to_hand, got '" + setup_name + "'");
@@ -72,29 +105,7 @@ int cmd_hand_eye(int argc, char** argv, int first) {
   cgakin::HandEyeOptions o;
   o.refine = !args.has("no-refine");
   const cgakin::HandEyeResult r = cgakin::hand_eye(robot, camera, setup, o);  // invalid_argument: exit 2
-  if (args.has("json")) {
-    Json j;
-    j.begin_object().key("command").value("hand-eye").key("ok").value(r.ok());
-    j.key("status").value(cgakin::hand_eye_status_name(r.status)).key("message").value(r.message);
-    j.key("setup").value(setup_name).key("views").value(static_cast<long>(robot.size()));
-    json_pose(j, "X", r.X);
-    json_pose(j, "Y", r.Y);
-    json_pose(j, "X_linear", r.X_linear);
-    j.key("rotation_rms").value(r.rotation_rms).key("translation_rms").value(r.translation_rms);
-    j.key("condition").value(r.condition).key("axis_spread").value(r.axis_spread).key("motions").value(r.motions);
-    std::printf("%s\n", j.end_object().str().c_str());
-  } else {
-    std::printf("hand-eye (%s), %zu views, %d motions: %s\n", setup_name.c_str(), robot.size(), r.motions,
-                r.message.c_str());
-    if (r.ok()) {
-      print_pose(setup == cgakin::HandEyeSetup::eye_in_hand ? "X = tool_T_camera" : "X = base_T_camera", r.X);
-      print_pose(setup == cgakin::HandEyeSetup::eye_in_hand ? "Y = base_T_board" : "Y = tool_T_board", r.Y);
-      std::printf("residuals: rotation %.3g rad RMS, translation %.3g RMS (input units)\n", r.rotation_rms,
-                  r.translation_rms);
-      std::printf("conditioning: sigma_1/sigma_6 = %.3g, axis spread %.3g rad\n", r.condition, r.axis_spread);
-    }
-    std::printf("%s\n", r.ok() ? "check passed" : "CHECK FAILED: the motions do not fix X");
-  }
+  report_hand_eye(r, setup_name, static_cast<long>(robot.size()), args.has("json"));
   return r.ok() ? kOk : kFailed;
 }
 

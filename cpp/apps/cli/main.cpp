@@ -28,6 +28,8 @@ const char* kUsage =
     "  fk        --urdf FILE [--tip LINK] [--base LINK] Q1 Q2 ...\n"
     "  grasp     --corners X1 Y1 Z1 .. X4 Y4 Z4 | --circle CX CY CZ NX NY NZ R [--q0 Q1..Q5] [--rho 0.02]\n"
     "  hand-eye  --robot robot.csv --camera camera.csv [--setup eye_in_hand|eye_to_hand] [--no-refine]\n"
+    "  hand-eye  --urdf robot.urdf --tip tool0 --joints joints.csv --board 9x6 --square 0.025\n"
+    "            [--eye-to-hand] [--intrinsics camera.yml] [-o pose.yml] [--annotate DIR] IMAGES...\n"
     "            (16 numbers per line: row-major 4x4 base_T_tool and camera_T_board of each view)\n"
     "  demo      [--data DIR]   the paper's pipeline on OpenCV's sample pairs\n"
     "\n"

@@ -322,7 +322,10 @@ void save_camera(const Camera& camera, const std::string& path) {
   cv::FileStorage fs = open_write(path);
   fs << "image_width" << camera.image_size().width << "image_height" << camera.image_size().height;
   fs << "camera_matrix" << cv::Mat(camera.K());
-  fs << "distortion_coefficients" << cv::Mat(camera.distortion(), true).reshape(1, 1);
+  // A camera without distortion writes OpenCV's five zeros (an empty matrix cannot be reshaped
+  // to a row, and every reader of the format expects the key).
+  const std::vector<double> d = camera.distortion().empty() ? std::vector<double>(5, 0.0) : camera.distortion();
+  fs << "distortion_coefficients" << cv::Mat(d, true).reshape(1, 1);
 }
 
 void save_camera_ros(const Camera& camera, const std::string& path, const std::string& camera_name) {

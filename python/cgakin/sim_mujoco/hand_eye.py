@@ -106,10 +106,11 @@ def _reach(arm, T):
     return None
 
 
-def calibration_views(views=12, seed=0, camera=None):
+def calibration_views(views=12, seed=0, camera=None, images=False):
     """Rendered calibration data: dict with robot poses (N,4,4) from the joint readings, the
     corners [(54,2)] of each view where the board was found, board points, the camera, the joint
-    readings and the truth X (mount), Y (board)."""
+    readings and the truth X (mount), Y (board); with ``images``, also the grey images (H,W)
+    uint8 of those views under ``"images"``."""
     import mujoco
 
     rng = np.random.default_rng(seed)
@@ -124,7 +125,7 @@ def calibration_views(views=12, seed=0, camera=None):
     renderer = mujoco.Renderer(model, camera.image_size[1], camera.image_size[0])
     qadr = [model.jnt_qposadr[model.joint(n).id] for n in info.joints]
     pts = board_points()
-    robot, corners, readings = [], [], []
+    robot, corners, readings, kept = [], [], [], []
     while len(robot) < views:
         # the camera 0.35-0.5 m above the board, looking down at it, tilted up to 0.35 rad
         C = pose(_rot(rng.uniform(-0.35, 0.35, 3)) @ _rot([np.pi, 0, 0]),
@@ -145,8 +146,13 @@ def calibration_views(views=12, seed=0, camera=None):
         robot.append(arm.fk(q))
         corners.append(np.asarray(uv, float))
         readings.append(q)
-    return {"robot": np.array(robot), "corners": corners, "board_points": pts, "camera": camera,
-            "q": np.array(readings), "X": X, "Y": Y}
+        if images:
+            kept.append(grey)
+    out = {"robot": np.array(robot), "corners": corners, "board_points": pts, "camera": camera,
+           "q": np.array(readings), "X": X, "Y": Y}
+    if images:
+        out["images"] = kept
+    return out
 
 
 def calibrate(views=12, seed=0):
