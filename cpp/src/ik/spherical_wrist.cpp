@@ -25,7 +25,10 @@ namespace sp = subproblem;
 
 constexpr double kSlack = 1e-12;  // relative rounding slack of a double root
 
-Mat3 rot(const Vec3& n, double t) { return Eigen::AngleAxisd(t, n).toRotationMatrix(); }
+// A joint angle with its cosine and sine (carried from the subproblems: no trig to rebuild rotations).
+struct Turn {
+  double t = 0, c = 1, s = 0;
+};
 
 struct Axes {
   std::array<Vec3, 6> n, p;
@@ -99,6 +102,7 @@ SphericalWristArm::SphericalWristArm(Chain chain, double tol) : chain_(std::move
   const Eigen::Matrix4d M = motor_to_matrix(chain_.home_tip());
   RM_ = M.topLeftCorner<3, 3>(), tM_ = M.topRightCorner<3, 1>();
   for (int i = 0; i < 6; ++i) lower_[i] = chain_.joint(i).lower, upper_[i] = chain_.joint(i).upper;
+  ref6_ = sp::normal_part(std::abs(n_[5].x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY(), n_[5]).normalized();
 }
 
 void SphericalWristArm::fk(const double q[6], double pose[16]) const noexcept { tip_pose(chain_, q, 6, pose); }
@@ -110,10 +114,11 @@ void SphericalWristArm::wrist(const Mat3& R13, const Mat3& Rt, const double q123
   const sp::TwoAngles w = sp::two_circles(n_[3], n_[4], n_[5], Rw * n_[5], kSlack, 1e-12);
   f.tangent = f.tangent || w.tangent;
   f.free_wrist = f.free_wrist || w.free1;
-  const Vec3 ref = sp::normal_part(std::abs(n_[5].x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY(), n_[5]).normalized();
+  const Vec3& ref = ref6_;
   for (int k = 0; k < w.n && out.count < SwResult::max_solutions; ++k) {
     const double t4 = w.free1 ? 0.0 : w.t[k][0], t5 = w.t[k][1];
-    const Mat3 R45 = rot(n_[3], t4) * rot(n_[4], t5);
+    const Mat3 R45 = sp::rotation_cs(n_[3], w.free1 ? 1.0 : w.c[k][0], w.free1 ? 0.0 : w.s[k][0]) *
+                     sp::rotation_cs(n_[4], w.c[k][1], w.s[k][1]);
     bool deg = false;
     const double t6 = sp::angle_about(n_[5], ref, R45.transpose() * Rw * ref, deg, 1e-12);
     auto& q = out.q[out.count];
@@ -138,22 +143,26 @@ void SphericalWristArm::ik(const double pose[16], SwResult& out) const {
   Flags f;
   bool placed = false;
   const double slack = kSlack;
-  auto place = [&](double t1, double t2, double t3, unsigned bits) {
+  auto place = [&](const Turn& a, const Turn& b, const Turn& e, unsigned bits) {
     placed = true;
-    const double q123[3] = {t1, t2, t3};
-    wrist(rot(n_[0], t1) * rot(n_[1], t2) * rot(n_[2], t3), Rt, q123, bits, out, f);
+    const double q123[3] = {a.t, b.t, e.t};
+    const Mat3 R13 = sp::rotation_cs(n_[0], a.c, a.s) * sp::rotation_cs(n_[1], b.c, b.s) * sp::rotation_cs(n_[2], e.c, e.s);
+    wrist(R13, Rt, q123, bits, out, f);
   };
   if (shoulder_ == Shoulder::point) {
     // Step 2, shoulder point O: q3 from the circle of W0 about axis 3 met with the sphere (O, |c - O|).
     const sp::Angles e = sp::circle_meets_sphere(n_[2], p_[2], w0_, o_, (c - o_).norm(), slack);
     f.tangent = f.tangent || e.tangent;
     for (int j = 0; j < e.n; ++j) {
-      const Vec3 P = p_[2] + sp::turn(n_[2], e.t[j], w0_ - p_[2]);
+      const Vec3 P = p_[2] + sp::turn_cs(n_[2], e.c[j], e.s[j], w0_ - p_[2]);
       const sp::TwoAngles s = sp::two_circles(n_[0], n_[1], P - o_, c - o_, slack, 1e-12 * size_);
       f.tangent = f.tangent || s.tangent;
       f.free_shoulder = f.free_shoulder || s.free1;
-      for (int k = 0; k < s.n; ++k)
-        place(s.free1 ? 0.0 : s.t[k][0], s.t[k][1], e.t[j], (k ? sw_branch::shoulder : 0u) | (j ? sw_branch::elbow : 0u));
+      for (int k = 0; k < s.n; ++k) {
+        const Turn a = s.free1 ? Turn{} : Turn{s.t[k][0], s.c[k][0], s.s[k][0]};
+        place(a, Turn{s.t[k][1], s.c[k][1], s.s[k][1]}, Turn{e.t[j], e.c[j], e.s[j]},
+              (k ? sw_branch::shoulder : 0u) | (j ? sw_branch::elbow : 0u));
+      }
     }
   } else {
     // Step 2, planar elbow: q1 from the component along axes 2 and 3, then q3 from the
@@ -163,15 +172,17 @@ void SphericalWristArm::ik(const double pose[16], SwResult& out) const {
     f.tangent = f.tangent || s.tangent;
     f.free_shoulder = f.free_shoulder || sp::normal_part(c - p_[0], n_[0]).norm() <= 1e-12 * size_;
     for (int k = 0; k < s.n; ++k) {
-      const Vec3 C1 = p_[0] + sp::turn(n_[0], -s.t[k], c - p_[0]);  // c with joint 1 undone
+      const Vec3 C1 = p_[0] + sp::turn_cs(n_[0], s.c[k], -s.s[k], c - p_[0]);  // c with joint 1 undone
       const Vec3 x = p_[1] + n_[1] * n_[1].dot(w0_ - p_[1]);
       const sp::Angles e = sp::circle_meets_sphere(n_[2], p_[2], w0_, x, sp::normal_part(C1 - p_[1], n_[1]).norm(), slack);
       f.tangent = f.tangent || e.tangent;
       for (int j = 0; j < e.n; ++j) {
-        const Vec3 P = p_[2] + sp::turn(n_[2], e.t[j], w0_ - p_[2]);
+        const Vec3 P = p_[2] + sp::turn_cs(n_[2], e.c[j], e.s[j], w0_ - p_[2]);
         bool deg = false;
-        const double t2 = sp::angle_about(n_[1], P - p_[1], C1 - p_[1], deg, 1e-12 * size_);
-        place(s.t[k], t2, e.t[j], (k ? sw_branch::shoulder : 0u) | (j ? sw_branch::elbow : 0u));
+        Turn b;
+        b.t = sp::angle_about(n_[1], P - p_[1], C1 - p_[1], deg, 1e-12 * size_, &b.c, &b.s);
+        place(Turn{s.t[k], s.c[k], s.s[k]}, b, Turn{e.t[j], e.c[j], e.s[j]},
+              (k ? sw_branch::shoulder : 0u) | (j ? sw_branch::elbow : 0u));
       }
     }
   }

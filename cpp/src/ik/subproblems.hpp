@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "cgakin/numeric/angles.hpp"
+
 namespace cgakin::subproblem {
 
 using Vec3 = Eigen::Vector3d;
@@ -19,24 +21,40 @@ using Vec3 = Eigen::Vector3d;
 /// The part of v normal to the unit w.
 inline Vec3 normal_part(const Vec3& v, const Vec3& w) noexcept { return v - w.dot(v) * w; }
 
+/// Rodrigues: v turned about the unit w by the angle of cosine c and sine s.
+inline Vec3 turn_cs(const Vec3& w, double c, double s, const Vec3& v) noexcept {
+  return c * v + s * w.cross(v) + (1 - c) * w.dot(v) * w;
+}
+
 /// Rodrigues: v turned by theta about the unit w.
 inline Vec3 turn(const Vec3& w, double theta, const Vec3& v) noexcept {
-  const double c = std::cos(theta), s = std::sin(theta);
-  return c * v + s * w.cross(v) + (1 - c) * w.dot(v) * w;
+  return turn_cs(w, std::cos(theta), std::sin(theta), v);
+}
+
+/// The rotation matrix about the unit w by the angle of cosine c and sine s (no trig: the
+/// subproblems below give both with each angle).
+inline Eigen::Matrix3d rotation_cs(const Vec3& w, double c, double s) noexcept {
+  Eigen::Matrix3d K;
+  K << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  return c * Eigen::Matrix3d::Identity() + s * K + (1 - c) * (w * w.transpose());
 }
 
 /// The angle about w that takes the normal part of u to that of v (the circle of u's point
 /// met with the half-plane of v's).  `degenerate` when either lies on the axis (any angle).
-inline double angle_about(const Vec3& w, const Vec3& u, const Vec3& v, bool& degenerate, double tiny) noexcept {
+inline double angle_about(const Vec3& w, const Vec3& u, const Vec3& v, bool& degenerate, double tiny,
+                          double* c = nullptr, double* s = nullptr) noexcept {
   const Vec3 a = normal_part(u, w), b = normal_part(v, w);
   degenerate = a.norm() <= tiny || b.norm() <= tiny;
-  return std::atan2(w.dot(a.cross(b)), a.dot(b));
+  const double y = w.dot(a.cross(b)), x = a.dot(b), r = std::sqrt(x * x + y * y);  // lengths^2: no overflow
+  if (c) *c = r > 0 ? x / r : 1.0, *s = r > 0 ? y / r : 0.0;
+  return numeric::fast_atan2(y, x);
 }
 
 /// Up to two angles.
 struct Angles {
   int n = 0;
   std::array<double, 2> t{};
+  std::array<double, 2> c{}, s{};  ///< cos and sin of each angle
   bool tangent = false;  ///< the two roots coincide (returned once)
 };
 
@@ -50,15 +68,18 @@ inline Angles circle_meets_sphere(const Vec3& w, const Vec3& c, const Vec3& p, c
   const double h = w.dot(p - x), d2 = d * d - h * h;  // the distance within the circle's plane
   const double nu = u.norm(), nv = v.norm();
   if (!(nu > 0) || !(nv > 0)) return r;  // p on the axis, or x on it: no single answer
-  const double t0 = std::atan2(w.dot(u.cross(v)), u.dot(v));
+  const double y0 = w.dot(u.cross(v)), x0 = u.dot(v), r0 = std::sqrt(x0 * x0 + y0 * y0);
+  const double t0 = numeric::fast_atan2(y0, x0), c0 = x0 / r0, s0 = y0 / r0;
   const double cg = (nu * nu + nv * nv - d2) / (2 * nu * nv);
   if (std::abs(cg) > 1 + slack) return r;
   if (1 - std::abs(cg) <= slack) {
-    r.n = 1, r.t[0] = t0 + (cg > 0 ? 0.0 : M_PI), r.tangent = true;
+    const double sign = cg > 0 ? 1.0 : -1.0;
+    r.n = 1, r.t[0] = t0 + (cg > 0 ? 0.0 : M_PI), r.c[0] = sign * c0, r.s[0] = sign * s0, r.tangent = true;
     return r;
   }
-  const double g = std::acos(cg);
+  const double g = std::acos(cg), sg = std::sqrt((1 - cg) * (1 + cg));
   r.n = 2, r.t = {t0 + g, t0 - g};
+  r.c = {c0 * cg - s0 * sg, c0 * cg + s0 * sg}, r.s = {s0 * cg + c0 * sg, s0 * cg - c0 * sg};
   return r;
 }
 
@@ -68,6 +89,7 @@ inline Angles circle_meets_sphere(const Vec3& w, const Vec3& c, const Vec3& p, c
 struct TwoAngles {
   int n = 0;
   std::array<std::array<double, 2>, 2> t{};  ///< (t1, t2) per root
+  std::array<std::array<double, 2>, 2> c{}, s{};  ///< their cos and sin
   bool tangent = false, free1 = false, free2 = false;
 };
 
@@ -85,8 +107,8 @@ inline TwoAngles two_circles(const Vec3& w1, const Vec3& w2, const Vec3& u, cons
   for (int s = 0; s < (one ? 1 : 2); ++s) {
     const Vec3 c = alpha * w1 + beta * w2 + (s ? -g : g) * x;
     bool d1 = false, d2 = false;
-    r.t[s][1] = angle_about(w2, u, c, d2, tiny);
-    r.t[s][0] = angle_about(w1, c, v, d1, tiny);
+    r.t[s][1] = angle_about(w2, u, c, d2, tiny, &r.c[s][1], &r.s[s][1]);
+    r.t[s][0] = angle_about(w1, c, v, d1, tiny, &r.c[s][0], &r.s[s][0]);
     r.free1 = r.free1 || d1;
     r.free2 = r.free2 || d2;
   }
@@ -105,13 +127,16 @@ inline Angles circle_meets_plane(const Vec3& w, const Vec3& u, const Vec3& h, do
   if (!(rr > 0)) return r;
   const double s = -c / rr;
   if (std::abs(s) > 1 + slack) return r;
-  const double phi = std::atan2(b, a);
-  if (1 - std::abs(s) <= slack) {
-    r.n = 1, r.t[0] = (s > 0 ? M_PI / 2 : -M_PI / 2) - phi, r.tangent = true;
+  const double phi = numeric::fast_atan2(b, a), cp = a / rr, sp = b / rr;
+  if (1 - std::abs(s) <= slack) {  // t = +-pi/2 - phi
+    const double sg = s > 0 ? 1.0 : -1.0;
+    r.n = 1, r.t[0] = sg * M_PI / 2 - phi, r.c[0] = sg * sp, r.s[0] = sg * cp, r.tangent = true;
     return r;
   }
-  const double g = std::asin(s);
+  // t = g - phi and pi - g - phi with sin g = s, cos g = +-k
+  const double g = std::asin(s), k = std::sqrt((1 - s) * (1 + s));
   r.n = 2, r.t = {g - phi, M_PI - g - phi};
+  r.c = {k * cp + s * sp, -k * cp + s * sp}, r.s = {s * cp - k * sp, s * cp + k * sp};
   return r;
 }
 

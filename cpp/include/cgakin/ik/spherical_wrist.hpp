@@ -97,6 +97,7 @@ class SphericalWristArm {
   Eigen::Vector3d w0_ = Eigen::Vector3d::Zero(), o_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d RM_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d tM_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ref6_ = Eigen::Vector3d::UnitX();  ///< a unit vector normal to axis 6 (q6 is read from it)
   std::array<double, 6> lower_{}, upper_{};
   double size_ = 1;
 };
