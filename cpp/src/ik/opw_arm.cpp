@@ -105,30 +105,35 @@ void OpwArm::solve_elbows(const double pose[16], double c1, double s1, double rh
   stretched = stretched || one;
   const double alpha = (s2 + p_.c2 * p_.c2 - k2) / (2.0 * s), h = std::sqrt(std::max(0.0, p_.c2 * p_.c2 - alpha * alpha));
   const double q1 = numeric::fast_atan2(s1, c1);
+  // The forearm's offset angle phi3 = atan2(a2, c3) is a constant of the arm: its cos and sin.
+  const double k = std::sqrt(k2), cf = p_.c3 / k, sf = p_.a2 / k;
   for (int e = 0; e < (one ? 1 : 2); ++e) {
     const double sg = e ? -1.0 : 1.0;
     const double ex = p_.a1 + (alpha * dx - sg * h * dz) / s, ez = p_.c1 + (alpha * dz + sg * h * dx) / s;
     const double q2 = numeric::fast_atan2(ex - p_.a1, ez - p_.c1);
-    const double q23 = numeric::fast_atan2(rho - ex, c.z() - ez) - numeric::fast_atan2(p_.a2, p_.c3);
-    const double c23 = std::cos(q23), s23 = std::sin(q23);
+    // q23 = atan2(fx, fz) - phi3 for the forearm (fx, fz) from the elbow to the wrist centre;
+    // its cos and sin by the difference formula (no trig).
+    const double fx = rho - ex, fz = c.z() - ez, fn = std::sqrt(fx * fx + fz * fz);
+    const double c23 = (fz * cf + fx * sf) / fn, s23 = (fx * cf - fz * sf) / fn;
+    const double q23 = numeric::fast_atan2(s23, c23);
     const Mat3 M = (rot_z(c1, s1) * rot_y(c23, s23)).transpose() * R;  // = R_z(q4) R_y(q5) R_z(q6)
-    const double s5abs = std::hypot(M(0, 2), M(1, 2)), c5 = M(2, 2);
+    const double s5abs = std::sqrt(M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2)), c5 = M(2, 2);
     const bool free = s5abs <= ik_tol::straight_wrist * 1e2;
     free_wrist = free_wrist || free;
+    double q4 = 0, q5 = 0, q6 = 0;
+    if (free) {  // axes 4 and 6 coincide: q4 = 0, q6 the whole turn about them
+      q5 = c5 > 0 ? 0.0 : pi;
+      q6 = c5 > 0 ? numeric::fast_atan2(M(1, 0), M(0, 0)) : numeric::fast_atan2(M(1, 0), -M(0, 0));
+    } else {  // the + wrist; the - wrist is (q4 + pi, -q5, q6 + pi)
+      q5 = numeric::fast_atan2(s5abs, c5);
+      q4 = numeric::fast_atan2(M(1, 2), M(0, 2));
+      q6 = numeric::fast_atan2(M(2, 1), -M(2, 0));
+    }
     for (int w = 0; w < (free ? 1 : 2); ++w) {
-      const double sw = w ? -1.0 : 1.0;
-      double q4 = 0, q5 = 0, q6 = 0;
-      if (free) {  // axes 4 and 6 coincide: q4 = 0, q6 the whole turn about them
-        q5 = c5 > 0 ? 0.0 : pi;
-        q6 = c5 > 0 ? numeric::fast_atan2(M(1, 0), M(0, 0)) : numeric::fast_atan2(M(1, 0), -M(0, 0));
-      } else {
-        q5 = numeric::fast_atan2(sw * s5abs, c5);
-        q4 = numeric::fast_atan2(sw * M(1, 2), sw * M(0, 2));
-        q6 = numeric::fast_atan2(sw * M(2, 1), -sw * M(2, 0));
-      }
       auto& q = out.q[out.count];
-      q = {numeric::wrap_angle(q1), numeric::wrap_angle(q2), numeric::wrap_angle(q23 - q2), numeric::wrap_angle(q4),
-           numeric::wrap_angle(q5), numeric::wrap_angle(q6)};
+      q = {numeric::wrap_angle(q1), numeric::wrap_angle(q2), numeric::wrap_angle(q23 - q2),
+           numeric::wrap_angle(w ? q4 + pi : q4), w ? -q5 : q5, numeric::wrap_angle(w ? q6 + pi : q6)};
+      if (q[4] == -pi) q[4] = pi;
       out.branch[out.count] = bits | (e ? opw_branch::elbow_down : 0u) | (w ? opw_branch::wrist_neg : 0u);
       out.within_limits[out.count] = ik_detail::within_limits6(q.data(), lower_, upper_);
       ++out.count;
