@@ -12,22 +12,15 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
-import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 from eaik.IK_HP import HPRobot  # noqa: E402
 
+from _ik_table import print_table, timed  # noqa: E402
 from cgakin.ik import SphericalWristArm  # noqa: E402
 from cgakin.kinematics import Chain  # noqa: E402
-
-
-def timed(f, n):
-    t = time.perf_counter()
-    f()
-    return (time.perf_counter() - t) / n * 1e6
 
 
 def main():
@@ -54,12 +47,7 @@ def main():
         ("EAIK IK_batched (one call)", timed(lambda: eaik.IK_batched(T), n)),
         ("EAIK IK (Python loop)", timed(lambda: [eaik.IK(t) for t in T], n)),
     ]
-    batch, single = rows[0][1], rows[1][1]
-    print(f"random spherical-wrist 6R, {n} poses, every branch; {platform.processor() or platform.machine()}, "
-          f"{os.cpu_count()} cores")
-    print(f"{'solver':36s} {'us/pose':>9s} {'vs cgakin batch':>16s} {'vs cgakin single':>17s}")
-    for name, us in rows:
-        print(f"{name:36s} {us:9.3f} {us / batch:15.1f}x {us / single:16.1f}x")
+    print_table(f"random spherical-wrist 6R, {n} poses, every branch", rows, 0, 1)
 
 
 if __name__ == "__main__":

@@ -14,21 +14,14 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
-import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 from eaik.IK_HP import HPRobot  # noqa: E402
 
+from _ik_table import print_table, timed  # noqa: E402
 from cgakin.ik import SrsArm  # noqa: E402
-
-
-def timed(f, n):
-    t = time.perf_counter()
-    f()
-    return (time.perf_counter() - t) / n * 1e6
 
 
 def _hp(arm):
@@ -58,14 +51,7 @@ def main():
         ("EAIK IK_batched, q3 locked", timed(lambda: eaik.IK_batched(T), n)),
         ("EAIK IK (loop), q3 locked", timed(lambda: [eaik.IK(t) for t in T], n)),
     ]
-    batch, single = rows[0][1], rows[2][1]
-    print(f"KUKA iiwa 14, {n} poses of random joint vectors, every branch at the arm angle of the pose; "
-          f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores")
-    print(f"{'solver':36s} {'us/pose':>9s} {'vs cgakin batch':>16s} {'vs cgakin single':>17s}")
-    for name, us in rows:
-        print(f"{name:36s} {us:9.3f} {us / batch:15.1f}x {us / single:16.1f}x")
-    print(f"cgakin batch: {1.0 / batch:.2f} M poses/s (one thread), {1.0 / rows[1][1]:.2f} M poses/s "
-          f"(threads=0: {os.cpu_count()} threads)")
+    print_table(f"KUKA iiwa 14, {n} poses of random joint vectors, every branch at the arm angle of the pose", rows, 0, 2, threads_row=1)
 
 
 if __name__ == "__main__":

@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
-import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
@@ -23,13 +21,8 @@ import ik_geo  # noqa: E402
 import numpy as np  # noqa: E402
 from eaik.IK_DH import DhRobot  # noqa: E402
 
+from _ik_table import print_table, timed  # noqa: E402
 from cgakin.ik import UrArm  # noqa: E402
-
-
-def timed(f, n):
-    t = time.perf_counter()
-    f()
-    return (time.perf_counter() - t) / n * 1e6
 
 
 def main():
@@ -62,14 +55,7 @@ def main():
         ("EAIK IK (Python loop)", timed(lambda: [eaik.IK(t) for t in T], n)),
         ("ik-geo get_ik (Python loop)", timed(lambda: [geo.get_ik(r, q) for r, q in zip(Rg, pg)], n)),
     ]
-    batch, single = rows[0][1], rows[2][1]
-    print(f"UR5, {n} poses of random joint vectors, every branch; {platform.processor() or platform.machine()}, "
-          f"{os.cpu_count()} cores")
-    print(f"{'solver':36s} {'us/pose':>9s} {'vs cgakin batch':>16s} {'vs cgakin single':>17s}")
-    for name, us in rows:
-        print(f"{name:36s} {us:9.3f} {us / batch:15.1f}x {us / single:16.1f}x")
-    print(f"cgakin batch: {1.0 / batch:.2f} M poses/s (one thread), {1.0 / rows[1][1]:.2f} M poses/s "
-          f"(threads=0: {os.cpu_count()} threads)")
+    print_table(f"UR5, {n} poses of random joint vectors, every branch", rows, 0, 2, threads_row=1)
 
 
 if __name__ == "__main__":

@@ -204,6 +204,7 @@ def _fit(model, chain, Lt, size, tol, rng_q):
     """The map (B, o, s, F) of step 3 that passes the check of step 4, and its mismatch."""
     n = chain.dof
     T0 = chain.fk(np.zeros(n))
+    A = chain.fk_batch(rng_q)  # the chain's poses of the check, the same for every candidate map
     Lm0 = _lines(model.chain(), np.zeros(n))
     best = None
     for s1, s2 in ((1, 1), (1, -1), (-1, 1), (-1, -1)):
@@ -216,7 +217,6 @@ def _fit(model, chain, Lt, size, tol, rng_q):
         for o, s in _search(model, B, Lt, np.zeros(n), s0, 1, size, tol):
             o = _wrap(o)
             F = np.linalg.inv(B @ model.fk(o)) @ T0
-            A = chain.fk_batch(rng_q) if hasattr(chain, "fk_batch") else np.array([chain.fk(q) for q in rng_q])
             M = B @ model.fk(rng_q * s + o) @ F
             gap = np.abs(A - M)
             gap[:, :3, 3] /= size

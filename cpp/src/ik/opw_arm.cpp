@@ -14,6 +14,7 @@
 #include "cgakin/ik/tolerances.hpp"
 #include "cgakin/numeric/angles.hpp"
 #include "arm6_checks.hpp"
+#include "axis_rotations.hpp"
 
 namespace cgakin {
 
@@ -21,17 +22,8 @@ namespace {
 
 using Mat3 = Eigen::Matrix3d;
 
-Mat3 rot_z(double c, double s) {
-  Mat3 R;
-  R << c, -s, 0, s, c, 0, 0, 0, 1;
-  return R;
-}
-
-Mat3 rot_y(double c, double s) {
-  Mat3 R;
-  R << c, 0, s, 0, 1, 0, -s, 0, c;
-  return R;
-}
+using ik_detail::rot_y;
+using ik_detail::rot_z;
 
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cgakin/geometry/incidence.hpp"
 #include "cgakin/geometry/versors.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/frames.hpp"
@@ -48,16 +49,16 @@ Axes axes_of(const Chain& chain) {
   return a;
 }
 
-// Where two lines come closest: the midpoint and the distance (parallel: distance only).
+// Where two lines come closest (the geometry layer's closest_point_parameters): the midpoint
+// and the distance (parallel, sin^2 below 1e-18: the distance only).
 double closest(const Vec3& n1, const Vec3& p1, const Vec3& n2, const Vec3& p2, Vec3& mid, bool& parallel) {
-  const Vec3 x = n1.cross(n2), w = p2 - p1;
-  parallel = x.norm() < 1e-9;
+  const LineParameters r = closest_point_parameters(p1, n1, p2, n2, 1e-18);
+  parallel = r.parallel;
   if (parallel) {
     mid = p1;
-    return sp::normal_part(w, n1).norm();
+    return sp::normal_part(p2 - p1, n1).norm();
   }
-  const double s = w.cross(n2).dot(x) / x.squaredNorm(), t = w.cross(n1).dot(x) / x.squaredNorm();
-  const Vec3 a = p1 + s * n1, b = p2 + t * n2;
+  const Vec3 a = p1 + r.s * n1, b = p2 + r.t * n2;
   mid = 0.5 * (a + b);
   return (a - b).norm();
 }

@@ -52,31 +52,44 @@ def _rot(w):
     return np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
 
 
-def build_xml(arm, mount, board_pose, camera):
-    """The MJCF text and the board texture: the arm (invisible links), its tool camera 'eye' at
-    `mount`, the board at `board_pose` (both 4x4)."""
-    root = ET.Element("mujoco", model="cgakin_hand_eye")
+def board_scene(model, image_size, square, board=BOARD, margin=MARGIN):
+    """The MJCF root of a scene with a chessboard: the compiler, an offscreen buffer of at least
+    `image_size`, a headlight, and the board's texture, material and quad mesh ``board_quad``
+    (squares of side `square`).  Returns (root, worldbody, the board texture image)."""
+    root = ET.Element("mujoco", model=model)
     element(root, "compiler", angle="radian")
-    W, H = camera.image_size
+    W, H = image_size
     vis = element(root, "visual")
     element(vis, "global", offwidth=str(max(W, 640)), offheight=str(max(H, 480)))
     element(vis, "headlight", ambient=[0.5, 0.5, 0.5], diffuse=[0.4, 0.4, 0.4], specular=[0.0, 0.0, 0.0])
     asset = element(root, "asset")
-    img, (nx, ny) = chessboard_texture(BOARD, margin=MARGIN)
+    img, (nx, ny) = chessboard_texture(board, margin=margin)
     element(asset, "texture", name="board_tex", type="2d", builtin="flat", width=str(img.shape[1]),
             height=str(img.shape[0]), rgb1=[1.0, 1.0, 1.0])
     element(asset, "material", name="board", texture="board_tex", specular=[0.0], shininess=[0.0])
-    w, h = nx * SQUARE, ny * SQUARE
+    w, h = nx * square, ny * square
     element(asset, "mesh", name="board_quad", inertia="shell",
             vertex=[-w / 2, -h / 2, 0, w / 2, -h / 2, 0, w / 2, h / 2, 0, -w / 2, h / 2, 0],
             face="0 1 2 0 2 3", texcoord=[0, 1, 1, 1, 1, 0, 0, 0])
-    world = element(root, "worldbody")
+    return root, element(root, "worldbody"), img
+
+
+def add_hidden_arm(root, world, chain):
+    """The arm of `chain` (the UR5) in `world` with links not drawn, so that they hide neither
+    board nor ball: each link a small transparent sphere on its joint line (MuJoCo needs mass on
+    moving bodies), its actuators in a new ``actuator`` element.  Returns (tool body, RobotInfo)."""
     actuators = element(root, "actuator")
-    # each link a small transparent sphere on its joint line: MuJoCo needs mass on moving bodies
     hidden = dict(type="sphere", size=[0.01], rgba=[0.0, 0.0, 0.0, 0.0])
-    links = [[dict(hidden, pos=a)] for a in chain_anchors(arm.chain())]
-    tool, info = add_chain(world, actuators, arm.chain(), "ur5_", np.eye(4), links, [dict(hidden, pos=[0.0, 0.0, 0.0])],
-                           ARM_ACTUATION, tool_name="tool")
+    links = [[dict(hidden, pos=a)] for a in chain_anchors(chain)]
+    return add_chain(world, actuators, chain, "ur5_", np.eye(4), links, [dict(hidden, pos=[0.0, 0.0, 0.0])],
+                     ARM_ACTUATION, tool_name="tool")
+
+
+def build_xml(arm, mount, board_pose, camera):
+    """The MJCF text and the board texture: the arm (invisible links), its tool camera 'eye' at
+    `mount`, the board at `board_pose` (both 4x4)."""
+    root, world, img = board_scene("cgakin_hand_eye", camera.image_size, SQUARE)
+    tool, info = add_hidden_arm(root, world, arm.chain())
     element(tool, "camera", name="eye", pos=mount[:3, 3], quat=quat_from_matrix(mount[:3, :3] @ CV_FROM_MJ),
             **mjcf_camera_attributes(camera))
     board = element(world, "body", name="board", pos=board_pose[:3, 3], quat=quat_from_matrix(board_pose[:3, :3]))

@@ -35,9 +35,8 @@ from .. import manipulation, vision
 from ..ik import UrArm
 from .cameras import CV_FROM_MJ, camera_from_pose, mjcf_camera_attributes
 from .frames import inverse, pose, quat_from_matrix
-from .hand_eye import _reach, _rot, board_points
-from .mjcf import ARM_ACTUATION, add_chain, chain_anchors, element
-from .scene import chessboard_texture
+from .hand_eye import _reach, _rot, add_hidden_arm, board_points, board_scene
+from .mjcf import element
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -99,34 +98,14 @@ class TouchScene:
 
 def build_xml(arm, s: TouchScene):
     """The MJCF text, the board texture and the arm's RobotInfo of scene `s`."""
-    root = ET.Element("mujoco", model="cgakin_touch_ur5")
-    element(root, "compiler", angle="radian")
-    W, H = s.camera.image_size
-    vis = element(root, "visual")
-    element(vis, "global", offwidth=str(max(W, 640)), offheight=str(max(H, 480)))
-    element(vis, "headlight", ambient=[0.5, 0.5, 0.5], diffuse=[0.4, 0.4, 0.4], specular=[0.0, 0.0, 0.0])
-    asset = element(root, "asset")
-    img, (nx, ny) = chessboard_texture(BOARD, margin=MARGIN)
-    element(asset, "texture", name="board_tex", type="2d", builtin="flat", width=str(img.shape[1]),
-            height=str(img.shape[0]), rgb1=[1.0, 1.0, 1.0])
-    element(asset, "material", name="board", texture="board_tex", specular=[0.0], shininess=[0.0])
-    w, h = nx * SQUARE, ny * SQUARE
-    element(asset, "mesh", name="board_quad", inertia="shell",
-            vertex=[-w / 2, -h / 2, 0, w / 2, -h / 2, 0, w / 2, h / 2, 0, -w / 2, h / 2, 0],
-            face="0 1 2 0 2 3", texcoord=[0, 1, 1, 1, 1, 0, 0, 0])
-    world = element(root, "worldbody")
+    root, world, img = board_scene("cgakin_touch_ur5", s.camera.image_size, SQUARE)
     element(world, "geom", name="table", type="plane", size=[1.5, 1.5, 0.01], rgba=[0.15, 0.15, 0.17, 1.0])
     element(world, "geom", name="ball", type="sphere", pos=s.ball, size=[s.ball_radius], rgba=[1.0, 0.55, 0.1, 1.0],
             group=str(BALL_GROUP), contype="0", conaffinity="0")
     for name, T in zip(("left", "right"), s.camera_poses()):
         element(world, "camera", name=name, pos=T[:3, 3], quat=quat_from_matrix(T[:3, :3] @ CV_FROM_MJ),
                 **mjcf_camera_attributes(s.camera))
-    actuators = element(root, "actuator")
-    # each link a small transparent sphere on its joint line: MuJoCo needs mass on moving bodies
-    hidden = dict(type="sphere", size=[0.01], rgba=[0.0, 0.0, 0.0, 0.0])
-    links = [[dict(hidden, pos=a)] for a in chain_anchors(_chain(arm))]
-    tool, info = add_chain(world, actuators, _chain(arm), "ur5_", np.eye(4), links, [dict(hidden, pos=[0.0, 0.0, 0.0])],
-                           ARM_ACTUATION, tool_name="tool")
+    tool, info = add_hidden_arm(root, world, _chain(arm))
     M = s.board_mount
     board = element(tool, "body", name="board", pos=M[:3, 3], quat=quat_from_matrix(M[:3, :3]))
     element(board, "inertial", pos=[0.0, 0.0, 0.0], mass=[0.1], diaginertia=[1e-3, 1e-3, 1e-3])
