@@ -37,7 +37,7 @@ from .base import check_dt
 from .servo_features import DotTarget, DotTracker, dot_pose, normalized
 
 __all__ = ["se3_exp", "FreeCameraSim", "FeatureRate", "ServoHistory", "run_servo", "LAWS", "circle_path",
-           "convergence_step"]
+           "convergence_step", "random_camera_poses", "camera_of", "scaled_camera", "ServoCase", "free_camera_case"]
 
 #: the laws of run_servo: IBVS at the current / desired / mean interaction, PBVS
 LAWS = ("current", "desired", "mean", "pbvs")
@@ -77,6 +77,51 @@ def circle_path(T0, radius, omega):
     return path
 
 
+def camera_of(K, image_size, T_wc):
+    """The :class:`cgakin.vision.Camera` with intrinsics K at pose T_wc (camera -> world)."""
+    R = np.asarray(T_wc, float)[:3, :3].T
+    return vision.Camera(np.asarray(K, float), R=R, t=-R @ np.asarray(T_wc, float)[:3, 3], image_size=tuple(image_size))
+
+
+def scaled_camera(scale=1.0):
+    """The loops' camera: `scale` x 320 x 240 pixels, f = 300 scale px, the principal point at the centre."""
+    if not float(scale) > 0:
+        raise ValueError(f"scale: expected an image scale > 0, got {scale}")
+    W, H = int(round(320 * scale)), int(round(240 * scale))
+    f = 300.0 * scale
+    return vision.Camera(np.array([[f, 0, (W - 1) / 2], [0, f, (H - 1) / 2], [0, 0, 1]]), image_size=(W, H))
+
+
+def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0, *, shift=0.06, along=0.08,
+                        tilt=0.3, roll=0.5, margin=12.0, accept=None):
+    """n camera poses (camera -> world) around the desired one T_des: displaced by up to `shift` m
+    sideways and `along` m along its axis, tilted up to `tilt` rad about an axis in the image plane
+    and rolled up to `roll` rad about its axis (uniform, fixed seed), every dot `margin` px inside
+    the image of `camera` (its K and size).  accept(T): a further test (e.g. reachability) returning
+    None to reject, else a value kept in the second list.  Returns (poses, accepted values)."""
+    rng = np.random.default_rng(seed)
+    W, H = camera.image_size
+    poses, vals = [], []
+    for _ in range(200 * int(n)):
+        if len(poses) == n:
+            break
+        a = rng.uniform(0, 2 * np.pi)
+        d = np.r_[rng.uniform(-shift, shift, 2), rng.uniform(-along, along)]
+        w = np.r_[tilt * rng.uniform(-1, 1) * np.array([np.cos(a), np.sin(a)]), rng.uniform(-roll, roll)]
+        T = np.asarray(T_des, float) @ se3_exp(np.r_[d, np.zeros(3)]) @ se3_exp(np.r_[np.zeros(3), w])
+        uv = camera_of(camera.K, camera.image_size, T).project(target.points_in(target_pose))
+        if not np.all((uv[:, 0] > margin) & (uv[:, 0] < W - 1 - margin) & (uv[:, 1] > margin) & (uv[:, 1] < H - 1 - margin)):
+            continue
+        v = True if accept is None else accept(T)
+        if v is None:
+            continue
+        poses.append(T)
+        vals.append(v)
+    if len(poses) < n:
+        raise ValueError(f"n: only {len(poses)} of {n} start poses found")
+    return np.array(poses), vals
+
+
 class FreeCameraSim:
     """A free-flying camera over the dot plate on :class:`cgakin.vision.StereoRenderer` (its left
     image): the plate is a uniform grey-220 plane through the target, the dots grey-20 discs; the
@@ -109,8 +154,7 @@ class FreeCameraSim:
 
     def camera(self):
         """The camera now: a :class:`cgakin.vision.Camera` with x_cam = R x_world + t."""
-        R = self.T_wc[:3, :3].T
-        return vision.Camera(self.K, R=R, t=-R @ self.T_wc[:3, 3], image_size=self.image_size)
+        return camera_of(self.K, self.image_size, self.T_wc)
 
     def render(self) -> np.ndarray:
         """The grey image (H, W) uint8."""
@@ -269,3 +313,50 @@ def run_servo(plant, servo, law, desired_uv, desired_pose, steps, dt, *, target=
             h.q[k] = q
         plant.step(rates, dt)
     return h
+
+
+@dataclasses.dataclass
+class ServoCase:
+    """One plant ready to servo: the sim, the desired dots (px, found in the image rendered at the
+    desired pose) and the desired target pose in the camera, ``make_servo(options)`` giving its
+    :class:`cgakin.control.VisualServo`, ``reset(start)`` putting the plant at a start (a camera
+    pose for a free camera, joints for a chain)."""
+
+    name: str
+    sim: object
+    desired_uv: np.ndarray
+    desired_pose: np.ndarray
+    make_servo: object
+    reset: object
+
+    def servo(self, law, gain, **options):
+        """The servo of `law` (one of :data:`LAWS`) with gain and further VisualServoOptions."""
+        from ..control import VisualServoOptions
+
+        if law not in LAWS:
+            raise ValueError(f"law: expected one of {LAWS}, got {law!r}")
+        return self.make_servo(VisualServoOptions(gain=gain, interaction="current" if law == "pbvs" else law, **options))
+
+    def run(self, start, law, steps, dt, gain, options=None, **kw) -> ServoHistory:
+        """Reset to `start` and run :func:`run_servo` (its keywords) with the servo of `law`."""
+        self.reset(start)
+        return run_servo(self.sim, self.servo(law, gain, **(options or {})), law, self.desired_uv, self.desired_pose,
+                         steps, dt, **kw)
+
+
+def free_camera_case(scale=1.0, standoff=0.35, target_path=None, **sim_options) -> ServoCase:
+    """The free camera on our renderer: the target frame is the world frame, the desired camera
+    `standoff` m in front of it with the target's axes (the dots a centred square)."""
+    from ..control import VisualServo
+
+    sim = FreeCameraSim(scaled_camera(scale), target_path=target_path, **sim_options)
+    T_des = np.eye(4)
+    T_des[2, 3] = -standoff
+    sim.reset(T_des)
+    uv, vis = DotTracker(sim.target).update(sim.render())
+    if not vis.all():
+        raise ValueError("the dots are not all found at the desired pose")
+    case = ServoCase("free camera", sim, uv, np.linalg.inv(T_des) @ sim.target_pose(), VisualServo.free_camera,
+                     lambda T: sim.reset(T))
+    case.desired_camera = T_des
+    return case
