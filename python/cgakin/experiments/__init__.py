@@ -38,6 +38,7 @@ experiment("sphere", "cgakin.experiments.sphere")
 experiment("grasp", "cgakin.experiments.grasp")
 experiment("capability", "cgakin.experiments.capability")
 experiment("hand_eye", "cgakin.experiments.hand_eye")
+experiment("servo", "cgakin.experiments.servo")
 
 
 def make_simulator(kind: str, head, *, rate_limit=None, seed: int = 0):

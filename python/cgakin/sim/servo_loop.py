@@ -109,7 +109,10 @@ def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0
         d = np.r_[rng.uniform(-shift, shift, 2), rng.uniform(-along, along)]
         w = np.r_[tilt * rng.uniform(-1, 1) * np.array([np.cos(a), np.sin(a)]), rng.uniform(-roll, roll)]
         T = np.asarray(T_des, float) @ se3_exp(np.r_[d, np.zeros(3)]) @ se3_exp(np.r_[np.zeros(3), w])
-        uv = camera_of(camera.K, camera.image_size, T).project(target.points_in(target_pose))
+        cam = camera_of(camera.K, camera.image_size, T)
+        if np.any(target.points_in(np.linalg.inv(T) @ target_pose)[:, 2] < 0.05):
+            continue
+        uv = cam.project(target.points_in(target_pose))
         if not np.all((uv[:, 0] > margin) & (uv[:, 0] < W - 1 - margin) & (uv[:, 1] > margin) & (uv[:, 1] < H - 1 - margin)):
             continue
         v = True if accept is None else accept(T)
@@ -184,7 +187,8 @@ class FeatureRate:
     def __init__(self, tau=0.0):
         if not float(tau) >= 0:
             raise ValueError(f"tau: expected a time constant >= 0 (s), got {tau}")
-        self.tau, self.reset()
+        self.tau = float(tau)
+        self.reset()
 
     def reset(self):
         """Forget the last step."""
@@ -219,7 +223,13 @@ class ServoHistory:
     q: np.ndarray           #: (N, dof) the joints (NaN for a free camera)
     depth: np.ndarray       #: (N, n) the depths given to the law (m)
     error_norm: np.ndarray  #: (N,) the servo's |e| (normalized coordinates, or |xi| for PBVS)
+    target: np.ndarray      #: (N, 4, 4) the true target pose (target -> world)
     law: str = ""
+
+    @property
+    def distance(self) -> np.ndarray:
+        """(N,) the true distance of the camera centre from the target's origin (m)."""
+        return np.linalg.norm(self.camera[:, :3, 3] - self.target[:, :3, 3], axis=1)
 
     @property
     def pixel_error(self) -> np.ndarray:
@@ -282,7 +292,8 @@ def run_servo(plant, servo, law, desired_uv, desired_pose, steps, dt, *, target=
     h = ServoHistory(t=np.zeros(N), uv=np.full((N, n, 2), np.nan), uv_true=np.zeros((N, n, 2)),
                      uv_desired=np.asarray(desired_uv, float), visible=np.zeros((N, n), bool),
                      rates=np.zeros((N, dof)), status=[], camera=np.zeros((N, 4, 4)), q=np.full((N, dof), np.nan),
-                     depth=np.zeros((N, n)), error_norm=np.full(N, np.nan), law=law)
+                     depth=np.zeros((N, n)), error_norm=np.full(N, np.nan), target=np.zeros((N, 4, 4)),
+                     law=law)
     for k in range(N):
         cam = plant.camera()
         uv, vis = tracker.update(plant.render())
@@ -305,7 +316,8 @@ def run_servo(plant, servo, law, desired_uv, desired_pose, steps, dt, *, target=
         h.t[k], h.uv[k], h.visible[k], h.rates[k], h.depth[k] = plant.t, uv, vis, rates, depths
         h.status.append("lost_features" if r is None else str(r.status))
         h.error_norm[k] = math.nan if r is None else float(r.error_norm)
-        h.uv_true[k] = cam.project(target.points_in(plant.target_pose()))
+        h.target[k] = plant.target_pose()
+        h.uv_true[k] = cam.project(target.points_in(h.target[k]))
         Rc = np.asarray(cam.R, float)
         h.camera[k] = np.eye(4)
         h.camera[k][:3, :3], h.camera[k][:3, 3] = Rc.T, -Rc.T @ np.asarray(cam.t, float).ravel()
