@@ -117,6 +117,7 @@ demo:
 	for e in touch weld sphere grasp capability hand_eye; do $(INTREE) $(VPY) -m cgakin.experiments $$e; done
 	MUJOCO_GL=egl $(INTREE) $(VPY) -m cgakin.experiments grasp --sim mujoco --out build/experiments/grasp_mujoco
 	MUJOCO_GL=egl $(INTREE) $(VPY) -m cgakin.experiments touch --robot ur5 --out build/experiments/touch_ur5
+	MUJOCO_GL=egl $(INTREE) $(VPY) -m cgakin.experiments servo
 
 # The documentation site (Sphinx): the guide docs/*.md, then the API reference from the
 # compiled module's docstrings and the stubs: build venv/docs/html/index.html, zero warnings.

@@ -28,7 +28,7 @@ DOCS = ROOT / "docs"
 # paper-errata comes last; docs/errata/*.md, if any, follow it.
 GUIDE = [
     "getting-started", "conventions", "algebra", "geometry", "kinematics", "ik", "arms", "vision", "hand-eye",
-    "control", "manipulation", "workspace", "mujoco", "experiments", "cli", "cpp",
+    "control", "servo", "manipulation", "workspace", "mujoco", "experiments", "cli", "cpp",
     "reliability", "benchmarks", "build", "design", "paper-errata",
 ]
 

@@ -10,7 +10,8 @@ with ``add_arguments(parser)`` and ``run(args, sim_factory) -> dict``, where
 Today: ``pantilt`` (section 9.5-9.6, Figs. 24-26), ``touch``, ``weld``, ``sphere``
 (section 8, Figs. 16, 18, 21), ``grasp`` (section 10, Figs. 30-31) and ``capability``
 (the capability map of the 5-DOF arm, section 8.1; no simulator) and ``hand_eye`` (hand-eye
-calibration by motors against OpenCV's five methods over pose noise; no simulator).  The simulator is chosen
+calibration by motors against OpenCV's five methods over pose noise; no simulator) and ``servo`` (visual
+servoing of a free camera on our renderer and of a UR5 in MuJoCo, ViSP's plots).  The simulator is chosen
 by ``--sim``: ``renderer`` (:class:`cgakin.sim.RendererSim`); ``mujoco``
 is reserved for the MuJoCo backend (``cgakin.sim_mujoco``).
 """

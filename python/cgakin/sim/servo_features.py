@@ -7,9 +7,9 @@ What a ViSP user does with ``vpDot2`` and ``vpFeatureBuilder``, on rendered imag
   radii differ (8, 10, 12, 14 mm by default), so that the first image can be put in the target's
   order by the dots' areas without clicking (ViSP users click them);
 * :func:`find_dots` -- the dark blobs of a grey image: threshold, connected components (numpy,
-  4-neighbour label propagation inside the mask's bounding box), the grey-weighted centroid of
-  each component (weights ``threshold - I``: the anti-aliased rim counts by its darkness, which
-  puts the centroid within 0.1 px of the projected disc centre on rendered images); components
+  4-neighbour label propagation inside the mask's bounding box), the centroid of each component
+  and its one-pixel rim weighted by the darkness below the local plate level (the ink coverage of
+  an anti-aliased dot: within 0.25 px of the projected disc centre on rendered images); components
   touching the image border are dropped (their centroid would be biased);
 * :class:`DotTracker` -- the dots in the target's order over a sequence: the first image by area
   rank, then each dot to the nearest blob of its position predicted by its last displacement
@@ -78,11 +78,38 @@ def _labels(mask):
         lab = m
 
 
+def _dilate(m):
+    d = m.copy()
+    d[1:] |= m[:-1]
+    d[:-1] |= m[1:]
+    d[:, 1:] |= m[:, :-1]
+    d[:, :-1] |= m[:, 1:]
+    return d
+
+
+def _weighted_centroid(g, rr, cc):
+    """The centroid of one blob weighted by its darkness below the local plate level: the blob
+    dilated by a pixel (its rim), weights ``level - I`` (>= 0), the level the median grey of the
+    window around it outside the blob dilated by two.  For an anti-aliased dark disc the weights
+    are the pixels' ink coverage, whose centroid is the disc's centre."""
+    r0, r1 = max(rr.min() - 3, 0), min(rr.max() + 4, g.shape[0])
+    c0, c1 = max(cc.min() - 3, 0), min(cc.max() + 4, g.shape[1])
+    win = g[r0:r1, c0:c1].astype(float)
+    m = np.zeros(win.shape, bool)
+    m[rr - r0, cc - c0] = True
+    d1 = _dilate(m)
+    d2 = _dilate(d1)
+    level = float(np.median(win[~d2])) if (~d2).any() else float(win.max())
+    w = np.where(d1, np.clip(level - win, 0.0, None), 0.0)
+    y, x = np.mgrid[r0:r1, c0:c1]
+    return [float((w * x).sum() / w.sum()), float((w * y).sum() / w.sum())]
+
+
 def find_dots(grey, threshold=110.0, min_pixels=6):
     """The dark blobs of `grey` (H, W) uint8: (centroids (m, 2) px in OpenCV's convention, the
     centre of the top-left pixel at (0, 0); areas (m,) px), largest first.  A blob is a
     4-connected component of ``grey < threshold`` with at least `min_pixels` pixels that does
-    not touch the image border; its centroid is weighted by ``threshold - grey``."""
+    not touch the image border; its centroid is weighted by its darkness (see the module doc)."""
     g = np.asarray(grey)
     if g.ndim != 2 or g.size == 0:
         raise ValueError(f"grey: expected a (H, W) image, got shape {g.shape}")
@@ -103,8 +130,7 @@ def find_dots(grey, threshold=110.0, min_pixels=6):
         rr, cc = rr + r0, cc + c0
         if rr.min() == 0 or cc.min() == 0 or rr.max() == H - 1 or cc.max() == W - 1:
             continue
-        w = threshold - g[rr, cc].astype(float)
-        cents.append([np.dot(w, cc) / w.sum(), np.dot(w, rr) / w.sum()])
+        cents.append(_weighted_centroid(g, rr, cc))
         areas.append(float(len(rr)))
     if not cents:
         return np.zeros((0, 2)), np.zeros(0)

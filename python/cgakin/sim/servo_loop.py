@@ -96,8 +96,8 @@ def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0
                         tilt=0.3, roll=0.5, margin=12.0, accept=None):
     """n camera poses (camera -> world) around the desired one T_des: displaced by up to `shift` m
     sideways and `along` m along its axis, tilted up to `tilt` rad about an axis in the image plane
-    and rolled up to `roll` rad about its axis (uniform, fixed seed), every dot `margin` px inside
-    the image of `camera` (its K and size).  accept(T): a further test (e.g. reachability) returning
+    and rolled up to `roll` rad about its axis (uniform, fixed seed), every dot's rim `margin` px
+    inside the image of `camera` (its K and size).  accept(T): a further test (e.g. reachability) returning
     None to reject, else a value kept in the second list.  Returns (poses, accepted values)."""
     rng = np.random.default_rng(seed)
     W, H = camera.image_size
@@ -110,10 +110,12 @@ def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0
         w = np.r_[tilt * rng.uniform(-1, 1) * np.array([np.cos(a), np.sin(a)]), rng.uniform(-roll, roll)]
         T = np.asarray(T_des, float) @ se3_exp(np.r_[d, np.zeros(3)]) @ se3_exp(np.r_[np.zeros(3), w])
         cam = camera_of(camera.K, camera.image_size, T)
-        if np.any(target.points_in(np.linalg.inv(T) @ target_pose)[:, 2] < 0.05):
+        z = target.points_in(np.linalg.inv(T) @ target_pose)[:, 2]
+        if np.any(z < 0.1 * np.linalg.norm(target.centres, axis=1).max()):
             continue
         uv = cam.project(target.points_in(target_pose))
-        if not np.all((uv[:, 0] > margin) & (uv[:, 0] < W - 1 - margin) & (uv[:, 1] > margin) & (uv[:, 1] < H - 1 - margin)):
+        m = margin + np.asarray(camera.K)[0, 0] * target.radii / z      # the dot's rim `margin` px inside
+        if not np.all((uv[:, 0] > m) & (uv[:, 0] < W - 1 - m) & (uv[:, 1] > m) & (uv[:, 1] < H - 1 - m)):
             continue
         v = True if accept is None else accept(T)
         if v is None:
