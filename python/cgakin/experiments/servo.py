@@ -99,27 +99,32 @@ def roll_start(case, angle=math.pi):
     return q
 
 
-def exit_start(case, args, candidates=300):
-    """A start from which PBVS takes a dot out of the image while IBVS (current) keeps them in,
-    found on the true poses among wide random starts (fixed seed)."""
+def exit_start(case, args, candidates=400):
+    """A start from which PBVS takes a dot out of the image (the dots inside for the first two
+    steps at least), run on the true poses (no image) among wide random starts (fixed seed): the
+    first one from which IBVS (current) keeps the dots inside and converges, else the first exit."""
     size = case.sim.camera().image_size
     accept = None if case.sim.q is None else (lambda T: case.sim.ik_camera(T, case.sim.q_desired))
     poses, vals = sl.random_camera_poses(case.desired_camera, case.sim.camera(), case.sim.target,
                                          case.sim.target_pose(), candidates, args.seed + 7, shift=0.3, along=0.3,
-                                         tilt=0.6, roll=3.1, margin=10.0, accept=accept)
+                                         tilt=0.6, roll=3.1, margin=5.0, accept=accept)
     opts = _options(case)
     pbvs, ibvs = case.servo("pbvs", args.gain, **opts), case.servo("current", args.gain, **opts)
-    n = min(args.fail_steps, 80)
+    n, first = args.fail_steps, None
     for T, v in zip(poses, vals):
         start = T if case.sim.q is None else v
         uv = truth_run(case, pbvs, "pbvs", start, n, args.dt)
         inside = _inside(uv, size) & np.isfinite(uv[..., 0])
-        if inside.all() or not inside[:5].all():   # PBVS keeps the dots, or loses them at once
+        if inside.all() or not inside[:2].all():   # PBVS keeps the dots, or loses them at once
             continue
+        first = start if first is None else first
         uv = truth_run(case, ibvs, "current", start, n, args.dt)
-        if np.isfinite(uv).all() and _inside(uv, size, 16.0 * args.image_scale).all():
+        if np.isfinite(uv).all() and _inside(uv, size, 5.0).all() and \
+                np.linalg.norm(uv[-1] - case.desired_uv, axis=1).max() < TOL_PX:
             return start
-    raise ValueError("no start found from which PBVS loses the dots")
+    if first is None:
+        raise ValueError("no start found from which PBVS loses the dots")
+    return first
 
 
 def _hist_json(h, dt):

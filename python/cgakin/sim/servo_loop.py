@@ -37,7 +37,7 @@ from .base import check_dt
 from .servo_features import DotTarget, DotTracker, dot_pose, normalized
 
 __all__ = ["se3_exp", "FreeCameraSim", "FeatureRate", "ServoHistory", "run_servo", "LAWS", "circle_path",
-           "convergence_step", "random_camera_poses", "camera_of", "scaled_camera", "ServoCase", "free_camera_case"]
+           "convergence_step", "random_camera_poses", "camera_of", "scaled_camera", "ServoCase", "free_camera_case", "dots_inside"]
 
 #: the laws of run_servo: IBVS at the current / desired / mean interaction, PBVS
 LAWS = ("current", "desired", "mean", "pbvs")
@@ -92,6 +92,18 @@ def scaled_camera(scale=1.0):
     return vision.Camera(np.array([[f, 0, (W - 1) / 2], [0, f, (H - 1) / 2], [0, 0, 1]]), image_size=(W, H))
 
 
+def dots_inside(camera, target: DotTarget, target_pose, T_wc, margin=12.0) -> bool:
+    """Whether every dot of `target` (at target_pose) is in front of a camera with camera's K and
+    size at T_wc (camera -> world), its rim `margin` px inside the image."""
+    W, H = camera.image_size
+    z = target.points_in(np.linalg.inv(T_wc) @ target_pose)[:, 2]
+    if np.any(z < 0.1 * np.linalg.norm(target.centres, axis=1).max()):
+        return False
+    uv = camera_of(camera.K, camera.image_size, T_wc).project(target.points_in(target_pose))
+    m = margin + np.asarray(camera.K)[0, 0] * target.radii / z      # the dot's rim `margin` px inside
+    return bool(np.all((uv[:, 0] > m) & (uv[:, 0] < W - 1 - m) & (uv[:, 1] > m) & (uv[:, 1] < H - 1 - m)))
+
+
 def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0, *, shift=0.06, along=0.08,
                         tilt=0.3, roll=0.5, margin=12.0, accept=None):
     """n camera poses (camera -> world) around the desired one T_des: displaced by up to `shift` m
@@ -100,7 +112,6 @@ def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0
     inside the image of `camera` (its K and size).  accept(T): a further test (e.g. reachability) returning
     None to reject, else a value kept in the second list.  Returns (poses, accepted values)."""
     rng = np.random.default_rng(seed)
-    W, H = camera.image_size
     poses, vals = [], []
     for _ in range(200 * int(n)):
         if len(poses) == n:
@@ -109,13 +120,7 @@ def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0
         d = np.r_[rng.uniform(-shift, shift, 2), rng.uniform(-along, along)]
         w = np.r_[tilt * rng.uniform(-1, 1) * np.array([np.cos(a), np.sin(a)]), rng.uniform(-roll, roll)]
         T = np.asarray(T_des, float) @ se3_exp(np.r_[d, np.zeros(3)]) @ se3_exp(np.r_[np.zeros(3), w])
-        cam = camera_of(camera.K, camera.image_size, T)
-        z = target.points_in(np.linalg.inv(T) @ target_pose)[:, 2]
-        if np.any(z < 0.1 * np.linalg.norm(target.centres, axis=1).max()):
-            continue
-        uv = cam.project(target.points_in(target_pose))
-        m = margin + np.asarray(camera.K)[0, 0] * target.radii / z      # the dot's rim `margin` px inside
-        if not np.all((uv[:, 0] > m) & (uv[:, 0] < W - 1 - m) & (uv[:, 1] > m) & (uv[:, 1] < H - 1 - m)):
+        if not dots_inside(camera, target, target_pose, T, margin):
             continue
         v = True if accept is None else accept(T)
         if v is None:
@@ -274,7 +279,7 @@ def run_servo(plant, servo, law, desired_uv, desired_pose, steps, dt, *, target=
     """Run `steps` steps of `servo` (a :class:`cgakin.control.VisualServo`) on `plant` from its
     current state (see the module doc).  law: one of :data:`LAWS`; desired_uv (n, 2): the dots at
     the desired pose (px, found in the image rendered there: teaching by showing); desired_pose:
-    the target in the camera there (4x4); pixel_noise: Gaussian px added to the dots; feedforward:
+    the target in the camera there (4x4; its depths are the desired depths, and PBVS's goal); pixel_noise: Gaussian px added to the dots; feedforward:
     None, or an estimator with ``update(e, dt)`` / ``moved(J, rates, dt)`` (:class:`FeatureRate`;
     IBVS only)."""
     if law not in LAWS:
@@ -332,7 +337,7 @@ def run_servo(plant, servo, law, desired_uv, desired_pose, steps, dt, *, target=
 @dataclasses.dataclass
 class ServoCase:
     """One plant ready to servo: the sim, the desired dots (px, found in the image rendered at the
-    desired pose) and the desired target pose in the camera, ``make_servo(options)`` giving its
+    desired pose) and the desired target pose in the camera (PnP of those dots: teaching by showing), ``make_servo(options)`` giving its
     :class:`cgakin.control.VisualServo`, ``reset(start)`` putting the plant at a start (a camera
     pose for a free camera, joints for a chain)."""
 
@@ -370,7 +375,8 @@ def free_camera_case(scale=1.0, standoff=0.35, target_path=None, **sim_options) 
     uv, vis = DotTracker(sim.target).update(sim.render())
     if not vis.all():
         raise ValueError("the dots are not all found at the desired pose")
-    case = ServoCase("free camera", sim, uv, np.linalg.inv(T_des) @ sim.target_pose(), VisualServo.free_camera,
+    T_goal = dot_pose(sim.camera(), sim.target, uv, vis)   # PBVS's goal: PnP in the desired image, as the dots'
+    case = ServoCase("free camera", sim, uv, T_goal, VisualServo.free_camera,
                      lambda T: sim.reset(T))
     case.desired_camera = T_des
     return case

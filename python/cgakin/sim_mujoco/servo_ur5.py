@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import vision
-from ..sim.servo_features import DotTarget, DotTracker
+from ..sim.servo_features import DotTarget, DotTracker, dot_pose
 from ..sim.servo_loop import ServoCase, random_camera_poses, scaled_camera
 from .cameras import CV_FROM_MJ, camera_from_data, mjcf_camera_attributes
 from .frames import inverse, pose, quat_from_matrix
@@ -232,7 +232,9 @@ def ur5_case(scale=1.0, target_path=None) -> ServoCase:
     uv, vis = sim.desired_dots()
     if not vis.all():
         raise ValueError("the dots are not all found at the desired pose")
-    case = ServoCase("UR5 eye-in-hand", sim, uv, sim.scene.desired_target_in_camera,
+    sim.reset(sim.q_desired)
+    T_des = dot_pose(sim.camera(), sim.target, uv, vis)   # PBVS's goal: PnP in the desired image, as the dots'
+    case = ServoCase("UR5 eye-in-hand", sim, uv, T_des,
                      lambda o: VisualServo.eye_in_hand(sim.chain, sim.camera_in_tip, o), lambda q: sim.reset(q))
     case.desired_camera = sim.scene.desired_camera
     return case
