@@ -40,10 +40,10 @@
 // Limits: the rates are scaled together to |qdot_i| <= max_rate_i (status
 // saturated), then clipped so that q + qdot dt stays within the chain's joint
 // limits (status limited).  With limit_avoidance_gain > 0 a secondary task
-//   qdot += -k (I - J^+ J) g,  g_i = (q_i - q_i^a) / range_i^2 outside the
-//   activation band [lower + rho range, upper - rho range], else 0
-// (the classical gradient projection, Marchand & Hager 1998) pushes joints
-// away from their limits in the null space of the task.  A near-singular task
+//   qdot += -k (I - J^+ J) g,  g_i = q_i - (the nearer edge of the band
+//   [lower + rho range, upper - rho range]) outside the band, else 0
+// (the classical gradient projection, ViSP's I - W^+ W operator) pushes joints
+// back into the band in the null space of the task, so the task is unchanged.  A near-singular task
 // (sigma_min / sigma_max below singular_threshold) is reported as singular.
 // step functions are const and write only to VisualServoData: thread-safe per
 // data, allocation-free after the data is sized.
@@ -59,7 +59,6 @@ CGAKIN_LAYER(6, control);
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include "cgakin/algebra/motor.hpp"
 #include "cgakin/kinematics/chain.hpp"
@@ -111,8 +110,8 @@ struct VisualServoData {
   Eigen::VectorXd rates;        ///< joint rates (dof) or the camera twist (6, free camera)
   Eigen::VectorXd error;        ///< e = s - s* (2n; NaN rows for points not visible) or the screw xi (6)
   Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();  ///< (v, w) of the camera (object) frame
-  Eigen::MatrixXd interaction;  ///< L used (2m x 6, the m visible points' rows)
-  Eigen::MatrixXd jacobian;     ///< task Jacobian J = sign L W (2m x dof) or W (6 x dof, PBVS)
+  Eigen::MatrixXd interaction;  ///< L used (2n x 6; zero rows for points not visible)
+  Eigen::MatrixXd jacobian;     ///< task Jacobian J = sign L W (2n x dof; zero rows likewise) or W (6 x dof, PBVS)
   Eigen::MatrixXd twist_jacobian;  ///< W (6 x dof; identity for a free camera)
   ServoStatus status = ServoStatus::lost_features;
   bool saturated = false, limited = false, singular = false;
@@ -123,9 +122,10 @@ struct VisualServoData {
   double error_norm = std::numeric_limits<double>::quiet_NaN();  ///< |e| of the visible rows (or |xi|)
   // scratch
   ChainData chain;
-  Eigen::MatrixXd pinv;
-  Eigen::VectorXd rhs, secondary;
-  std::vector<int> rows;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> frame;  // the tip's frame Jacobian
+  Eigen::MatrixXd pinv;    // dof x rows
+  Eigen::VectorXd rhs;     // rows
+  Eigen::VectorXd secondary;  // dof: the limit-avoidance gradient
 };
 
 /// Visual servoing of a free camera or a chain (see the header comment).
@@ -151,8 +151,9 @@ class VisualServo {
   /// Data sized for n_points points.
   [[nodiscard]] VisualServoData make_data(std::size_t n_points) const;
 
-  /// The camera (world -> camera) motor at q: eye_in_hand camera_in_tip * tip(q)^-1 ... the camera's pose; the
-  /// fixed one for eye_to_hand; identity for a free camera.  q checked (std::invalid_argument).
+  /// The camera's pose at q as the world -> camera motor (x_cam = C x_world): camera_in_tip * tip(q)^-1
+  /// eye-in-hand, camera_in_world eye-to-hand, identity for a free camera (nq 0).  q checked
+  /// (std::invalid_argument).
   [[nodiscard]] Motor camera_pose(const double* q, std::size_t nq) const;
 
   /// W at q (6 x dof, row-major) in the camera frame: the twist of the camera frame (eye-in-hand) or of the
@@ -175,11 +176,14 @@ class VisualServo {
 
  private:
   VisualServo(ServoMount mount, Chain chain, const Motor& cam, VisualServoOptions options);
-  void finish(const double* q, std::size_t nq, double dt, VisualServoData& data) const;
+  void solve(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& rhs,
+             const double* q, double dt, VisualServoData& data) const;
+  void prepare(const double* q, std::size_t nq, double dt, VisualServoData& data) const;
   ServoMount mount_;
   Chain chain_;
   Motor cam_;
   VisualServoOptions opt_;
+  std::vector<double> max_rate_, lower_, upper_;
 };
 
 /// The screw xi = (v, w) of a unit motor E, with exp(xi) = E for the twist (v, w) applied for unit time in
