@@ -11,6 +11,10 @@
   (sections 9.2-9.4, eqs 130-148).
 * :class:`IbvsController` -- the classical baseline: ViSP's point-feature
   image-based visual servoing, qdot = -lambda (L J)^+ (s - s*).
+* :class:`VisualServo` -- visual servoing of a free camera or any chain (eye in
+  hand or to hand): IBVS on image points (ViSP's CURRENT / DESIRED / MEAN
+  interaction), PBVS by the error motor's screw, with rate bounds, joint limits,
+  limit avoidance and statuses (docs/servo.md).
 * :class:`FixationLoop` -- one closed-loop iteration in C++: track two frames,
   triangulate, step (section 9.5), with acquisition.
 * :class:`Acquisition`, :class:`SpiralSearch` -- beyond section 9.5: turn towards
@@ -37,6 +41,11 @@ import numpy as np
 from ._acquisition import PHASES, Acquisition, SpiralSearch
 from ._arrays import real_array
 from ._core.control import (
+    ServoResult,
+    VisualServo,
+    VisualServoOptions,
+    motor_twist,
+    twist_pose,
     FixationLoopCore,
     IbvsControllerCore,
     PanTiltControllerCore,
@@ -58,6 +67,12 @@ __all__ = [
     "StereoHead",
     "PanTiltController",
     "IbvsController",
+    "VisualServo",
+    "VisualServoOptions",
+    "ServoResult",
+    "motor_twist",
+    "twist_pose",
+    "SERVO_STATUSES",
     "FixationLoop",
     "Acquisition",
     "SpiralSearch",
@@ -77,6 +92,9 @@ __all__ = [
 
 #: The values of ControlResult.status.
 STATUSES = ("tracking", "saturated", "singular", "no_target", "turning", "no_direction", "searching")
+
+#: The values of ServoResult.status.
+SERVO_STATUSES = ("tracking", "saturated", "limited", "singular", "lost_features")
 
 Acquisition.__module__ = SpiralSearch.__module__ = "cgakin.control"
 

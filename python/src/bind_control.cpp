@@ -385,4 +385,5 @@ void wrap_control(py::module_& parent) {
   wrap_ibvs_and_loop(m);
   wrap_visual_jacobian(m);
   wrap_solves(m);
+  wrap_visual_servo(m);
 }

@@ -78,7 +78,12 @@ TEST(VisualServoTwist, MotorOfTwistIsTheClosedFormExponential) {
     const Motor M = twist_motor(xi);
     const Eigen::Vector3d x(N(gen), N(gen), N(gen));
     EXPECT_LT((apply_point(M, x) - (R * x + t)).norm(), 1e-12 * (1 + x.norm() + t.norm()));
-    if (xi.tail<3>().norm() < M_PI) EXPECT_LT((motor_twist(M) - xi).norm(), 1e-11) << k;
+    if (xi.tail<3>().norm() < M_PI) {
+      EXPECT_LT((motor_twist(M) - xi).norm(), 1e-11) << k;
+      Motor minus = M;  // the same motion: the same (shortest) screw
+      for (double& c : minus.c) c = -c;
+      EXPECT_LT((motor_twist(minus) - xi).norm(), 1e-11) << k;
+    }
   }
 }
 

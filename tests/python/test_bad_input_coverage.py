@@ -11,6 +11,7 @@ from test_bad_input import BAD, SWEEP
 from test_bad_input_more import BAD as BAD_MORE
 from test_bad_input_ik7 import BAD as BAD_IK7
 from test_bad_input_hand_eye import BAD as BAD_HE
+from test_bad_input_servo import BAD as BAD_SERVO
 
 
 # ---------------------------------------------------------------- coverage of the public names
@@ -22,12 +23,12 @@ NOT_SWEPT = {
     **{n: "a constant blade (a Multivector value, no argument)" for n in
        ("E", "I", "e0", "e1", "e2", "e3", "einf", "em", "ep", "scalar")},
     **{n: "a constant (status codes / verdict names)" for n in
-       ("OK", "PARALLEL", "BEHIND", "REACH_VERDICTS", "STATUSES", "PHASES")},
+       ("OK", "PARALLEL", "BEHIND", "REACH_VERDICTS", "STATUSES", "PHASES", "SERVO_STATUSES")},
     **{n: _RESULT for n in
        ("Centroid", "Decomposition", "FitReport", "IkBatch", "IkBranches", "IkResult", "LineClosestPoints", "Meet",
         "PolishedBranches", "Screw", "StereoTrack", "TriangulationResult", "ControlResult", "CircleFrame",
         "GraspingCircle", "GripperCircle", "ErrorMotor", "ErrorMotorConstruction", "GraspStep", "GraspRun", "TaskPath",
-        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap", "HandEyeResult")},
+        "TouchTask", "WeldTask", "SphereTask", "CapabilityMap", "HandEyeResult", "ServoResult")},
     "StereoCalibration": _RESULT + "; its producer StereoRig.calibrate is probed in BAD",
     "to_opns": "total: the dual of any multivector is defined (the zero maps to the zero)",
     "to_ipns": "total: the dual of any multivector is defined (the zero maps to the zero)",
@@ -48,7 +49,7 @@ def _public_names():
 def _swept_names():
     import re
     from test_bad_input_files import FILE_ENTRY_POINTS
-    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7) + list(BAD_HE)} | set(FILE_ENTRY_POINTS)
+    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7) + list(BAD_HE) + list(BAD_SERVO)} | set(FILE_ENTRY_POINTS)
 
 
 def test_every_public_name_is_swept_or_listed():

@@ -121,7 +121,12 @@ Vec6 motor_twist(const Motor& E) {
   // log(E) = B = -1/2 (w3, -w2, w1 | v) in LineBivector coordinates: the rotation about the line
   // (n, m = p x n) by theta is exp(-theta/2 L) (eq 57) with the twist theta (m, n), and the translator
   // by t is exp(-1/2 t einf); both are linear in the twist, so the map is.
-  const LineBivector B = log(E);
+  // M and -M are the same rigid motion; the one with a non-negative scalar part has the rotation angle
+  // in [0, pi], the shortest screw.
+  Motor M = E;
+  if (M.c[0] < 0)
+    for (double& c : M.c) c = -c;
+  const LineBivector B = log(M);
   Vec6 xi;
   xi << -2.0 * B.c[3], -2.0 * B.c[4], -2.0 * B.c[5], -2.0 * B.c[2], 2.0 * B.c[1], -2.0 * B.c[0];
   return xi;

@@ -8,7 +8,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AcquisitionCore', 'FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'SpiralSearchCore', 'StereoHeadCore', 'camera_lines', 'damped_solve', 'image_velocity', 'point_interaction_matrix', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
+__all__: list[str] = ['AcquisitionCore', 'FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'ServoResult', 'SpiralSearchCore', 'StereoHeadCore', 'VisualServo', 'VisualServoOptions', 'camera_lines', 'damped_solve', 'image_velocity', 'motor_twist', 'point_interaction_matrix', 'twist_pose', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
 class StereoHeadCore:
     """
     Compiled core of cgakin.control.StereoHead (use that class).
@@ -225,6 +225,161 @@ class FixationLoopCore:
         """
         Forget both trackers' background (the next frames rebuild it).
         """
+class VisualServoOptions:
+    """
+    Gains and limits of VisualServo (see its C++ header).
+    """
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, gain: typing.SupportsFloat | typing.SupportsIndex = 0.5, interaction: str = 'current', pinv_threshold: typing.SupportsFloat | typing.SupportsIndex = 1e-06, damping: typing.SupportsFloat | typing.SupportsIndex = 0.0, singular_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.001, max_rate: typing.Any = None, joint_limits: bool = True, limit_avoidance_gain: typing.SupportsFloat | typing.SupportsIndex = 0.0, limit_avoidance_band: typing.SupportsFloat | typing.SupportsIndex = 0.1, min_points: typing.SupportsInt | typing.SupportsIndex = 3) -> None:
+        """
+        gain (1/s); interaction 'current' / 'desired' / 'mean'; pinv_threshold (ViSP's 1e-6); damping (lambda_max, 0: none) acting below singular_threshold (sigma_min / sigma_max); max_rate (dof,) or None; joint_limits; limit_avoidance_gain (1/s) and band (fraction of the range); min_points.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The options as a dict (the keyword arguments of the constructor).
+        """
+class ServoResult:
+    """
+    One VisualServo step: rates, error, twist, status and flags.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def condition(self) -> float:
+        """
+        sigma_min / sigma_max of J (NaN when features were lost).
+        """
+    @property
+    def damping(self) -> float:
+        """
+        lambda used (0: the plain pseudo-inverse).
+        """
+    @property
+    def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        e = s - s* (2n,), NaN for points not visible; PBVS: the screw (6,).
+        """
+    @property
+    def error_norm(self) -> float:
+        """
+        |e| over the visible rows (PBVS: |xi|).
+        """
+    @property
+    def interaction(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        L used (2n, 6), zero rows for points not visible.
+        """
+    @property
+    def jacobian(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Task Jacobian J = sign L W (2n, dof), or W (6, dof) for PBVS.
+        """
+    @property
+    def limited(self) -> bool:
+        """
+        A joint limit clipped a rate.
+        """
+    @property
+    def points(self) -> int:
+        """
+        Visible points used.
+        """
+    @property
+    def rank(self) -> int:
+        """
+        Rank of J after the threshold.
+        """
+    @property
+    def rates(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Joint rates (dof,), or the camera twist (6,) of a free camera.
+        """
+    @property
+    def saturated(self) -> bool:
+        """
+        A rate bound scaled the rates.
+        """
+    @property
+    def singular(self) -> bool:
+        """
+        sigma_min / sigma_max of J below singular_threshold.
+        """
+    @property
+    def status(self) -> str:
+        """
+        'tracking', 'saturated', 'limited', 'singular' or 'lost_features'.
+        """
+    @property
+    def twist(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        (v, w) of the camera (eye-to-hand: the body at the camera; PBVS eye-to-hand: the object) in its frame.
+        """
+class VisualServo:
+    """
+    Visual servoing of a free camera or a chain (ViSP's vpServo; see docs/servo.md).
+    
+    Build it with :meth:`free_camera`, :meth:`eye_in_hand` or :meth:`eye_to_hand`.  :meth:`ibvs` steers
+    n image points (normalized coordinates) to desired ones, :meth:`pbvs` the target's pose to a desired
+    pose (the error motor's screw).  The rates are joint rates (dof,) or, for a free camera, the camera
+    twist (v, w) in the camera frame (move the camera by exp(rates dt), as vpSimulatorCamera).  Lost
+    features, singular tasks, bounded and limited rates are reported in ServoResult.status.
+    """
+    @staticmethod
+    def eye_in_hand(chain: typing.Any, camera_in_tip: typing.Any, options: typing.Any = None) -> VisualServo:
+        """
+        A camera on the chain's tip; camera_in_tip (4, 4): x_cam = R x_tip + t.
+        """
+    @staticmethod
+    def eye_to_hand(chain: typing.Any, camera_in_world: typing.Any, options: typing.Any = None) -> VisualServo:
+        """
+        A fixed camera watching points of the tip; camera_in_world (4, 4): x_cam = R x_world + t.
+        """
+    @staticmethod
+    def free_camera(options: typing.Any = None) -> VisualServo:
+        """
+        A free-flying camera: the rates are its twist (v, w).
+        """
+    def __getstate__(self) -> tuple[str, typing.Any, numpy.typing.NDArray[numpy.float64], dict]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def camera_pose(self, q: typing.Any = None) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The camera's world -> camera pose (4, 4) at q (identity for a free camera).
+        """
+    def ibvs(self, q: typing.Any, points: typing.Any, depths: typing.Any, desired: typing.Any, desired_depths: typing.Any, *, dt: typing.SupportsFloat | typing.SupportsIndex, visible: typing.Any = None, error_rate: typing.Any = None) -> ServoResult:
+        """
+        One IBVS step: points, desired (n, 2) normalized image coordinates, depths, desired_depths (n,) > 0, dt > 0, visible (n,) bools, error_rate (2n,) the target's de/dt (feed-forward).  Returns ServoResult.
+        """
+    def pbvs(self, q: typing.Any, target_in_camera: typing.Any, desired_target_in_camera: typing.Any, *, dt: typing.SupportsFloat | typing.SupportsIndex, error_rate: typing.Any = None) -> ServoResult:
+        """
+        One PBVS step from the target's current and desired (4, 4) object -> camera poses; error_rate (6,) d xi/dt of the target's motion.  Returns ServoResult.
+        """
+    @property
+    def chain(self) -> typing.Any:
+        """
+        The Chain (None for a free camera).
+        """
+    @property
+    def dof(self) -> int:
+        """
+        Number of rates (the chain's dof, 6 for a free camera).
+        """
+    @property
+    def mount(self) -> str:
+        """
+        'free_camera', 'eye_in_hand' or 'eye_to_hand'.
+        """
+    @property
+    def options(self) -> VisualServoOptions:
+        """
+        The VisualServoOptions.
+        """
 def camera_lines(camera: cgakin._core.vision.Camera) -> tuple[cgakin._core.Multivector, cgakin._core.Multivector]:
     """
     (L_x, L_y) = (pi1 ^ pi3, pi2 ^ pi3) (eqs 109-110).
@@ -237,9 +392,17 @@ def image_velocity(camera: cgakin._core.vision.Camera, X: cgakin._core.Multivect
     """
     Image velocity (2,) in pixels per unit time of the conformal point X moving with the conformal velocity Xdot past the fixed, distortion-free camera (eqs 106-111, sign of 107). ValueError in the focal plane.
     """
+def motor_twist(pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    """
+    The twist (v, w) (6,) whose exponential for unit time is the rigid pose (4, 4): the screw of its motor.
+    """
 def point_interaction_matrix(x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, Z: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """
     ViSP's vpFeaturePoint interaction matrix (2,6) at normalized coordinates (x, y) and depth Z: columns (v_x, v_y, v_z, w_x, w_y, w_z) of the camera twist in the camera frame. ValueError for non-finite input or Z = 0.
+    """
+def twist_pose(twist: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The rigid pose (4, 4) of the twist (v, w) applied for unit time (the inverse of motor_twist).
     """
 def visual_jacobian_chain(camera: typing.Any, chain: cgakin._core.Chain, q: typing.Any, point: typing.Any, case: str) -> numpy.typing.NDArray[numpy.float64]:
     """

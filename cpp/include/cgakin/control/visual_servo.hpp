@@ -140,8 +140,11 @@ class VisualServo {
   /// carried by the tip of `chain`.
   static VisualServo eye_to_hand(Chain chain, const Motor& camera_in_world, VisualServoOptions options = {});
 
+  /// Where the camera is.
   [[nodiscard]] ServoMount mount() const noexcept { return mount_; }
+  /// The options as given (checked).
   [[nodiscard]] const VisualServoOptions& options() const noexcept { return opt_; }
+  /// The chain (no joints for a free camera).
   [[nodiscard]] const Chain& chain() const noexcept { return chain_; }
   /// The camera's mounting motor (camera_in_tip or camera_in_world; identity for a free camera).
   [[nodiscard]] const Motor& camera_motor() const noexcept { return cam_; }
