@@ -12,6 +12,7 @@ from test_bad_input_more import BAD as BAD_MORE
 from test_bad_input_ik7 import BAD as BAD_IK7
 from test_bad_input_hand_eye import BAD as BAD_HE
 from test_bad_input_servo import BAD as BAD_SERVO
+from test_bad_input_servo import BAD as BAD_SERVO
 
 
 # ---------------------------------------------------------------- coverage of the public names

@@ -1,65 +1,82 @@
-"""Bad input of visual servoing (cgakin.control.VisualServo, VisualServoOptions, motor_twist, twist_pose).  Each probe
-must raise ValueError naming the value.  Counted by test_bad_input_coverage.py."""
+"""Bad input of the visual-servoing loops (cgakin.sim.servo_features, cgakin.sim.servo_loop,
+cgakin.sim_mujoco.servo_ur5, the servo experiment): each probe must raise ValueError naming the
+value.  Counted by test_bad_input_coverage.py."""
 from __future__ import annotations
 
-import numpy as np
-import pytest
+import os
 
-import cgakin as cg
-from cgakin.control import VisualServo, VisualServoOptions, motor_twist, twist_pose
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from cgakin.sim import servo_features as sf  # noqa: E402
+from cgakin.sim import servo_loop as sl  # noqa: E402
 
 nan = np.nan
-ARM = cg.ik.UrArm().chain()
-FREE = VisualServo.free_camera()
-HAND = VisualServo.eye_in_hand(ARM, np.eye(4))
-P = np.array([[-0.1, -0.1], [0.1, -0.1], [0.1, 0.1], [-0.1, 0.1]])
-Z = np.ones(4)
-Q = np.full(6, 0.3)
-SHEARED = np.eye(4)
-SHEARED[0, 1] = 0.5
+IMG = np.full((20, 20), 200, np.uint8)
+
+
+def _free():
+    return sl.FreeCameraSim(sl.scaled_camera(0.5))
+
+
+def _ur5():
+    from cgakin.sim_mujoco import servo_ur5 as su
+
+    return su.ServoUr5Sim(su.ServoScene(camera=sl.scaled_camera(0.5)))
+
 
 BAD = {
-    "VisualServoOptions gain 0": lambda: VisualServoOptions(gain=0.0),
-    "VisualServoOptions gain nan": lambda: VisualServo.free_camera(VisualServoOptions(gain=nan)),
-    "VisualServoOptions interaction 'average'": lambda: VisualServoOptions(interaction="average"),
-    "VisualServoOptions max_rate (2,) for a free camera": lambda: VisualServo.free_camera(VisualServoOptions(max_rate=[1, 2])),
-    "VisualServoOptions max_rate -1": lambda: VisualServo.free_camera(VisualServoOptions(max_rate=-np.ones(6))),
-    "VisualServoOptions pinv_threshold 1": lambda: VisualServo.free_camera(VisualServoOptions(pinv_threshold=1.0)),
-    "VisualServoOptions damping -1": lambda: VisualServo.free_camera(VisualServoOptions(damping=-1.0)),
-    "VisualServoOptions band 0.5": lambda: VisualServo.free_camera(VisualServoOptions(limit_avoidance_band=0.5)),
-    "VisualServoOptions min_points 0": lambda: VisualServo.free_camera(VisualServoOptions(min_points=0)),
-    "VisualServo.eye_in_hand sheared camera": lambda: VisualServo.eye_in_hand(ARM, SHEARED),
-    "VisualServo.eye_in_hand camera (3,4)": lambda: VisualServo.eye_in_hand(ARM, np.eye(4)[:3]),
-    "VisualServo.eye_to_hand camera nan": lambda: VisualServo.eye_to_hand(ARM, np.full((4, 4), nan)),
-    "VisualServo.free_camera options 'fast'": lambda: VisualServo.free_camera("fast"),
-    "VisualServo.eye_in_hand chain None": lambda: VisualServo.eye_in_hand(None, np.eye(4)),
-    "VisualServo.ibvs points (4,3)": lambda: FREE.ibvs(None, np.zeros((4, 3)), Z, P, Z, dt=0.1),
-    "VisualServo.ibvs desired (3,2)": lambda: FREE.ibvs(None, P, Z, P[:3], Z, dt=0.1),
-    "VisualServo.ibvs depth 0": lambda: FREE.ibvs(None, P, np.zeros(4), P, Z, dt=0.1),
-    "VisualServo.ibvs desired depth nan": lambda: FREE.ibvs(None, P, Z, P, np.full(4, nan), dt=0.1),
-    "VisualServo.ibvs depths (3,)": lambda: FREE.ibvs(None, P, Z[:3], P, Z, dt=0.1),
-    "VisualServo.ibvs point nan": lambda: FREE.ibvs(None, P * nan, Z, P, Z, dt=0.1),
-    "VisualServo.ibvs dt 0": lambda: FREE.ibvs(None, P, Z, P, Z, dt=0.0),
-    "VisualServo.ibvs q for a free camera": lambda: FREE.ibvs(np.zeros(6), P, Z, P, Z, dt=0.1),
-    "VisualServo.ibvs q (5,)": lambda: HAND.ibvs(np.zeros(5), P, Z, P, Z, dt=0.1),
-    "VisualServo.ibvs q None for a chain": lambda: HAND.ibvs(None, P, Z, P, Z, dt=0.1),
-    "VisualServo.ibvs visible (3,)": lambda: FREE.ibvs(None, P, Z, P, Z, dt=0.1, visible=[True] * 3),
-    "VisualServo.ibvs error_rate (4,)": lambda: FREE.ibvs(None, P, Z, P, Z, dt=0.1, error_rate=np.zeros(4)),
-    "VisualServo.ibvs error_rate inf": lambda: FREE.ibvs(None, P, Z, P, Z, dt=0.1, error_rate=np.full(8, np.inf)),
-    "VisualServo.ibvs no points": lambda: FREE.ibvs(None, np.zeros((0, 2)), np.zeros(0), np.zeros((0, 2)), np.zeros(0), dt=0.1),
-    "VisualServo.pbvs target sheared": lambda: FREE.pbvs(None, SHEARED, np.eye(4), dt=0.1),
-    "VisualServo.pbvs desired (4,)": lambda: FREE.pbvs(None, np.eye(4), np.zeros(4), dt=0.1),
-    "VisualServo.pbvs dt -1": lambda: HAND.pbvs(Q, np.eye(4), np.eye(4), dt=-1.0),
-    "VisualServo.pbvs error_rate (3,)": lambda: FREE.pbvs(None, np.eye(4), np.eye(4), dt=0.1, error_rate=np.zeros(3)),
-    "VisualServo.camera_pose q nan": lambda: HAND.camera_pose(np.full(6, nan)),
-    "motor_twist (3,3)": lambda: motor_twist(np.eye(3)),
-    "motor_twist sheared": lambda: motor_twist(SHEARED),
-    "twist_pose (5,)": lambda: twist_pose(np.zeros(5)),
-    "twist_pose nan": lambda: twist_pose(np.full(6, nan)),
+    "find_dots grey rgb": ("grey", lambda: sf.find_dots(np.zeros((4, 4, 3), np.uint8))),
+    "find_dots grey empty": ("grey", lambda: sf.find_dots(np.zeros((0, 4), np.uint8))),
+    "find_dots threshold 0": ("threshold", lambda: sf.find_dots(IMG, threshold=0.0)),
+    "find_dots min_pixels 0": ("min_pixels", lambda: sf.find_dots(IMG, min_pixels=0)),
+    "DotTarget centres (3,3)": ("centres", lambda: sf.DotTarget(centres=np.zeros((3, 3)))),
+    "DotTarget centres off plane": ("centres", lambda: sf.DotTarget(centres=sf.DotTarget().centres + [0, 0, 0.01])),
+    "DotTarget radii equal": ("radii", lambda: sf.DotTarget(radii=[0.01] * 4)),
+    "DotTarget radii negative": ("radii", lambda: sf.DotTarget(radii=[0.01, 0.02, -0.03, 0.04])),
+    "DotTracker gate 0": ("gate", lambda: sf.DotTracker(sf.DotTarget(), gate=0.0)),
+    "FeatureRate tau -1": ("tau", lambda: sl.FeatureRate(-1.0)),
+    "FeatureRate tau nan": ("tau", lambda: sl.FeatureRate(nan)),
+    "scaled_camera scale 0": ("scale", lambda: sl.scaled_camera(0.0)),
+    "FreeCameraSim.reset pose (3,3)": ("camera_pose", lambda: _free().reset(np.eye(3))),
+    "FreeCameraSim.reset pose nan": ("camera_pose", lambda: _free().reset(np.full((4, 4), nan))),
+    "FreeCameraSim.step dt 0": ("dt", lambda: _free().step(np.zeros(6), 0.0)),
+    "run_servo law": ("law", lambda: sl.run_servo(_free(), None, "ibvs", np.zeros((4, 2)), np.eye(4), 3, 0.04)),
+    "run_servo dt": ("dt", lambda: sl.run_servo(_free(), None, "pbvs", np.zeros((4, 2)), np.eye(4), 3, -1.0)),
+    "random_camera_poses none fit": ("only 0 of 2", lambda: sl.random_camera_poses(
+        np.eye(4), sl.scaled_camera(0.5), sf.DotTarget(), np.eye(4), 2)),
+    "ServoCase.servo law": ("law", lambda: sl.free_camera_case(0.5).servo("vpServo", 1.0)),
+    "ServoUr5Sim.reset q (5,)": ("q", lambda: _ur5().reset(np.zeros(5))),
+    "ServoUr5Sim.step rates nan": ("rates", lambda: _ur5().step(np.full(6, nan), 0.04)),
 }
 
 
+def _experiment(argv):
+    import contextlib
+    import io
+    import tempfile
+
+    from cgakin.experiments import main
+
+    err = io.StringIO()
+    with tempfile.TemporaryDirectory() as d, contextlib.redirect_stderr(err):
+        code = main(["servo", "--out", d, *argv])
+    if code == 2:
+        raise ValueError(err.getvalue())
+    return code
+
+
+BAD.update({
+    "servo --plants": ("--plants", lambda: _experiment(["--plants", "panda"])),
+    "servo --starts 0": ("--starts", lambda: _experiment(["--starts", "0"])),
+    "servo --dt 0": ("--dt", lambda: _experiment(["--dt", "0"])),
+})
+
+
 @pytest.mark.parametrize("name", sorted(BAD))
-def test_bad_input_raises_value_error(name):
-    with pytest.raises(ValueError):
-        BAD[name]()
+def test_bad_input_raises_value_error_naming_the_value(name):
+    match, f = BAD[name]
+    with pytest.raises(ValueError, match=match):
+        f()

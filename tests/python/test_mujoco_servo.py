@@ -20,7 +20,7 @@ from cgakin.sim_mujoco import servo_ur5 as su  # noqa: E402
 GAIN, DT = 2.5, 0.04          # lambda dt = 0.1 per step
 STEPS = 70                    # stated: every start below 0.5 px within 70 steps (2.8 s)
 TOL = 0.5
-OPTS = {"max_rate": [2.0] * 6}
+OPTS = su.UR5_OPTIONS
 
 
 @pytest.fixture(scope="module")
@@ -82,12 +82,14 @@ def test_the_180_degree_roll_makes_ibvs_retreat_and_pbvs_turn(case):
 
 
 def test_pbvs_loses_the_dots_from_a_start_where_ibvs_keeps_them(case):
-    args = argparse.Namespace(seed=0, gain=GAIN, dt=DT, fail_steps=100, image_scale=1.0)
+    args = argparse.Namespace(seed=0, gain=GAIN, dt=DT, fail_steps=60, image_scale=1.0)
     start = ex.exit_start(case, args)
     pbvs = case.run(start, "pbvs", 100, DT, GAIN, OPTS)
     assert "lost_features" in pbvs.status
     k = pbvs.status.index("lost_features")
     assert not pbvs.visible[k].all()                                    # a dot was not found there
-    ibvs = case.run(start, "current", 150, DT, GAIN, OPTS)
+    # IBVS moves the dots along near-straight image paths: it keeps them, and converges (slowly:
+    # the start is turned by ~2.4 rad about the optical axis, the rates saturate at 2 rad/s)
+    ibvs = case.run(start, "current", 400, DT, GAIN, OPTS)
     assert "lost_features" not in ibvs.status and ibvs.visible.all()
     assert sl.convergence_step(ibvs, TOL) is not None

@@ -10,6 +10,8 @@ from ._plot import pyplot
 LABEL = {"current": "IBVS, L at the current depth", "desired": "IBVS, L at the desired depth",
          "mean": "IBVS, mean of both L", "pbvs": "PBVS (error motor)"}
 PLANT = {"free": "free camera (our renderer)", "ur5": "UR5 eye-in-hand (MuJoCo)"}
+SHORT = {"current": "IBVS, current L", "desired": "IBVS, desired L", "mean": "IBVS, mean L", "pbvs": "PBVS"}
+PLANT_SHORT = {"free": "free camera", "ur5": "UR5"}
 DOT_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red")
 
 
@@ -71,7 +73,7 @@ def error_norm(res, path, tol=0.5):
                 ax.semilogy(h.t, np.maximum(h.pixel_error, 1e-3), lw=0.9)
             ax.axhline(tol, color="k", ls="--", lw=0.8, label=f"{tol} px")
             n = sum(1 for h in hs if np.isfinite(h.pixel_error[-1]) and h.pixel_error[-1] < tol)
-            ax.set_title(f"{PLANT[p]}: {LABEL[law]}\n{n}/{len(hs)} starts end < {tol} px", fontsize=9)
+            ax.set_title(f"{PLANT[p]}\n{LABEL[law]}: {n}/{len(hs)} starts end < {tol} px", fontsize=9)
             ax.set_xlabel("time (s)")
             ax.grid(True, which="both", alpha=0.3)
         axes[r, 0].set_ylabel("largest dot error (px)")
@@ -89,16 +91,21 @@ def camera_path(res, path, start=0):
     for k, p in enumerate(plants):
         ax = fig.add_subplot(1, len(plants), k + 1, projection="3d")
         tgt = res[p]["case"].sim.target
+        pts = []
         for law, hs in res[p]["runs"].items():
             h = hs[start]
             T0inv = np.linalg.inv(h.target[0])
             c = np.array([(T0inv @ np.r_[T[:3, 3], 1.0])[:3] for T in h.camera]) * 1e3
             ax.plot(c[:, 0], c[:, 1], c[:, 2], lw=1.4, label=LABEL[law])
-            ax.scatter(*c[0], marker="o", color="k", s=15)
+            pts.append(c)
+        ax.scatter(*pts[0][0], marker="o", facecolors="none", edgecolors="k", s=40, label="start")
         Td = np.linalg.inv(res[p]["runs"]["current"][start].target[0]) @ res[p]["case"].desired_camera
         ax.scatter(*(Td[:3, 3] * 1e3), marker="x", color="k", s=40, label="desired camera")
         dots = tgt.centres * 1e3
-        ax.scatter(dots[:, 0], dots[:, 1], dots[:, 2], color="k", s=25, label="the four dots")
+        ax.scatter(dots[:, 0], dots[:, 1], dots[:, 2], color="0.4", marker="s", s=25, label="the four dots (z = 0)")
+        allp = np.vstack(pts + [dots, Td[None, :3, 3] * 1e3])
+        span = np.maximum(allp.max(axis=0) - allp.min(axis=0), 1.0)
+        ax.set_box_aspect(span / span.max())
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
         ax.set_zlabel("z, towards the plate (mm)")
@@ -181,7 +188,7 @@ def failures(res, path):
             ax.semilogy(h.t, h.distance, label=f"{LABEL[law]} ({_end_status(h)})")
         ax.set_xlabel("time (s)")
         ax.set_ylabel("camera to plate centre (m)")
-        ax.set_title(f"{PLANT[p]}: start rolled 180 deg about the optical axis", fontsize=9)
+        ax.set_title(f"{PLANT[p]}\nstart rolled 180 deg about the optical axis", fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
         for c, law in ((1, "pbvs"), (2, "current")):
@@ -189,7 +196,7 @@ def failures(res, path):
             lost = next((k for k, s in enumerate(h.status) if s == "lost_features"), None)
             note = f"lost_features from t = {h.t[lost]:.2f} s" if lost is not None else \
                 f"converged, {h.pixel_error[-1]:.2f} px at the end"
-            _image_axes(axes[r, c], h_size(res, p), f"{PLANT[p]}: {LABEL[law]} from the PBVS-exit start\n{note}")
+            _image_axes(axes[r, c], h_size(res, p), f"{PLANT[p]}, {SHORT[law]}\nfrom the PBVS-exit start: {note}")
             _dots(axes[r, c], h)
     fig.tight_layout()
     fig.savefig(path, dpi=110)

@@ -96,13 +96,17 @@ def roll_start(case, angle=math.pi):
     q = case.sim.ik_camera(T, case.sim.q_desired)
     if q is None:
         raise ValueError("the rolled camera is not reachable")
+    # the last joint half a turn from the desired one either way: the turn within [-pi, pi] leaves
+    # the law room to turn it back by half a turn in either direction within the +-2 pi limits
+    q[5] -= 2 * np.pi * np.round(q[5] / (2 * np.pi))
     return q
 
 
 def exit_start(case, args, candidates=400):
-    """A start from which PBVS takes a dot out of the image (the dots inside for the first two
-    steps at least), run on the true poses (no image) among wide random starts (fixed seed): the
-    first one from which IBVS (current) keeps the dots inside and converges, else the first exit."""
+    """A start from which PBVS takes a dot out of the image (the dot centres 5 px inside for the first
+    three steps at least), run on the true poses (no image) among wide random starts (fixed seed): the
+    first one from which IBVS (current) keeps the dots inside and converges within three times
+    as many steps, else the first exit."""
     size = case.sim.camera().image_size
     accept = None if case.sim.q is None else (lambda T: case.sim.ik_camera(T, case.sim.q_desired))
     poses, vals = sl.random_camera_poses(case.desired_camera, case.sim.camera(), case.sim.target,
@@ -115,10 +119,11 @@ def exit_start(case, args, candidates=400):
         start = T if case.sim.q is None else v
         uv = truth_run(case, pbvs, "pbvs", start, n, args.dt)
         inside = _inside(uv, size) & np.isfinite(uv[..., 0])
-        if inside.all() or not inside[:2].all():   # PBVS keeps the dots, or loses them at once
+        # PBVS keeps the dots, or loses them at once (the first three steps: the centres 5 px inside)
+        if inside.all() or not _inside(uv[:3], size, 5.0 * args.image_scale).all():
             continue
         first = start if first is None else first
-        uv = truth_run(case, ibvs, "current", start, n, args.dt)
+        uv = truth_run(case, ibvs, "current", start, 3 * n, args.dt)
         if np.isfinite(uv).all() and _inside(uv, size, 5.0).all() and \
                 np.linalg.norm(uv[-1] - case.desired_uv, axis=1).max() < TOL_PX:
             return start
@@ -137,8 +142,13 @@ def _hist_json(h, dt):
 
 
 def _options(case) -> dict:
-    """The UR5's joint rates are bounded by its servos' 2 rad/s (mjcf.ARM_ACTUATION); a free camera's are not."""
-    return {} if case.sim.q is None else {"max_rate": [2.0] * 6}
+    """The UR5's options (sim_mujoco.servo_ur5.UR5_OPTIONS: its rate bound, the singular threshold);
+    a free camera's are the defaults."""
+    if case.sim.q is None:
+        return {}
+    from ..sim_mujoco.servo_ur5 import UR5_OPTIONS
+
+    return dict(UR5_OPTIONS)
 
 
 def plant_runs(case, args) -> dict:
@@ -154,7 +164,8 @@ def plant_runs(case, args) -> dict:
     runs = {law: [case.run(s, law, args.steps, args.dt, args.gain, opts) for s in starts] for law in LAWS}
     roll = {law: case.run(roll_start(case), law, args.fail_steps, args.dt, args.gain, opts) for law in LAWS}
     ex = exit_start(case, args)
-    exit_runs = {law: case.run(ex, law, args.fail_steps, args.dt, args.gain, opts) for law in ("pbvs", "current")}
+    exit_runs = {law: case.run(ex, law, args.fail_steps * (1 if law == "pbvs" else 3), args.dt, args.gain, opts)
+                 for law in ("pbvs", "current")}
     return {"runs": runs, "roll": roll, "exit": exit_runs,
             "numbers": {"laws": {law: summary(hs) for law, hs in runs.items()},
                         "roll_180": {law: _hist_json(h, args.dt) for law, h in roll.items()},
@@ -176,7 +187,7 @@ def moving_runs(args) -> dict:
     for noise in (0.0, args.noise):
         for ff in ("none", "difference"):
             est = None if ff == "none" else sl.FeatureRate(tau=0.0 if noise == 0 else 0.3)
-            h = case.run(case.sim.q_desired, "current", steps, args.dt, args.gain, {"max_rate": [2.0] * 6},
+            h = case.run(case.sim.q_desired, "current", steps, args.dt, args.gain, _options(case),
                          pixel_noise=noise, seed=args.seed, feedforward=est)
             key = f"{ff}_noise{noise:g}"
             hs[key] = h

@@ -176,7 +176,9 @@ class FreeCameraSim:
         for c, r in zip(self.target.points_in(T), self.target.radii):
             s.add_disc(center=c, normal=-R[:, 2], radius=float(r), color=(20, 20, 20))
         cam = self.camera()
-        img, _, _ = vision.StereoRenderer(vision.StereoRig(cam, cam)).render(
+        # the renderer draws a pair: the second camera is a 2 x 2 one at the same pose (not used)
+        tiny = vision.Camera(np.eye(3), R=np.asarray(cam.R), t=np.asarray(cam.t).ravel(), image_size=(2, 2))
+        img, _, _ = vision.StereoRenderer(vision.StereoRig(cam, tiny)).render(
             s, blur_sigma=self.blur_sigma, noise_sigma=self.noise_sigma, seed=self.seed + self._frame)
         self._frame += 1
         return img

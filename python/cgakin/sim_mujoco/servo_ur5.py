@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import vision
+from ..sim.base import check_dt
 from ..sim.servo_features import DotTarget, DotTracker, dot_pose
 from ..sim.servo_loop import ServoCase, random_camera_poses, scaled_camera
 from .cameras import CV_FROM_MJ, camera_from_data, mjcf_camera_attributes
@@ -38,6 +39,12 @@ from .mjcf import element
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 URDF = "ur_description/urdf/ur5_robot.urdf"
+#: VisualServoOptions of the UR5's loops: its joint rates bounded by the servos' 2 rad/s
+#: (mjcf.ARM_ACTUATION); singular below sigma_min / sigma_max = 1e-4, since the four dots alone
+#: (an 8 cm square at 35 cm, a 56-degree lens) give the interaction matrix a condition of ~4e-3 and
+#: the UR5's frame Jacobian brings the task's to ~8e-4 at the desired pose: ill-conditioned, not
+#: singular (the default 1e-3 would flag every step)
+UR5_OPTIONS = {"max_rate": [2.0] * 6, "singular_threshold": 1e-4}
 
 
 def ur5_urdf() -> Path:
@@ -200,8 +207,9 @@ class ServoUr5Sim:
         rates = np.asarray(rates, float)
         if rates.shape != (6,) or not np.all(np.isfinite(rates)):
             raise ValueError(f"rates: expected 6 finite joint rates (rad/s), got {rates}")
+        dt = check_dt(dt)
         self.q = np.clip(self.q + rates * dt, self.lower, self.upper)
-        self.t += float(dt)
+        self.t += dt
         self._apply()
 
     def desired_dots(self):
