@@ -36,7 +36,7 @@ Motor pose(double rx, double ry, double rz, double tx, double ty, double tz) {
 }
 
 // Closed-form SE(3) exponential of the twist (v, w) for unit time: R by Rodrigues, t = V v.
-void se3_exp(const Vec6& xi, Eigen::Matrix3d& R, Eigen::Vector3d& t) {
+void twist_pose(const Vec6& xi, Eigen::Matrix3d& R, Eigen::Vector3d& t) {
   const Eigen::Vector3d v = xi.head<3>(), w = xi.tail<3>();
   const double th = w.norm();
   Eigen::Matrix3d W;
@@ -74,7 +74,7 @@ TEST(VisualServoTwist, MotorOfTwistIsTheClosedFormExponential) {
     for (int i = 0; i < 6; ++i) xi[i] = N(gen);
     Eigen::Matrix3d R;
     Eigen::Vector3d t;
-    se3_exp(xi, R, t);
+    twist_pose(xi, R, t);
     const Motor M = twist_motor(xi);
     const Eigen::Vector3d x(N(gen), N(gen), N(gen));
     EXPECT_LT((apply_point(M, x) - (R * x + t)).norm(), 1e-12 * (1 + x.norm() + t.norm()));

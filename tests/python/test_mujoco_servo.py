@@ -18,7 +18,7 @@ from cgakin.sim import servo_loop as sl  # noqa: E402
 from cgakin.sim_mujoco import servo_ur5 as su  # noqa: E402
 
 GAIN, DT = 2.5, 0.04          # lambda dt = 0.1 per step
-STEPS = 70                    # stated: every start below 0.5 px within 70 steps (2.8 s)
+STEPS = 62                    # stated: every start below 0.5 px within 62 steps (2.5 s)
 TOL = 0.5
 OPTS = su.UR5_OPTIONS
 

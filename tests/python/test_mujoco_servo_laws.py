@@ -15,7 +15,7 @@ from cgakin.sim import servo_loop as sl  # noqa: E402
 from cgakin.sim_mujoco import servo_ur5 as su  # noqa: E402
 
 GAIN, DT, TOL = 2.5, 0.04, 0.5
-STEPS = {"desired": 75, "mean": 75, "pbvs": 75}   # stated: every start below 0.5 px within these
+STEPS = {"desired": 62, "mean": 62, "pbvs": 62}   # stated: every start below 0.5 px within these (2.5 s)
 
 
 @pytest.fixture(scope="module")

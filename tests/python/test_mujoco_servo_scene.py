@@ -91,7 +91,7 @@ def test_the_tracker_keeps_the_order_while_the_target_moves_and_reports_lost_dot
             truth = sim.camera().project(sim.target.points_in(sim.target_pose()))
             assert vis.all() and np.linalg.norm(uv - truth, axis=1).max() < CENTROID_PX
         # the plate far to the side: no dot found, the tracker says so
-        sim.path = lambda t: sim.scene.target_pose @ sl.se3_exp([0.6, 0, 0, 0, 0, 0])
+        sim.path = lambda t: sim.scene.target_pose @ sl.twist_pose([0.6, 0, 0, 0, 0, 0])
         sim.reset(sim.q_desired)
         uv, vis = tr.update(sim.render())
         assert not vis.any() and np.isnan(uv).all()
@@ -120,8 +120,8 @@ def test_the_free_camera_scene_finds_the_dots_at_both_scales(unit):
     sim = sl.FreeCameraSim(sl.scaled_camera(1.0), target=t, noise_sigma=0.0, blur_sigma=0.5)
     rng = np.random.default_rng(4)
     for _ in range(6):
-        T = sl.se3_exp(np.r_[rng.uniform(-0.03, 0.03, 2) * unit, -0.35 * unit, 0, 0, 0]) @ \
-            sl.se3_exp(np.r_[0, 0, 0, rng.uniform(-0.2, 0.2, 3)])
+        T = sl.twist_pose(np.r_[rng.uniform(-0.03, 0.03, 2) * unit, -0.35 * unit, 0, 0, 0]) @ \
+            sl.twist_pose(np.r_[0, 0, 0, rng.uniform(-0.2, 0.2, 3)])
         sim.reset(T)
         cam = sim.camera()
         uv, vis = sf.DotTracker(t).update(sim.render())

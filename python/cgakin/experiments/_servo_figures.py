@@ -103,9 +103,7 @@ def camera_path(res, path, start=0):
         ax.scatter(*(Td[:3, 3] * 1e3), marker="x", color="k", s=40, label="desired camera")
         dots = tgt.centres * 1e3
         ax.scatter(dots[:, 0], dots[:, 1], dots[:, 2], color="0.4", marker="s", s=25, label="the four dots (z = 0)")
-        allp = np.vstack(pts + [dots, Td[None, :3, 3] * 1e3])
-        span = np.maximum(allp.max(axis=0) - allp.min(axis=0), 1.0)
-        ax.set_box_aspect(span / span.max())
+        ax.view_init(elev=22, azim=-58)
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
         ax.set_zlabel("z, towards the plate (mm)")

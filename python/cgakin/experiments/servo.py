@@ -34,6 +34,7 @@ TOL_PX = 0.5
 
 
 def add_arguments(p) -> None:
+    """The options of `python -m cgakin.experiments servo`."""
     p.add_argument("--starts", type=int, default=10, help="random starts per plant (default 10)")
     p.add_argument("--steps", type=int, default=100, help="servo steps per run (default 100)")
     p.add_argument("--dt", type=float, default=0.04, help="the control period (s, default 0.04)")
@@ -90,7 +91,7 @@ def _inside(uv, size, margin=0.0):
 
 def roll_start(case, angle=math.pi):
     """The desired camera turned by `angle` about its optical axis (a pose, or the UR5's joints)."""
-    T = case.desired_camera @ sl.se3_exp([0, 0, 0, 0, 0, angle])
+    T = case.desired_camera @ sl.twist_pose([0, 0, 0, 0, 0, angle])
     if case.sim.q is None:
         return T
     q = case.sim.ik_camera(T, case.sim.q_desired)

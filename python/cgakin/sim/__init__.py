@@ -10,7 +10,10 @@
 * :class:`GraspSim` -- the arm, its gripper markers and a box seen by the head on
   the StereoRenderer; :class:`GraspLoop` -- the grasp loop of section 10 on images
   (:mod:`cgakin.sim.grasp_loop`);
-  :mod:`cgakin.sim.scenarios` -- the scenarios and the numbers of a run.
+  :mod:`cgakin.sim.scenarios` -- the scenarios and the numbers of a run;
+* :mod:`cgakin.sim.servo_loop` -- :class:`cgakin.control.VisualServo` on rendered images of four
+  dots (:mod:`cgakin.sim.servo_features` finds them): a free camera on the StereoRenderer, the
+  loop, the feed-forward estimate (the UR5 in MuJoCo: :mod:`cgakin.sim_mujoco.servo_ur5`).
 """
 from . import scenarios
 from .base import Simulator

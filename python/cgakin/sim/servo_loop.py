@@ -33,35 +33,15 @@ import math
 import numpy as np
 
 from .. import vision
+from ..control import twist_pose
 from .base import check_dt
 from .servo_features import DotTarget, DotTracker, dot_pose, normalized
 
-__all__ = ["se3_exp", "FreeCameraSim", "FeatureRate", "ServoHistory", "run_servo", "LAWS", "circle_path",
+__all__ = ["FreeCameraSim", "FeatureRate", "ServoHistory", "run_servo", "LAWS", "circle_path",
            "convergence_step", "random_camera_poses", "camera_of", "scaled_camera", "ServoCase", "free_camera_case", "dots_inside"]
 
 #: the laws of run_servo: IBVS at the current / desired / mean interaction, PBVS
 LAWS = ("current", "desired", "mean", "pbvs")
-
-
-def _hat(w):
-    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-
-
-def se3_exp(xi) -> np.ndarray:
-    """The 4x4 rigid motion of the body twist xi = (v, w) applied for unit time (v the velocity of
-    the frame's origin, w the angular velocity, both in the moving frame): exp of the se(3) matrix."""
-    xi = np.asarray(xi, float).reshape(6)
-    v, w = xi[:3], xi[3:]
-    th = float(np.linalg.norm(w))
-    W = _hat(w)
-    if th < 1e-9:
-        R, V = np.eye(3) + W, np.eye(3) + 0.5 * W
-    else:
-        R = np.eye(3) + math.sin(th) / th * W + (1 - math.cos(th)) / th ** 2 * W @ W
-        V = np.eye(3) + (1 - math.cos(th)) / th ** 2 * W + (th - math.sin(th)) / th ** 3 * W @ W
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = R, V @ v
-    return T
 
 
 def circle_path(T0, radius, omega):
@@ -119,7 +99,7 @@ def random_camera_poses(T_des, camera, target: DotTarget, target_pose, n, seed=0
         a = rng.uniform(0, 2 * np.pi)
         d = np.r_[rng.uniform(-shift, shift, 2), rng.uniform(-along, along)]
         w = np.r_[tilt * rng.uniform(-1, 1) * np.array([np.cos(a), np.sin(a)]), rng.uniform(-roll, roll)]
-        T = np.asarray(T_des, float) @ se3_exp(np.r_[d, np.zeros(3)]) @ se3_exp(np.r_[np.zeros(3), w])
+        T = np.asarray(T_des, float) @ twist_pose(np.r_[d, np.zeros(3)]) @ twist_pose(np.r_[np.zeros(3), w])
         if not dots_inside(camera, target, target_pose, T, margin):
             continue
         v = True if accept is None else accept(T)
@@ -185,7 +165,7 @@ class FreeCameraSim:
 
     def step(self, rates, dt):
         """Move the camera by the twist `rates` (6,) for dt (s); the target moves on its path."""
-        self.T_wc = self.T_wc @ se3_exp(np.asarray(rates, float) * check_dt(dt))
+        self.T_wc = self.T_wc @ twist_pose(np.asarray(rates, float) * check_dt(dt))
         self.t += dt
 
 

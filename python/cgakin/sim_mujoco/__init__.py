@@ -12,6 +12,8 @@ variable is set already (it must be set before the first ``import mujoco``).
 * :mod:`.hand_eye` - hand-eye calibration on rendered views of a UR5 with a tool camera.
 * :mod:`.touch_ur5` - section 8.1 on a UR5: a stereo rig and its eye-to-hand calibration on
   rendered boards, a ball triangulated and touched.
+* :mod:`.servo_ur5` - visual servoing of the UR5 of example-robot-data's URDF with a camera on
+  ``tool0`` looking at a plate of four dots (still or moving).
 """
 import os as _os
 
