@@ -6,7 +6,7 @@
 // of every IK answer.  Metres and millimetres.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -19,6 +19,7 @@
 #include "cgakin/geometry/entities.hpp"
 #include "cgakin/geometry/versors.hpp"
 #include "test_support.hpp"
+#include "test_oracles.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ V circumcentre(const V& a, const V& b, const V& c) {
   A.row(2) = (b - a).cross(c - a).transpose();
   const V rhs(0.5 * (b.squaredNorm() - a.squaredNorm()), 0.5 * (c.squaredNorm() - a.squaredNorm()),
               (b - a).cross(c - a).dot(a));
-  return A.fullPivLu().solve(rhs);
+  return cgakin::test::lu_solve(A, rhs);
 }
 
 Eigen::Matrix3d rodrigues(const V& k, double th) {

@@ -9,7 +9,7 @@
 // millimetres.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,6 +23,7 @@
 #include "cgakin/control/stereo_head.hpp"
 #include "cgakin/vision/renderer.hpp"
 #include "test_support.hpp"
+#include "test_oracles.hpp"
 
 namespace {
 
@@ -149,7 +150,7 @@ struct World {
     const V a = x[1] - x[0], b = x[2] - x[0], n = a.cross(b).normalized();
     Eigen::Matrix3d M;
     M.row(0) = a.transpose(), M.row(1) = b.transpose(), M.row(2) = n.transpose();
-    const V cc = x[0] + M.fullPivLu().solve(V(a.squaredNorm() / 2, b.squaredNorm() / 2, 0.0));
+    const V cc = x[0] + V(cgakin::test::lu_solve(M, V(a.squaredNorm() / 2, b.squaredNorm() / 2, 0.0)));
     const double h = (x[3] - x[0]).dot(n);
     return {cc + 0.5 * h * n, -(h > 0 ? 1.0 : -1.0) * n};  // axis from the top towards the base
   }

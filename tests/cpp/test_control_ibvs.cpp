@@ -2,11 +2,12 @@
 // moving camera, the stacked law against Eigen's pseudo-inverse, and its closed loop.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "cgakin/control/ibvs.hpp"
 #include "test_support.hpp"
+#include "test_oracles.hpp"
 
 namespace cgakin {
 namespace {
@@ -92,7 +93,7 @@ TEST(ControlIbvs, StepEqualsEigenPseudoInverse) {
         e.conservativeResize(e.size() + 2);
         e.tail(2) << (k ? uvr : uvl)[0] - (k ? dr : dl)[0], (k ? uvr : uvl)[1] - (k ? dr : dl)[1];
       }
-      const Eigen::Vector2d ref = -0.8 * LJ.completeOrthogonalDecomposition().pseudoInverse() * e;
+      const Eigen::Vector2d ref = -0.8 * cgakin::test::pinv(LJ) * e;
       EXPECT_LT((r.rates - ref).norm(), 1e-12 * ref.norm());
       EXPECT_EQ(r.cameras, mask == 3 ? 2 : 1);
     }

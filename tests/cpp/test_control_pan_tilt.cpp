@@ -3,13 +3,14 @@
 // differences, Eigen's solves, the Multivector form of (132), and closed loops.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "cgakin/control/pan_tilt_controller.hpp"
 #include "cgakin/control/stereo_head.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "test_support.hpp"
+#include "test_oracles.hpp"
 
 namespace cgakin {
 namespace {
@@ -119,7 +120,7 @@ TEST(ControlPanTilt, ErrorOfEq132AsPrintedHasTheWrongSign) {
   Eigen::Vector3d xp;
   Eigen::Matrix3d J;
   head.fixation_jacobian(q, xp, J);
-  const Eigen::Vector3d U_printed = J.fullPivLu().solve(-1.0 * (target - xp));
+  const Eigen::Vector3d U_printed = cgakin::test::lu_solve(J, -1.0 * (target - xp));
   const double q1[3] = {q[0] + 0.01 * r.rates[0], q[1] + 0.01 * r.rates[1], q[2] + 0.01 * r.rates[2]};
   const double q2[3] = {q[0] + 0.01 * U_printed[0], q[1] + 0.01 * U_printed[1], q[2] + 0.01 * U_printed[2]};
   const double e0 = (xp - target).norm();
@@ -149,7 +150,7 @@ TEST(ControlPanTilt, StepEqualsEigenInverse) {
       EXPECT_LT((r.error - (xp - target)).norm(), 1e-15 * s);
       if (r.status != ControlStatus::tracking) continue;
       ++compared;
-      const Eigen::Vector3d ref = J.fullPivLu().solve(-1.7 * (xp - target));
+      const Eigen::Vector3d ref = cgakin::test::lu_solve(J, -1.7 * (xp - target));
       EXPECT_LT((r.rates - ref).norm(), 1e-12 * ref.norm());
       EXPECT_LT((J * r.rates + 1.7 * r.error).norm(), 1e-12 * r.error.norm() * 1.7);  // xdot'_p = V (131)
     }
@@ -179,7 +180,7 @@ TEST(ControlPanTilt, TwoDofStepEqualsEigenPseudoInverse) {
     Eigen::Matrix3d J;
     head.fixation_jacobian(q3, xp, J);
     const Eigen::Matrix<double, 3, 2> J2 = J.leftCols<2>();
-    const Eigen::Vector2d ref = J2.completeOrthogonalDecomposition().pseudoInverse() * (-2.0 * (xp - target));
+    const Eigen::Vector2d ref = cgakin::test::pinv(J2) * (-2.0 * (xp - target));
     EXPECT_LT((r.rates.head<2>() - ref).norm(), 1e-12 * ref.norm());
     EXPECT_EQ(r.rates[2], 0.0);
   }

@@ -6,7 +6,7 @@
 // kinematics of every waypoint's joints.  Metres and millimetres.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -16,6 +16,7 @@
 #include "cgakin/geometry/entities.hpp"
 #include "cgakin/geometry/versors.hpp"
 #include "test_support.hpp"
+#include "test_oracles.hpp"
 
 namespace {
 
@@ -151,7 +152,7 @@ TEST_P(ControlTasksScale, WeldPathLiesOnTheTrueIntersectionLine) {
     M.row(0) = ua.transpose();
     M.row(1) = ub.transpose();
     M.row(2) = u.transpose();
-    const V x_true = M.fullPivLu().solve(V(ua.dot(A[0]), ub.dot(B[0]), 0.0));
+    const V x_true = cgakin::test::lu_solve(M, V(ua.dot(A[0]), ub.dot(B[0]), 0.0));
     WeldOptions o;
     o.gamma = 0.03 * s;
     o.from = x0 - 0.12 * s * V::UnitZ();
@@ -297,7 +298,7 @@ void circumsphere(const std::array<V, 4>& X, V& c, double& r) {
     A.row(i) = 2.0 * (X[i + 1] - X[0]).transpose();
     b[i] = X[i + 1].squaredNorm() - X[0].squaredNorm();
   }
-  c = A.fullPivLu().solve(b);
+  c = cgakin::test::lu_solve(A, b);
   r = (X[0] - c).norm();
 }
 

@@ -2,11 +2,12 @@
 // products and against Eigen's matrix algebra.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include "cgakin/control/pan_tilt_controller.hpp"
 #include "cgakin/control/wedge.hpp"
 #include "test_support.hpp"
+#include "test_oracles.hpp"
 
 namespace cgakin {
 namespace {
@@ -49,8 +50,9 @@ TEST(ControlWedge, CramerEqualsEigenSolve) {
     Eigen::Matrix3d J;
     J << j1, j2, j3;
     const Eigen::Vector3d U = cramer_solve(j1, j2, j3, V, wedge(j1, j2, j3));
-    const Eigen::Vector3d ref = J.fullPivLu().solve(V);
-    const double cond = J.jacobiSvd().singularValues()(0) / J.jacobiSvd().singularValues()(2);
+    const Eigen::Vector3d ref = cgakin::test::lu_solve(J, V);
+    const Eigen::VectorXd svJ = cgakin::test::singular_values(J);
+    const double cond = svJ(0) / svJ(2);
     EXPECT_LT(rel(U, ref), 1e-15 * cond * 20 + 1e-13) << "cond " << cond;
     if (cond < 100) EXPECT_LT(rel(U, ref), 1e-12);
   }
@@ -76,10 +78,10 @@ TEST(ControlWedge, PseudoInverseEqualsEigen) {
     const Eigen::Vector3d j1 = rand3(s), j2 = rand3(s), V = rand3(s);
     Eigen::Matrix<double, 3, 2> J;
     J << j1, j2;
-    const Eigen::Matrix<double, 2, 3> Jp = J.completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::Matrix<double, 2, 3> Jp = cgakin::test::pinv(J);
     Eigen::Vector3d r1, r2;
     pinv2_rows(j1, j2, r1, r2);
-    const auto sv = J.jacobiSvd().singularValues();
+    const Eigen::VectorXd sv = cgakin::test::singular_values(J);
     const double cond = sv(0) / sv(1);
     const double tol = cond < 100 ? 1e-12 : 1e-15 * cond * cond * 20;
     EXPECT_LT(rel(r1, Jp.row(0).transpose()), tol);
@@ -98,7 +100,7 @@ TEST(ControlWedge, Eq147SecondEqualityHasTheWrongSign) {
     const Eigen::Vector3d j1 = rand3(), j2 = rand3();
     Eigen::Matrix<double, 3, 2> J;
     J << j1, j2;
-    const Eigen::Matrix<double, 2, 3> Jp = J.completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::Matrix<double, 2, 3> Jp = cgakin::test::pinv(J);
     const Multivector A = mv(j1), B = mv(j2);
     const Multivector first1 = (B | (B ^ A)) * (1.0 / wedge(j1, j2).norm2());
     const Multivector printed1 = B | (B ^ A).inverse(), printed2 = A | (A ^ B).inverse();
@@ -131,7 +133,7 @@ TEST(ControlWedge, DampedSolvesEqualEigenDampedLeastSquares) {
     const Eigen::Vector3d nrm = j2.cross(j3).normalized();
     EXPECT_NEAR(h, std::abs(j1.dot(nrm)), 1e-14);
     EXPECT_NEAR(lam, h < h0 ? lmax * std::sqrt(1 - (h / h0) * (h / h0)) : 0.0, 1e-15);
-    const Eigen::Vector3d ref = (J.transpose() * J + lam * lam * Eigen::Matrix3d::Identity()).ldlt().solve(J.transpose() * V);
+    const Eigen::Vector3d ref = cgakin::test::ldlt_solve(J.transpose() * J + lam * lam * Eigen::Matrix3d::Identity(), J.transpose() * V);
     EXPECT_LT(rel(U, ref), 1e-10);
     if (lam > 0) EXPECT_LE(U.norm(), V.norm() / (2 * lam) * (1 + 1e-12));  // the DLS bound
     Eigen::Matrix<double, 3, 2> J2;
@@ -139,7 +141,7 @@ TEST(ControlWedge, DampedSolvesEqualEigenDampedLeastSquares) {
     const Eigen::Vector2d U2 = damped_solve2(j1, j2, V, lmax, h0, h, lam);
     EXPECT_NEAR(h, wedge(j1, j2).norm2() > 0 ? std::sqrt(wedge(j1, j2).norm2()) / j2.norm() : 0.0, 1e-14);
     const Eigen::Vector2d ref2 =
-        (J2.transpose() * J2 + lam * lam * Eigen::Matrix2d::Identity()).ldlt().solve(J2.transpose() * V);
+        cgakin::test::ldlt_solve(J2.transpose() * J2 + lam * lam * Eigen::Matrix2d::Identity(), J2.transpose() * V);
     EXPECT_LT(rel(U2, ref2), 1e-10);
     if (lam > 0) EXPECT_LE(U2.norm(), V.norm() / (2 * lam) * (1 + 1e-12));
   }

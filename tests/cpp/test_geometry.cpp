@@ -1,7 +1,7 @@
 // Tests of the geometry layer against analytic geometry (docs/design.md section 4).
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
 
@@ -11,6 +11,7 @@
 #include "cgakin/geometry/incidence.hpp"
 #include "cgakin/geometry/versors.hpp"
 #include "test_support.hpp"
+#include "test_oracles.hpp"
 
 namespace cgakin {
 namespace {
@@ -119,7 +120,7 @@ TEST(GeometryConstruct, CircumsphereOfFourPoints) {
     const Eigen::Vector3d rhs(0.5 * (b.squaredNorm() - a.squaredNorm()), 0.5 * (c.squaredNorm() - a.squaredNorm()),
                               0.5 * (d.squaredNorm() - a.squaredNorm()));
     if (std::abs(A.determinant()) < 1e-2) continue;
-    const Vector3d center = A.partialPivLu().solve(rhs);
+    const Vector3d center = cgakin::test::lu_solve(A, rhs);
     const double radius = (a - center).norm();
     for (const Multivector& X : {sphere_through(a, b, c, d), to_ipns(sphere_through(a, b, c, d))}) {
       const Form f = X.grade(4).max_abs() > 0 ? Form::opns : Form::ipns;
@@ -299,7 +300,7 @@ TEST(GeometryMeet, PlanesLinesAndThreeWay) {
     // a point of both planes: the solution of n1.x = d1, n2.x = d2, u.x = 0
     Eigen::Matrix3d A;
     A << n1.transpose(), n2.transpose(), u.transpose();
-    expect_vec(L.location, A.partialPivLu().solve(Vector3d(d1, d2, 0)), 1e-10);
+    expect_vec(L.location, Vector3d(cgakin::test::lu_solve(A, Vector3d(d1, d2, 0))), 1e-10);
     // parallel and coincident planes
     EXPECT_EQ(meet(plane(n1, d1), plane(-2.0 * n1, d2)).verdict, Verdict::parallel);
     EXPECT_EQ(meet(plane(n1, d1), plane(n1, d1)).verdict, Verdict::coincident);

@@ -16,7 +16,6 @@
 #include <random>
 
 #include "cgakin/ik/fitted_arm.hpp"
-#include <Eigen/SVD>
 
 #include "cgakin/kinematics/forward.hpp"
 #include "cgakin/kinematics/jacobian.hpp"
@@ -24,6 +23,7 @@
 #include "cgakin/numeric/angles.hpp"
 #include "test_support.hpp"
 #include "test_support_urdf.hpp"
+#include "test_oracles.hpp"
 
 namespace {
 
@@ -124,7 +124,7 @@ double tool_line_sigma_min(const Chain& chain, const double* q, double L) {
     A(0, j) = J[j] / L, A(1, j) = J[5 + j] / L, A(2, j) = J[10 + j] / L;
     A(3, j) = w.dot(z.cross(x)), A(4, j) = w.dot(z.cross(y));
   }
-  return Eigen::JacobiSVD<Eigen::Matrix<double, 5, 5>>(A).singularValues()[4];
+  return cgakin::test::singular_values(A)[4];
 }
 
 // One perturbed arm, tool-line and pose targets from random q*; every converged branch is

@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -22,6 +21,7 @@
 #include "cgakin/numeric/angles.hpp"
 #include "test_support.hpp"
 #include "test_support_urdf.hpp"
+#include "test_oracles.hpp"
 
 namespace {
 
@@ -48,7 +48,7 @@ double plane_sigma_min(const Chain& chain, const double* q, const Vec3& n, doubl
     A(0, j) = J[j] / L, A(1, j) = J[5 + j] / L, A(2, j) = J[10 + j] / L;
     A(3, j) = w.dot(z.cross(n)), A(4, j) = w.dot(y.cross(n));
   }
-  return Eigen::JacobiSVD<Eigen::Matrix<double, 5, 5>>(A).singularValues()[4];
+  return cgakin::test::singular_values(A)[4];
 }
 
 TEST(IkFittedPlane, NominalArmChainGivesArm5PlaneAndPositionBranches) {

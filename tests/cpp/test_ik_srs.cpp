@@ -11,13 +11,13 @@
 #include <random>
 #include <set>
 
-#include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include "cgakin/geometry/decompose.hpp"
 #include "cgakin/ik/srs_arm.hpp"
 #include "cgakin/kinematics/forward.hpp"
 #include "test_ik_6r_support.hpp"
+#include "test_oracles.hpp"
 
 namespace cgakin {
 namespace {
@@ -129,7 +129,7 @@ bool newton7(const SrsArm& arm, const double T[16], double psi, double q[7]) {
       residual(qp, fp), residual(qm, fm);
       J.col(j) = (fp - fm) / 2e-7;
     }
-    const Eigen::Matrix<double, 7, 1> dq = J.completeOrthogonalDecomposition().solve(-f);
+    const Eigen::Matrix<double, 7, 1> dq = cgakin::test::lstsq(J, -f);
     const double step = std::min(1.0, 0.5 / std::max(1e-300, dq.cwiseAbs().maxCoeff()));
     for (int j = 0; j < 7; ++j) q[j] += step * dq[j];
   }
