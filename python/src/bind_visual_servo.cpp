@@ -261,6 +261,19 @@ void wrap_visual_servo(py::module_& m) {
         return servo_of(t[0].cast<std::string>(), t[1], pose_motor(t[2], "camera"), options_from_dict(t[3].cast<py::dict>()));
       }));
 
+  m.def("point_feature_rates", [](const py::object& points, const py::object& depths, const py::object& velocities) {
+    const darray P = points_arg(points, -1, "points");
+    const py::ssize_t n = P.shape(0);
+    const darray Z = to_darray(depths, "depths"), U = to_darray(velocities, "velocities");
+    if (Z.ndim() != 1 || Z.shape(0) != n) throw std::invalid_argument("depths: expected shape (" + std::to_string(n) + ",), got " + shape_str(Z));
+    if (U.ndim() != 2 || U.shape(0) != n || U.shape(1) != 3)
+      throw std::invalid_argument("velocities: expected shape (" + std::to_string(n) + ", 3), got " + shape_str(U));
+    py::array_t<double> out(2 * n);
+    point_feature_rates(P.data(), Z.data(), U.data(), static_cast<std::size_t>(n), out.mutable_data());
+    return out;
+  }, py::arg("points"), py::arg("depths"), py::arg("velocities"),
+        "de/dt (2n,) of n image points (n, 2) at depths (n,) whose 3-D points move with velocities (n, 3) in the "
+        "camera frame past a still camera: the error_rate (feed-forward) of VisualServo.ibvs for a moving target.");
   m.def("motor_twist", [](const py::object& E) { return motor_twist(pose_motor(E, "pose")); }, py::arg("pose"),
         "The twist (v, w) (6,) whose exponential for unit time is the rigid pose (4, 4): the screw of its motor.");
   m.def("twist_pose", [](const py::object& xi) {

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import cgakin as cg
-from cgakin.control import VisualServo, VisualServoOptions, motor_twist, twist_pose
+from cgakin.control import VisualServo, VisualServoOptions, motor_twist, point_feature_rates, twist_pose
 
 nan = np.nan
 ARM = cg.ik.UrArm().chain()
@@ -52,6 +52,10 @@ BAD = {
     "VisualServo.pbvs dt -1": lambda: HAND.pbvs(Q, np.eye(4), np.eye(4), dt=-1.0),
     "VisualServo.pbvs error_rate (3,)": lambda: FREE.pbvs(None, np.eye(4), np.eye(4), dt=0.1, error_rate=np.zeros(3)),
     "VisualServo.camera_pose q nan": lambda: HAND.camera_pose(np.full(6, nan)),
+    "point_feature_rates velocities (4,2)": lambda: point_feature_rates(P, Z, np.zeros((4, 2))),
+    "point_feature_rates depth -1": lambda: point_feature_rates(P, -Z, np.zeros((4, 3))),
+    "point_feature_rates velocity nan": lambda: point_feature_rates(P, Z, np.full((4, 3), nan)),
+    "point_feature_rates depths (2,)": lambda: point_feature_rates(P, Z[:2], np.zeros((4, 3))),
     "motor_twist (3,3)": lambda: motor_twist(np.eye(3)),
     "motor_twist sheared": lambda: motor_twist(SHEARED),
     "twist_pose (5,)": lambda: twist_pose(np.zeros(5)),

@@ -9,7 +9,7 @@ import pickle
 import numpy as np
 import pytest
 
-from cgakin.control import VisualServo, VisualServoOptions, motor_twist, twist_pose
+from cgakin.control import VisualServo, VisualServoOptions, motor_twist, point_feature_rates, twist_pose
 from cgakin.kinematics import Chain
 from test_kinematics import _erd_path
 
@@ -147,3 +147,36 @@ def test_pickle_round_trip_gives_the_same_step():
     b = again.ibvs(q, P * 1.2, np.ones(4), P, np.ones(4), dt=0.05)
     np.testing.assert_array_equal(a.rates, b.rates)
     assert again.options.to_dict() == servo.options.to_dict() and again.mount == "eye_in_hand"
+
+
+def test_point_feature_rates_are_the_motion_of_the_projections_of_moving_points():
+    """Central differences of the projections of points moving with u (camera frame), at two scales."""
+    rng = np.random.default_rng(2)
+    for scale in (1.0, 1000.0):
+        X = scale * np.column_stack([rng.uniform(-0.2, 0.2, (5, 2)), rng.uniform(0.5, 1.5, 5)])
+        U = scale * rng.normal(size=(5, 3))
+        h = 1e-6
+        fd = ((X + h * U)[:, :2] / (X + h * U)[:, 2:] - (X - h * U)[:, :2] / (X - h * U)[:, 2:]) / (2 * h)
+        rates = point_feature_rates(X[:, :2] / X[:, 2:], X[:, 2], U)
+        np.testing.assert_allclose(rates, fd.ravel(), rtol=1e-7, atol=1e-9)
+
+
+def test_feed_forward_of_a_target_at_constant_velocity_leaves_no_lag():
+    """A free camera following four points that translate at 0.1 m/s: with the feed-forward of their
+    (known) velocity the error goes to 0 (< 1e-9); without it the proportional law lags (e ~ |L^+ sdot| / gain)."""
+    X0 = np.array([[-0.1, -0.1, 1.0], [0.1, -0.1, 1.0], [0.1, 0.1, 1.0], [-0.1, 0.1, 1.0]])
+    u = np.array([0.1, -0.05, 0.02])              # world velocity of the target (world = first camera frame)
+    sd, Zd = X0[:, :2] / X0[:, 2:], X0[:, 2]
+    servo = VisualServo.free_camera(VisualServoOptions(gain=2.0))
+    ends = {}
+    for ff in (False, True):
+        C, dt = np.eye(4), 0.01
+        for k in range(800):
+            X = X0 + k * dt * u
+            Xc = X @ C[:3, :3].T + C[:3, 3]
+            s, Z = Xc[:, :2] / Xc[:, 2:], Xc[:, 2]
+            rate = point_feature_rates(s, Z, np.tile(C[:3, :3] @ u, (4, 1))) if ff else None
+            r = servo.ibvs(None, s, Z, sd, Zd, dt=dt, error_rate=rate)
+            C = twist_pose(-dt * r.rates) @ C
+        ends[ff] = r.error_norm
+    assert ends[True] < 1e-6 * ends[False] and ends[False] > 1e-3, ends

@@ -117,6 +117,20 @@ InteractionChoice interaction_choice_from_string(const std::string& s) {
   throw std::invalid_argument("interaction must be 'current', 'desired' or 'mean', got '" + s + "'");
 }
 
+void point_feature_rates(const double* points, const double* depths, const double* velocities, std::size_t n,
+                         double* rates) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = points[2 * i], y = points[2 * i + 1], Z = depths[i];
+    const double* u = velocities + 3 * i;
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(Z) || !(Z > 0) || !std::isfinite(u[0]) ||
+        !std::isfinite(u[1]) || !std::isfinite(u[2]))
+      throw std::invalid_argument("point_feature_rates: point " + std::to_string(i) +
+                                  " must be finite with depth > 0 and a finite velocity");
+    rates[2 * i] = (u[0] - x * u[2]) / Z;
+    rates[2 * i + 1] = (u[1] - y * u[2]) / Z;
+  }
+}
+
 Vec6 motor_twist(const Motor& E) {
   // log(E) = B = -1/2 (w3, -w2, w1 | v) in LineBivector coordinates: the rotation about the line
   // (n, m = p x n) by theta is exp(-theta/2 L) (eq 57) with the twist theta (m, n), and the translator

@@ -8,7 +8,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AcquisitionCore', 'FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'ServoResult', 'SpiralSearchCore', 'StereoHeadCore', 'VisualServo', 'VisualServoOptions', 'camera_lines', 'damped_solve', 'image_velocity', 'motor_twist', 'point_interaction_matrix', 'twist_pose', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
+__all__: list[str] = ['AcquisitionCore', 'FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'ServoResult', 'SpiralSearchCore', 'StereoHeadCore', 'VisualServo', 'VisualServoOptions', 'camera_lines', 'damped_solve', 'image_velocity', 'motor_twist', 'point_feature_rates', 'point_interaction_matrix', 'twist_pose', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
 class StereoHeadCore:
     """
     Compiled core of cgakin.control.StereoHead (use that class).
@@ -395,6 +395,10 @@ def image_velocity(camera: cgakin._core.vision.Camera, X: cgakin._core.Multivect
 def motor_twist(pose: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
     """
     The twist (v, w) (6,) whose exponential for unit time is the rigid pose (4, 4): the screw of its motor.
+    """
+def point_feature_rates(points: typing.Any, depths: typing.Any, velocities: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    de/dt (2n,) of n image points (n, 2) at depths (n,) whose 3-D points move with velocities (n, 3) in the camera frame past a still camera: the error_rate (feed-forward) of VisualServo.ibvs for a moving target.
     """
 def point_interaction_matrix(x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, Z: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """

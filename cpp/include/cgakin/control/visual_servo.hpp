@@ -21,7 +21,9 @@
 // IBVS on n image points.  s = (x_1, y_1, ..., x_n, y_n) normalized image
 // coordinates, e = s - s*, L stacked from point_interaction_matrix (ibvs.hpp)
 // at the current features and depths (current), the desired ones (desired) or
-// the mean of the two (mean), as vpServo::CURRENT / DESIRED / MEAN.  The law is
+// the mean of the two (mean), as vpServo::CURRENT / DESIRED / MEAN (desired is
+// evaluated at each call's s*: ViSP's DESIRED keeps the first call's L unless
+// setForceInteractionMatrixComputation(true); the same for a fixed s*).  The law is
 //   qdot = -J^+ (gain e + e_rate),
 // with J^+ the pseudo-inverse that zeroes singular values below
 // pinv_threshold * sigma_max (ViSP's 1e-6), or a damped least-squares inverse
@@ -188,6 +190,14 @@ class VisualServo {
   VisualServoOptions opt_;
   std::vector<double> max_rate_, lower_, upper_;
 };
+
+/// The feed-forward of ibvs() for a moving target: de/dt of n image points (normalized, n x 2, depths n)
+/// whose 3-D points move with velocities (n x 3, in the camera frame) past a still camera,
+///   sdot_i = ((u_x - x u_z) / Z, (u_y - y u_z) / Z)
+/// (minus the translational columns of L times u: a point moving with u is the camera moving with -u).
+/// rates: 2n.  Throws std::invalid_argument for non-finite input or a depth <= 0.
+void point_feature_rates(const double* points, const double* depths, const double* velocities, std::size_t n,
+                         double* rates);
 
 /// The screw xi = (v, w) of a unit motor E, with exp(xi) = E for the twist (v, w) applied for unit time in
 /// E's own frame (v the velocity of the origin, w the angular velocity): the twist form of log(E).
