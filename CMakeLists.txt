@@ -32,6 +32,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCVModules REQUIRED COMPONENTS core imgproc calib3d features2d imgcodecs videoio video)
 # TinyXML-2 (Debian's libtinyxml2-dev) for the URDF parser.
 find_package(tinyxml2 REQUIRED CONFIG)
+# ViSP (Debian's libvisp-*-dev): the oracle of the visual-servoing tests and benchmark only,
+# never linked by a library target (cmake/ViSPOracle.cmake).
+include(ViSPOracle)
+if(CGAKIN_BUILD_TESTS OR CGAKIN_BUILD_BENCH)
+  cgakin_find_visp()
+endif()
 
 # ---------------------------------------------------------------- library
 # One static library per layer (docs/design.md section 1).  Each links only
@@ -154,6 +160,8 @@ if(CGAKIN_BUILD_TESTS)
   add_test(NAME data.opencv_samples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data/fetch_opencv_samples.sh)
   set_tests_properties(data.opencv_samples PROPERTIES FIXTURES_SETUP opencv_samples TIMEOUT 900)
   gtest_discover_tests(cgakin_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED opencv_samples)
+  # The ViSP oracle's tests (tests/visp, their own program), or a failing test saying ViSP is missing.
+  cgakin_visp_tests()
 
   # The C++ snippets of the documentation: each a program, built here and run by ctest
   # docs.cpp.* (cmake/DocSnippets.cmake).
@@ -205,6 +213,11 @@ if(CGAKIN_BUILD_BENCH)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE cgakin benchmark::benchmark benchmark::benchmark_main)
   endforeach()
+  # The visual-servoing benchmark times vpServo in the same process when ViSP is there.
+  if(TARGET bench_visual_servo AND CGAKIN_VISP_FOUND)
+    target_link_libraries(bench_visual_servo PRIVATE visp_oracle)
+    target_compile_definitions(bench_visual_servo PRIVATE CGAKIN_BENCH_VISP=1)
+  endif()
 endif()
 
 # ---------------------------------------------------------------- apps
@@ -322,3 +335,7 @@ elseif(CGAKIN_BUILD_TESTS)
              ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/corpus/${_t} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/regressions/${_t})
   endforeach()
 endif()
+
+# ---------------------------------------------------------------- the oracle stays out
+# ViSP is linked by the tests and benchmarks only: stop here if a library target links it.
+cgakin_assert_no_visp()

@@ -17,6 +17,9 @@ APT_PKGS := g++ make pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libt
   libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-video-dev
 # Headless OpenGL for MuJoCo's renderer (MUJOCO_GL=egl): Mesa's EGL and its software driver.
 APT_PKGS += libegl1 libegl-mesa0 libgl1-mesa-dri
+# ViSP 3.5 (vpServo, vpSimulatorCamera, vpPose): an oracle linked only from the tests of
+# tests/visp and the benchmark bench_visual_servo, never from the library (CMake checks).
+APT_PKGS += libvisp-vs-dev libvisp-robot-dev libvisp-vision-dev
 # ccache: every CMake build of these targets (build/dev, the wheel of `make test-install`,
 # build/sanitize) compiles through it, so a build reuses what an earlier one with the same
 # flags compiled (the wheel's library sources are build/dev's), also across clones on one
@@ -128,6 +131,7 @@ bench: build venv install data
 	$(BUILD)/bench_kinematics --benchmark_min_time=0.2
 	$(BUILD)/bench_vision --benchmark_min_time=0.3
 	$(BUILD)/bench_ik --benchmark_min_time=0.2
+	$(BUILD)/bench_visual_servo --benchmark_min_time=0.2
 	$(VPY) bench/algebra.py
 	$(VPY) bench/kinematics.py
 	$(VPY) bench/ik_ur.py

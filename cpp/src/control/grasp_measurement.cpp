@@ -280,21 +280,6 @@ bool nearest_within_gate(const cv::Point2f* det, long n, const Eigen::Vector2d& 
   return true;
 }
 
-Eigen::Matrix4d fit_rigid(const Eigen::Vector3d* a, const Eigen::Vector3d* b, int n) noexcept {
-  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
-  for (int i = 0; i < n; ++i) ca += a[i], cb += b[i];
-  ca /= n, cb /= n;
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < n; ++i) H += (a[i] - ca) * (b[i] - cb).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1.0;  // a rotation, not a reflection
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  T.topLeftCorner<3, 3>() = svd.matrixV() * D * svd.matrixU().transpose();
-  T.topRightCorner<3, 1>() = cb - T.topLeftCorner<3, 3>() * ca;
-  return T;
-}
-
 void check_grey_frame(const cv::Mat& image, cv::Size size, const char* what) {
   if (image.empty()) throw std::invalid_argument(std::string(what) + ": empty image");
   if (image.type() != CV_8UC1)

@@ -50,6 +50,7 @@ CGAKIN_LAYER(6, control);
 
 #include "cgakin/vision/features.hpp"
 #include "cgakin/vision/stereo_rig.hpp"
+#include "cgakin/vision/target_pose.hpp"
 
 namespace cgakin {
 
@@ -176,9 +177,8 @@ bool marker_centroid(const cv::Mat& grey, const Eigen::Vector2d& predicted, doub
 bool nearest_within_gate(const cv::Point2f* detected, long n, const Eigen::Vector2d& offset,
                          const Eigen::Vector2d& predicted, double gate_px, Eigen::Vector2d& uv) noexcept;
 
-/// The rigid pose T (4x4) minimising sum |T local_i - world_i|^2 (Kabsch by SVD, det +1).
-/// n >= 3 points, not checked (the caller's layout is checked once).
-[[nodiscard]] Eigen::Matrix4d fit_rigid(const Eigen::Vector3d* local, const Eigen::Vector3d* world, int n) noexcept;
+// fit_rigid (the Kabsch fit of the markers and of the box model) is the vision layer's,
+// cgakin/vision/target_pose.hpp.
 
 /// Corners and markers of one stereo pair (see the header comment): `left`, `right` grey
 /// CV_8UC1 frames of the rig's image sizes; the prior corners x1..x4 (a rigid image of the
