@@ -18,6 +18,10 @@
   screw axes as lines, the linear SVD solution, Levenberg-Marquardt on the pose
   residuals or on the corners' reprojection error; a :class:`HandEyeResult`
   whose ``status`` names a missing motion (docs/hand-eye.md).
+* :func:`target_pose`, :func:`target_pose_stereo` -- the pose of a known target
+  from its pixels (position-based visual servoing): PnP (SQPnP, then
+  Levenberg-Marquardt) with one camera, triangulation by lines and a rigid fit
+  with a rig; a :class:`TargetPose` with the reprojection errors and a status.
 
 Bad input raises ValueError; a board not found is ``None``, parallel rays
 have status 1, no target is a falsy :class:`Centroid`.
@@ -33,6 +37,7 @@ from ._core.vision import (  # noqa: F401
     StereoRenderer,
     StereoRig,
     StereoTrack,
+    TargetPose,
     TriangulationResult,
     board_poses,
     detect_corners,
@@ -43,6 +48,8 @@ from ._core.vision import (  # noqa: F401
     read_video,
     robot_world_hand_eye,
     save_camera,
+    target_pose,
+    target_pose_stereo,
 )
 
 #: Triangulation status codes (TriangulationResult.status).
@@ -59,6 +66,7 @@ __all__ = [
     "StereoRenderer",
     "StereoRig",
     "StereoTrack",
+    "TargetPose",
     "TriangulationResult",
     "board_poses",
     "detect_corners",
@@ -69,6 +77,8 @@ __all__ = [
     "read_video",
     "robot_world_hand_eye",
     "save_camera",
+    "target_pose",
+    "target_pose_stereo",
     "OK",
     "PARALLEL",
     "BEHIND",

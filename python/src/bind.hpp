@@ -9,6 +9,8 @@ void wrap_ik(pybind11::module_& m);
 void wrap_vision(pybind11::module_& m);
 /// Called by the module on cgakin._core.vision: hand_eye, robot_world_hand_eye, board_poses.
 void wrap_hand_eye(pybind11::module_& m);
+/// Called by the module on cgakin._core.vision: target_pose, target_pose_stereo, TargetPose.
+void wrap_target_pose(pybind11::module_& m);
 void wrap_control(pybind11::module_& m);
 /// Called by wrap_control on its submodule: SpiralSearchCore, AcquisitionCore.
 void wrap_acquisition(pybind11::module_& m);

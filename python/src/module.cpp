@@ -11,6 +11,7 @@ PYBIND11_MODULE(_core, m) {
   {
     pybind11::module_ vision = m.attr("vision").cast<pybind11::module_>();
     wrap_hand_eye(vision);
+    wrap_target_pose(vision);
   }
   wrap_control(m);
   wrap_manipulation(m);

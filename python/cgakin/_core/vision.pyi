@@ -7,7 +7,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Camera', 'Centroid', 'CentroidTracker', 'HandEyeResult', 'Scene', 'StereoCalibration', 'StereoCentroidTracker', 'StereoRenderer', 'StereoRig', 'StereoTrack', 'TriangulationResult', 'board_poses', 'detect_corners', 'find_chessboard', 'hand_eye', 'load_camera', 'read_image', 'read_video', 'robot_world_hand_eye', 'save_camera']
+__all__: list[str] = ['Camera', 'Centroid', 'CentroidTracker', 'HandEyeResult', 'Scene', 'StereoCalibration', 'StereoCentroidTracker', 'StereoRenderer', 'StereoRig', 'StereoTrack', 'TargetPose', 'TriangulationResult', 'board_poses', 'detect_corners', 'find_chessboard', 'hand_eye', 'load_camera', 'read_image', 'read_video', 'robot_world_hand_eye', 'save_camera', 'target_pose', 'target_pose_stereo']
 class Camera:
     """
     A calibrated pinhole camera: x_cam = R x + t, OpenCV's distortion model.
@@ -488,6 +488,46 @@ class HandEyeResult:
         """
         RMS translation residual of the chain, in the input's length unit.
         """
+class TargetPose:
+    """
+    The pose of a target from its image points: pose (4,4) object -> camera (x_cam = R x_obj + t; the left camera's for a rig), the reprojection errors and a status.
+    """
+    def __bool__(self) -> bool:
+        """
+        True when status is 'ok'.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def max_gap(self) -> float:
+        """
+        Stereo: the largest gap between a point's two rays (length unit); NaN for one camera.
+        """
+    @property
+    def max_px(self) -> float:
+        """
+        Largest reprojection error of a point (px).
+        """
+    @property
+    def ok(self) -> bool:
+        """
+        status == 'ok'.
+        """
+    @property
+    def pose(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (4,4) object -> camera homogeneous matrix [R t; 0 1] (left camera for a rig).
+        """
+    @property
+    def rms_px(self) -> float:
+        """
+        RMS reprojection error (px; over both images for a rig).
+        """
+    @property
+    def status(self) -> str:
+        """
+        'ok', 'behind' (a point behind a camera at the pose found) or 'failed' (no pose).
+        """
 def _opencv_hand_eye(robot_poses: typing.Any, camera_poses: typing.Any, method: str, setup: str = 'eye_in_hand') -> numpy.typing.NDArray[numpy.float64]:
     """
     X by cv::calibrateHandEye (tsai, park, horaud, andreff, daniilidis).
@@ -527,4 +567,12 @@ def robot_world_hand_eye(robot_poses: typing.Any, camera_poses: typing.Any, *, r
 def save_camera(camera: Camera, path: str, ros: bool = False) -> None:
     """
     Write a camera's intrinsics, distortion and image size to path: an OpenCV FileStorage file (camera_matrix, distortion_coefficients), or ROS camera_info YAML with ros=True. Readable by load_camera.
+    """
+def target_pose(camera: typing.Any, object_points: typing.Any, pixels: typing.Any) -> TargetPose:
+    """
+    The pose of (N,3) object points (N >= 4, not collinear) seen at (N,2) pixels by a Camera (its K and distortion; its own pose is not used): cv::solvePnP's SQPnP, then Levenberg-Marquardt on the reprojection error.  Returns a TargetPose (object -> camera).
+    """
+def target_pose_stereo(rig: typing.Any, object_points: typing.Any, left_pixels: typing.Any, right_pixels: typing.Any) -> TargetPose:
+    """
+    The pose of (N,3) object points (N >= 3, not collinear) in the left camera of a StereoRig from their (N,2) pixels in both images: triangulation by lines (the midpoints of the rays' common perpendiculars), then the rigid (Kabsch) fit of the object points.  Returns a TargetPose (object -> left camera).
     """
