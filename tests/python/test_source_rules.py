@@ -5,6 +5,8 @@
 * No tracked source file (C++, Python) is over 600 lines; no function body is over
   80 lines (C++ in cpp/src and cpp/include by a brace-matching scanner, Python in
   python/cgakin by `ast`).  Generated kernels and the generated stubs are exempt.
+* ViSP is an oracle of the tests and benchmarks: no library source includes it and no
+  library target links it.
 
 The scanner is tested on snippets whose functions and lengths are known, so that a
 scanner that finds nothing cannot pass for a clean tree.
@@ -254,3 +256,45 @@ def test_no_measurements_in_doc_comments():
                 if re.search(r"\bMeasured\b", line):
                     hits.append(f"{f}:{k}: {line.strip()}")
     assert not hits, "\n".join(hits)
+
+
+# ------------------------------------------------------------------ ViSP stays an oracle
+# ViSP (tests/visp, cpp/bench/bench_visual_servo.cpp) checks the library; the library never
+# uses it: no library, binding or package source includes it, and no library target links it
+# (cmake/ViSPOracle.cmake's cgakin_assert_no_visp also stops the configure if one does).
+LIBRARY_TARGET = re.compile(r"^(cgakin|cgakin_(options|numeric|algebra|geometry|kinematics|ik|vision|control|cli)|_core)$")
+
+
+def visp_links(cmake: str) -> list[str]:
+    """The library targets (cgakin, cgakin_<layer>, _core, the tool) that a CMake text links to ViSP."""
+    out = []
+    for m in re.finditer(r"target_link_libraries\(\s*([\w${}]+)([^)]*)\)", cmake):
+        if LIBRARY_TARGET.match(m[1]) and re.search(r"visp", m[2], re.I):
+            out.append(m[1])
+    return out
+
+
+def test_visp_link_scanner_on_known_snippets():
+    assert visp_links("target_link_libraries(cgakin_vision PUBLIC visp_oracle)") == ["cgakin_vision"]
+    assert visp_links("target_link_libraries(_core PRIVATE cgakin\n  ${VISP_vs_LIBRARY})") == ["_core"]
+    assert visp_links("target_link_libraries(cgakin_visp_tests PRIVATE cgakin visp_oracle)") == []
+    assert visp_links("target_link_libraries(bench_visual_servo PRIVATE visp_oracle)") == []
+    assert visp_links("target_link_libraries(cgakin_control PUBLIC cgakin_vision)") == []
+
+
+def test_no_library_target_links_visp():
+    texts = {f: (ROOT / f).read_text() for f in ["CMakeLists.txt"] + _tracked(".cmake")}
+    bad = {f: visp_links(t) for f, t in texts.items() if visp_links(t)}
+    assert not bad, f"library targets linking ViSP: {bad}"
+    assert re.search(r"^cgakin_assert_no_visp\(\)\s*$", texts["CMakeLists.txt"], re.M), \
+        "CMakeLists.txt no longer calls cgakin_assert_no_visp()"
+
+
+def test_no_library_source_includes_visp():
+    hits = []
+    for f in _tracked(".cpp", ".hpp", ".h", ".py"):
+        if f.startswith(("cpp/include/", "cpp/src/", "python/src/", "python/cgakin/")):
+            for k, line in enumerate((ROOT / f).read_text().splitlines(), 1):
+                if re.search(r"#\s*include\s*[<\"]visp3?/|import\s+visp", line):
+                    hits.append(f"{f}:{k}: {line.strip()}")
+    assert not hits, "ViSP is an oracle of the tests and benchmarks only:\n" + "\n".join(hits)
