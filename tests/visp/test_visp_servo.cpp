@@ -9,6 +9,8 @@
 // The exponential map itself is checked against vpExponentialMap::direct / inverse.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 
 #include <visp3/core/vpExponentialMap.h>
@@ -131,7 +133,7 @@ TEST_P(VispServoFreeCamera, SameStateGivesTheSameTwistAtEveryIteration) {
   }
   // The task did something: the error fell (e^(-lambda t) ~ 0.05 over 6 s for the exact law).
   EXPECT_LT(last_error, 0.2 * first_norm) << to_string(choice);
-  RecordProperty("worst_twist_difference", std::to_string(worst));
+  RecordProperty("worst_twist_difference", sci(worst));
 }
 
 TEST_P(VispServoFreeCamera, IndependentLoopsGiveTheSameTwistsAndPoses) {
@@ -145,16 +147,20 @@ TEST_P(VispServoFreeCamera, IndependentLoopsGiveTheSameTwistsAndPoses) {
   double xyd[8], Zd[4];
   features(to_motor(kDesired), xyd, Zd);
   Motor M = to_motor(kStart);  // cgakin's own object -> camera pose
+  double worst_pose = 0, worst_twist = 0;
   for (int k = 0; k < kIterations; ++k) {
     const vpHomogeneousMatrix cMo = robot.getPosition().inverse() * wMo;
+    worst_pose = std::max(worst_pose, pose_diff(cMo, to_vp(M)));
     ASSERT_LT(pose_diff(cMo, to_vp(M)), kTol) << to_string(choice) << " pose at iteration " << k;
     v.update(cMo);
     const vpColVector vv = v.task.computeControlLaw();
     double xy[8], Z[4];
     features(M, xy, Z);
     servo.ibvs(nullptr, 0, xy, Z, xyd, Zd, 4, nullptr, nullptr, kDt, data);
-    for (unsigned i = 0; i < 6; ++i)
+    for (unsigned i = 0; i < 6; ++i) {
+      worst_twist = std::max(worst_twist, std::abs(data.rates[i] - vv[i]));
       ASSERT_NEAR(data.rates[i], vv[i], kTol) << to_string(choice) << " iteration " << k << " component " << i;
+    }
     robot.setVelocity(vpRobot::CAMERA_FRAME, vv);
     // The camera moves by D = exp(xi dt) in its own frame: x_old = D x_new, so the object ->
     // camera motor becomes D^-1 M (wMc <- wMc exp(v dt) on ViSP's side).
@@ -163,6 +169,8 @@ TEST_P(VispServoFreeCamera, IndependentLoopsGiveTheSameTwistsAndPoses) {
   }
   // both reach the desired pose together (the same residual pose)
   EXPECT_LT(pose_diff(robot.getPosition().inverse() * wMo, to_vp(M)), kTol);
+  RecordProperty("worst_twist_difference", sci(worst_twist));
+  RecordProperty("worst_pose_difference", sci(worst_pose));
 }
 
 INSTANTIATE_TEST_SUITE_P(Choices, VispServoFreeCamera,

@@ -5,6 +5,8 @@
 // independent loops (each integrates q += qdot dt and computes its own features).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <visp3/core/vpPoint.h>
 #include <visp3/visual_features/vpFeatureBuilder.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
@@ -137,7 +139,7 @@ TEST_P(VispServoEyeInHand, JointRatesEqualVispsOverARun) {
   VisualServoData same = servo.make_data(4), own = servo.make_data(4);
   double xyd[8], Zd[4];
   project(cMe * fMe(kQd).inverse(), P, xyd, Zd);
-  double e0 = 0, e1 = 0;
+  double e0 = 0, e1 = 0, worst = 0;
   for (int k = 0; k < kIterations; ++k) {
     const vpHomogeneousMatrix cMw = cMe * fMe(q).inverse();
     v.update(cMw);
@@ -152,6 +154,7 @@ TEST_P(VispServoEyeInHand, JointRatesEqualVispsOverARun) {
     project(servo.camera_pose(qc, 6), P, xyc, Zc);
     servo.ibvs(qc, 6, xyc, Zc, xyd, Zd, 4, nullptr, nullptr, kDt, own);
     for (unsigned i = 0; i < 6; ++i) {
+      worst = std::max({worst, std::abs(same.rates[i] - qdot[i]), std::abs(own.rates[i] - qdot[i])});
       ASSERT_NEAR(same.rates[i], qdot[i], kTol) << to_string(c) << " same state, iteration " << k << " joint " << i;
       ASSERT_NEAR(own.rates[i], qdot[i], kTol) << to_string(c) << " own loop, iteration " << k << " joint " << i;
       ASSERT_NEAR(qc[i], q[i], kTol) << to_string(c) << " own loop's q, iteration " << k << " joint " << i;
@@ -161,6 +164,7 @@ TEST_P(VispServoEyeInHand, JointRatesEqualVispsOverARun) {
     for (unsigned i = 0; i < 6; ++i) q[i] += qdot[i] * kDt, qc[i] += own.rates[i] * kDt;
   }
   EXPECT_LT(e1, 0.2 * e0) << to_string(c);
+  RecordProperty("worst_rate_difference", sci(worst));
 }
 
 INSTANTIATE_TEST_SUITE_P(Choices, VispServoEyeInHand,
@@ -201,7 +205,7 @@ TEST_P(VispServoEyeToHand, JointRatesEqualVispsOverARun) {
   VisualServoData same = servo.make_data(4), own = servo.make_data(4);
   double xyd[8], Zd[4];
   project(cMf * fMe(kQd), P, xyd, Zd);
-  double e0 = 0, e1 = 0;
+  double e0 = 0, e1 = 0, worst = 0;
   for (int k = 0; k < kIterations; ++k) {
     const vpHomogeneousMatrix cMe = cMf * fMe(q);
     v.update(cMe);
@@ -216,6 +220,7 @@ TEST_P(VispServoEyeToHand, JointRatesEqualVispsOverARun) {
     project(servo.camera_pose(qc, 6) * tip_motor(chain, qc, 6), P, xyc, Zc);
     servo.ibvs(qc, 6, xyc, Zc, xyd, Zd, 4, nullptr, nullptr, kDt, own);
     for (unsigned i = 0; i < 6; ++i) {
+      worst = std::max({worst, std::abs(same.rates[i] - qdot[i]), std::abs(own.rates[i] - qdot[i])});
       ASSERT_NEAR(same.rates[i], qdot[i], kTol) << to_string(c) << " same state, iteration " << k << " joint " << i;
       ASSERT_NEAR(own.rates[i], qdot[i], kTol) << to_string(c) << " own loop, iteration " << k << " joint " << i;
       ASSERT_NEAR(qc[i], q[i], kTol) << to_string(c) << " own loop's q, iteration " << k << " joint " << i;
@@ -225,6 +230,7 @@ TEST_P(VispServoEyeToHand, JointRatesEqualVispsOverARun) {
     for (unsigned i = 0; i < 6; ++i) q[i] += qdot[i] * kDt, qc[i] += own.rates[i] * kDt;
   }
   EXPECT_LT(e1, 0.2 * e0) << to_string(c);
+  RecordProperty("worst_rate_difference", sci(worst));
 }
 
 INSTANTIATE_TEST_SUITE_P(Choices, VispServoEyeToHand,

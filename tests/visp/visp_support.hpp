@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -43,6 +45,12 @@ inline vpMatrix to_vp(const Eigen::MatrixXd& A) {
   for (unsigned r = 0; r < B.getRows(); ++r)
     for (unsigned c = 0; c < B.getCols(); ++c) B[r][c] = A(r, c);
   return B;
+}
+/// x in scientific notation (for RecordProperty).
+inline std::string sci(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3e", x);
+  return b;
 }
 /// The largest |a_i - b_i| of two 4x4 poses.
 inline double pose_diff(const vpHomogeneousMatrix& A, const vpHomogeneousMatrix& B) {
