@@ -172,6 +172,48 @@ INSTANTIATE_TEST_SUITE_P(Choices, VispServoEyeInHand,
                                            InteractionChoice::mean),
                          [](const ::testing::TestParamInfo<InteractionChoice>& i) { return std::string(to_string(i.param)); });
 
+// A redundant arm: the 7R iiwa under the same 8-row point task has rank J = 6 < 7, so ViSP
+// takes its other branch (qdot = -lambda WpW J^+ e with the projector on J's row space) and
+// cgakin's pseudo-inverse must give the same least-norm rates.
+TEST(VispServoEyeInHand, RedundantSevenJointArmEqualsVispsRates) {
+  const std::vector<Dh>& arm = iiwa_dh();
+  const double qd[7] = {0.2, 0.5, -0.3, -1.2, 0.4, 0.8, 0.1};
+  double q[7], qc[7];
+  for (int i = 0; i < 7; ++i) q[i] = qc[i] = qd[i] + 0.05 * (i % 3 - 1) + 0.03;
+  const vpHomogeneousMatrix cMe = camera_in_tip();
+  const vpHomogeneousMatrix wMc = to_vp(dh_fk(arm, qd)) * cMe.inverse();
+  const Eigen::Matrix4d T = to_eigen(wMc * vpHomogeneousMatrix(0.0, 0.02, 0.45, vpMath::rad(-5), vpMath::rad(7), 0.3));
+  std::vector<Eigen::Vector3d> P;
+  for (const auto& p : square(0.1)) P.push_back(T.topLeftCorner<3, 3>() * p + T.topRightCorner<3, 1>());
+  auto cMw = [&](const double* qq) { return cMe * to_vp(dh_fk(arm, qq)).inverse(); };
+  VispPoints v(vpServo::EYEINHAND_L_cVe_eJe, InteractionChoice::current, P, cMw(qd), cMw(q));
+  v.task.set_cVe(vpVelocityTwistMatrix(cMe));
+  const VisualServo servo = VisualServo::eye_in_hand(dh_chain(arm), to_motor(cMe), options(InteractionChoice::current));
+  VisualServoData own = servo.make_data(4);
+  double xyd[8], Zd[4];
+  project(cMw(qd), P, xyd, Zd);
+  double worst = 0;
+  int rank_deficient = 0;
+  for (int k = 0; k < kIterations; ++k) {
+    v.update(cMw(q));
+    v.task.set_eJe(dh_eJe(arm, q));
+    const vpColVector qdot = v.task.computeControlLaw();
+    rank_deficient += v.task.getTaskRank() < 7;
+    double xy[8], Z[4];
+    project(servo.camera_pose(qc, 7), P, xy, Z);
+    servo.ibvs(qc, 7, xy, Z, xyd, Zd, 4, nullptr, nullptr, kDt, own);
+    ASSERT_EQ(own.rates.size(), 7);
+    for (unsigned i = 0; i < 7; ++i) {
+      worst = std::max(worst, std::abs(own.rates[i] - qdot[i]));
+      ASSERT_NEAR(own.rates[i], qdot[i], kTol) << "iteration " << k << " joint " << i;
+      ASSERT_NEAR(qc[i], q[i], kTol) << "iteration " << k << " joint " << i;
+    }
+    for (unsigned i = 0; i < 7; ++i) q[i] += qdot[i] * kDt, qc[i] += own.rates[i] * kDt;
+  }
+  EXPECT_EQ(rank_deficient, kIterations);  // ViSP's projector branch every time
+  RecordProperty("worst_rate_difference", sci(worst));
+}
+
 // The fixed camera of the eye-to-hand task: 0.7 m from the tool at qd, looking at it (cMf).
 vpHomogeneousMatrix fixed_camera() {
   const Eigen::Vector3d tool = ur5_fk(kQd).topRightCorner<3, 1>();

@@ -1,5 +1,5 @@
 // Shared pieces of the ViSP oracle tests (tests/visp): conversions between cgakin's motors
-// and ViSP's homogeneous matrices, the UR5 by its standard DH table with its forward
+// and ViSP's homogeneous matrices, the UR5 and the iiwa by their standard DH tables with their forward
 // kinematics and Jacobian written out with plain 4x4 matrices (independent of cgakin's
 // motors), and the tasks' targets.
 #pragma once
@@ -67,16 +67,23 @@ inline const std::vector<Dh>& ur5_dh() {
                                  {0, M_PI / 2, 0.10915}, {0, -M_PI / 2, 0.09465}, {0, 0, 0.0823}};
   return t;
 }
-/// cgakin's chain from the same table.
-inline cgakin::Chain ur5_chain() {
+/// The KUKA LBR iiwa 14's standard DH table (7R, redundant: a 6-row task leaves one degree free).
+inline const std::vector<Dh>& iiwa_dh() {
+  static const std::vector<Dh> t{{0, -M_PI / 2, 0.36}, {0, M_PI / 2, 0}, {0, M_PI / 2, 0.42}, {0, -M_PI / 2, 0},
+                                 {0, -M_PI / 2, 0.4},  {0, M_PI / 2, 0}, {0, 0, 0.126}};
+  return t;
+}
+/// cgakin's chain from a table.
+inline cgakin::Chain dh_chain(const std::vector<Dh>& table) {
   std::vector<cgakin::DHRow> rows;
-  for (const Dh& r : ur5_dh()) {
+  for (const Dh& r : table) {
     cgakin::DHRow d;
     d.a = r.a, d.alpha = r.alpha, d.d = r.d;
     rows.push_back(d);
   }
   return cgakin::chain_from_dh(rows);
 }
+inline cgakin::Chain ur5_chain() { return dh_chain(ur5_dh()); }
 /// A_i = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i) written out.
 inline Eigen::Matrix4d dh_link(const Dh& p, double q) {
   const double cq = std::cos(q), sq = std::sin(q), ca = std::cos(p.alpha), sa = std::sin(p.alpha);
@@ -84,21 +91,23 @@ inline Eigen::Matrix4d dh_link(const Dh& p, double q) {
   A << cq, -sq * ca, sq * sa, p.a * cq, sq, cq * ca, -cq * sa, p.a * sq, 0, sa, ca, p.d, 0, 0, 0, 1;
   return A;
 }
-/// fMe: the tip (frame 6) in the base frame at q.
-inline Eigen::Matrix4d ur5_fk(const double* q) {
+/// fMe: the tip (the last frame) in the base frame at q.
+inline Eigen::Matrix4d dh_fk(const std::vector<Dh>& table, const double* q) {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  for (std::size_t i = 0; i < 6; ++i) T = T * dh_link(ur5_dh()[i], q[i]);
+  for (std::size_t i = 0; i < table.size(); ++i) T = T * dh_link(table[i], q[i]);
   return T;
 }
-/// eJe (6 x 6): the tip's twist (v of its origin, w) in the tip frame per joint rate, from the
+inline Eigen::Matrix4d ur5_fk(const double* q) { return dh_fk(ur5_dh(), q); }
+/// eJe (6 x n): the tip's twist (v of its origin, w) in the tip frame per joint rate, from the
 /// classical cross products on the DH frames: joint i turns about z_{i-1} through o_{i-1}.
-inline vpMatrix ur5_eJe(const double* q) {
+inline vpMatrix dh_eJe(const std::vector<Dh>& table, const double* q) {
+  const int n = int(table.size());
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   std::vector<Eigen::Matrix4d> F{T};
-  for (std::size_t i = 0; i < 6; ++i) F.push_back(T = T * dh_link(ur5_dh()[i], q[i]));
+  for (int i = 0; i < n; ++i) F.push_back(T = T * dh_link(table[std::size_t(i)], q[i]));
   const Eigen::Vector3d pe = T.topRightCorner<3, 1>();
-  Eigen::Matrix<double, 6, 6> fJe;
-  for (int i = 0; i < 6; ++i) {
+  Eigen::MatrixXd fJe(6, n);
+  for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d z = F[std::size_t(i)].block<3, 1>(0, 2), o = F[std::size_t(i)].topRightCorner<3, 1>();
     fJe.block<3, 1>(0, i) = z.cross(pe - o);
     fJe.block<3, 1>(3, i) = z;
@@ -108,6 +117,7 @@ inline vpMatrix ur5_eJe(const double* q) {
   B.topLeftCorner<3, 3>() = eRf, B.bottomRightCorner<3, 3>() = eRf;
   return to_vp(Eigen::MatrixXd(B * fJe));
 }
+inline vpMatrix ur5_eJe(const double* q) { return dh_eJe(ur5_dh(), q); }
 
 /// The four dots of the tasks: a square of side 2 s in the target's z = 0 plane (ViSP's
 /// tutorial-ibvs-4pts target for s = 0.1).
