@@ -178,6 +178,46 @@ INSTANTIATE_TEST_SUITE_P(Choices, VispServoFreeCamera,
                                            InteractionChoice::mean),
                          [](const ::testing::TestParamInfo<InteractionChoice>& i) { return std::string(to_string(i.param)); });
 
+// A desired pose that moves (s* changes every iteration): cgakin's `desired` evaluates L at the
+// desired features of each call, which is ViSP's DESIRED with
+// setForceInteractionMatrixComputation(true); ViSP's default DESIRED keeps the L of its first
+// iteration, and the two part as soon as s* moves.
+TEST(VispServoFreeCamera, MovingDesiredFeaturesAreVispsForcedDesired) {
+  vpHomogeneousMatrix cdMo = kDesired;
+  VispTask forced(InteractionChoice::desired, cdMo, kStart), once(InteractionChoice::desired, cdMo, kStart);
+  forced.task.setForceInteractionMatrixComputation(true);
+  vpSimulatorCamera robot;
+  setup(robot, vpHomogeneousMatrix());
+  const vpHomogeneousMatrix wMo = robot.getPosition() * kStart;
+  const VisualServo servo = VisualServo::free_camera(options(InteractionChoice::desired));
+  VisualServoData data = servo.make_data(4);
+  double parted = 0;
+  for (int k = 0; k < kIterations; ++k) {
+    // the desired pose turns about the optical axis and drifts sideways
+    cdMo = vpHomogeneousMatrix(0.001, 0, 0, 0, 0, 0.004) * cdMo;
+    for (VispTask* t : {&forced, &once})
+      for (int i = 0; i < 4; ++i) {
+        t->point[i].track(cdMo);
+        vpFeatureBuilder::create(t->pd[i], t->point[i]);
+      }
+    const vpHomogeneousMatrix cMo = robot.getPosition().inverse() * wMo;
+    forced.update(cMo);
+    once.update(cMo);
+    const vpColVector vf = forced.task.computeControlLaw(), vo = once.task.computeControlLaw();
+    double xy[8], Z[4], xyd[8], Zd[4];
+    features(to_motor(cMo), xy, Z);
+    features(to_motor(cdMo), xyd, Zd);
+    servo.ibvs(nullptr, 0, xy, Z, xyd, Zd, 4, nullptr, nullptr, kDt, data);
+    for (unsigned i = 0; i < 6; ++i) {
+      ASSERT_NEAR(data.rates[i], vf[i], kTol) << "iteration " << k << " component " << i;
+      parted = std::max(parted, std::abs(data.rates[i] - vo[i]));
+    }
+    robot.setVelocity(vpRobot::CAMERA_FRAME, vf);
+  }
+  EXPECT_GT(parted, 1e-4);  // the default DESIRED is another law once s* moves
+  RecordProperty("difference_to_default_desired", sci(parted));
+}
+
 TEST(VispServoExponential, TwistMotorIsVispsExponentialMap) {
   // twist_motor(xi) as a matrix equals vpExponentialMap::direct(xi, 1); motor_twist inverts it
   // as vpExponentialMap::inverse does (rotations below pi).
