@@ -6,6 +6,7 @@
 // (CGAKIN_BENCH_VISP undefined) only cgakin's benchmarks are built.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -238,9 +239,9 @@ void BM_ServoIteration_TwoImages_Pbvs(benchmark::State& st) {
 BENCHMARK(BM_ServoIteration_TwoImages_Pbvs)->Unit(benchmark::kMicrosecond);
 
 // The same IBVS iteration with the dots found in the whole of both images (no window):
-// threshold, the bright pixels (cv::findNonZero), grouped into blobs by proximity (a pixel
-// within 8 px of a blob's first pixel joins it), the blobs' centroids, each model point
-// given the blob nearest its previous centroid.
+// each row's largest grey level (a vectorized max), the pixels above 200 of the rows that hold
+// one, grouped into blobs by proximity (a pixel within 8 px of a blob's first pixel joins it),
+// the blobs' centroids, each model point given the blob nearest its previous centroid.
 void BM_ServoIteration_TwoImages_Ibvs_FullFrame(benchmark::State& st) {
   const StereoScene& s = scene();
   VisualServoOptions o;
@@ -248,7 +249,6 @@ void BM_ServoIteration_TwoImages_Ibvs_FullFrame(benchmark::State& st) {
   const VisualServo servo = VisualServo::eye_in_hand(ur5(), kCameraInTip, o);
   VisualServoData data = servo.make_data(4);
   const Features& f = features();
-  cv::Mat bin;
   std::vector<cv::Point> lit;
   struct Blob {
     double u0, v0, su, sv, n;
@@ -256,10 +256,17 @@ void BM_ServoIteration_TwoImages_Ibvs_FullFrame(benchmark::State& st) {
   std::vector<Blob> blobs;
   long ok = 0, n = 0;
   auto find = [&](const cv::Mat& img, const std::array<Eigen::Vector2d, 4>& last, double* uv) {
-    cv::threshold(img, bin, 200, 255, cv::THRESH_BINARY);
-    cv::findNonZero(bin, lit);
+    lit.clear();
+    for (int r = 0; r < img.rows; ++r) {
+      const unsigned char* row = img.ptr<unsigned char>(r);
+      unsigned char m = 0;
+      for (int c = 0; c < img.cols; ++c) m = std::max(m, row[c]);
+      if (m > 200)
+        for (int c = 0; c < img.cols; ++c)
+          if (row[c] > 200) lit.emplace_back(c, r);
+    }
     blobs.clear();
-    for (const cv::Point& p : lit) {
+  for (const cv::Point& p : lit) {
       Blob* b = nullptr;
       for (Blob& c : blobs)
         if (std::abs(p.x - c.u0) <= 8 && std::abs(p.y - c.v0) <= 8) b = &c;
