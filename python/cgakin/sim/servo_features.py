@@ -15,7 +15,7 @@ What a ViSP user does with ``vpDot2`` and ``vpFeatureBuilder``, on rendered imag
   rank, then each dot to the nearest blob of its position predicted by its last displacement
   (``vpDot2::track``); a dot with no blob within ``gate`` px is not visible;
 * :func:`dot_pose` -- the target's pose in the camera (object -> camera 4x4) from the four dots by
-  PnP (``cv::solvePnP`` through :func:`cgakin.vision.board_poses`), the depth source of the loops.
+  PnP (:func:`cgakin.vision.target_pose`), the depth source of the loops.
 """
 from __future__ import annotations
 
@@ -208,12 +208,11 @@ def pixels(camera, x) -> np.ndarray:
 
 
 def dot_pose(camera, target: DotTarget, uv, visible):
-    """The target's pose in the camera (object -> camera, 4x4) by PnP on the visible dots
-    (all of them needed), or None.  PnP: cv::solvePnP through cgakin.vision.board_poses."""
+    """The target's pose in the camera (object -> camera, 4x4) by PnP on the dots
+    (:func:`cgakin.vision.target_pose`: SQPnP, then Levenberg-Marquardt on the reprojection
+    error), or None when a dot is not visible or the pose is not 'ok'."""
     visible = np.asarray(visible, bool)
     if not visible.all():
         return None
-    T = np.asarray(vision.board_poses([np.asarray(uv, float)], target.centres, camera), float)[0]
-    if not np.all(np.isfinite(T)) or np.any(target.points_in(T)[:, 2] <= 0):
-        return None
-    return T
+    r = vision.target_pose(camera, target.centres, np.asarray(uv, float))
+    return np.asarray(r.pose, float) if r.ok else None
