@@ -18,7 +18,7 @@ STEPS = 62                     # stated: every law, every start, below 0.5 px wi
 
 @pytest.fixture(scope="module")
 def case():
-    return sl.free_camera_case(1.0)
+    return sl.free_camera_case(0.75)            # 240 x 180, f = 225 px: a quicker render
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +53,7 @@ def test_the_180_degree_roll(case):
 
 
 def test_pbvs_loses_the_dots_where_ibvs_keeps_them(case):
-    start = ex.exit_start(case, argparse.Namespace(seed=0, gain=GAIN, dt=DT, fail_steps=100, image_scale=1.0))
+    start = ex.exit_start(case, argparse.Namespace(seed=0, gain=GAIN, dt=DT, fail_steps=100, image_scale=0.75))
     pbvs = case.run(start, "pbvs", 60, DT, GAIN)
     assert "lost_features" in pbvs.status and pbvs.visible[0].all()
     ibvs = case.run(start, "current", 150, DT, GAIN)
