@@ -9,6 +9,7 @@ import argparse
 import numpy as np
 import pytest
 
+from cgakin.control import point_feature_rates
 from cgakin.experiments import servo as ex
 from cgakin.sim import servo_loop as sl
 
@@ -65,7 +66,16 @@ def test_the_feed_forward_removes_the_lag_on_a_moving_target():
     case = sl.free_camera_case(1.0, target_path=sl.circle_path(np.eye(4), radius, omega), noise_sigma=0.0)
     T0 = case.desired_camera
     lag = case.run(T0, "current", 150, DT, GAIN)
-    ff = case.run(T0, "current", 150, DT, GAIN, feedforward=sl.FeatureRate(0.0))
+    est = sl.FeatureRate(0.0)
+    ff = case.run(T0, "current", 150, DT, GAIN, feedforward=est)
+    # the estimate against point_feature_rates of the dots' true velocity in the camera, at the
+    # middle of the last difference (the circle's velocity turns by omega dt / 2 = 0.01 rad there)
+    t = ff.t[-1] - DT / 2
+    v_world = radius * omega * np.array([-np.sin(omega * t), np.cos(omega * t), 0.0])
+    R_cw = ff.camera[-1][:3, :3].T
+    p = case.sim.target.points_in(np.linalg.inv(ff.camera[-1]) @ ff.target[-1])
+    truth = point_feature_rates(p[:, :2] / p[:, 2:], p[:, 2], np.tile(R_cw @ v_world, (4, 1)))
+    assert np.linalg.norm(est.rate - truth) < 0.05 * np.linalg.norm(truth)      # measured 2 %
     # a proportional law lags by the dots' image speed over lambda: f v / (Z lambda)
     predicted = 300.0 * radius * omega / (-T0[2, 3] * GAIN)
     steady = lag.true_pixel_error[75:]
