@@ -178,7 +178,7 @@ def failures(res, path):
     and the PBVS start that loses the dots (image trajectories of PBVS and IBVS)."""
     plt = pyplot()
     plants = [p for p in ("free", "ur5") if p in res]
-    fig, axes = plt.subplots(len(plants), 3, figsize=(15, 4.0 * len(plants)), squeeze=False)
+    fig, axes = plt.subplots(len(plants), 3, figsize=(15, 4.8 * len(plants)), squeeze=False)
     for r, p in enumerate(plants):
         roll, ex = res[p]["roll"], res[p]["exit"]
         ax = axes[r, 0]
@@ -188,7 +188,7 @@ def failures(res, path):
         ax.set_ylabel("camera to plate centre (m)")
         ax.set_title(f"{PLANT[p]}\nstart rolled 180 deg about the optical axis", fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.17), ncol=2)
         for c, law in ((1, "pbvs"), (2, "current")):
             h = ex[law]
             lost = next((k for k, s in enumerate(h.status) if s == "lost_features"), None)
