@@ -52,3 +52,22 @@ def test_with_one_pixel_of_noise_the_feed_forward_stays_within_its_bound(case):
     e_ff, e_lag = ff.true_pixel_error[STEPS // 2:], lag.true_pixel_error[STEPS // 2:]
     assert e_ff.max() < NOISY_BOUND_PX
     assert np.mean(e_ff) < 0.5 * np.mean(e_lag)
+
+
+def test_the_experiment_writes_its_figures_and_numbers(tmp_path):
+    import json
+
+    from cgakin.experiments import main
+
+    argv = ["servo", "--starts", "1", "--steps", "30", "--fail-steps", "20", "--track-time", "1",
+            "--image-scale", "0.5", "--out", str(tmp_path)]
+    assert main(argv) == 0
+    for name in ("servo_image", "servo_error", "servo_camera_path", "servo_rates", "servo_failures", "servo_moving"):
+        assert (tmp_path / f"{name}.png").stat().st_size > 20_000
+    out = json.loads((tmp_path / "results.json").read_text())
+    assert out["image_size"] == [160, 120] and out["starts"] == 1
+    for plant in ("free", "ur5"):
+        assert set(out[plant]["laws"]) == {"current", "desired", "mean", "pbvs"}
+        assert out[plant]["laws"]["current"]["runs"] == 1
+        assert "lost_features" in out[plant]["pbvs_exit"]["pbvs"]["statuses"]
+    assert set(out["moving"]["runs"]) == {"none_noise0", "difference_noise0", "none_noise1", "difference_noise1"}
