@@ -73,7 +73,7 @@ def error_norm(res, path, tol=0.5):
                 ax.semilogy(h.t, np.maximum(h.pixel_error, 1e-3), lw=0.9)
             ax.axhline(tol, color="k", ls="--", lw=0.8, label=f"{tol} px")
             n = sum(1 for h in hs if np.isfinite(h.pixel_error[-1]) and h.pixel_error[-1] < tol)
-            ax.set_title(f"{PLANT[p]}\n{LABEL[law]}: {n}/{len(hs)} starts end < {tol} px", fontsize=9)
+            ax.set_title(f"{PLANT[p]}\n{SHORT[law]}: {n}/{len(hs)} starts end below {tol} px", fontsize=9)
             ax.set_xlabel("time (s)")
             ax.grid(True, which="both", alpha=0.3)
         axes[r, 0].set_ylabel("largest dot error (px)")
