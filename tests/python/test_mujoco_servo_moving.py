@@ -62,7 +62,8 @@ def test_the_experiment_writes_its_figures_and_numbers(tmp_path):
     argv = ["servo", "--starts", "1", "--steps", "30", "--fail-steps", "20", "--track-time", "1",
             "--image-scale", "0.5", "--out", str(tmp_path)]
     assert main(argv) == 0
-    for name in ("servo_image", "servo_error", "servo_camera_path", "servo_rates", "servo_failures", "servo_moving"):
+    for name in ("servo_image", "servo_error", "servo_camera_path", "servo_rates", "servo_failures", "servo_moving",
+                 "servo_scene"):
         assert (tmp_path / f"{name}.png").stat().st_size > 20_000
     out = json.loads((tmp_path / "results.json").read_text())
     assert out["image_size"] == [160, 120] and out["starts"] == 1

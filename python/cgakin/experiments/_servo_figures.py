@@ -201,6 +201,37 @@ def failures(res, path):
     plt.close(fig)
 
 
+def scene(res, path, start=0, law="current"):
+    """The UR5 scene at the start and at the end of one run: the overview (the arm as sticks) and
+    the eye camera's image with the dots found and their desired positions."""
+    plt = pyplot()
+    from ..sim.servo_features import DotTracker
+
+    case = res["ur5"]["case"]
+    h = res["ur5"]["runs"][law][start]
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.2))
+    for c, (k, when) in enumerate(((0, "start"), (len(h.t) - 1, f"end (t = {h.t[-1]:.2f} s)"))):
+        case.reset(h.q[k])
+        axes[0, c].imshow(case.sim.overview())
+        axes[0, c].set_title(f"UR5 at the {when}: overview camera (links drawn as sticks)", fontsize=9)
+        img = case.sim.render()
+        uv, _ = DotTracker(case.sim.target).update(img)
+        axes[1, c].imshow(img, cmap="gray", vmin=0, vmax=255)
+        axes[1, c].plot(uv[:, 0], uv[:, 1], "r+", ms=12, mew=1.5, label="dots found")
+        axes[1, c].plot(case.desired_uv[:, 0], case.desired_uv[:, 1], "cx", ms=9, mew=1.5, label="desired")
+        axes[1, c].set_title(f"the camera on tool0 at the {when}: {h.pixel_error[k]:.2f} px", fontsize=9)
+        axes[1, c].set_xlabel("u (px)")
+        axes[1, c].set_ylabel("v (px)")
+        axes[1, c].legend(fontsize=8, loc="lower right")
+    for ax in axes[0]:
+        ax.set_xticks([])
+        ax.set_yticks([])
+    fig.suptitle(f"{PLANT['ur5']}, {LABEL[law]}, start {start + 1}", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
 def _end_status(h):
     lost = "lost_features" in h.status
     e = h.pixel_error[-1]
@@ -217,3 +248,5 @@ def write_all(res, args):
     failures(res, os.path.join(out, "servo_failures.png"))
     if "moving" in res:
         moving(res, os.path.join(out, "servo_moving.png"))
+    if "ur5" in res:
+        scene(res, os.path.join(out, "servo_scene.png"))

@@ -15,8 +15,8 @@ IBVS without and with the feed-forward of the estimated error rate, clean and wi
 Writes ViSP's classic plots (``servo_image.png`` the dots' trajectories in the image,
 ``servo_error.png`` the error against time, ``servo_camera_path.png`` the camera path in 3-D,
 ``servo_rates.png`` the joint rates and the camera twist, ``servo_moving.png`` the moving
-target's error with and without feed-forward, ``servo_failures.png`` the failure cases) and
-``results.json``.
+target's error with and without feed-forward, ``servo_failures.png`` the failure cases,
+``servo_scene.png`` the UR5 at a run's start and end) and ``results.json``.
 """
 from __future__ import annotations
 

@@ -4,9 +4,10 @@ The scene (world frame = the UR5's base frame, z up):
 
 * the UR5 of example-robot-data's URDF (``ur_description/urdf/ur5_robot.urdf``, tip ``tool0``),
   loaded by :meth:`cgakin.kinematics.Chain.from_urdf` and generated into MJCF from the chain's
-  joint lines (:func:`.hand_eye.add_hidden_arm`).  The URDF's visual meshes (Collada ``.dae``,
-  which MuJoCo does not load) are replaced by one small transparent sphere per link on its
-  joint line: the links carry mass but are not drawn, so they never hide the plate;
+  joint lines (:func:`.mjcf.add_chain`).  The URDF's visual meshes (Collada ``.dae``, which
+  MuJoCo does not load) are replaced by one small transparent sphere per link on its joint line
+  (the link's mass) and a grey capsule between consecutive joint anchors, drawn by the
+  ``overview`` camera only: the eye camera never sees the arm, so it never hides the plate;
 * a camera ``eye`` fixed on ``tool0`` at a mount tool_T_camera the servo is given (eye-in-hand);
 * the target: a white plate (a thin box) with four black dots (thin cylinders, the radii of
   :class:`cgakin.sim.servo_features.DotTarget`) on a mocap body, so that it can move along a
@@ -33,8 +34,8 @@ from ..sim.servo_features import DotTarget, DotTracker, dot_pose
 from ..sim.servo_loop import ServoCase, random_camera_poses, scaled_camera
 from .cameras import CV_FROM_MJ, camera_from_data, mjcf_camera_attributes
 from .frames import inverse, pose, quat_from_matrix
-from .hand_eye import _compile, _rot, add_hidden_arm, board_scene
-from .mjcf import element
+from .hand_eye import _compile, _rot, board_scene
+from .mjcf import ARM_ACTUATION, add_chain, chain_anchors, element
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -101,6 +102,43 @@ class ServoScene:
         return inverse(self.desired_camera) @ self.target_pose
 
 
+ARM_GROUP = 3  # geom group of the arm's drawn links: rendered by the overview camera only
+
+
+def _look_at(eye, target, up=(0.0, 0.0, 1.0)):
+    """camera -> world of an OpenCV camera at `eye` looking at `target` (x right, y down)."""
+    z = np.asarray(target, float) - eye
+    z /= np.linalg.norm(z)
+    x = np.cross(z, up)
+    x /= np.linalg.norm(x)
+    return pose(np.column_stack([x, np.cross(z, x), z]), eye)
+
+
+#: the overview camera: 640 x 480, f = 500 px, behind and beside the arm, looking at the arm and the plate
+OVERVIEW_CAMERA = vision.Camera(np.array([[500.0, 0, 319.5], [0, 500.0, 239.5], [0, 0, 1]]), image_size=(640, 480))
+OVERVIEW = _look_at(np.array([-0.75, -0.85, 0.95]), [0.3, 0.08, 0.3])
+
+
+def _arm(root, world, chain):
+    """The arm of `chain` as :func:`.hand_eye.add_hidden_arm` builds it (a transparent sphere
+    per link carries its mass), plus a grey capsule per link between consecutive joint anchors
+    (the URDF's meshes replaced by sticks) in geom group ARM_GROUP, which the eye camera does not
+    render: a stick figure for the overview only."""
+    actuators = element(root, "actuator")
+    hidden = dict(type="sphere", size=[0.01], rgba=[0.0, 0.0, 0.0, 0.0])
+    A = chain_anchors(chain)
+    ends = list(A) + [np.asarray(chain.home_pose, float)[:3, 3]]
+    links = []
+    for i, a in enumerate(A):
+        g = [dict(hidden, pos=a)]
+        if np.linalg.norm(ends[i + 1] - a) > 1e-6:
+            g.append(dict(type="capsule", fromto=np.r_[a, ends[i + 1]], size=[0.025], rgba=[0.62, 0.66, 0.72, 1.0],
+                          group=str(ARM_GROUP)))
+        links.append(g)
+    return add_chain(world, actuators, chain, "ur5_", np.eye(4), links, [dict(hidden, pos=[0.0, 0.0, 0.0])],
+                     ARM_ACTUATION, tool_name="tool")
+
+
 def build_xml(chain, s: ServoScene):
     """The MJCF text, the (unused) board texture and the arm's RobotInfo of scene `s`."""
     root, world, img = board_scene("cgakin_servo_ur5", s.camera.image_size, 0.02)
@@ -108,7 +146,17 @@ def build_xml(chain, s: ServoScene):
     wall = T[:3, 3] + 0.02 * T[:3, 2]
     element(world, "geom", name="wall", type="box", pos=wall, quat=quat_from_matrix(T[:3, :3]), size=[1.5, 1.5, 0.001],
             rgba=[0.55, 0.55, 0.55, 1.0], contype="0", conaffinity="0")
-    tool, info = add_hidden_arm(root, world, chain)
+    tool, info = _arm(root, world, chain)
+    element(world, "camera", name="overview", pos=OVERVIEW[:3, 3], quat=quat_from_matrix(OVERVIEW[:3, :3] @ CV_FROM_MJ),
+            **mjcf_camera_attributes(OVERVIEW_CAMERA))
+    # for the overview only (group ARM_GROUP): the floor, a base pillar and the camera's housing
+    element(world, "geom", name="floor", type="plane", size=[1.5, 1.5, 0.01], rgba=[0.3, 0.32, 0.35, 1.0],
+            group=str(ARM_GROUP), contype="0", conaffinity="0")
+    element(world, "geom", name="pillar", type="cylinder", fromto=[0, 0, 0, 0, 0, 0.05], size=[0.07],
+            rgba=[0.25, 0.25, 0.28, 1.0], group=str(ARM_GROUP), contype="0", conaffinity="0")
+    element(tool, "geom", name="housing", type="box", pos=s.mount[:3, 3] - 0.02 * s.mount[:3, 2],
+            quat=quat_from_matrix(s.mount[:3, :3]), size=[0.02, 0.015, 0.02], rgba=[0.1, 0.1, 0.12, 1.0],
+            group=str(ARM_GROUP), contype="0", conaffinity="0")
     element(tool, "camera", name="eye", pos=s.mount[:3, 3], quat=quat_from_matrix(s.mount[:3, :3] @ CV_FROM_MJ),
             **mjcf_camera_attributes(s.camera))
     body = element(world, "body", name="target", mocap="true", pos=T[:3, 3], quat=quat_from_matrix(T[:3, :3]))
@@ -143,6 +191,7 @@ class ServoUr5Sim:
         self.data = mujoco.MjData(self.model)
         W, H = self.scene.camera.image_size
         self.renderer = mujoco.Renderer(self.model, H, W)
+        self._overview = None
         self.qadr = [self.model.jnt_qposadr[self.model.joint(n).id] for n in self.info.joints]
         self.cam_id = self.model.camera("eye").id
         self.lower, self.upper = np.asarray(self.chain.lower, float), np.asarray(self.chain.upper, float)
@@ -198,9 +247,20 @@ class ServoUr5Sim:
         return camera_from_data(self.model, self.data, self.cam_id, K=np.asarray(self.scene.camera.K))
 
     def render(self) -> np.ndarray:
-        """The eye camera's grey image (H, W) uint8."""
-        self.renderer.update_scene(self.data, "eye")
+        """The eye camera's grey image (H, W) uint8 (the arm's links not drawn)."""
+        opt = self.mj.MjvOption()
+        opt.geomgroup[ARM_GROUP] = 0
+        self.renderer.update_scene(self.data, "eye", scene_option=opt)
         return (self.renderer.render() @ np.array([0.299, 0.587, 0.114])).astype(np.uint8)
+
+    def overview(self) -> np.ndarray:
+        """The overview camera's RGB image (480, 640, 3) of the arm (sticks), the camera and the plate."""
+        if self._overview is None:
+            self._overview = self.mj.Renderer(self.model, 480, 640)
+        opt = self.mj.MjvOption()
+        opt.geomgroup[ARM_GROUP] = 1
+        self._overview.update_scene(self.data, "overview", scene_option=opt)
+        return self._overview.render().copy()
 
     def step(self, rates, dt):
         """Integrate the joint rates (6,) rad/s over dt (s), within the joint limits; the target moves."""
