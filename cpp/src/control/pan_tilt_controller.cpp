@@ -29,13 +29,16 @@ const char* to_string(ControlStatus s) noexcept {
 
 namespace {
 
-void check_step_input(const double* q, int n, const Eigen::Vector3d* target, double dt, const char* who) {
+void check_step_input(const double* q, int n, const Eigen::Vector3d* target, double dt, const char* who,
+                      const Eigen::Vector3d* target_velocity) {
   // messages are built only on failure: the check is on the hot path
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(q[i]))
       throw std::invalid_argument(std::string(who) + ": q contains NaN or infinity (entry " + std::to_string(i) + ")");
   if (target && !target->allFinite())
     throw std::invalid_argument(std::string(who) + ": the target contains NaN or infinity");
+  if (target_velocity && !target_velocity->allFinite())
+    throw std::invalid_argument(std::string(who) + ": the target velocity contains NaN or infinity");
   if (!std::isfinite(dt) || !(dt > 0))
     throw std::invalid_argument(std::string(who) + ": dt must be a finite time > 0, got " + std::to_string(dt));
 }
@@ -192,8 +195,9 @@ ControlStatus status_of(const ControlResult& r) noexcept {
 }
 }  // namespace
 
-ControlResult PanTiltController::step(const double q[3], const Eigen::Vector3d* target, double dt) const {
-  check_step_input(q, 3, target, dt, "PanTiltController.step");
+ControlResult PanTiltController::step(const double q[3], const Eigen::Vector3d* target, double dt,
+                                      const Eigen::Vector3d* target_velocity) const {
+  check_step_input(q, 3, target, dt, "PanTiltController.step", target_velocity);
   ControlResult r;
   r.dof = 3;
   r.depth = q[2];
@@ -208,7 +212,8 @@ ControlResult PanTiltController::step(const double q[3], const Eigen::Vector3d* 
   // L'_3), so the cameras' centre is x'_p - depth z: no second forward kinematics.
   const Eigen::Vector3d z = J.col(2);
   if (turn(q, 3, *target, r.fixation - q[2] * z, z, dt, r)) return r;  // far off the optical axis
-  const Eigen::Vector3d V = -opt_.gain * r.error;  // (132)
+  Eigen::Vector3d V = -opt_.gain * r.error;  // (132)
+  if (target_velocity) V += *target_velocity;  // feed-forward: edot = -k e for a target at constant velocity
   // U = J^-1 V (133, 137).  The depth column (unitless) is scaled by the head's size l so that
   // every column is a length and the damping does not depend on the unit: J_s = J diag(1, 1, l),
   // U = diag(1, 1, l) U_s.  Undamped, this is the same U.
@@ -221,8 +226,9 @@ ControlResult PanTiltController::step(const double q[3], const Eigen::Vector3d* 
   return r;
 }
 
-ControlResult PanTiltController::step2(const double q[2], const Eigen::Vector3d* target, double dt) const {
-  check_step_input(q, 2, target, dt, "PanTiltController.step");
+ControlResult PanTiltController::step2(const double q[2], const Eigen::Vector3d* target, double dt,
+                                       const Eigen::Vector3d* target_velocity) const {
+  check_step_input(q, 2, target, dt, "PanTiltController.step", target_velocity);
   ControlResult r;
   r.dof = 2;
   if (!target) {
@@ -242,7 +248,8 @@ ControlResult PanTiltController::step2(const double q[2], const Eigen::Vector3d*
   head_.fixation_jacobian(q3, r.fixation, J);
   r.error = r.fixation - *target;
   if (turn(q, 2, *target, Eigen::Vector3d(o[0], o[1], o[2]), z, dt, r)) return r;  // far off the optical axis
-  const Eigen::Vector3d V = -opt_.gain * r.error;
+  Eigen::Vector3d V = -opt_.gain * r.error;
+  if (target_velocity) V += *target_velocity;  // the same feed-forward, projected by the least squares
   const Eigen::Vector2d U = damped_solve2(J.col(0), J.col(1), V, opt_.damping, opt_.singular_threshold,
                                           r.singularity, r.damping);  // U = J^+ V (148)
   r.rates = Eigen::Vector3d(U[0], U[1], 0.0);

@@ -13,6 +13,14 @@
 // e = e_inf . (x'_p ^ x_t) = x'_p - x_t (its Euclidean part), see
 // docs/paper-errata.md, (132).
 //
+// Feed-forward (beyond the paper).  For a moving target V = -k e lags: with
+// xdot'_p = V, edot = V - xdot_t, so a target at constant velocity leaves the
+// steady error e = -xdot_t / k.  Given an estimate of the target's velocity
+// (cgakin/control/kalman.hpp), V = xdot_t - k e makes edot = -k e for a target
+// at constant velocity: the error decays to zero as for a still one.  The 2-DOF
+// law uses the same V in its pseudo-inverse (the part of xdot_t along the optical
+// axis, which pan and tilt cannot follow, is dropped by the least squares).
+//
 // U = J^-1 V by Cramer's rule in wedges (137): u_i = (j1 ^ .. V .. ^ j3) / (j1 ^ j2 ^ j3).
 // The 2-DOF head (no depth joint: q = (pan, tilt)) uses the pseudo-inverse
 // of J = (j1 j2) in wedges (139-148, with the sign of (147) corrected), at the
@@ -140,12 +148,16 @@ class PanTiltController {
   [[nodiscard]] const PanTiltControllerOptions& options() const noexcept { return opt_; }
 
   /// The 3-DOF law at q = (pan, tilt, depth) for the target x_t (nullptr: no
-  /// target).  Throws std::invalid_argument for non-finite q, target or dt, dt <= 0.
-  [[nodiscard]] ControlResult step(const double q[3], const Eigen::Vector3d* target, double dt) const;
+  /// target).  target_velocity: an estimate of xdot_t (length/s) fed forward,
+  /// V = xdot_t - k e (header comment); nullptr: V = -k e (132).  Throws
+  /// std::invalid_argument for non-finite q, target, target_velocity or dt, dt <= 0.
+  [[nodiscard]] ControlResult step(const double q[3], const Eigen::Vector3d* target, double dt,
+                                   const Eigen::Vector3d* target_velocity = nullptr) const;
   /// The 2-DOF law at q = (pan, tilt): the pseudo-inverse (148) at the
   /// fixation point at the target's depth along the optical axis (clamped to
-  /// the depth limits).  Same errors.
-  [[nodiscard]] ControlResult step2(const double q[2], const Eigen::Vector3d* target, double dt) const;
+  /// the depth limits), with the same optional feed-forward.  Same errors.
+  [[nodiscard]] ControlResult step2(const double q[2], const Eigen::Vector3d* target, double dt,
+                                    const Eigen::Vector3d* target_velocity = nullptr) const;
 
  private:
   void limit(const double* q, int n, double dt, ControlResult& r) const noexcept;
