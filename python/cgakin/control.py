@@ -9,6 +9,8 @@
   the optical axis, eqs 125-129).
 * :class:`PanTiltController` -- exact linearization by state feedback
   (sections 9.2-9.4, eqs 130-148).
+* :class:`ConstantVelocityKalman` -- a constant-velocity Kalman filter of a target's
+  motion, for the feed-forward of ``PanTiltController.step(..., target_velocity=)``.
 * :class:`IbvsController` -- the classical baseline: ViSP's point-feature
   image-based visual servoing, qdot = -lambda (L J)^+ (s - s*).
 * :class:`FixationLoop` -- one closed-loop iteration in C++: track two frames,
@@ -36,6 +38,7 @@ import numpy as np
 
 from ._acquisition import PHASES, Acquisition, SpiralSearch
 from ._arrays import real_array
+from ._core.control import ConstantVelocityKalman
 from ._core.control import (
     FixationLoopCore,
     IbvsControllerCore,
@@ -57,6 +60,7 @@ from .vision import Camera
 __all__ = [
     "StereoHead",
     "PanTiltController",
+    "ConstantVelocityKalman",
     "IbvsController",
     "FixationLoop",
     "Acquisition",
@@ -342,11 +346,17 @@ class PanTiltController:
     def __reduce__(self):
         return (PanTiltController, (self._head,) + self._args)
 
-    def step(self, q, target, dt: float) -> ControlResult:
+    def step(self, q, target, dt: float, target_velocity=None) -> ControlResult:
         """One step at q (3,) = (pan, tilt, depth) [or (2,) = (pan, tilt)] for the
         target (3,) world point, or None (lost target), over the step dt (s, > 0,
-        used for the joint limits)."""
-        return _control_result(self._core.step(q, None if target is None else target, float(dt)))
+        used for the joint limits).
+
+        ``target_velocity`` (3,), length/s: an estimate of the target's velocity
+        xdot_t (e.g. :class:`ConstantVelocityKalman`), fed forward: V = xdot_t - gain e,
+        so that edot = -gain e for a target at constant velocity (no lag; without it a
+        proportional law lags by |xdot_t| / gain).  The 2-DOF law uses the same V in
+        its pseudo-inverse.  None: V = -gain e (eq 132)."""
+        return _control_result(self._core.step(q, None if target is None else target, float(dt), target_velocity))
 
 
 class IbvsController:

@@ -12,4 +12,6 @@ void wrap_hand_eye(pybind11::module_& m);
 void wrap_control(pybind11::module_& m);
 /// Called by wrap_control on its submodule: SpiralSearchCore, AcquisitionCore.
 void wrap_acquisition(pybind11::module_& m);
+/// Called by the module on cgakin._core.control: ConstantVelocityKalman.
+void wrap_kalman(pybind11::module_& m);
 void wrap_manipulation(pybind11::module_& m);

@@ -151,22 +151,26 @@ void wrap_pan_tilt_controller(py::module_& m) {
                         py::arg("max_depth") = o.max_depth, py::arg("turn_angle") = o.turn_angle);
       }, "dict of gain, max_rate (3), damping, singular_threshold, min_depth, max_depth, turn_angle with the defaults "
          "resolved.")
-      .def("step", [](const PanTiltController& c, const py::object& qo, const py::object& target, double dt) {
+      .def("step", [](const PanTiltController& c, const py::object& qo, const py::object& target, double dt,
+                      const py::object& velocity) {
             darray q = to_darray(qo, "q");
             if (q.ndim() != 1 || (q.shape(0) != 3 && q.shape(0) != 2))
               throw std::invalid_argument("q: expected shape (3,) (pan, tilt, depth) or (2,) (pan, tilt), got " +
                                           shape_str(q));
             check_finite(q, "q");
-            Eigen::Vector3d t;
-            const bool has = !target.is_none();
+            Eigen::Vector3d t, v;
+            const bool has = !target.is_none(), has_v = !velocity.is_none();
             if (has) t = vec3(target, "target");
-            const ControlResult r = q.shape(0) == 3 ? c.step(q.data(), has ? &t : nullptr, dt)
-                                                    : c.step2(q.data(), has ? &t : nullptr, dt);
+            if (has_v) v = vec3(velocity, "target_velocity");
+            const Eigen::Vector3d* pv = has_v ? &v : nullptr;
+            const ControlResult r = q.shape(0) == 3 ? c.step(q.data(), has ? &t : nullptr, dt, pv)
+                                                    : c.step2(q.data(), has ? &t : nullptr, dt, pv);
             return control_tuple(r);
-          }, py::arg("q"), py::arg("target"), py::arg("dt"),
-          "One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None: the tuple (rates, error, "
-          "status, fixation, depth, singularity, damping, saturated, limited, dof, off_axis). ValueError for bad q, target, "
-          "dt.");
+          }, py::arg("q"), py::arg("target"), py::arg("dt"), py::arg("target_velocity") = py::none(),
+          "One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None, with the target's "
+          "velocity (3,) fed forward (V = xdot_t - k e) or None: the tuple (rates, error, status, fixation, depth, "
+          "singularity, damping, saturated, limited, dof, off_axis). ValueError for bad q, target, dt, "
+          "target_velocity.");
 }
 
 void wrap_ibvs_and_loop(py::module_& m) {

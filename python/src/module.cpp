@@ -13,5 +13,9 @@ PYBIND11_MODULE(_core, m) {
     wrap_hand_eye(vision);
   }
   wrap_control(m);
+  {
+    pybind11::module_ control = m.attr("control").cast<pybind11::module_>();
+    wrap_kalman(control);
+  }
   wrap_manipulation(m);
 }

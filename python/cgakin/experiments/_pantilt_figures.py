@@ -112,6 +112,36 @@ def frames(path, h, title, zoom=48):
     plt.close(fig)
 
 
+def lag(path, histories, names):
+    """Image error against time on the moving targets, with and without the
+    feed-forward of the target's velocity (log scale: 15 px and 0.7 px)."""
+    plt = pyplot()
+    paths = [p for p in ("circle", "figure8") if any(n.startswith(p) for n in names)]
+    fig, axes = plt.subplots(1, len(paths), figsize=(6.2 * len(paths), 4.6), squeeze=False)
+    runs = [("", "feedback", "feedback, no feed-forward", "tab:blue", "-"),
+            ("", "feedback_ff", "feedback + Kalman feed-forward", "tab:red", "-"),
+            ("_noisy", "feedback_coast", "noisy: feedback, coasting", "tab:blue", ":"),
+            ("_noisy", "feedback_ff", "noisy: feedback + feed-forward, coasting", "tab:red", ":")]
+    for ax, p in zip(axes[0], paths):
+        for suffix, law, label, color, style in runs:
+            h = histories.get((p + suffix, law))
+            if h is None:
+                continue
+            ax.semilogy(h.t, np.maximum(h.pixel_error.max(axis=1), 1e-2), style, color=color, lw=1.6, label=label)
+        ax.axhline(1.0, color="k", ls="--", lw=1, label="1 px")
+        ax.set_ylim(0.05, 200)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("image error, larger of left/right (px, log scale)")
+        ax.set_title({"circle": "circle, r = 0.15 m, 4 s a turn", "figure8": "figure eight, 0.4 x 0.2 m, 6 s"}[p],
+                     fontsize=10)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8, loc="upper right", ncol=1)
+    fig.suptitle("moving targets: the lag of the proportional law (k = gain) and the feed-forward", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def write_all(out, histories, names, head):
     moving = _pick(names, "figure8_noisy", "circle_noisy", "figure8", "circle", "static")
     h = histories[(moving, "feedback")]
@@ -122,5 +152,7 @@ def write_all(out, histories, names, head):
         runs.append((n, {law: histories[(n, law)] for law in LABEL if (n, law) in histories}))
         titles.append(f"image error, '{n}' (the three laws nearly coincide)")
     pixel_error(os.path.join(out, "pixel_error.png"), runs, titles)
+    if any(law == "feedback_ff" for (_, law) in histories):
+        lag(os.path.join(out, "lag.png"), histories, names)
     frames(os.path.join(out, "frames.png"), h, f"tracked left frames, '{moving}', feedback-linearized law",
            zoom=max(12, int(round(0.08 * head.camera.image_size[0]))))

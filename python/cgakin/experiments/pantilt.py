@@ -22,11 +22,17 @@ and writes
   noisy figure eight;
 * ``frames.png`` -- tracked left frames with the measured centroid and the
   true projection drawn (the paper's Figs. 24-26 (b));
+* ``lag.png`` -- the image error against time on the moving targets with and
+  without the feed-forward of the target's velocity (a constant-velocity Kalman
+  filter on the triangulated target, ``ClosedLoop(feedforward=True)``);
 * ``results.json`` -- the numbers of every run (cgakin.sim.scenarios.score),
   and of the feedback law with section 9.5's own tracker (the running mean,
   reset when the head moves) on the noise-free scenarios,
   ``feedback_paper_tracker``; and, where frames are dropped, of the
-  feedback law coasting over up to 3 lost frames, ``feedback_coast``.
+  feedback law coasting over up to 3 lost frames, ``feedback_coast``; on the
+  moving targets, of the feedback and pseudo-inverse laws with the feed-forward,
+  ``feedback_ff`` and ``pseudo_inverse_ff`` (coasting over up to 3 lost frames
+  where frames are dropped).
 """
 from __future__ import annotations
 
@@ -37,11 +43,13 @@ import os
 import numpy as np
 
 from ..control import PHASES
-from ..sim.loop import TRACKER_PAPER
+from ..sim.loop import KALMAN_ACCEL, TRACKER_PAPER
 from ..sim.scenarios import SCENARIOS, run_scenario, scenario
 
 #: law name -> degrees of freedom of the state the loop carries
 LAWS = {"feedback": 3, "pseudo_inverse": 2, "ibvs": 2}
+#: the runs with the feed-forward of the Kalman filter's target velocity: name -> law
+FEEDFORWARD = {"feedback_ff": "feedback", "pseudo_inverse_ff": "pseudo_inverse"}
 
 #: The acquisition runs' still target (head frame, m), fixated at about (pan, tilt) = (-0.245, -0.096) rad.
 ACQ_TARGET = (-0.25, 0.45, 1.0)
@@ -66,6 +74,8 @@ def add_arguments(p) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the image noise, centroid noise and drops")
     p.add_argument("--no-paper-tracker", action="store_true",
                    help="skip the runs of the feedback law with section 9.5's running-mean tracker")
+    p.add_argument("--no-feedforward", action="store_true",
+                   help="skip the runs with the feed-forward of the target's velocity and lag.png")
     p.add_argument("--no-acquisition", action="store_true",
                    help="skip the acquisition runs (a target in one image or in neither) and acquisition.png")
 
@@ -123,6 +133,12 @@ def run(args, sim_factory) -> dict:
             h, s = run_scenario(sim, laws["feedback"], sc, dt=args.dt, dof=3, seed=args.seed, coast=3)
             results[n]["feedback_coast"] = s
             histories[(n, "feedback_coast")] = h
+        if n != "static" and not args.no_feedforward:
+            for name, law in FEEDFORWARD.items():
+                h, s = run_scenario(sim, laws[law], sc, dt=args.dt, dof=LAWS[law], seed=args.seed,
+                                    coast=3 if sc.drop_rate > 0 else 0, feedforward=True)
+                results[n][name] = s
+                histories[(n, name)] = h
         if not args.no_paper_tracker and not n.endswith("_noisy"):
             # the same feedback law with section 9.5's tracker: running mean, reset when the head moves
             _, s = run_scenario(sim, laws["feedback"], sc, dt=args.dt, dof=3, seed=args.seed, tracker=TRACKER_PAPER)
@@ -132,10 +148,14 @@ def run(args, sim_factory) -> dict:
                     "pseudo_inverse": "2-DOF head, pseudo-inverse in wedges at the measured depth (eqs 139-148)",
                     "ibvs": "ViSP point feature, q' = -lambda (L J)^+ (s - s*), at the measured depth",
                     "feedback_paper_tracker": "feedback, with the running-mean tracker reset on motion (9.5)",
-                    "feedback_coast": "feedback, keeping the last rates over up to 3 lost frames"},
+                    "feedback_coast": "feedback, keeping the last rates over up to 3 lost frames",
+                    "feedback_ff": "feedback with the feed-forward of the Kalman filter's target velocity "
+                                   "(coasting over up to 3 lost frames where frames are dropped)",
+                    "pseudo_inverse_ff": "pseudo-inverse with the same feed-forward"},
            "settings": {"gain": args.gain, "dt": args.dt, "max_rate": args.max_rate,
                         "image_size": list(head.camera.image_size), "focal_px": float(head.camera.K[0, 0]),
-                        "baseline_m": float(head.baseline), "seed": args.seed},
+                        "baseline_m": float(head.baseline), "seed": args.seed,
+                        "kalman_accel_head_sizes_per_s2": KALMAN_ACCEL},
            "scenarios": results}
     acq_histories = None
     if not args.no_acquisition:

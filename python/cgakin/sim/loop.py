@@ -34,6 +34,13 @@ Options: pixel noise (Gaussian, px, added to the centroids: the rough
 measurements of section 9.6), dropped frames (random with ``drop_rate`` or
 at given steps: the measurement is lost, the controller holds).  The
 :class:`History` records every step for tests and experiments.
+
+Feed-forward (beyond the paper).  A proportional law lags a moving target by
+omega / k.  With ``feedforward=True`` a constant-velocity Kalman filter
+(:class:`cgakin.control.ConstantVelocityKalman`) runs on the triangulated target
+at every step (a lost frame: predict only) and its velocity is fed forward,
+``PanTiltController.step(..., target_velocity=)``: V = xdot_t - k e, no lag for
+a target at constant velocity.
 """
 from __future__ import annotations
 
@@ -45,7 +52,8 @@ import numpy as np
 from .. import control, vision
 from .base import Simulator, check_dt
 
-__all__ = ["ClosedLoop", "History", "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "desired_pixels"]
+__all__ = ["ClosedLoop", "History", "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "KALMAN_ACCEL",
+           "desired_pixels", "default_kalman"]
 
 #: The loop's default tracker: the bright ball segmented by intensity (grey >
 #: 170 + 25), mask-weighted centroid (cgakin/vision/centroid_tracker.hpp).
@@ -71,6 +79,36 @@ class Measurement:
     def target(self):
         """The point for a controller, or None (no target)."""
         return self.point if self.found else None
+
+
+#: The default filter's expected target acceleration (head sizes |h| + d2 per s^2):
+#: q = (KALMAN_ACCEL size)^2 dt, the spectral density of a white acceleration of
+#: that standard deviation per control period.
+KALMAN_ACCEL = 3.0
+
+#: The centroid noise (px) assumed by the default filter when the loop adds none:
+#: the tracker's own error on rendered images.
+KALMAN_MIN_PIXEL_NOISE = 0.05
+
+
+def default_kalman(head, q, depth: float, pixel_noise: float, dt: float) -> "control.ConstantVelocityKalman":
+    """The feed-forward's default :class:`cgakin.control.ConstantVelocityKalman` of a
+    target at ``depth`` along the optical axis of ``head`` at q (2,): per world
+    axis i, the measurement std r_i^2 = s_lat^2 + (s_ax^2 - s_lat^2) z_i^2 (z the
+    optical axis) with s_lat = sigma Z / f and s_ax = sqrt(2) sigma Z^2 / (f b), the
+    triangulation's spread for ``sigma = max(pixel_noise, KALMAN_MIN_PIXEL_NOISE)`` px
+    of centroid noise (f the focal length in px, b the baseline); the process noise
+    q = (KALMAN_ACCEL (|h| + d2))^2 dt; the two-point start."""
+    sigma = max(float(pixel_noise), KALMAN_MIN_PIXEL_NOISE)
+    f, b, Z = float(head.camera.K[0, 0]), float(head.baseline), float(depth)
+    if not (math.isfinite(Z) and Z > 0):
+        raise ValueError(f"depth: expected a finite depth > 0, got {depth}")
+    R, _ = head.head_frame(q)
+    z = np.asarray(R, float)[:, 2]
+    s_lat, s_ax = sigma * Z / f, math.sqrt(2.0) * sigma * Z * Z / (f * b)
+    r = np.sqrt(s_lat ** 2 + (s_ax ** 2 - s_lat ** 2) * z ** 2)
+    accel = KALMAN_ACCEL * float(head.size)
+    return control.ConstantVelocityKalman(3, accel * accel * float(check_dt(dt)), r)
 
 
 def desired_pixels(head, q, point) -> tuple[np.ndarray, np.ndarray]:
@@ -106,6 +144,7 @@ class History:
     uv_desired: np.ndarray   #: (N,2,2) where a fixated target would project (desired_pixels)
     visible: np.ndarray      #: (N,2) bool, target in front of and inside each image
     frames: dict             #: step -> (left, right, Measurement) for the steps in keep_frames
+    velocity: np.ndarray = None  #: (N,3) the target velocity fed forward (m/s), NaN where none
 
     @property
     def pixel_error(self) -> np.ndarray:
@@ -141,10 +180,22 @@ class ClosedLoop:
     acquired, one in neither is searched for; see the module docstring), or
     False for the paper's loop (a target not triangulated holds: zero rates,
     status ``"no_target"``, phase ``"holding"``).
+
+    feedforward: run a :class:`cgakin.control.ConstantVelocityKalman` on the
+    triangulated target (world coordinates) and feed its velocity forward to the
+    PanTiltController (``target_velocity``; not for IBVS) while tracking; recorded
+    in ``History.velocity``.  kalman: the filter to use (3 dimensions; reset at the
+    start of each run), or None for the default, built at the first measurement
+    from the scenario's noise (:func:`default_kalman`): the measurement std r of
+    each world axis from the triangulation of ``max(pixel_noise, 0.05)`` px of
+    centroid noise at the target's depth (lateral sigma Z / f, along the optical
+    axis sqrt(2) sigma Z^2 / (f b)), and the acceleration's spectral density
+    q = ``KALMAN_ACCEL`` ^2 dt, as head sizes.
     """
 
     def __init__(self, sim: Simulator, controller, *, dt=0.04, dof=2, depth0=None, tracker=None, pixel_noise=0.0,
-                 drop_rate=0.0, drop_steps=(), seed=0, keep_frames=(), coast=0, acquisition=None):
+                 drop_rate=0.0, drop_steps=(), seed=0, keep_frames=(), coast=0, acquisition=None, feedforward=False,
+                 kalman=None):
         if not isinstance(sim, Simulator):
             raise ValueError(f"sim: expected a cgakin.sim.Simulator, got {type(sim).__name__}")
         self.sim, self.controller = sim, controller
@@ -168,6 +219,13 @@ class ClosedLoop:
         if self.coast < 0:
             raise ValueError(f"coast: expected a number of steps >= 0, got {coast}")
         self.acquisition = self._acquisition(acquisition)
+        self.feedforward = bool(feedforward)
+        if self.feedforward and self.ibvs:
+            raise ValueError("feedforward: the IBVS law takes no target velocity; use a PanTiltController")
+        if kalman is not None and not (isinstance(kalman, control.ConstantVelocityKalman) and kalman.dims == 3):
+            raise ValueError(f"kalman: expected a cgakin.control.ConstantVelocityKalman of 3 dimensions or None, "
+                             f"got {kalman!r}")
+        self.kalman = kalman
 
     def _acquisition(self, acquisition):
         if acquisition is None or acquisition is False:
@@ -211,8 +269,25 @@ class ClosedLoop:
         z = np.asarray(self.sim.head.fixation_point(q, 1.0)) - p2
         return float((np.asarray(point) - p2) @ z)
 
-    def _law(self, q, depth, target, uv=(None, None)):
-        """The chosen law on a 3-D target (or, for IBVS, the pixels uv at `depth`):
+    def _filter(self, kf, k, q, m: Measurement):
+        """The Kalman filter's step on the measurement: (the filter, the velocity to
+        feed forward (3,) or None)."""
+        if not self.feedforward:
+            return kf, None
+        if kf is None and m.found:
+            depth = self._axis_depth(q, m.point)
+            kf = default_kalman(self.sim.head, q, depth, self.pixel_noise, self.dt)
+        if kf is None:
+            return kf, None
+        if kf.stage > 0 and k > 0:
+            kf.predict(self.dt)
+        if m.found:
+            kf.update(m.point)
+        return kf, (kf.velocity if kf.has_velocity else None)
+
+    def _law(self, q, depth, target, uv=(None, None), velocity=None):
+        """The chosen law on a 3-D target (or, for IBVS, the pixels uv at `depth`),
+        with the target velocity fed forward (or None):
         (rates (2,), depth rate, status, the depth of the focus of attention)."""
         c = self.controller
         if self.ibvs:
@@ -221,13 +296,13 @@ class ClosedLoop:
         if self.dof == 3:
             if not math.isfinite(depth):  # no depth state yet: start it at the target's depth
                 depth = self._axis_depth(q, target)
-            r = c.step(np.array([q[0], q[1], depth]), target, self.dt)
+            r = c.step(np.array([q[0], q[1], depth]), target, self.dt, velocity)
             rates = np.asarray(r.rates, float)
             return rates[:2], float(rates[2]), str(r.status), depth
-        r = c.step(q, target, self.dt)
+        r = c.step(q, target, self.dt, velocity)
         return np.asarray(r.rates, float)[:2], 0.0, str(r.status), self._axis_depth(q, target)
 
-    def _control(self, q, depth, m: Measurement, rig):
+    def _control(self, q, depth, m: Measurement, rig, velocity=None):
         """Step 4: (rates (2,), depth rate, status, depth of the focus, phase)."""
         acq = self.acquisition
         phase = acq.update(m.found_left, m.found_right, m.found, m.dropped, q)
@@ -235,7 +310,7 @@ class ClosedLoop:
             centre = 0.5 * (np.asarray(rig.left.center) + np.asarray(rig.right.center))
             acq.set_distance(float(np.linalg.norm(m.point - centre.ravel())))
             d = self._axis_depth(q, m.point) if self.ibvs else depth
-            rates, depth_rate, status, depth = self._law(q, d, m.point, (m.uv_left, m.uv_right))
+            rates, depth_rate, status, depth = self._law(q, d, m.point, (m.uv_left, m.uv_right), velocity)
         elif phase == "acquiring":
             cam = 0 if m.found_left else 1
             uv = (m.uv_left, None) if cam == 0 else (None, m.uv_right)
@@ -264,14 +339,21 @@ class ClosedLoop:
                     status=[], phase=[], found=np.zeros(N, bool), measured=np.full((N, 3), np.nan),
                     target=np.zeros((N, 3)), fixation=np.full((N, 3), np.nan),
                     uv_measured=np.full((N, 2, 2), np.nan), uv_true=np.full((N, 2, 2), np.nan),
-                    uv_desired=np.full((N, 2, 2), np.nan), visible=np.zeros((N, 2), bool), frames={})
+                    uv_desired=np.full((N, 2, 2), np.nan), visible=np.zeros((N, 2), bool), frames={},
+                    velocity=np.full((N, 3), np.nan))
         depth = self.depth0
+        kf = self.kalman
+        if kf is not None:
+            kf.reset()
         for k in range(N):
             q = sim.q_head
             left, right = sim.render()                                   # 1.
             rig = sim.rig()
             m = self.measure(left, right, rig, trackers, rng, k)         # 2.-3.
-            rates, depth_rate, status, depth_used, phase = self._control(q, depth, m, rig)   # 4.
+            kf, vel = self._filter(kf, k, q, m)                          # the feed-forward's estimate
+            rates, depth_rate, status, depth_used, phase = self._control(q, depth, m, rig, vel)   # 4.
+            if vel is not None and phase == "tracking":
+                h.velocity[k] = vel
             self._record(h, k, q, rates, status, phase, m, depth_used)
             if k in self.keep_frames:
                 h.frames[k] = (left, right, m)

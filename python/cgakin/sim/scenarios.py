@@ -142,11 +142,14 @@ def _score(h: History, head, settle: int) -> dict:
     }
 
 
-def run_scenario(sim, controller, sc: Scenario, *, dt=0.04, dof=2, tracker=None, seed=0, keep_frames=(), coast=0):
+def run_scenario(sim, controller, sc: Scenario, *, dt=0.04, dof=2, tracker=None, seed=0, keep_frames=(), coast=0,
+                 feedforward=False, kalman=None):
     """Run `controller` on `sim` with the scenario's target and options
-    (ClosedLoop's dt, dof, tracker, seed, keep_frames, coast): (History, score dict)."""
+    (ClosedLoop's dt, dof, tracker, seed, keep_frames, coast, feedforward, kalman):
+    (History, score dict)."""
     sim.target = sc.target
     loop = ClosedLoop(sim, controller, dt=dt, dof=dof, tracker=tracker, pixel_noise=sc.pixel_noise,
-                      drop_rate=sc.drop_rate, seed=seed, keep_frames=keep_frames, coast=coast)
+                      drop_rate=sc.drop_rate, seed=seed, keep_frames=keep_frames, coast=coast,
+                      feedforward=feedforward, kalman=kalman)
     h = loop.run(sc.steps, q0=sc.q0)
     return h, score(h, sim.head, sc.settle)
