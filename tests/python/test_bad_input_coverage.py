@@ -11,6 +11,7 @@ from test_bad_input import BAD, SWEEP
 from test_bad_input_more import BAD as BAD_MORE
 from test_bad_input_ik7 import BAD as BAD_IK7
 from test_bad_input_hand_eye import BAD as BAD_HE
+from test_bad_input_kalman import BAD as BAD_KALMAN
 
 
 # ---------------------------------------------------------------- coverage of the public names
@@ -48,7 +49,8 @@ def _public_names():
 def _swept_names():
     import re
     from test_bad_input_files import FILE_ENTRY_POINTS
-    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7) + list(BAD_HE)} | set(FILE_ENTRY_POINTS)
+    return {re.split(r"[ .]", k)[0] for k in list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7) + list(BAD_HE)
+                                       + list(BAD_KALMAN)} | set(FILE_ENTRY_POINTS)
 
 
 def test_every_public_name_is_swept_or_listed():

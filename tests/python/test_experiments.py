@@ -22,7 +22,7 @@ def test_pantilt_writes_figures_and_numbers(tmp_path, capsys):
     assert rc == 0
     assert not (out / "acquisition.png").exists()
     assert capsys.readouterr().out.strip().splitlines()[-1] == str(out.resolve())
-    for name in ("focus_xyz.png", "pixel_error.png", "frames.png"):
+    for name in ("focus_xyz.png", "pixel_error.png", "frames.png", "lag.png"):
         img = matplotlib.image.imread(str(out / name))
         assert img.ndim == 3 and img.shape[0] > 300 and img.shape[1] > 500 and np.std(img) > 0.05, name
     with open(out / "results.json") as f:
@@ -42,6 +42,11 @@ def test_pantilt_writes_figures_and_numbers(tmp_path, capsys):
         assert all(0 < p <= 2.0 + 1e-12 for p in m["peak_rate"])  # the rate bound
     fb = r["scenarios"]["figure8_noisy"]["feedback"]["smoothness"]
     assert fb["focus_m2"] < 0.2 * fb["measured_m2"]  # the 3-DOF law's smooth focus of attention
+    # the feed-forward of the Kalman filter's velocity: a third of the lag (noisy, coasting) or better
+    noisy = r["scenarios"]["figure8_noisy"]
+    for law in ("feedback_ff", "pseudo_inverse_ff"):
+        assert noisy[law]["rms_error_px"] < 0.5 * noisy["feedback_coast"]["rms_error_px"], (law, noisy[law])
+    assert "feedback_ff" not in r["scenarios"]["static"]
 
 
 def test_pantilt_acquisition_writes_figure_and_numbers(tmp_path):

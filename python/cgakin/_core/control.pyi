@@ -8,7 +8,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AcquisitionCore', 'FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'SpiralSearchCore', 'StereoHeadCore', 'camera_lines', 'damped_solve', 'image_velocity', 'point_interaction_matrix', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
+__all__: list[str] = ['AcquisitionCore', 'ConstantVelocityKalman', 'FixationLoopCore', 'IbvsControllerCore', 'PanTiltControllerCore', 'SpiralSearchCore', 'StereoHeadCore', 'camera_lines', 'damped_solve', 'image_velocity', 'point_interaction_matrix', 'visual_jacobian_chain', 'visual_jacobian_lines', 'wedge_pinv2', 'wedge_pinv2_apply', 'wedge_solve3']
 class StereoHeadCore:
     """
     Compiled core of cgakin.control.StereoHead (use that class).
@@ -71,9 +71,9 @@ class PanTiltControllerCore:
     """
     def __init__(self, head: StereoHeadCore, gain: typing.SupportsFloat | typing.SupportsIndex, max_rate: typing.Any, damping: typing.SupportsFloat | typing.SupportsIndex, singular_threshold: typing.SupportsFloat | typing.SupportsIndex, min_depth: typing.SupportsFloat | typing.SupportsIndex, max_depth: typing.SupportsFloat | typing.SupportsIndex, turn_angle: typing.SupportsFloat | typing.SupportsIndex = 2.0943951023931957) -> None:
         ...
-    def step(self, q: typing.Any, target: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex) -> tuple:
+    def step(self, q: typing.Any, target: typing.Any, dt: typing.SupportsFloat | typing.SupportsIndex, target_velocity: typing.Any = None) -> tuple:
         """
-        One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None: the tuple (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof, off_axis). ValueError for bad q, target, dt.
+        One step at q (3,) (3-DOF law) or (2,) (2-DOF law) towards target (3,) or None, with the target's velocity (3,) fed forward (V = xdot_t - k e) or None: the tuple (rates, error, status, fixation, depth, singularity, damping, saturated, limited, dof, off_axis). ValueError for bad q, target, dt, target_velocity.
         """
     @property
     def head(self) -> StereoHeadCore:
@@ -224,6 +224,116 @@ class FixationLoopCore:
     def reset(self) -> None:
         """
         Forget both trackers' background (the next frames rebuild it).
+        """
+class ConstantVelocityKalman:
+    """
+    Constant-velocity Kalman filter on ``dims`` independent coordinates (a 3-D target:
+    3; n image points: 2n), for the feed-forward of a servo.
+    
+    Model per coordinate: state (x, v), x' = v, v' = w with w white noise of spectral
+    density ``q`` (length^2/s^3: the continuous white-noise-acceleration model),
+    discretized exactly over each step T: F = [[1, T], [0, 1]],
+    Q = q [[T^3/3, T^2/2], [T^2/2, T]]; measurement z = x + n, n of standard deviation
+    ``r`` (length).  ``q`` and ``r`` are scalars or arrays (dims,).  The steady-state
+    gains depend on the tracking index lambda = sqrt(q T^3) / r only.
+    
+    Start: the first measurement sets the position.  With ``initial_velocity_std`` =
+    inf (default) the velocity is unknown until a second measurement at a later time,
+    then v = (z2 - z1) / D exactly (the two-point start, the limit of an infinite prior
+    variance); a finite value starts the ordinary filter from v = 0 with that standard
+    deviation (length/s).
+    
+    ``predict(dt)``, ``update(z)``, ``step(dt, z=None)`` (z None: a missing measurement,
+    predict only), ``reset()``; ``position``, ``velocity`` (dims,), ``covariance``
+    (dims, 2, 2); ``nis(z)`` (the normalized innovation squared of a measurement,
+    chi-square with dims degrees of freedom under the model: a gate) and ``last_nis``.
+    Bad parameters, shapes or non-finite values raise ValueError.  Picklable with its
+    state.
+    """
+    def __getstate__(self) -> tuple:
+        ...
+    def __init__(self, dims: typing.Any, q: typing.Any, r: typing.Any, initial_velocity_std: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
+        """
+        dims (whole number >= 1), q (>= 0, length^2/s^3) and r (> 0, length): scalars or (dims,); initial_velocity_std (> 0, length/s; inf: the two-point start). ValueError for bad values.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def nis(self, z: typing.Any) -> float:
+        """
+        The normalized innovation squared sum_i (z_i - x_i)^2 / (P11_i + r_i^2) of z (dims,) against the prediction (NaN before the velocity is known): compare with a chi-square quantile of dims degrees of freedom to gate outliers.
+        """
+    def predict(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Time update over dt (s, finite, > 0). ValueError for a bad dt.
+        """
+    def reset(self) -> None:
+        """
+        Forget every measurement (back to stage 0).
+        """
+    def step(self, dt: typing.SupportsFloat | typing.SupportsIndex, z: typing.Any = None) -> None:
+        """
+        predict(dt), then update(z) unless z is None (a missing measurement: predict only).
+        """
+    def update(self, z: typing.Any) -> None:
+        """
+        Measurement update with z (dims,), finite. ValueError for a bad z.
+        """
+    @property
+    def covariance(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (dims, 2, 2) the covariance of (position, velocity) per coordinate (inf where unknown).
+        """
+    @property
+    def dims(self) -> int:
+        """
+        The number of coordinates filtered.
+        """
+    @property
+    def has_velocity(self) -> bool:
+        """
+        True once the velocity is estimated (stage 2).
+        """
+    @property
+    def initial_velocity_std(self) -> float:
+        """
+        The velocity's prior standard deviation (length/s; inf: the two-point start).
+        """
+    @property
+    def innovation(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (dims,) z - the predicted position at the last update (NaN if none).
+        """
+    @property
+    def last_nis(self) -> float:
+        """
+        The normalized innovation squared of the last update (NaN if it started the filter).
+        """
+    @property
+    def position(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (dims,) the estimated position (NaN before any measurement).
+        """
+    @property
+    def q(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (dims,) the acceleration's spectral density per coordinate (length^2/s^3).
+        """
+    @property
+    def r(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (dims,) the measurement's standard deviation per coordinate (length).
+        """
+    @property
+    def stage(self) -> int:
+        """
+        0: no measurement yet; 1: a position, the velocity unknown; 2: both estimated.
+        """
+    @property
+    def velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (dims,) the estimated velocity (length/s; 0 until it is estimated).
         """
 def camera_lines(camera: cgakin._core.vision.Camera) -> tuple[cgakin._core.Multivector, cgakin._core.Multivector]:
     """

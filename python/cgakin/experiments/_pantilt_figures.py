@@ -117,7 +117,7 @@ def lag(path, histories, names):
     feed-forward of the target's velocity (log scale: 15 px and 0.7 px)."""
     plt = pyplot()
     paths = [p for p in ("circle", "figure8") if any(n.startswith(p) for n in names)]
-    fig, axes = plt.subplots(1, len(paths), figsize=(6.2 * len(paths), 4.6), squeeze=False)
+    fig, axes = plt.subplots(1, len(paths), figsize=(6.2 * len(paths), 4.8), squeeze=False)
     runs = [("", "feedback", "feedback, no feed-forward", "tab:blue", "-"),
             ("", "feedback_ff", "feedback + Kalman feed-forward", "tab:red", "-"),
             ("_noisy", "feedback_coast", "noisy: feedback, coasting", "tab:blue", ":"),
@@ -136,7 +136,8 @@ def lag(path, histories, names):
                      fontsize=10)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8, loc="upper right", ncol=1)
-    fig.suptitle("moving targets: the lag of the proportional law (k = gain) and the feed-forward", fontsize=10)
+    fig.suptitle("moving targets: the feedback law (3-DOF) with and without the feed-forward of the Kalman "
+                 "filter's target velocity\n(noisy: 1 px of centroid noise, 10 % of the frames dropped)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
