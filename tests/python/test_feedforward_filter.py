@@ -100,3 +100,21 @@ def test_step_feeds_the_velocity_forward(scale, head):
         np.testing.assert_allclose(r2.rates, np.linalg.pinv(J2[:, :2]) @ (v - k * (xp2 - target)), rtol=1e-9)
         # None is the feedback law of eq 132
         np.testing.assert_array_equal(ctl.step(q, target, 1e-9, None).rates, ctl.step(q, target, 1e-9).rates)
+
+
+def test_the_loops_default_filter_follows_the_noise_and_the_unit():
+    """default_kalman: r across the optical axis sigma Z / f, along it sqrt(2) sigma Z^2 / (f b)
+    (at home the axis is world z); q = (KALMAN_ACCEL size)^2 dt; lengths scale with the head."""
+    from cgakin.sim.loop import KALMAN_ACCEL, KALMAN_MIN_PIXEL_NOISE, default_kalman
+
+    for scale, head in _heads():
+        f, b, Z = 600.0, 0.12 * scale, 1.2 * scale
+        kf = default_kalman(head, [0.0, 0.0], Z, 1.0, 0.04)
+        np.testing.assert_allclose(kf.r, [Z / f, Z / f, np.sqrt(2) * Z * Z / (f * b)], rtol=1e-12)
+        np.testing.assert_allclose(kf.q, (KALMAN_ACCEL * 0.35 * scale) ** 2 * 0.04, rtol=1e-12)
+        assert kf.stage == 0 and kf.initial_velocity_std == np.inf
+        clean = default_kalman(head, [0.0, 0.0], Z, 0.0, 0.04)  # the floor: the tracker's own error
+        np.testing.assert_allclose(clean.r, KALMAN_MIN_PIXEL_NOISE * kf.r, rtol=1e-12)
+        # turned by 90 degrees of pan the optical axis is world x: the rough axis moves with it
+        turned = default_kalman(head, [np.pi / 2, 0.0], Z, 1.0, 0.04)
+        assert np.argmax(turned.r) == 0 and turned.r[0] > 10 * turned.r[2]

@@ -62,9 +62,11 @@ class ConstantVelocityKalman {
   ConstantVelocityKalman(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& r,
                          double initial_velocity_std = std::numeric_limits<double>::infinity());
 
+  /// m, the number of coordinates filtered.
   [[nodiscard]] int dims() const noexcept { return static_cast<int>(q_.size()); }
   [[nodiscard]] const Eigen::VectorXd& process_noise() const noexcept { return q_; }  ///< q_i
   [[nodiscard]] const Eigen::VectorXd& measurement_std() const noexcept { return r_; }  ///< r_i
+  /// The velocity's prior standard deviation (length/s; inf: the two-point start).
   [[nodiscard]] double initial_velocity_std() const noexcept { return s0_; }
 
   /// Time update over dt (s, finite, > 0): x += v dt, P = F P F^T + Q.  Before any
