@@ -53,7 +53,7 @@ from .. import control, vision
 from .base import Simulator, check_dt
 
 __all__ = ["ClosedLoop", "History", "Measurement", "TRACKER_LEVEL", "TRACKER_PAPER", "KALMAN_ACCEL",
-           "desired_pixels", "default_kalman"]
+           "KALMAN_MIN_PIXEL_NOISE", "desired_pixels", "default_kalman"]
 
 #: The loop's default tracker: the bright ball segmented by intensity (grey >
 #: 170 + 25), mask-weighted centroid (cgakin/vision/centroid_tracker.hpp).
@@ -87,7 +87,9 @@ class Measurement:
 KALMAN_ACCEL = 3.0
 
 #: The centroid noise (px) assumed by the default filter when the loop adds none:
-#: the tracker's own error on rendered images.
+#: below the tracker's own error on rendered images (about 0.1 px RMS), so that the
+#: noise-free filter follows the measurements closely (tracking index about 17 on
+#: the scenarios of docs/control.md), which lags the least.
 KALMAN_MIN_PIXEL_NOISE = 0.05
 
 
@@ -144,7 +146,7 @@ class History:
     uv_desired: np.ndarray   #: (N,2,2) where a fixated target would project (desired_pixels)
     visible: np.ndarray      #: (N,2) bool, target in front of and inside each image
     frames: dict             #: step -> (left, right, Measurement) for the steps in keep_frames
-    velocity: np.ndarray = None  #: (N,3) the target velocity fed forward (m/s), NaN where none
+    velocity: np.ndarray = None  #: (N,3) the target velocity fed forward (length/s), NaN where none
 
     @property
     def pixel_error(self) -> np.ndarray:
@@ -187,10 +189,11 @@ class ClosedLoop:
     in ``History.velocity``.  kalman: the filter to use (3 dimensions; reset at the
     start of each run), or None for the default, built at the first measurement
     from the scenario's noise (:func:`default_kalman`): the measurement std r of
-    each world axis from the triangulation of ``max(pixel_noise, 0.05)`` px of
-    centroid noise at the target's depth (lateral sigma Z / f, along the optical
-    axis sqrt(2) sigma Z^2 / (f b)), and the acceleration's spectral density
-    q = ``KALMAN_ACCEL`` ^2 dt, as head sizes.
+    each world axis from the triangulation of sigma = max(pixel_noise,
+    ``KALMAN_MIN_PIXEL_NOISE`` = 0.05) px of centroid noise at the target's depth
+    (sigma Z / f across the optical axis, sqrt(2) sigma Z^2 / (f b) along it), and
+    the acceleration's spectral density q = (``KALMAN_ACCEL`` (|h| + d2))^2 dt,
+    ``KALMAN_ACCEL`` = 3 head sizes per s^2 (length^2/s^3).
     """
 
     def __init__(self, sim: Simulator, controller, *, dt=0.04, dof=2, depth0=None, tracker=None, pixel_noise=0.0,
