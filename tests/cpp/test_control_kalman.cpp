@@ -1,6 +1,6 @@
 // The constant-velocity Kalman filter (cgakin/control/kalman.hpp) against
 // independent truths: the steady-state gains of the continuous white-noise-
-// acceleration model from its Riccati relations (solved here by bisection), a
+// acceleration model in closed form (from its Riccati relations, derived below), a
 // dense Eigen Kalman filter (2 x 2 matrices F, Q, H), the two-point start's
 // covariance derived by hand, noise-free constant-velocity targets, and the
 // chi-square mean of the normalized innovation.
@@ -22,28 +22,22 @@ using test::uniform;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// The steady-state (alpha, beta) of the CV filter with Q = q [T^3/3 T^2/2; T^2/2 T]
-/// from the algebraic Riccati equation.  With the prior P, alpha = p11 / s,
-/// beta = T p12 / s, s = p11 + r^2, the equation P = F (I - K H) P F^T + Q reduces
-/// (by hand, entry by entry) to
+/// in closed form.  With the prior P, alpha = p11 / s, beta = T p12 / s, s = p11 + r^2,
+/// the algebraic Riccati equation P = F (I - K H) P F^T + Q reduces (by hand, entry by
+/// entry) to
 ///   beta^2 / (1 - alpha) = lambda^2 = q T^3 / r^2            (the 22 entry)
 ///   alpha^2 - 2 beta + alpha beta + beta^2 / 6 = 0           (the 11 and 12 entries)
 /// -- the continuous-model analogue of Kalata's tracking-index relations.  With
-/// alpha = 1 - beta^2 / lambda^2 the second is one equation in beta, with one root
-/// in (0, min(lambda, 3 - sqrt 3)) (3 - sqrt 3: its limit lambda -> inf); bisection.
+/// u = sqrt(1 - alpha), beta = lambda u, the second is the palindromic quartic
+///   u^4 - lambda u^3 + (lambda^2 / 6 - 2) u^2 - lambda u + 1 = 0,
+/// which w = u + 1/u turns into w^2 - lambda w + lambda^2 / 6 - 4 = 0: the stable root
+///   w = (lambda + sqrt(lambda^2 / 3 + 16)) / 2,  u = (w - sqrt(w^2 - 4)) / 2 (u < 1),
+/// alpha = 1 - u^2, beta = lambda u (beta -> 3 - sqrt 3 as lambda -> inf).
 void steady_gains(double lambda, double& alpha, double& beta) {
-  const auto f = [lambda](double b) {
-    const double a = 1.0 - b * b / (lambda * lambda);
-    return a * a - 2.0 * b + a * b + b * b / 6.0;
-  };
-  double lo = 0.0, hi = std::min(lambda, 3.0 - std::sqrt(3.0));
-  ASSERT_GT(f(lo), 0.0);
-  ASSERT_LT(f(hi), 0.0);
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (f(mid) > 0 ? lo : hi) = mid;
-  }
-  beta = 0.5 * (lo + hi);
-  alpha = 1.0 - beta * beta / (lambda * lambda);
+  const double w = 0.5 * (lambda + std::sqrt(lambda * lambda / 3.0 + 16.0));
+  const double u = 0.5 * (w - std::sqrt(w * w - 4.0));
+  alpha = 1.0 - u * u;
+  beta = lambda * u;
 }
 
 TEST(ControlKalman, SteadyStateGainsMatchTheRiccatiRelations) {
@@ -61,6 +55,9 @@ TEST(ControlKalman, SteadyStateGainsMatchTheRiccatiRelations) {
       kf.predict(T);
       double alpha, beta;
       steady_gains(lambda, alpha, beta);
+      // the closed form solves both relations
+      EXPECT_NEAR(beta * beta / (1 - alpha), lambda * lambda, 1e-9 * lambda * lambda);
+      EXPECT_NEAR(alpha * alpha - 2 * beta + alpha * beta + beta * beta / 6, 0.0, 1e-12);
       for (int i = 0; i < 3; ++i) {
         const Eigen::Matrix2d P = kf.covariance(i);
         const double s = P(0, 0) + r * r;

@@ -22,6 +22,13 @@
 // initial_velocity_std s0 starts the ordinary filter at the first measurement
 // with v = 0, P = diag(r^2, s0^2).
 //
+// Steady state.  For a constant step T the gains K = (alpha, beta / T) tend to
+// the roots of the Riccati equation, with the tracking index lambda = sqrt(q T^3) / r:
+//   w = (lambda + sqrt(lambda^2 / 3 + 16)) / 2,  u = (w - sqrt(w^2 - 4)) / 2,
+//   alpha = 1 - u^2,  beta = lambda u
+// (tests/cpp/test_control_kalman.cpp derives it; lambda -> inf: alpha -> 1,
+// beta -> 3 - sqrt 3).
+//
 // Gating.  nis(z) is the normalized innovation squared of a measurement,
 //   sum_i (z_i - x_i)^2 / (p11_i + r_i^2),
 // chi-square with m degrees of freedom for a measurement that fits the model
