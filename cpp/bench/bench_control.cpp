@@ -1,4 +1,5 @@
-// The control layer: controller step, visual Jacobian 2x3, one closed-loop iteration.
+// The control layer: controller step (with and without the feed-forward), the Kalman
+// filter's step, visual Jacobian 2x3, one closed-loop iteration.
 //   build/<dir>/bench_control --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
@@ -7,6 +8,7 @@
 
 #include "cgakin/control/fixation_loop.hpp"
 #include "cgakin/control/ibvs.hpp"
+#include "cgakin/control/kalman.hpp"
 #include "cgakin/control/pan_tilt_controller.hpp"
 #include "cgakin/control/visual_jacobian.hpp"
 #include "cgakin/kinematics/forward.hpp"
@@ -35,15 +37,18 @@ std::vector<Case> cases(const StereoHead& head, int n) {
 
 // One controller law (PanTiltController::step or ::step2) of the default head over the
 // 1024 cases, one case per iteration.
-using Law = ControlResult (PanTiltController::*)(const double*, const Eigen::Vector3d*, double) const;
-void run_law(benchmark::State& st, Law law) {
+// With feed_forward, a target velocity is fed forward (V = xdot_t - k e).
+using Law = ControlResult (PanTiltController::*)(const double*, const Eigen::Vector3d*, double,
+                                                 const Eigen::Vector3d*) const;
+void run_law(benchmark::State& st, Law law, bool feed_forward = false) {
   const StereoHead head;
   const PanTiltController ctl(head);
   const auto c = cases(head, 1024);
+  const Eigen::Vector3d v(0.2, -0.1, 0.05);
   std::size_t i = 0;
   for (auto _ : st) {
     const Case& k = c[i++ & 1023];
-    ControlResult r = (ctl.*law)(k.q, &k.target, 0.01);
+    ControlResult r = (ctl.*law)(k.q, &k.target, 0.01, feed_forward ? &v : nullptr);
     benchmark::DoNotOptimize(r);
   }
 }
@@ -55,6 +60,25 @@ BENCHMARK(BM_Control_Step);
 // The 2-DOF law (pseudo-inverse in wedges, eq 148).
 void BM_Control_Step2(benchmark::State& st) { run_law(st, &PanTiltController::step2); }
 BENCHMARK(BM_Control_Step2);
+
+// The 3-DOF law with the target velocity fed forward.
+void BM_Control_StepFeedForward(benchmark::State& st) { run_law(st, &PanTiltController::step, true); }
+BENCHMARK(BM_Control_StepFeedForward);
+
+// One step of the constant-velocity Kalman filter (predict and update) of a 3-D target.
+void BM_Kalman_Step3(benchmark::State& st) {
+  ConstantVelocityKalman kf(3, 1.0, 0.002);
+  Eigen::VectorXd z = Eigen::Vector3d(0.0, 0.35, 1.2);
+  kf.update(z);
+  double t = 0.0;
+  for (auto _ : st) {
+    t += 0.04;
+    z[0] = 0.2 * t;  // a target at constant velocity
+    kf.step(0.04, &z);
+    benchmark::DoNotOptimize(kf.velocity().data());
+  }
+}
+BENCHMARK(BM_Kalman_Step3);
 
 Chain chain3() {
   std::vector<Joint> j(3);
