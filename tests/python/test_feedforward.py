@@ -16,7 +16,10 @@ said otherwise), after the transient (from step 25 of 100):
   at most 0.45 of the feedback law's RMS;
 * at 640 x 480 on the scenarios of docs/control.md (``circle``, ``figure8``; 150
   steps, the RMS from step 50): RMS <= 1 px (0.74 and 0.66 measured), max <= 1.2 px,
-  where the feedback law alone lags 14.4 and 12.7 px RMS; the filter's velocity is
+  where the feedback law alone lags 14.4 and 12.7 px RMS; with 1 px of noise and
+  10 % of the frames dropped (``circle_noisy``, ``figure8_noisy``, coasting over up
+  to 3 frames) RMS <= 2.6 px (2.40 and 2.19 measured; 14.5 and 12.7 without the
+  feed-forward); the filter's velocity is
   the ball's to 6 % of its speed across the optical axis and 15 % along it (RMS;
   the triangulated depth is 14 times rougher than the lateral position).
 """
@@ -120,6 +123,9 @@ def test_full_size_scenarios_within_one_pixel():
     head = make_head(1.0)
     sim = S.RendererSim(head, rate_limit=(2.0, 2.0), seed=0)
     ctl = PanTiltController(head, gain=K, max_rate=2.0)
+    for name in ("circle_noisy", "figure8_noisy"):  # 1 px of noise, 10 % of the frames dropped, coasting
+        _, s = run_scenario(sim, ctl, scenario(name), dt=DT, dof=3, seed=0, feedforward=True, coast=3)
+        assert s["rms_error_px"] <= 2.6, (name, s["rms_error_px"])
     for name in ("circle", "figure8"):
         sc = scenario(name)
         h, s = run_scenario(sim, ctl, sc, dt=DT, dof=3, seed=0, feedforward=True)
