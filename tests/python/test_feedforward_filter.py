@@ -1,6 +1,7 @@
 """cgakin.control.ConstantVelocityKalman and PanTiltController.step(target_velocity=)
 from Python: against a dense numpy Kalman filter, the two-point start's closed form,
 numpy's solves and finite differences of the fixation point; pickling mid-run."""
+import copy
 import pickle
 
 import numpy as np
@@ -60,16 +61,20 @@ def test_two_point_start_in_metres_and_millimetres(scale):
 
 def test_pickle_keeps_the_state_and_reset_forgets():
     kf = ConstantVelocityKalman(3, 1.0, [0.01, 0.01, 0.05])
-    for k in range(5):
-        kf.step(0.04, [0.1 * k, 0.0, 1.0 + 0.01 * k]) if k else kf.update([0.0, 0.0, 1.0])
-    copy = pickle.loads(pickle.dumps(kf))
-    assert copy.stage == kf.stage and np.array_equal(copy.covariance, kf.covariance)
-    for f in (kf, copy):
+    kf.update([0.0, 0.0, 1.0])
+    for k in range(1, 5):
+        kf.step(0.04, [0.1 * k, 0.0, 1.0 + 0.01 * k])
+    restored = pickle.loads(pickle.dumps(kf))
+    assert restored.stage == kf.stage and np.array_equal(restored.covariance, kf.covariance)
+    for f in (kf, restored):
         f.step(0.04, [0.5, 0.01, 1.05])
-    assert np.array_equal(copy.position, kf.position) and np.array_equal(copy.velocity, kf.velocity)
-    assert copy.last_nis == kf.last_nis and np.array_equal(copy.q, kf.q) and np.array_equal(copy.r, kf.r)
+    assert np.array_equal(restored.position, kf.position) and np.array_equal(restored.velocity, kf.velocity)
+    assert restored.last_nis == kf.last_nis and np.array_equal(restored.q, kf.q) and np.array_equal(restored.r, kf.r)
+    deep = copy.deepcopy(kf)
+    deep.step(0.04, [0.6, 0.02, 1.06])
     kf.reset()
     assert kf.stage == 0 and np.isnan(kf.position).all() and np.isnan(kf.last_nis)
+    assert deep.stage == 2 and restored.stage == 2  # the copies are independent
 
 
 def _heads():
