@@ -16,8 +16,10 @@
 // Feed-forward (beyond the paper).  For a moving target V = -k e lags: with
 // xdot'_p = V, edot = V - xdot_t, so a target at constant velocity leaves the
 // steady error e = -xdot_t / k.  Given an estimate of the target's velocity
-// (cgakin/control/kalman.hpp), V = xdot_t - k e makes edot = -k e for a target
-// at constant velocity: the error decays to zero as for a still one.  The 2-DOF
+// (cgakin/control/kalman.hpp), V = xdot_t - k e makes edot = -k e + (xdot_t - its
+// estimate): with the exact velocity the error decays as for a still target on any
+// path; a constant-velocity filter's estimate is exact at constant velocity (on a
+// turning path it lags, and that lag over k is the error left).  The 2-DOF
 // law uses the same V in its pseudo-inverse (the part of xdot_t along the optical
 // axis, which pan and tilt cannot follow, is dropped by the least squares).
 //
