@@ -13,6 +13,7 @@ from test_bad_input_ik7 import BAD as BAD_IK7
 from test_bad_input_hand_eye import BAD as BAD_HE
 from test_bad_input_target_pose import BAD as BAD_TP
 from test_bad_input_servo import BAD as BAD_SERVO
+from test_bad_input_kalman import BAD as BAD_KALMAN
 
 
 # ---------------------------------------------------------------- coverage of the public names
@@ -52,6 +53,7 @@ def _swept_names():
     import re
     from test_bad_input_files import FILE_ENTRY_POINTS
     tables = list(SWEEP) + list(BAD) + list(BAD_MORE) + list(BAD_IK7) + list(BAD_HE) + list(BAD_TP) + list(BAD_SERVO)
+    tables += list(BAD_KALMAN)
     return {re.split(r"[ .]", k)[0] for k in tables} | set(FILE_ENTRY_POINTS)
 
 
