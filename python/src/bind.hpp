@@ -16,4 +16,6 @@ void wrap_control(pybind11::module_& m);
 void wrap_acquisition(pybind11::module_& m);
 /// Called by wrap_control on its submodule: VisualServo, VisualServoOptions, ServoResult.
 void wrap_visual_servo(pybind11::module_& m);
+/// Called by the module on cgakin._core.control: ConstantVelocityKalman.
+void wrap_kalman(pybind11::module_& m);
 void wrap_manipulation(pybind11::module_& m);
