@@ -17,6 +17,12 @@ nan = np.nan
 IMG = np.full((20, 20), 200, np.uint8)
 
 
+def _ff(kind):
+    from cgakin.experiments.servo import feedforward_estimator
+
+    return feedforward_estimator(kind, 0.0, 300.0)
+
+
 def _free():
     return sl.FreeCameraSim(sl.scaled_camera(0.5))
 
@@ -39,6 +45,9 @@ BAD = {
     "DotTracker gate 0": ("gate", lambda: sf.DotTracker(sf.DotTarget(), gate=0.0)),
     "FeatureRate tau -1": ("tau", lambda: sl.FeatureRate(-1.0)),
     "FeatureRate tau nan": ("tau", lambda: sl.FeatureRate(nan)),
+    "KalmanFeatureRate q -1": ("q", lambda: sl.KalmanFeatureRate(-1.0, 1e-3)),
+    "KalmanFeatureRate r 0": ("r", lambda: sl.KalmanFeatureRate(1e-3, 0.0)),
+    "feedforward_estimator kind": ("feed-forward", lambda: _ff("wiener")),
     "scaled_camera scale 0": ("scale", lambda: sl.scaled_camera(0.0)),
     "FreeCameraSim.reset pose (3,3)": ("camera_pose", lambda: _free().reset(np.eye(3))),
     "FreeCameraSim.reset pose nan": ("camera_pose", lambda: _free().reset(np.full((4, 4), nan))),

@@ -159,7 +159,8 @@ def moving(res, path):
             v = nums["runs"][key]
             if v["noise_px"] != noise:
                 continue
-            lab = "no feed-forward" if v["feedforward"] == "none" else "feed-forward (finite differences)"
+            lab = {"none": "no feed-forward", "difference": "feed-forward, finite differences",
+                   "kalman": "feed-forward, Kalman filter"}[v["feedforward"]]
             ax.semilogy(h.t, np.maximum(h.true_pixel_error, 1e-3), label=f"{lab}: steady max {v['steady_true_px_max']:.2f} px")
         ax.axvline(h.t[len(h.t) // 2], color="k", ls=":", lw=0.8)
         ax.set_title(f"UR5, the plate on a circle at {nums['speed_m_s'] * 1e3:.0f} mm/s "

@@ -9,8 +9,8 @@ depth (from PnP), at the desired one, their mean, and PBVS by the error motor.  
 classical failures: the 180-degree rotation about the optical axis (IBVS retreats or advances),
 and a start from which PBVS's straight screw takes the dots out of the image (status
 ``lost_features``).  On the UR5 a moving target: the plate on a circle at ``--speed`` m/s,
-IBVS without and with the feed-forward of the estimated error rate, clean and with
-``--noise`` px of Gaussian noise on the dots.
+IBVS without and with the feed-forward of the estimated error rate (finite differences, or the
+constant-velocity Kalman filter), clean and with ``--noise`` px of Gaussian noise on the dots.
 
 Writes ViSP's classic plots (``servo_image.png`` the dots' trajectories in the image,
 ``servo_error.png`` the error against time, ``servo_camera_path.png`` the camera path in 3-D,
@@ -173,9 +173,28 @@ def plant_runs(case, args) -> dict:
                         "pbvs_exit": {law: _hist_json(h, args.dt) for law, h in exit_runs.items()}}}
 
 
+#: the Kalman filter's white-noise acceleration of the features (normalized image units^2 / s^3),
+#: tuned over 1e-5 ... 1e-2 on the UR5's circle (the dots' image acceleration is ~0.03 / s^2)
+KALMAN_Q = 1e-3
+
+
+def feedforward_estimator(kind, noise_px, f_px):
+    """The error-rate estimator of the moving runs: None ('none'), the finite differences
+    ('difference': raw when clean, smoothed over 0.3 s with noise) or the constant-velocity Kalman
+    filter ('kalman': q = KALMAN_Q, r = the pixel noise / f, 0.05 px when clean)."""
+    if kind == "none":
+        return None
+    if kind == "difference":
+        return sl.FeatureRate(tau=0.0 if noise_px == 0 else 0.3)
+    if kind == "kalman":
+        return sl.KalmanFeatureRate(KALMAN_Q, max(noise_px, 0.05) / f_px)
+    raise ValueError(f"feed-forward: expected 'none', 'difference' or 'kalman', got {kind!r}")
+
+
 def moving_runs(args) -> dict:
     """The UR5 on the plate moving on a circle of radius 0.04 m at --speed: IBVS (current) without
-    and with the feed-forward, clean and noisy; the steady error over the last half."""
+    and with the feed-forward (finite differences, Kalman), clean and noisy; the steady error over
+    the last half."""
     from ..sim_mujoco import servo_ur5
 
     radius = 0.04
@@ -185,9 +204,10 @@ def moving_runs(args) -> dict:
     case.sim.path = path
     steps = int(round(args.track_time / args.dt))
     out, hs = {}, {}
+    f = 300.0 * args.image_scale
     for noise in (0.0, args.noise):
-        for ff in ("none", "difference"):
-            est = None if ff == "none" else sl.FeatureRate(tau=0.0 if noise == 0 else 0.3)
+        for ff in ("none", "difference", "kalman"):
+            est = feedforward_estimator(ff, noise, f)
             h = case.run(case.sim.q_desired, "current", steps, args.dt, args.gain, _options(case),
                          pixel_noise=noise, seed=args.seed, feedforward=est)
             key = f"{ff}_noise{noise:g}"

@@ -19,7 +19,8 @@ Feed-forward on a moving target (Chaumette & Hutchinson 2006, section V): the la
 ``error_rate``, the part of de/dt the camera's motion does not explain.  :class:`FeatureRate`
 estimates it by finite differences, ``(e_k - e_{k-1}) / dt - J_{k-1} qdot_{k-1}`` (J the task
 Jacobian of the previous step, so ``J qdot dt`` is the change the commanded motion made), smoothed
-by a first-order filter of time constant ``tau``.
+by a first-order filter of time constant ``tau``; :class:`KalmanFeatureRate` runs the
+control layer's constant-velocity Kalman filter on the same differences.
 
 :class:`FreeCameraSim` is the plant of a free-flying camera on the project's renderer
 (``vpSimulatorCamera``); the UR5 in MuJoCo is :class:`cgakin.sim_mujoco.servo_ur5.ServoUr5Sim`.
@@ -37,7 +38,7 @@ from ..control import twist_pose
 from .base import check_dt
 from .servo_features import DotTarget, DotTracker, dot_pose, normalized
 
-__all__ = ["FreeCameraSim", "FeatureRate", "ServoHistory", "run_servo", "LAWS", "circle_path",
+__all__ = ["FreeCameraSim", "FeatureRate", "KalmanFeatureRate", "ServoHistory", "run_servo", "LAWS", "circle_path",
            "convergence_step", "random_camera_poses", "camera_of", "scaled_camera", "ServoCase", "free_camera_case", "dots_inside"]
 
 #: the laws of run_servo: IBVS at the current / desired / mean interaction, PBVS
@@ -190,6 +191,45 @@ class FeatureRate:
             a = 1.0 if self.tau == 0 else dt / (self.tau + dt)
             self.rate = raw if self.rate is None else self.rate + a * (raw - self.rate)
         self._e = np.array(e, float) if np.all(np.isfinite(e)) else None
+        return self.rate
+
+    def moved(self, jacobian, rates, dt):
+        """The commanded motion of this step: J qdot dt is the change it will make in e."""
+        self._pred = None if jacobian is None else np.asarray(jacobian) @ np.asarray(rates) * dt
+
+
+class KalmanFeatureRate:
+    """The error rate the target causes, by :class:`cgakin.control.ConstantVelocityKalman`: the
+    filter runs on m_k = e_k - sum_{j<k} J_j qdot_j dt, the error less the change the commanded
+    motions made, which moves with the target only; its velocity is de/dt of the target.  q
+    (1/s^3, normalized image units^2: the white-noise acceleration of the features) and r
+    (normalized units: the features' noise, pixel noise / f) as the filter takes them.  A step
+    without a Jacobian (features lost) restarts the filter."""
+
+    def __init__(self, q, r):
+        from ..control import ConstantVelocityKalman
+
+        self._make = lambda n: ConstantVelocityKalman(n, q, r)
+        self._make(1)   # checks q and r now
+        self.q, self.r = q, r
+        self.reset()
+
+    def reset(self):
+        """Forget every step."""
+        self._kf = self._offset = self._pred = self.rate = None
+
+    def update(self, e, dt):
+        """The estimate after the error e (2n,) of this step (None until the velocity is known)."""
+        if not np.all(np.isfinite(e)):
+            self.reset()
+            return None
+        if self._kf is None or self._pred is None:
+            self._kf, self._offset, self.rate = self._make(len(e)), np.zeros(len(e)), None
+        else:
+            self._offset = self._offset + self._pred
+        self._kf.step(dt, np.asarray(e, float) - self._offset)
+        v = np.asarray(self._kf.velocity, float)
+        self.rate = v if np.all(np.isfinite(v)) else None
         return self.rate
 
     def moved(self, jacobian, rates, dt):
