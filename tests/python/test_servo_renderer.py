@@ -81,3 +81,30 @@ def test_the_feed_forward_removes_the_lag_on_a_moving_target():
     steady = lag.true_pixel_error[75:]
     assert abs(np.median(steady) - predicted) < 0.1 * predicted
     assert ff.true_pixel_error[75:].max() < 1.0 < 0.5 * predicted
+
+
+def test_the_loop_is_the_same_in_millimetres():
+    # the same scene, start and law with every length in mm: the same images, so the same dots at
+    # every step (the law's translation comes out in mm/s, its rotation unchanged)
+    from cgakin.control import VisualServo, VisualServoOptions
+    from cgakin.sim import servo_features as sf
+
+    runs = []
+    for unit in (1.0, 1000.0):
+        t = sf.DotTarget(centres=sf.DotTarget().centres * unit, radii=sf.DotTarget().radii * unit,
+                         plate_half=0.09 * unit)
+        sim = sl.FreeCameraSim(sl.scaled_camera(0.75), target=t)
+        T_des = np.eye(4)
+        T_des[2, 3] = -0.35 * unit
+        sim.reset(T_des)
+        uv, vis = sf.DotTracker(t).update(sim.render())
+        goal = sf.dot_pose(sim.camera(), t, uv, vis)
+        start = T_des @ sl.twist_pose([0.03 * unit, -0.02 * unit, -0.05 * unit, 0.1, -0.1, 0.3])
+        sim.reset(start)
+        servo = VisualServo.free_camera(VisualServoOptions(gain=GAIN))
+        runs.append(sl.run_servo(sim, servo, "current", uv, goal, 40, DT))
+    m, mm = runs
+    assert m.pixel_error[0] > 20 and m.pixel_error[-1] < 1.0
+    assert np.abs(m.uv - mm.uv).max() < 0.01                                     # px
+    assert np.abs(m.rates[:, :3] * 1000.0 - mm.rates[:, :3]).max() < 1e-3 * np.abs(mm.rates[:, :3]).max()
+    assert np.abs(m.rates[:, 3:] - mm.rates[:, 3:]).max() < 1e-3 * np.abs(m.rates[:, 3:]).max()
