@@ -86,6 +86,13 @@ cgakin_layer(algebra    1)
 cgakin_layer(geometry   2 cgakin_algebra)
 cgakin_layer(kinematics 3 cgakin_geometry)
 cgakin_layer(ik         4 cgakin_kinematics cgakin_geometry cgakin_numeric)
+# numeric::atan2_batch (numeric/angles.hpp) is written branch-free for the vector units, but GCC
+# keeps its selects as branches while a division may trap: the sources that call it compile
+# with -fno-trapping-math (no FP-exception flags are read anywhere; the results are unchanged).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set_source_files_properties(cpp/src/ik/arm5_wrist.cpp cpp/src/ik/opw_arm.cpp cpp/src/ik/srs_arm.cpp cpp/src/ik/ur_arm.cpp
+                              TARGET_DIRECTORY cgakin_ik PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+endif()
 cgakin_layer(vision     5 cgakin_ik ${OpenCVModules_LIBRARIES})
 cgakin_layer(control    6 cgakin_vision)
 # TinyXML-2 only for the URDF parser of the kinematics layer.

@@ -80,8 +80,21 @@ Chain OpwArm::chain() const {
                           std::vector<double>(upper_.begin(), upper_.end()));
 }
 
-// Steps 3-4 of the header comment for one shoulder (c1, s1, rho): both elbows, both wrists.
-void OpwArm::solve_elbows(const double pose[16], double c1, double s1, double rho, unsigned bits, OpwResult& out,
+// The angles of one solve, gathered so that every atan2 runs in one branch-free batch
+// (numeric::atan2_batch, as UrArm's): index 0-1 q1 of shoulder s; 2 + 5 k + {0..4} q2, q23,
+// q5, q4, q6 of slot k = 2 s + e (shoulder, elbow), in the order the slots were found.
+struct OpwAngles {
+  static constexpr int n = 22;
+  double y[n], x[n], a[n];
+  int slots = 0;
+  int shoulder[4] = {0, 0, 0, 0};
+  unsigned bits[4] = {0, 0, 0, 0};
+  bool free[4] = {false, false, false, false};  // the wrist axes 4 and 6 coincide
+};
+
+// Steps 3-4 of the header comment for one shoulder (c1, s1, rho): both elbows, both wrists;
+// the answers' atan2 pairs go into A.
+void OpwArm::solve_elbows(const double pose[16], double c1, double s1, double rho, int sh, OpwAngles& A,
                           bool& stretched, bool& free_wrist) const noexcept {
   const double* T = pose;
   const Eigen::Vector3d a(T[2], T[6], T[10]);
@@ -96,37 +109,49 @@ void OpwArm::solve_elbows(const double pose[16], double c1, double s1, double rh
   const bool one = 1.0 - std::abs(cg) <= elbow_slack;
   stretched = stretched || one;
   const double alpha = (s2 + p_.c2 * p_.c2 - k2) / (2.0 * s), h = std::sqrt(std::max(0.0, p_.c2 * p_.c2 - alpha * alpha));
-  const double q1 = numeric::fast_atan2(s1, c1);
+  A.y[sh] = s1, A.x[sh] = c1;
   // The forearm's offset angle phi3 = atan2(a2, c3) is a constant of the arm: its cos and sin.
   const double k = std::sqrt(k2), cf = p_.c3 / k, sf = p_.a2 / k;
   for (int e = 0; e < (one ? 1 : 2); ++e) {
+    const int slot = A.slots++, b = 2 + 5 * slot;
+    A.shoulder[slot] = sh;
+    A.bits[slot] = (sh ? opw_branch::back : 0u) | (e ? opw_branch::elbow_down : 0u);
     const double sg = e ? -1.0 : 1.0;
     const double ex = p_.a1 + (alpha * dx - sg * h * dz) / s, ez = p_.c1 + (alpha * dz + sg * h * dx) / s;
-    const double q2 = numeric::fast_atan2(ex - p_.a1, ez - p_.c1);
+    A.y[b] = ex - p_.a1, A.x[b] = ez - p_.c1;  // q2
     // q23 = atan2(fx, fz) - phi3 for the forearm (fx, fz) from the elbow to the wrist centre;
     // its cos and sin by the difference formula (no trig).
     const double fx = rho - ex, fz = c.z() - ez, fn = std::sqrt(fx * fx + fz * fz);
     const double c23 = (fz * cf + fx * sf) / fn, s23 = (fx * cf - fz * sf) / fn;
-    const double q23 = numeric::fast_atan2(s23, c23);
+    A.y[b + 1] = s23, A.x[b + 1] = c23;
     const Mat3 M = (rot_z(c1, s1) * rot_y(c23, s23)).transpose() * R;  // = R_z(q4) R_y(q5) R_z(q6)
     const double s5abs = std::sqrt(M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2)), c5 = M(2, 2);
     const bool free = s5abs <= ik_tol::straight_wrist * 1e2;
     free_wrist = free_wrist || free;
-    double q4 = 0, q5 = 0, q6 = 0;
-    if (free) {  // axes 4 and 6 coincide: q4 = 0, q6 the whole turn about them
-      q5 = c5 > 0 ? 0.0 : pi;
-      q6 = c5 > 0 ? numeric::fast_atan2(M(1, 0), M(0, 0)) : numeric::fast_atan2(M(1, 0), -M(0, 0));
+    A.free[slot] = free;
+    if (free) {  // axes 4 and 6 coincide: q4 = 0, q5 = 0 or pi, q6 the whole turn about them
+      A.y[b + 2] = 0.0, A.x[b + 2] = c5 > 0 ? 1.0 : -1.0;
+      A.y[b + 3] = 0.0, A.x[b + 3] = 1.0;
+      A.y[b + 4] = M(1, 0), A.x[b + 4] = c5 > 0 ? M(0, 0) : -M(0, 0);
     } else {  // the + wrist; the - wrist is (q4 + pi, -q5, q6 + pi)
-      q5 = numeric::fast_atan2(s5abs, c5);
-      q4 = numeric::fast_atan2(M(1, 2), M(0, 2));
-      q6 = numeric::fast_atan2(M(2, 1), -M(2, 0));
+      A.y[b + 2] = s5abs, A.x[b + 2] = c5;
+      A.y[b + 3] = M(1, 2), A.x[b + 3] = M(0, 2);
+      A.y[b + 4] = M(2, 1), A.x[b + 4] = -M(2, 0);
     }
-    for (int w = 0; w < (free ? 1 : 2); ++w) {
+  }
+}
+
+// The answers in slot order (shoulder, elbow, wrist) from the batch of angles.
+void OpwArm::assemble(const OpwAngles& A, OpwResult& out) const noexcept {
+  for (int k = 0; k < A.slots; ++k) {
+    const double* g = A.a + 2 + 5 * k;
+    const double q1 = A.a[A.shoulder[k]], q2 = g[0], q23 = g[1], q5 = g[2], q4 = g[3], q6 = g[4];
+    for (int w = 0; w < (A.free[k] ? 1 : 2); ++w) {
       auto& q = out.q[out.count];
       q = {numeric::wrap_angle(q1), numeric::wrap_angle(q2), numeric::wrap_angle(q23 - q2),
            numeric::wrap_angle(w ? q4 + pi : q4), w ? -q5 : q5, numeric::wrap_angle(w ? q6 + pi : q6)};
       if (q[4] == -pi) q[4] = pi;
-      out.branch[out.count] = bits | (e ? opw_branch::elbow_down : 0u) | (w ? opw_branch::wrist_neg : 0u);
+      out.branch[out.count] = A.bits[k] | (w ? opw_branch::wrist_neg : 0u);
       out.within_limits[out.count] = ik_detail::within_limits6(q.data(), lower_, upper_);
       ++out.count;
     }
@@ -151,11 +176,15 @@ void OpwArm::ik(const double pose[16], OpwResult& out) const {
   const bool on_axis = r2 <= pair_tol * pair_tol;  // b = 0 and c on the base axis: q1 free (the representative 0)
   const bool one_shoulder = w <= pair_tol;
   bool stretched = false, free_wrist = false;
+  OpwAngles A;
+  for (int i = 0; i < OpwAngles::n; ++i) A.y[i] = 0.0, A.x[i] = 1.0;
   for (int sh = 0; sh < (one_shoulder ? 1 : 2); ++sh) {
     const double rho = sh ? -w : w;
     const double c1 = on_axis ? 1.0 : (rho * cx + p_.b * cy) / r2, s1 = on_axis ? 0.0 : (rho * cy - p_.b * cx) / r2;
-    solve_elbows(pose, c1, s1, rho, sh ? opw_branch::back : 0u, out, stretched, free_wrist);
+    solve_elbows(pose, c1, s1, rho, sh, A, stretched, free_wrist);
   }
+  numeric::atan2_batch(A.y, A.x, A.a, 2 + 5 * A.slots);
+  assemble(A, out);
   if (out.count == 0) {
     out.reason = ReachReason::elbow_beyond_reach;
     return;

@@ -101,8 +101,9 @@ class OpwArm {
   [[nodiscard]] Chain chain() const;
 
  private:
-  void solve_elbows(const double pose[16], double c1, double s1, double rho, unsigned bits, OpwResult& out,
+  void solve_elbows(const double pose[16], double c1, double s1, double rho, int shoulder, struct OpwAngles& angles,
                     bool& stretched, bool& free_wrist) const noexcept;
+  void assemble(const struct OpwAngles& angles, OpwResult& out) const noexcept;
   OpwParameters p_;
   std::array<double, 6> lower_{}, upper_{};
   double size_ = 0;
