@@ -8,6 +8,7 @@
 #include "cgakin/geometry/versors.hpp"
 #include "cgakin/vision/target_pose.hpp"
 #include "numpy_util.hpp"
+#include "pose_util.hpp"
 
 namespace py = pybind11;
 using namespace cgakin;
@@ -29,14 +30,6 @@ void same_count(const darray& obj, const darray& px, const char* what) {
   if (px.shape(0) != obj.shape(0))
     throw std::invalid_argument(std::string(what) + ": expected one pixel per object point (" +
                                 std::to_string(obj.shape(0)) + "), got " + std::to_string(px.shape(0)));
-}
-
-py::array_t<double> pose_matrix(const Motor& M) {
-  const Eigen::Matrix4d T = motor_to_matrix(M);
-  py::array_t<double> a({4, 4});
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) a.mutable_at(r, c) = T(r, c);
-  return a;
 }
 
 // The camera / rig as ValueError (not pybind11's TypeError) when it is something else.
@@ -73,7 +66,7 @@ void wrap_target_pose(py::module_& m) {
   py::class_<TargetPose>(m, "TargetPose",
                          "The pose of a target from its image points: pose (4,4) object -> camera "
                          "(x_cam = R x_obj + t; the left camera's for a rig), the reprojection errors and a status.")
-      .def_property_readonly("pose", [](const TargetPose& r) { return pose_matrix(r.pose); },
+      .def_property_readonly("pose", [](const TargetPose& r) { return motor_pose_array(r.pose); },
                              "(4,4) object -> camera homogeneous matrix [R t; 0 1] (left camera for a rig).")
       .def_readonly("rms_px", &TargetPose::rms_px, "RMS reprojection error (px; over both images for a rig).")
       .def_readonly("max_px", &TargetPose::max_px, "Largest reprojection error of a point (px).")

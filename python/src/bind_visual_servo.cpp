@@ -14,34 +14,13 @@
 #include "cgakin/control/visual_servo.hpp"
 #include "cgakin/kinematics/frames.hpp"
 #include "numpy_util.hpp"
+#include "pose_util.hpp"
 
 namespace py = pybind11;
 using namespace cgakin;
 using namespace cgakin::py_util;
 
 namespace {
-
-/// A rigid pose (4, 4) as a motor; ValueError for another shape, NaN, or a non-rotation.
-Motor pose_motor(const py::handle& obj, const char* what) {
-  darray T = to_darray(obj, what);
-  if (T.ndim() != 2 || T.shape(0) != 4 || T.shape(1) != 4)
-    throw std::invalid_argument(std::string(what) + ": expected a pose of shape (4, 4), got " + shape_str(T));
-  check_finite(T, what);
-  const double* p = T.data();
-  Eigen::Matrix3d R;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) R(r, c) = p[4 * r + c];
-  const double dev = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (!(dev <= 1e-6) || R.determinant() < 0 || p[12] != 0 || p[13] != 0 || p[14] != 0 || p[15] != 1)
-    throw std::invalid_argument(std::string(what) + ": expected a rigid pose [[R, t], [0, 0, 0, 1]] with R a rotation");
-  return kin::motor_from_matrix(p);
-}
-
-py::array_t<double> pose_array(const Motor& M) {
-  py::array_t<double> T({4, 4});
-  kin::motor_to_matrix(M, T.mutable_data());
-  return T;
-}
 
 /// q as a (dof,) array (None or empty for a free camera).
 darray joints(const VisualServo& s, const py::object& q) {
@@ -172,7 +151,7 @@ ServoResult ibvs_step(const VisualServo& s, const py::object& q, const py::objec
 ServoResult pbvs_step(const VisualServo& s, const py::object& q, const py::object& target, const py::object& desired,
                       double dt, const py::object& error_rate) {
   const darray qa = joints(s, q);
-  const Motor T = pose_motor(target, "target_in_camera"), Td = pose_motor(desired, "desired_target_in_camera");
+  const Motor T = rigid_pose_motor(target, "target_in_camera"), Td = rigid_pose_motor(desired, "desired_target_in_camera");
   const darray er = optional_vec(error_rate, 6, "error_rate");
   VisualServoData data = s.make_data(0);
   s.pbvs(qa.data(), static_cast<std::size_t>(qa.size()), T, Td, er.size() ? er.data() : nullptr, dt, data);
@@ -226,11 +205,11 @@ void wrap_visual_servo(py::module_& m) {
       .def_static("free_camera", [](const py::object& o) { return VisualServo::free_camera(opts_arg(o)); },
                   py::arg("options") = py::none(), "A free-flying camera: the rates are its twist (v, w).")
       .def_static("eye_in_hand", [](const py::object& chain, const py::object& cam, const py::object& o) {
-        return servo_of("eye_in_hand", chain, pose_motor(cam, "camera_in_tip"), opts_arg(o));
+        return servo_of("eye_in_hand", chain, rigid_pose_motor(cam, "camera_in_tip"), opts_arg(o));
       }, py::arg("chain"), py::arg("camera_in_tip"), py::arg("options") = py::none(),
          "A camera on the chain's tip; camera_in_tip (4, 4): x_cam = R x_tip + t.")
       .def_static("eye_to_hand", [](const py::object& chain, const py::object& cam, const py::object& o) {
-        return servo_of("eye_to_hand", chain, pose_motor(cam, "camera_in_world"), opts_arg(o));
+        return servo_of("eye_to_hand", chain, rigid_pose_motor(cam, "camera_in_world"), opts_arg(o));
       }, py::arg("chain"), py::arg("camera_in_world"), py::arg("options") = py::none(),
          "A fixed camera watching points of the tip; camera_in_world (4, 4): x_cam = R x_world + t.")
       .def_property_readonly("mount", [](const VisualServo& s) { return to_string(s.mount()); },
@@ -243,7 +222,7 @@ void wrap_visual_servo(py::module_& m) {
       }, "The Chain (None for a free camera).")
       .def("camera_pose", [](const VisualServo& s, const py::object& q) {
         const darray qa = joints(s, q);
-        return pose_array(s.camera_pose(qa.data(), static_cast<std::size_t>(qa.size())));
+        return motor_pose_array(s.camera_pose(qa.data(), static_cast<std::size_t>(qa.size())));
       }, py::arg("q") = py::none(), "The camera's world -> camera pose (4, 4) at q (identity for a free camera).")
       .def("ibvs", &ibvs_step, py::arg("q"), py::arg("points"), py::arg("depths"), py::arg("desired"),
            py::arg("desired_depths"), py::kw_only(), py::arg("dt"), py::arg("visible") = py::none(),
@@ -256,9 +235,9 @@ void wrap_visual_servo(py::module_& m) {
            "d xi/dt of the target's motion.  Returns ServoResult.")
       .def(py::pickle([](const VisualServo& s) {
         return py::make_tuple(to_string(s.mount()), s.mount() == ServoMount::free_camera ? py::object(py::none()) : py::cast(s.chain()),
-                              pose_array(s.camera_motor()), options_dict(s.options()));
+                              motor_pose_array(s.camera_motor()), options_dict(s.options()));
       }, [](const py::tuple& t) {
-        return servo_of(t[0].cast<std::string>(), t[1], pose_motor(t[2], "camera"), options_from_dict(t[3].cast<py::dict>()));
+        return servo_of(t[0].cast<std::string>(), t[1], rigid_pose_motor(t[2], "camera"), options_from_dict(t[3].cast<py::dict>()));
       }));
 
   m.def("point_feature_rates", [](const py::object& points, const py::object& depths, const py::object& velocities) {
@@ -274,12 +253,12 @@ void wrap_visual_servo(py::module_& m) {
   }, py::arg("points"), py::arg("depths"), py::arg("velocities"),
         "de/dt (2n,) of n image points (n, 2) at depths (n,) whose 3-D points move with velocities (n, 3) in the "
         "camera frame past a still camera: the error_rate (feed-forward) of VisualServo.ibvs for a moving target.");
-  m.def("motor_twist", [](const py::object& E) { return motor_twist(pose_motor(E, "pose")); }, py::arg("pose"),
+  m.def("motor_twist", [](const py::object& E) { return motor_twist(rigid_pose_motor(E, "pose")); }, py::arg("pose"),
         "The twist (v, w) (6,) whose exponential for unit time is the rigid pose (4, 4): the screw of its motor.");
   m.def("twist_pose", [](const py::object& xi) {
     const darray a = vec(xi, 6, "twist");
     Eigen::Matrix<double, 6, 1> x;
     for (int i = 0; i < 6; ++i) x[i] = a.at(i);
-    return pose_array(twist_motor(x));
+    return motor_pose_array(twist_motor(x));
   }, py::arg("twist"), "The rigid pose (4, 4) of the twist (v, w) applied for unit time (the inverse of motor_twist).");
 }

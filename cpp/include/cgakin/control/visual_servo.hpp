@@ -125,7 +125,6 @@ struct VisualServoData {
   // scratch
   ChainData chain;
   Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> frame;  // the tip's frame Jacobian
-  Eigen::MatrixXd pinv;    // dof x rows
   Eigen::VectorXd rhs;     // rows
   Eigen::VectorXd secondary;  // dof: the limit-avoidance gradient
 };
